@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.22)
+project(ergc VERSION 0.1.0 DESCRIPTION "Extended Reeb graph shape sketches" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(ergc_top_level OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(ergc_top_level ON)
+endif()
+option(ERGC_BUILD_TESTS "Build the GoogleTest suite" ${ergc_top_level})
+option(ERGC_BUILD_BENCH "Build the benchmarks" ${ergc_top_level})
+option(ERGC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(ERGC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ERGC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+find_package(ZLIB REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)  # Debian's config has no version file
+find_package(CGAL CONFIG REQUIRED)
+find_package(draco CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Flags every ergc target shares, carried by an interface target rather than
+# global variables.
+add_library(ergc_options INTERFACE)
+target_compile_options(ergc_options INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${ERGC_WARNINGS_AS_ERRORS}>:-Werror>)
+target_include_directories(ergc_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(ergc_options INTERFACE ERGC_VERSION="${PROJECT_VERSION}")
+if(ERGC_SANITIZE)
+  target_compile_options(ergc_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(ergc_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(erg)
+add_subdirectory(formats)
+add_subdirectory(cli)
+
+if(ERGC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ERGC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(ERGC_FUZZ)
+  add_subdirectory(fuzz)
+endif()

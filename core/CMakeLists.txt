@@ -1,0 +1,8 @@
+add_library(ergc_core
+  connectivity.cpp
+  mesh.cpp
+  orientation.cpp
+  topology.cpp
+)
+add_library(ergc::core ALIAS ergc_core)
+target_link_libraries(ergc_core PUBLIC ergc_options)

@@ -1,0 +1,95 @@
+#include "core/connectivity.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace ergc {
+
+MeshEdges build_edges(const Mesh& mesh) {
+  const std::size_t vertex_count = mesh.positions.size();
+  const std::size_t triangle_count = mesh.triangles.size();
+  MeshEdges edges;
+  edges.triangle_edges.assign(triangle_count, {kNoIndex, kNoIndex, kNoIndex});
+
+  // Bucket every half-edge by its smaller endpoint (a counting sort), then
+  // find equal keys inside each small bucket: linear overall, no hashing.
+  std::vector<std::uint32_t> bucket_start(vertex_count + 1, 0);
+  for (FaceIndex t = 0; t < triangle_count; ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) {
+      edges.degenerate_triangles.push_back(t);
+      continue;
+    }
+    for (int i = 0; i < 3; ++i) ++bucket_start[std::min(tri[i], tri[(i + 1) % 3]) + 1];
+  }
+  std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
+
+  struct HalfEdge {
+    VertexIndex other;
+    std::uint32_t corner;  // 3 * triangle + local index
+  };
+  std::vector<HalfEdge> half_edges(bucket_start.back());
+  std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+  for (FaceIndex t = 0; t < triangle_count; ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) continue;
+    for (int i = 0; i < 3; ++i) {
+      const VertexIndex a = tri[i], b = tri[(i + 1) % 3];
+      half_edges[fill[std::min(a, b)]++] = {std::max(a, b), 3 * t + static_cast<std::uint32_t>(i)};
+    }
+  }
+
+  edges.endpoints.reserve(half_edges.size() / 2 + 1);
+  edges.face_count.reserve(half_edges.size() / 2 + 1);
+  edges.faces.reserve(half_edges.size() / 2 + 1);
+  for (VertexIndex lo = 0; lo < vertex_count; ++lo) {
+    auto first = half_edges.begin() + bucket_start[lo];
+    auto last = half_edges.begin() + bucket_start[lo + 1];
+    // Buckets hold about six entries: insertion sort beats std::sort here.
+    for (auto it = first; it != last; ++it) {
+      for (auto jt = it; jt != first && (jt - 1)->other > jt->other; --jt)
+        std::iter_swap(jt, jt - 1);
+    }
+    for (auto it = first; it != last;) {
+      auto run_end = it;
+      while (run_end != last && run_end->other == it->other) ++run_end;
+      const EdgeIndex e = static_cast<EdgeIndex>(edges.endpoints.size());
+      edges.endpoints.push_back({lo, it->other});
+      edges.face_count.push_back(static_cast<std::uint32_t>(run_end - it));
+      std::array<FaceIndex, 2> incident{kNoIndex, kNoIndex};
+      int slot = 0;
+      for (auto h = it; h != run_end; ++h) {
+        const FaceIndex t = h->corner / 3;
+        if (slot < 2) incident[slot++] = t;
+        edges.triangle_edges[t][h->corner % 3] = e;
+      }
+      edges.faces.push_back(incident);
+      it = run_end;
+    }
+  }
+  return edges;
+}
+
+UnionFind::UnionFind(std::size_t n) : parent_(n), size_(n, 1) {
+  std::iota(parent_.begin(), parent_.end(), 0u);
+}
+
+std::uint32_t UnionFind::find(std::uint32_t x) {
+  while (parent_[x] != x) {
+    parent_[x] = parent_[parent_[x]];
+    x = parent_[x];
+  }
+  return x;
+}
+
+bool UnionFind::unite(std::uint32_t a, std::uint32_t b) {
+  a = find(a);
+  b = find(b);
+  if (a == b) return false;
+  if (size_[a] < size_[b]) std::swap(a, b);
+  parent_[b] = a;
+  size_[a] += size_[b];
+  return true;
+}
+
+}  // namespace ergc

@@ -1,0 +1,18 @@
+#include "core/mesh.h"
+
+#include <algorithm>
+
+namespace ergc {
+
+void BoundingBox::extend(const Vec3& p) {
+  min = {std::min(min.x, p.x), std::min(min.y, p.y), std::min(min.z, p.z)};
+  max = {std::max(max.x, p.x), std::max(max.y, p.y), std::max(max.z, p.z)};
+}
+
+BoundingBox Mesh::bounding_box() const {
+  BoundingBox box;
+  for (const Vec3& p : positions) box.extend(p);
+  return box;
+}
+
+}  // namespace ergc

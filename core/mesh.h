@@ -1,0 +1,55 @@
+// The one mesh type every module exchanges: flat arrays of positions and
+// triangles. Connectivity is derived on demand (core/connectivity.h), so a
+// Mesh is cheap to build, copy and write.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace ergc {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+
+  Vec3 operator+(const Vec3& o) const { return {x + o.x, y + o.y, z + o.z}; }
+  Vec3 operator-(const Vec3& o) const { return {x - o.x, y - o.y, z - o.z}; }
+  Vec3 operator*(double s) const { return {x * s, y * s, z * s}; }
+  bool operator==(const Vec3& o) const { return x == o.x && y == o.y && z == o.z; }
+  bool operator!=(const Vec3& o) const { return !(*this == o); }
+  double operator[](int axis) const { return axis == 0 ? x : axis == 1 ? y : z; }
+};
+
+inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+using VertexIndex = std::uint32_t;
+using Triangle = std::array<VertexIndex, 3>;
+
+//! Axis-aligned bounding box; empty when min > max.
+struct BoundingBox {
+  Vec3 min{HUGE_VAL, HUGE_VAL, HUGE_VAL};
+  Vec3 max{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+
+  bool empty() const { return min.x > max.x; }
+  double diagonal() const { return empty() ? 0.0 : norm(max - min); }
+  void extend(const Vec3& p);
+};
+
+//! A triangle mesh: positions indexed by the triangles' corners.
+//! Invariant kept by every reader: every index is < positions.size() and every
+//! coordinate is finite. Nothing else (closedness, manifoldness) is implied.
+struct Mesh {
+  std::vector<Vec3> positions;
+  std::vector<Triangle> triangles;
+
+  std::size_t vertex_count() const { return positions.size(); }
+  std::size_t triangle_count() const { return triangles.size(); }
+  BoundingBox bounding_box() const;
+};
+
+}  // namespace ergc

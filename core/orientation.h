@@ -1,0 +1,24 @@
+// Consistent, outward orientation of a closed orientable mesh.
+#pragma once
+
+#include <cstddef>
+
+#include "core/connectivity.h"
+#include "core/mesh.h"
+#include "core/status.h"
+
+namespace ergc {
+
+struct OrientationFix {
+  std::size_t flipped_faces = 0;       //!< triangles whose winding was reversed
+  std::size_t flipped_components = 0;  //!< components turned so their normals point out
+};
+
+//! Flips triangles so that every manifold edge is traversed in opposite
+//! directions by its two triangles, then turns each closed component so its
+//! signed volume is positive (normals point outward). Requires a manifold mesh;
+//! returns a kTopology error when a component is not orientable. `edges` must
+//! have been built from `mesh`; its triangle_edges are updated as faces flip.
+Expected<OrientationFix> orient_consistently(Mesh& mesh, MeshEdges& edges);
+
+}  // namespace ergc

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs ergc's build and test dependencies from Debian's packages.
+# Idempotent: packages already present are skipped, and apt is not touched at
+# all when nothing is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libopenmesh-dev   # half-edge mesh (used where mutable connectivity is needed)
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # CGAL and its number types
+  libdraco-dev draco  # Draco library and draco_encoder (benchmarks)
+  libtinygltf-dev nlohmann-json3-dev  # glTF/GLB I/O and JSON output
+  libcli11-dev      # command line parsing
+  libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
+  zlib1g-dev        # transparent .gz input
+  clang libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
+)
+
+missing=()
+for pkg in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$pkg")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
