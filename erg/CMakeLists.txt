@@ -1,0 +1,10 @@
+add_library(ergc_erg
+  containment.cpp
+  contours.cpp
+  levels.cpp
+  prepared_mesh.cpp
+  reeb_graph.cpp
+  regions.cpp
+)
+add_library(ergc::erg ALIAS ergc_erg)
+target_link_libraries(ergc_erg PUBLIC ergc::core PRIVATE CGAL::CGAL)

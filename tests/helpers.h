@@ -1,0 +1,44 @@
+// Shapes built in code, for exact expectations (pmp-library's tests/helpers.h).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "core/mesh.h"
+
+namespace ergc::test {
+
+//! A UV sphere: `rings` latitude bands, `segments` longitudes, poles as single
+//! vertices. Closed, genus 0, outward oriented.
+Mesh make_sphere(double radius = 1.0, int rings = 24, int segments = 48, Vec3 center = {});
+
+//! A torus around `axis` (unit), major radius R, minor r. Genus 1, outward.
+Mesh make_torus(double R = 1.0, double r = 0.35, int major_segments = 64, int minor_segments = 32,
+                Vec3 axis = {0, 0, 1}, Vec3 center = {});
+
+//! An axis-aligned box [lo, hi] with `n` subdivisions per edge; flat faces.
+Mesh make_box(Vec3 lo, Vec3 hi, int n = 4);
+
+//! The zero set of `f` over the box [lo, hi] sampled on a grid of cubic cells of
+//! side `cell`, by marching tetrahedra. Closed and manifold when f is nonzero on the
+//! grid and positive on the box's boundary; oriented towards f > 0 (outward
+//! when f < 0 inside).
+Mesh make_implicit(const std::function<double(const Vec3&)>& f, Vec3 lo, Vec3 hi, double cell);
+
+//! A chain of `genus` overlapping solid tori lying in the xy-plane: genus `genus`.
+Mesh make_genus_chain(int genus, int cells_along_x = 72);
+
+//! A flat plate [0, 2 + 2 holes] x [0, 2] x [0, 0.5] with `holes` square
+//! through-holes in a row along x: flat faces, genus `holes`.
+Mesh make_plate_with_holes(int holes, double cell = 0.05);
+
+//! Moves every vertex by p -> M p with M a rotation taking z to `axis`.
+void rotate_z_to(Mesh& mesh, Vec3 axis);
+
+//! Appends `other` to `mesh` as further components.
+void append(Mesh& mesh, const Mesh& other);
+
+//! The path of a file in ../shared/meshes, or empty when the corpus is absent.
+std::string shared_mesh(const std::string& relative);
+
+}  // namespace ergc::test

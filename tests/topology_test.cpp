@@ -1,0 +1,176 @@
+#include "core/topology.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/orientation.h"
+#include "tests/helpers.h"
+
+namespace ergc {
+namespace {
+
+TEST(Topology, SphereIsClosedGenusZero) {
+  const TopologyReport report = measure_topology(test::make_sphere());
+  EXPECT_TRUE(report.closed);
+  EXPECT_TRUE(report.manifold);
+  EXPECT_TRUE(report.consistently_oriented);
+  EXPECT_EQ(report.components.size(), 1u);
+  EXPECT_EQ(report.euler, 2);
+  EXPECT_EQ(report.genus, 0);
+  EXPECT_EQ(report.boundary_edges, 0u);
+}
+
+TEST(Topology, TorusInEveryOrientationHasGenusOne) {
+  for (Vec3 axis : {Vec3{0, 0, 1}, Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 2, 3}}) {
+    const TopologyReport report = measure_topology(test::make_torus(1.0, 0.35, 48, 24, axis));
+    EXPECT_TRUE(report.closed);
+    EXPECT_EQ(report.euler, 0);
+    EXPECT_EQ(report.genus, 1);
+    EXPECT_EQ(report.edges, 3u * 48 * 24);
+  }
+}
+
+TEST(Topology, ImplicitChainsHaveTheirGenus) {
+  for (int genus : {1, 2, 3}) {
+    const Mesh mesh = test::make_genus_chain(genus, 24 * genus + 24);
+    const TopologyReport report = measure_topology(mesh);
+    EXPECT_TRUE(report.closed) << "genus " << genus;
+    EXPECT_TRUE(report.consistently_oriented) << "genus " << genus;
+    EXPECT_EQ(report.components.size(), 1u);
+    EXPECT_EQ(report.genus, genus);
+    EXPECT_EQ(report.euler, 2 - 2 * genus);
+  }
+}
+
+TEST(Topology, BoxWithFlatFacesIsASphere) {
+  const TopologyReport report = measure_topology(test::make_box({0, 0, 0}, {1, 2, 3}, 3));
+  EXPECT_TRUE(report.closed);
+  EXPECT_EQ(report.genus, 0);
+  EXPECT_EQ(report.vertices, 6u * 9 + 2);  // 6n^2 + 2 lattice points on the surface
+}
+
+TEST(Topology, ComponentsAreCountedAndNamedInOrder) {
+  Mesh mesh = test::make_sphere(1.0, 8, 16);
+  test::append(mesh, test::make_torus(1.0, 0.3, 24, 12, {0, 0, 1}, {5, 0, 0}));
+  test::append(mesh, test::make_genus_chain(2, 40));
+  const TopologyReport report = measure_topology(mesh);
+  ASSERT_EQ(report.components.size(), 3u);
+  EXPECT_EQ(report.components[0].genus, 0);
+  EXPECT_EQ(report.components[1].genus, 1);
+  EXPECT_EQ(report.components[2].genus, 2);
+  EXPECT_EQ(report.genus, 3);
+  EXPECT_EQ(report.euler, 2 + 0 - 2);
+}
+
+TEST(Topology, RemovedFaceOpensOneLoop) {
+  Mesh mesh = test::make_sphere();
+  mesh.triangles.erase(mesh.triangles.begin() + 10);
+  const TopologyReport report = measure_topology(mesh);
+  EXPECT_FALSE(report.closed);
+  EXPECT_TRUE(report.manifold);
+  EXPECT_EQ(report.boundary_edges, 3u);
+  EXPECT_EQ(report.boundary_loops, 1u);
+  EXPECT_EQ(report.genus, 0);
+  EXPECT_FALSE(report.is_closed_orientable_manifold());
+  EXPECT_NE(report.defects().find("1 boundary loops"), std::string::npos) << report.defects();
+}
+
+TEST(Topology, SharedVertexIsPinched) {
+  Mesh mesh = test::make_sphere(1.0, 6, 8);
+  Mesh other = test::make_sphere(1.0, 6, 8, {0, 0, 2});
+  test::append(mesh, other);
+  // Glue the top pole of the first sphere to the bottom pole of the second.
+  const VertexIndex top = static_cast<VertexIndex>(6 * 8 - 8 + 1);
+  const VertexIndex bottom = static_cast<VertexIndex>(6 * 8 - 8 + 2);
+  for (Triangle& t : mesh.triangles) {
+    for (VertexIndex& v : t) {
+      if (v == bottom) v = top;
+    }
+  }
+  const TopologyReport report = measure_topology(mesh);
+  EXPECT_EQ(report.nonmanifold_vertices, 1u);
+  EXPECT_EQ(report.nonmanifold_edges, 0u);
+  EXPECT_EQ(report.boundary_edges, 0u);
+  EXPECT_FALSE(report.closed);
+  EXPECT_EQ(report.components.size(), 1u);
+  EXPECT_EQ(report.unreferenced_vertices, 1u);
+}
+
+TEST(Topology, ThreeFacesOnAnEdgeAreNonManifold) {
+  Mesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
+  mesh.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  const TopologyReport report = measure_topology(mesh);
+  EXPECT_EQ(report.nonmanifold_edges, 1u);
+  EXPECT_FALSE(report.manifold);
+  EXPECT_FALSE(report.genus.has_value());
+}
+
+TEST(Topology, RepeatedIndexIsDegenerate) {
+  Mesh mesh = test::make_sphere(1.0, 6, 8);
+  mesh.triangles.push_back({1, 1, 2});
+  const TopologyReport report = measure_topology(mesh);
+  EXPECT_EQ(report.repeated_index_faces, 1u);
+  EXPECT_EQ(report.degenerate_faces, 1u);
+  EXPECT_FALSE(report.manifold);
+}
+
+TEST(Orientation, FlippedFacesAreFoundAndFixed) {
+  Mesh mesh = test::make_torus(1.0, 0.35, 32, 16);
+  for (std::size_t t = 0; t < mesh.triangles.size(); t += 7)
+    std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  const TopologyReport before = measure_topology(mesh);
+  EXPECT_FALSE(before.consistently_oriented);
+  EXPECT_TRUE(before.orientable);
+  EXPECT_TRUE(before.closed);
+  MeshEdges edges = build_edges(mesh);
+  const auto fix = orient_consistently(mesh, edges);
+  ASSERT_TRUE(fix.has_value());
+  EXPECT_EQ(fix->flipped_faces, (mesh.triangles.size() + 6) / 7);
+  const TopologyReport after = measure_topology(mesh);
+  EXPECT_TRUE(after.consistently_oriented);
+  EXPECT_EQ(after.genus, 1);
+  EXPECT_EQ(build_edges(mesh).triangle_edges, edges.triangle_edges);
+}
+
+TEST(Orientation, InsideOutComponentIsTurned) {
+  Mesh mesh = test::make_sphere();
+  for (Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
+  MeshEdges edges = build_edges(mesh);
+  const auto fix = orient_consistently(mesh, edges);
+  ASSERT_TRUE(fix.has_value());
+  EXPECT_EQ(fix->flipped_components, 1u);
+  EXPECT_EQ(fix->flipped_faces, mesh.triangles.size());
+}
+
+TEST(Orientation, MoebiusBandIsRefused) {
+  // A strip of quads whose ends are glued with a half twist.
+  Mesh mesh;
+  const int n = 12;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * 3.14159265358979 * i / n;
+    for (int s : {-1, 1}) {
+      const double w = 0.3 * s;
+      mesh.positions.push_back({(1 + w * std::cos(a / 2)) * std::cos(a),
+                                (1 + w * std::cos(a / 2)) * std::sin(a), w * std::sin(a / 2)});
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    VertexIndex a0 = 2 * i, a1 = 2 * i + 1;
+    VertexIndex b0 = 2 * ((i + 1) % n), b1 = 2 * ((i + 1) % n) + 1;
+    if (i == n - 1) std::swap(b0, b1);
+    mesh.triangles.push_back({a0, b0, b1});
+    mesh.triangles.push_back({a0, b1, a1});
+  }
+  const TopologyReport report = measure_topology(mesh);
+  EXPECT_FALSE(report.orientable);
+  EXPECT_EQ(report.boundary_loops, 1u);
+  MeshEdges edges = build_edges(mesh);
+  const auto fix = orient_consistently(mesh, edges);
+  ASSERT_FALSE(fix.has_value());
+  EXPECT_EQ(fix.status().code(), StatusCode::kTopology);
+}
+
+}  // namespace
+}  // namespace ergc
