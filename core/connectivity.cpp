@@ -1,11 +1,13 @@
 #include "core/connectivity.h"
 
 #include <algorithm>
+#include <cassert>
 #include <numeric>
 
 namespace ergc {
 
 MeshEdges build_edges(const Mesh& mesh) {
+  assert(mesh.triangles.size() < (1u << 31) / 3 && "corner indices need 31 bits");
   const std::size_t vertex_count = mesh.positions.size();
   const std::size_t triangle_count = mesh.triangles.size();
   MeshEdges edges;
@@ -26,8 +28,9 @@ MeshEdges build_edges(const Mesh& mesh) {
 
   struct HalfEdge {
     VertexIndex other;
-    std::uint32_t corner;  // 3 * triangle + local index
+    std::uint32_t corner;  // 3 * triangle + local index; top bit: runs from the smaller end
   };
+  constexpr std::uint32_t kForward = 1u << 31;
   std::vector<HalfEdge> half_edges(bucket_start.back());
   std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
   for (FaceIndex t = 0; t < triangle_count; ++t) {
@@ -35,13 +38,14 @@ MeshEdges build_edges(const Mesh& mesh) {
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) continue;
     for (int i = 0; i < 3; ++i) {
       const VertexIndex a = tri[i], b = tri[(i + 1) % 3];
-      half_edges[fill[std::min(a, b)]++] = {std::max(a, b), 3 * t + static_cast<std::uint32_t>(i)};
+      half_edges[fill[std::min(a, b)]++] = {
+          std::max(a, b), (3 * t + static_cast<std::uint32_t>(i)) | (a < b ? kForward : 0u)};
     }
   }
 
   edges.endpoints.reserve(half_edges.size() / 2 + 1);
   edges.face_count.reserve(half_edges.size() / 2 + 1);
-  edges.faces.reserve(half_edges.size() / 2 + 1);
+  edges.corners.reserve(half_edges.size() / 2 + 1);
   for (VertexIndex lo = 0; lo < vertex_count; ++lo) {
     auto first = half_edges.begin() + bucket_start[lo];
     auto last = half_edges.begin() + bucket_start[lo + 1];
@@ -56,14 +60,17 @@ MeshEdges build_edges(const Mesh& mesh) {
       const EdgeIndex e = static_cast<EdgeIndex>(edges.endpoints.size());
       edges.endpoints.push_back({lo, it->other});
       edges.face_count.push_back(static_cast<std::uint32_t>(run_end - it));
-      std::array<FaceIndex, 2> incident{kNoIndex, kNoIndex};
+      std::array<std::uint32_t, 2> incident{kNoIndex, kNoIndex};
       int slot = 0;
       for (auto h = it; h != run_end; ++h) {
-        const FaceIndex t = h->corner / 3;
-        if (slot < 2) incident[slot++] = t;
-        edges.triangle_edges[t][h->corner % 3] = e;
+        const std::uint32_t corner = h->corner & ~kForward;
+        if (slot < 2) incident[slot++] = corner;
+        edges.triangle_edges[corner / 3][corner % 3] = e;
       }
-      edges.faces.push_back(incident);
+      if (run_end - it == 2 && ((it->corner ^ (it + 1)->corner) & kForward) == 0) {
+        ++edges.same_direction_edges;
+      }
+      edges.corners.push_back(incident);
       it = run_end;
     }
   }

@@ -1,75 +1,83 @@
 #include "core/orientation.h"
 
 #include <utility>
-#include <vector>
 
 namespace ergc {
 namespace {
 
-bool runs_forward(const Mesh& mesh, const MeshEdges& edges, FaceIndex t, EdgeIndex e) {
-  for (int i = 0; i < 3; ++i) {
-    if (edges.triangle_edges[t][i] == e) return mesh.triangles[t][i] == edges.endpoints[e][0];
-  }
-  return false;
-}
-
-// Reverses a triangle's winding and keeps triangle_edges aligned with corners.
-void flip_triangle(Triangle& tri, std::array<EdgeIndex, 3>& tri_edges) {
+// Reverses triangle t's winding and keeps its edges and corners aligned: the
+// corners were (0, 1, 2) with half-edges 0-1, 1-2, 2-0; now they are (0, 2, 1).
+void flip_triangle(Mesh& mesh, MeshEdges& edges, FaceIndex t) {
+  Triangle& tri = mesh.triangles[t];
   std::swap(tri[1], tri[2]);
-  // Corner edges were (0-1, 1-2, 2-0); now the corners are (0, 2, 1).
+  auto& tri_edges = edges.triangle_edges[t];
   tri_edges = {tri_edges[2], tri_edges[1], tri_edges[0]};
+  for (int i = 0; i < 3; ++i) {
+    const EdgeIndex e = tri_edges[i];
+    if (e == kNoIndex) continue;
+    for (std::uint32_t& c : edges.corners[e]) {
+      if (c != kNoIndex && c / 3 == t) c = 3 * t + static_cast<std::uint32_t>(i);
+    }
+  }
 }
 
 }  // namespace
 
-Expected<OrientationFix> orient_consistently(Mesh& mesh, MeshEdges& edges_in) {
+Expected<OrientationFix> orient_consistently(Mesh& mesh, MeshEdges& edges,
+                                             const std::vector<std::uint32_t>& vertex_component,
+                                             std::size_t component_count) {
   const std::size_t face_count = mesh.triangles.size();
   OrientationFix fix;
-
-  std::vector<signed char> flip(face_count, -1);
-  std::vector<FaceIndex> stack, component;
-  for (FaceIndex seed = 0; seed < face_count; ++seed) {
-    if (flip[seed] != -1 || edges_in.triangle_edges[seed][0] == kNoIndex) continue;
-    flip[seed] = 0;
-    stack.push_back(seed);
-    component.clear();
-    while (!stack.empty()) {
-      const FaceIndex t = stack.back();
-      stack.pop_back();
-      component.push_back(t);
-      for (int i = 0; i < 3; ++i) {
-        const EdgeIndex e = edges_in.triangle_edges[t][i];
-        if (e == kNoIndex || edges_in.face_count[e] != 2) continue;
-        const FaceIndex u = edges_in.faces[e][0] == t ? edges_in.faces[e][1] : edges_in.faces[e][0];
-        const bool same_way =
-            runs_forward(mesh, edges_in, t, e) == runs_forward(mesh, edges_in, u, e);
-        const signed char wanted = static_cast<signed char>(flip[t] ^ (same_way ? 1 : 0));
-        if (flip[u] == -1) {
-          flip[u] = wanted;
-          stack.push_back(u);
-        } else if (flip[u] != wanted) {
-          return topology_error("a component is not orientable (a Moebius-like twist at face " +
-                                std::to_string(u) + ")");
+  // flip[t]: whether t must turn to agree with its component's first triangle.
+  std::vector<signed char> flip(face_count, 0);
+  if (edges.same_direction_edges > 0) {
+    std::fill(flip.begin(), flip.end(), -1);
+    std::vector<FaceIndex> stack;
+    for (FaceIndex seed = 0; seed < face_count; ++seed) {
+      if (flip[seed] != -1) continue;
+      flip[seed] = 0;
+      stack.push_back(seed);
+      while (!stack.empty()) {
+        const FaceIndex t = stack.back();
+        stack.pop_back();
+        for (int i = 0; i < 3; ++i) {
+          const EdgeIndex e = edges.triangle_edges[t][i];
+          if (e == kNoIndex || edges.face_count[e] != 2) continue;
+          const auto [c0, c1] = edges.corners[e];
+          const std::uint32_t mine = c0 / 3 == t ? c0 : c1, theirs = c0 / 3 == t ? c1 : c0;
+          const FaceIndex u = theirs / 3;
+          const bool same_way =
+              edges.runs_forward(mesh, mine, e) == edges.runs_forward(mesh, theirs, e);
+          const signed char wanted = static_cast<signed char>(flip[t] ^ (same_way ? 1 : 0));
+          if (flip[u] == -1) {
+            flip[u] = wanted;
+            stack.push_back(u);
+          } else if (flip[u] != wanted) {
+            return topology_error("a component is not orientable (a Moebius-like twist at face " +
+                                  std::to_string(u) + ")");
+          }
         }
       }
     }
-    // Outward: the signed volume (divergence theorem) of a closed, consistently
-    // oriented component is positive when its normals point out.
-    double volume6 = 0;
-    for (FaceIndex t : component) {
-      Triangle tri = mesh.triangles[t];
-      if (flip[t]) std::swap(tri[1], tri[2]);
-      volume6 += dot(mesh.positions[tri[0]], cross(mesh.positions[tri[1]], mesh.positions[tri[2]]));
-    }
-    const bool turn = volume6 < 0;
-    if (turn) ++fix.flipped_components;
-    for (FaceIndex t : component) {
-      if ((flip[t] != 0) != turn) {
-        flip_triangle(mesh.triangles[t], edges_in.triangle_edges[t]);
-        ++fix.flipped_faces;
-      }
+  }
+  // Outward: the signed volume (divergence theorem) of a closed, consistently
+  // oriented component is positive when its normals point out.
+  std::vector<double> volume6(component_count, 0.0);
+  for (FaceIndex t = 0; t < face_count; ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    const double v =
+        dot(mesh.positions[tri[0]], cross(mesh.positions[tri[1]], mesh.positions[tri[2]]));
+    volume6[vertex_component[tri[0]]] += flip[t] ? -v : v;
+  }
+  for (double v : volume6) fix.flipped_components += v < 0 ? 1 : 0;
+  for (FaceIndex t = 0; t < face_count; ++t) {
+    const bool turn = volume6[vertex_component[mesh.triangles[t][0]]] < 0;
+    if ((flip[t] != 0) != turn) {
+      flip_triangle(mesh, edges, t);
+      ++fix.flipped_faces;
     }
   }
+  if (fix.flipped_faces > 0) edges.same_direction_edges = 0;
   return fix;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "core/connectivity.h"
 #include "core/mesh.h"
@@ -16,9 +17,13 @@ struct OrientationFix {
 
 //! Flips triangles so that every manifold edge is traversed in opposite
 //! directions by its two triangles, then turns each closed component so its
-//! signed volume is positive (normals point outward). Requires a manifold mesh;
-//! returns a kTopology error when a component is not orientable. `edges` must
-//! have been built from `mesh`; its triangle_edges are updated as faces flip.
-Expected<OrientationFix> orient_consistently(Mesh& mesh, MeshEdges& edges);
+//! signed volume is positive (normals point outward). Requires a manifold mesh
+//! whose edges are `edges` and whose vertices lie in `vertex_component` (as
+//! measure_topology numbers them, `component_count` in all); returns a
+//! kTopology error when a component is not orientable. The edges'
+//! triangle_edges and corners are updated as faces flip.
+Expected<OrientationFix> orient_consistently(Mesh& mesh, MeshEdges& edges,
+                                             const std::vector<std::uint32_t>& vertex_component,
+                                             std::size_t component_count);
 
 }  // namespace ergc

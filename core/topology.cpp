@@ -4,20 +4,6 @@
 #include <sstream>
 
 namespace ergc {
-namespace {
-
-// Index (0..2) of vertex v in triangle tri; the caller knows it is there.
-int corner_of(const Triangle& tri, VertexIndex v) { return tri[0] == v ? 0 : tri[1] == v ? 1 : 2; }
-
-// True when triangle t traverses edge e from its smaller to its larger endpoint.
-bool runs_forward(const Mesh& mesh, const MeshEdges& edges, FaceIndex t, EdgeIndex e) {
-  for (int i = 0; i < 3; ++i) {
-    if (edges.triangle_edges[t][i] == e) return mesh.triangles[t][i] == edges.endpoints[e][0];
-  }
-  return false;
-}
-
-}  // namespace
 
 std::string TopologyReport::defects() const {
   std::ostringstream out;
@@ -44,7 +30,8 @@ TopologyReport measure_topology(const Mesh& mesh) {
   return measure_topology(mesh, build_edges(mesh));
 }
 
-TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges) {
+TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges,
+                                std::vector<std::uint32_t>* vertex_component_out) {
   TopologyReport report;
   const std::size_t vertex_count = mesh.positions.size();
   const std::size_t face_count = mesh.triangles.size();
@@ -53,6 +40,7 @@ TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges) {
   report.edges = edges.edge_count();
   report.bounding_box = mesh.bounding_box();
   report.repeated_index_faces = edges.degenerate_triangles.size();
+  report.inconsistent_edges = edges.same_direction_edges;
 
   std::vector<char> referenced(vertex_count, 0);
   for (const Triangle& tri : mesh.triangles) {
@@ -66,36 +54,37 @@ TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges) {
   report.unreferenced_vertices =
       vertex_count - static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), 1));
 
-  // Components join vertices through edges (two spheres sharing a vertex are one).
+  // Components join vertices through edges (two spheres sharing a vertex are
+  // one). Fans: corners around a vertex joined across the manifold edges at it;
+  // a vertex with more than one fan is pinched. Both from one pass over edges.
   UnionFind vertex_sets(vertex_count);
-  UnionFind boundary_sets(vertex_count);
-  std::vector<char> on_boundary(vertex_count, 0);
-  std::vector<char> nonmanifold_vertex(vertex_count, 0);
-  for (const Triangle& tri : mesh.triangles) {
-    vertex_sets.unite(tri[0], tri[1]);
-    vertex_sets.unite(tri[1], tri[2]);
-  }
-  // Fans: corners around a vertex joined across the manifold edges at it. A
-  // vertex with more than one fan is pinched.
   UnionFind corner_sets(3 * face_count);
+  std::vector<char> nonmanifold_vertex(vertex_count, 0);
+  std::vector<std::pair<VertexIndex, VertexIndex>> boundary;
   for (EdgeIndex e = 0; e < edges.edge_count(); ++e) {
     const auto [a, b] = edges.endpoints[e];
+    vertex_sets.unite(a, b);
     const std::uint32_t count = edges.face_count[e];
     if (count == 1) {
-      ++report.boundary_edges;
-      boundary_sets.unite(a, b);
-      on_boundary[a] = on_boundary[b] = 1;
+      boundary.emplace_back(a, b);
     } else if (count > 2) {
       ++report.nonmanifold_edges;
       nonmanifold_vertex[a] = nonmanifold_vertex[b] = 1;
     } else {
-      const auto [t0, t1] = edges.faces[e];
-      for (VertexIndex v : {a, b}) {
-        corner_sets.unite(3 * t0 + corner_of(mesh.triangles[t0], v),
-                          3 * t1 + corner_of(mesh.triangles[t1], v));
+      // Half-edge at corner c runs from corner c to the next corner of its
+      // triangle; opposite half-edges meet start to end.
+      const auto [c0, c1] = edges.corners[e];
+      const auto next = [](std::uint32_t c) { return c - c % 3 + (c % 3 + 1) % 3; };
+      if (edges.runs_forward(mesh, c0, e) != edges.runs_forward(mesh, c1, e)) {
+        corner_sets.unite(c0, next(c1));
+        corner_sets.unite(next(c0), c1);
+      } else {
+        corner_sets.unite(c0, c1);
+        corner_sets.unite(next(c0), next(c1));
       }
     }
   }
+  report.boundary_edges = boundary.size();
   std::vector<std::uint32_t> fan_of(vertex_count, kNoIndex);
   for (FaceIndex t = 0; t < face_count; ++t) {
     for (int i = 0; i < 3; ++i) {
@@ -111,69 +100,74 @@ TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges) {
   report.nonmanifold_vertices =
       static_cast<std::size_t>(std::count(nonmanifold_vertex.begin(), nonmanifold_vertex.end(), 1));
 
-  // Orientability: propagate a flip bit over manifold edges; a contradiction
-  // means no choice of flips makes the component consistent.
-  std::vector<signed char> flip(face_count, -1);
-  std::vector<char> component_orientable(face_count, 1);
-  std::vector<FaceIndex> stack;
-  for (FaceIndex seed = 0; seed < face_count; ++seed) {
-    if (flip[seed] != -1) continue;
-    flip[seed] = 0;
-    stack.push_back(seed);
-    bool ok = true;
-    while (!stack.empty()) {
-      const FaceIndex t = stack.back();
-      stack.pop_back();
-      for (EdgeIndex e : edges.triangle_edges[t]) {
-        if (e == kNoIndex || edges.face_count[e] != 2) continue;
-        const FaceIndex u = edges.faces[e][0] == t ? edges.faces[e][1] : edges.faces[e][0];
-        const bool same_way = runs_forward(mesh, edges, t, e) == runs_forward(mesh, edges, u, e);
-        const signed char wanted = static_cast<signed char>(flip[t] ^ (same_way ? 1 : 0));
-        if (flip[u] == -1) {
-          flip[u] = wanted;
-          stack.push_back(u);
-        } else if (flip[u] != wanted) {
-          ok = false;
-        }
-      }
+  // Components, numbered in order of their first triangle.
+  std::vector<std::uint32_t> component_of_root(vertex_count, kNoIndex);
+  for (FaceIndex t = 0; t < face_count; ++t) {
+    const std::uint32_t root = vertex_sets.find(mesh.triangles[t][0]);
+    if (component_of_root[root] == kNoIndex) {
+      component_of_root[root] = static_cast<std::uint32_t>(report.components.size());
+      report.components.emplace_back().first_face = t;
     }
-    if (!ok) component_orientable[seed] = 0;
   }
-  for (EdgeIndex e = 0; e < edges.edge_count(); ++e) {
-    if (edges.face_count[e] != 2) continue;
-    const auto [t0, t1] = edges.faces[e];
-    if (runs_forward(mesh, edges, t0, e) == runs_forward(mesh, edges, t1, e)) {
-      ++report.inconsistent_edges;
+  std::vector<std::uint32_t> vertex_component(vertex_count, kNoIndex);
+  for (VertexIndex v = 0; v < vertex_count; ++v) {
+    if (!referenced[v]) continue;
+    const std::uint32_t c = component_of_root[vertex_sets.find(v)];
+    vertex_component[v] = c;
+    ++report.components[c].vertices;
+    if (nonmanifold_vertex[v]) report.components[c].manifold = false;
+  }
+  for (const Triangle& tri : mesh.triangles) ++report.components[vertex_component[tri[0]]].faces;
+  for (const auto& [a, b] : edges.endpoints) ++report.components[vertex_component[a]].edges;
+  for (FaceIndex t : edges.degenerate_triangles) {
+    report.components[vertex_component[mesh.triangles[t][0]]].manifold = false;
+  }
+  if (!boundary.empty()) {
+    UnionFind loops(vertex_count);
+    for (const auto& [a, b] : boundary) loops.unite(a, b);
+    std::vector<char> counted(vertex_count, 0);
+    for (const auto& [a, b] : boundary) {
+      const std::uint32_t root = loops.find(a);
+      if (!counted[root]) {
+        counted[root] = 1;
+        ++report.components[vertex_component[a]].boundary_loops;
+      }
     }
   }
 
-  // Per component sums, named by the component's first triangle.
-  std::vector<std::uint32_t> component_of_root(vertex_count, kNoIndex);
-  auto component_index = [&](VertexIndex v) -> ComponentTopology& {
-    const std::uint32_t root = vertex_sets.find(v);
-    if (component_of_root[root] == kNoIndex) {
-      component_of_root[root] = static_cast<std::uint32_t>(report.components.size());
-      report.components.emplace_back();
+  // Orientability, only needed where some edge disagrees: propagate a flip bit
+  // over manifold edges; a contradiction means no choice of flips makes the
+  // component consistent.
+  if (edges.same_direction_edges > 0) {
+    std::vector<signed char> flip(face_count, -1);
+    std::vector<FaceIndex> stack;
+    for (FaceIndex seed = 0; seed < face_count; ++seed) {
+      if (flip[seed] != -1) continue;
+      flip[seed] = 0;
+      stack.push_back(seed);
+      bool ok = true;
+      while (!stack.empty()) {
+        const FaceIndex t = stack.back();
+        stack.pop_back();
+        for (int i = 0; i < 3; ++i) {
+          const EdgeIndex e = edges.triangle_edges[t][i];
+          if (e == kNoIndex || edges.face_count[e] != 2) continue;
+          const auto [c0, c1] = edges.corners[e];
+          const std::uint32_t mine = c0 / 3 == t ? c0 : c1, theirs = c0 / 3 == t ? c1 : c0;
+          const FaceIndex u = theirs / 3;
+          const bool same_way =
+              edges.runs_forward(mesh, mine, e) == edges.runs_forward(mesh, theirs, e);
+          const signed char wanted = static_cast<signed char>(flip[t] ^ (same_way ? 1 : 0));
+          if (flip[u] == -1) {
+            flip[u] = wanted;
+            stack.push_back(u);
+          } else if (flip[u] != wanted) {
+            ok = false;
+          }
+        }
+      }
+      if (!ok) report.components[vertex_component[mesh.triangles[seed][0]]].orientable = false;
     }
-    return report.components[component_of_root[root]];
-  };
-  for (FaceIndex t = 0; t < face_count; ++t) {
-    ComponentTopology& c = component_index(mesh.triangles[t][0]);
-    if (c.faces == 0) c.first_face = t;
-    ++c.faces;
-  }
-  for (VertexIndex v = 0; v < vertex_count; ++v) {
-    if (!referenced[v]) continue;
-    ComponentTopology& c = component_index(v);
-    ++c.vertices;
-    if (nonmanifold_vertex[v]) c.manifold = false;
-    if (on_boundary[v] && boundary_sets.find(v) == v) ++c.boundary_loops;
-  }
-  for (EdgeIndex e = 0; e < edges.edge_count(); ++e) ++component_index(edges.endpoints[e][0]).edges;
-  for (FaceIndex t : edges.degenerate_triangles)
-    component_index(mesh.triangles[t][0]).manifold = false;
-  for (FaceIndex seed = 0; seed < face_count; ++seed) {
-    if (!component_orientable[seed]) component_index(mesh.triangles[seed][0]).orientable = false;
   }
 
   report.genus = 0;
@@ -195,6 +189,7 @@ TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges) {
                     report.repeated_index_faces == 0;
   report.closed = report.manifold && report.boundary_edges == 0 && face_count > 0;
   report.consistently_oriented = report.inconsistent_edges == 0;
+  if (vertex_component_out) *vertex_component_out = std::move(vertex_component);
   return report;
 }
 

@@ -58,7 +58,10 @@ struct TopologyReport {
 
 //! Measures everything in TopologyReport. Linear in the mesh size.
 TopologyReport measure_topology(const Mesh& mesh);
-//! The same, reusing edges already built for this mesh.
-TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges);
+//! The same, reusing edges already built for this mesh. When
+//! `vertex_component` is given it receives each vertex's component index
+//! (kNoIndex for unreferenced vertices).
+TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges,
+                                std::vector<std::uint32_t>* vertex_component = nullptr);
 
 }  // namespace ergc

@@ -5,6 +5,7 @@ add_library(ergc_erg
   prepared_mesh.cpp
   reeb_graph.cpp
   regions.cpp
+  retiled_mesh.cpp
 )
 add_library(ergc::erg ALIAS ergc_erg)
 target_link_libraries(ergc_erg PUBLIC ergc::core PRIVATE CGAL::CGAL)

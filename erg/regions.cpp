@@ -25,7 +25,7 @@ RegionSet grow_regions(const Mesh& mesh, const MeshEdges& edges, const ContourSe
   UnionFind pieces_joined(pieces);
   for (EdgeIndex e = 0; e < edges.edge_count(); ++e) {
     const auto [a, b] = edges.endpoints[e];
-    const auto [t0, t1] = edges.faces[e];
+    const FaceIndex t0 = edges.face(e, 0), t1 = edges.face(e, 1);
     for (SlabIndex s = std::min(slab[a], slab[b]); s <= std::max(slab[a], slab[b]); ++s) {
       pieces_joined.unite(piece(t0, s), piece(t1, s));
     }
@@ -63,7 +63,7 @@ RegionSet grow_regions(const Mesh& mesh, const MeshEdges& edges, const ContourSe
   }
   for (EdgeIndex e = 0; e < edges.edge_count(); ++e) {
     const auto [a, b] = edges.endpoints[e];
-    const FaceIndex t0 = edges.faces[e][0];
+    const FaceIndex t0 = edges.face(e, 0);
     for (SlabIndex s = std::min(slab[a], slab[b]); s <= std::max(slab[a], slab[b]); ++s) {
       ++region_at(t0, s).edges;
     }
