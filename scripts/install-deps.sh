@@ -13,6 +13,7 @@ packages=(
   libcli11-dev      # command line parsing
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   zlib1g-dev        # transparent .gz input
+  time              # peak memory in the benchmarks (/usr/bin/time)
   clang libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
 )
 

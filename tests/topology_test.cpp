@@ -10,6 +10,12 @@
 namespace ergc {
 namespace {
 
+Expected<OrientationFix> orient(Mesh& mesh, MeshEdges& edges) {
+  std::vector<std::uint32_t> component;
+  const TopologyReport report = measure_topology(mesh, edges, &component);
+  return orient_consistently(mesh, edges, component, report.components.size());
+}
+
 TEST(Topology, SphereIsClosedGenusZero) {
   const TopologyReport report = measure_topology(test::make_sphere());
   EXPECT_TRUE(report.closed);
@@ -125,20 +131,29 @@ TEST(Orientation, FlippedFacesAreFoundAndFixed) {
   EXPECT_TRUE(before.orientable);
   EXPECT_TRUE(before.closed);
   MeshEdges edges = build_edges(mesh);
-  const auto fix = orient_consistently(mesh, edges);
+  const auto fix = orient(mesh, edges);
   ASSERT_TRUE(fix.has_value());
   EXPECT_EQ(fix->flipped_faces, (mesh.triangles.size() + 6) / 7);
   const TopologyReport after = measure_topology(mesh);
   EXPECT_TRUE(after.consistently_oriented);
   EXPECT_EQ(after.genus, 1);
-  EXPECT_EQ(build_edges(mesh).triangle_edges, edges.triangle_edges);
+  // The edges were kept in step with the flips.
+  const MeshEdges rebuilt = build_edges(mesh);
+  EXPECT_EQ(rebuilt.triangle_edges, edges.triangle_edges);
+  EXPECT_EQ(rebuilt.same_direction_edges, 0u);
+  for (EdgeIndex e = 0; e < rebuilt.edge_count(); ++e) {
+    auto a = rebuilt.corners[e], b = edges.corners[e];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ASSERT_EQ(a, b) << "edge " << e;
+  }
 }
 
 TEST(Orientation, InsideOutComponentIsTurned) {
   Mesh mesh = test::make_sphere();
   for (Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
   MeshEdges edges = build_edges(mesh);
-  const auto fix = orient_consistently(mesh, edges);
+  const auto fix = orient(mesh, edges);
   ASSERT_TRUE(fix.has_value());
   EXPECT_EQ(fix->flipped_components, 1u);
   EXPECT_EQ(fix->flipped_faces, mesh.triangles.size());
@@ -167,7 +182,7 @@ TEST(Orientation, MoebiusBandIsRefused) {
   EXPECT_FALSE(report.orientable);
   EXPECT_EQ(report.boundary_loops, 1u);
   MeshEdges edges = build_edges(mesh);
-  const auto fix = orient_consistently(mesh, edges);
+  const auto fix = orient(mesh, edges);
   ASSERT_FALSE(fix.has_value());
   EXPECT_EQ(fix.status().code(), StatusCode::kTopology);
 }

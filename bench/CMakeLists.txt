@@ -1,0 +1,6 @@
+add_executable(ergc_erg_bench erg_bench.cpp)
+target_link_libraries(ergc_erg_bench PRIVATE ergc::erg ergc::formats)
+set_target_properties(ergc_erg_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(ergc_load_bench load_bench.cpp)
+target_link_libraries(ergc_load_bench PRIVATE ergc::formats)
+set_target_properties(ergc_load_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,91 @@
+#include "cli/command_support.h"
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+
+namespace ergc::cli {
+namespace {
+
+Expected<std::vector<double>> parse_numbers(const std::string& text, const char* what) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    double value = 0;
+    const char* first = item.data();
+    const char* last = item.data() + item.size();
+    while (first < last && *first == ' ') ++first;
+    const auto [end, error] = std::from_chars(first, last, value);
+    if (error != std::errc() || end != last || !std::isfinite(value)) {
+      return usage_error(std::string(what) + ": '" + item + "' is not a finite number");
+    }
+    values.push_back(value);
+    start = comma + 1;
+  }
+  return values;
+}
+
+}  // namespace
+
+int report_error(const Status& status) {
+  std::cerr << "ergc: error: " << status.message() << '\n';
+  return static_cast<int>(status.code());
+}
+
+void note(const std::string& message, bool quiet) {
+  if (!quiet) std::cerr << "ergc: note: " << message << '\n';
+}
+
+Expected<Vec3> parse_direction(const std::string& text) {
+  if (text == "x" || text == "X") return Vec3{1, 0, 0};
+  if (text == "y" || text == "Y") return Vec3{0, 1, 0};
+  if (text == "z" || text == "Z") return Vec3{0, 0, 1};
+  auto numbers = parse_numbers(text, "--direction");
+  if (!numbers) return numbers.status();
+  if (numbers->size() != 3) return usage_error("--direction takes x, y, z or three numbers X,Y,Z");
+  const Vec3 d{(*numbers)[0], (*numbers)[1], (*numbers)[2]};
+  const double length = norm(d);
+  if (!(length > 0) || !std::isfinite(length)) return usage_error("--direction must not be zero");
+  return d * (1.0 / length);
+}
+
+Expected<std::vector<double>> parse_levels(const std::string& text) {
+  return parse_numbers(text, "--levels");
+}
+
+void print_json(const nlohmann::json& json) { std::cout << json.dump() << std::endl; }
+
+nlohmann::json topology_json(const TopologyReport& r) {
+  nlohmann::json genus_per_component = nlohmann::json::array();
+  for (const ComponentTopology& c : r.components) {
+    genus_per_component.push_back(c.genus ? nlohmann::json(*c.genus) : nlohmann::json());
+  }
+  const auto box = [&](const Vec3& p) { return nlohmann::json::array({p.x, p.y, p.z}); };
+  return {
+      {"vertices", r.vertices},
+      {"faces", r.faces},
+      {"edges", r.edges},
+      {"components", r.components.size()},
+      {"boundary_edges", r.boundary_edges},
+      {"boundary_loops", r.boundary_loops},
+      {"nonmanifold_edges", r.nonmanifold_edges},
+      {"nonmanifold_vertices", r.nonmanifold_vertices},
+      {"degenerate_faces", r.degenerate_faces},
+      {"unreferenced_vertices", r.unreferenced_vertices},
+      {"closed", r.closed},
+      {"manifold", r.manifold},
+      {"orientable", r.orientable},
+      {"consistently_oriented", r.consistently_oriented},
+      {"inconsistent_edges", r.inconsistent_edges},
+      {"euler", r.euler},
+      {"genus", r.genus ? nlohmann::json(*r.genus) : nlohmann::json()},
+      {"genus_per_component", genus_per_component},
+      {"bbox", r.bounding_box.empty() ? nlohmann::json()
+                                      : nlohmann::json{{"min", box(r.bounding_box.min)},
+                                                       {"max", box(r.bounding_box.max)},
+                                                       {"diagonal", r.bounding_box.diagonal()}}}};
+}
+
+}  // namespace ergc::cli

@@ -1,0 +1,45 @@
+// What every verb shares: error reporting in the one-line contract form,
+// option parsing helpers and the clock for `seconds`.
+#pragma once
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/status.h"
+#include "core/topology.h"
+
+namespace ergc::cli {
+
+//! Prints "ergc: error: MESSAGE" on stderr and returns the status's exit code.
+int report_error(const Status& status);
+
+//! Prints "ergc: note: MESSAGE" on stderr unless quiet.
+void note(const std::string& message, bool quiet);
+
+//! `x`, `y`, `z` or `X,Y,Z` (any non-zero vector; normalized).
+Expected<Vec3> parse_direction(const std::string& text);
+
+//! `a,b,c`: finite heights.
+Expected<std::vector<double>> parse_levels(const std::string& text);
+
+//! Prints `json` on stdout as one line.
+void print_json(const nlohmann::json& json);
+
+//! The keys of DESIGN.md's info contract and the rest of the report.
+nlohmann::json topology_json(const TopologyReport& report);
+
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace ergc::cli

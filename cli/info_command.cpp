@@ -1,0 +1,101 @@
+#include "cli/info_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/command_support.h"
+#include "formats/mesh_io.h"
+
+namespace ergc::cli {
+namespace {
+
+struct InfoOptions {
+  std::string input;
+  bool json = false;
+};
+
+std::string yes_no(bool value) { return value ? "yes" : "no"; }
+
+void print_table(const std::string& path, const formats::MeshReadInfo& read,
+                 const TopologyReport& r) {
+  std::ostringstream genus;
+  if (r.components.size() > 1) {
+    const char* sep = "";
+    for (const ComponentTopology& c : r.components) {
+      genus << sep << (c.genus ? std::to_string(*c.genus) : "-");
+      sep = ",";
+    }
+  } else {
+    genus << (r.genus ? std::to_string(*r.genus) : "-");
+  }
+  const auto row = [](const char* key, const std::string& value) {
+    std::printf("  %-22s %s\n", key, value.c_str());
+  };
+  std::printf("%s (%s%s)\n", path.c_str(), read.format.c_str(), read.compressed ? ", gzip" : "");
+  row("vertices", std::to_string(r.vertices) +
+                      (r.unreferenced_vertices
+                           ? " (" + std::to_string(r.unreferenced_vertices) + " unreferenced)"
+                           : ""));
+  row("faces",
+      std::to_string(r.faces) + (read.triangulated_polygons
+                                     ? " (from " + std::to_string(read.polygons) + " polygons)"
+                                     : ""));
+  row("edges", std::to_string(r.edges));
+  row("components", std::to_string(r.components.size()));
+  row("boundary edges/loops",
+      std::to_string(r.boundary_edges) + " / " + std::to_string(r.boundary_loops));
+  row("non-manifold e/v",
+      std::to_string(r.nonmanifold_edges) + " / " + std::to_string(r.nonmanifold_vertices));
+  row("degenerate faces", std::to_string(r.degenerate_faces));
+  row("closed manifold", yes_no(r.closed));
+  row("orientable", yes_no(r.orientable));
+  row("consistently oriented",
+      yes_no(r.consistently_oriented) +
+          (r.inconsistent_edges ? " (" + std::to_string(r.inconsistent_edges) + " edges disagree)"
+                                : ""));
+  row("euler characteristic", std::to_string(r.euler));
+  row(r.components.size() > 1 ? "genus per component" : "genus", genus.str());
+  if (!r.bounding_box.empty()) {
+    char box[256];
+    std::snprintf(box, sizeof box, "[%g %g %g] .. [%g %g %g], diagonal %g", r.bounding_box.min.x,
+                  r.bounding_box.min.y, r.bounding_box.min.z, r.bounding_box.max.x,
+                  r.bounding_box.max.y, r.bounding_box.max.z, r.bounding_box.diagonal());
+    row("bounding box", box);
+  }
+}
+
+int run_info(const InfoOptions& options) {
+  formats::MeshReadInfo read;
+  auto mesh = formats::read_mesh(options.input, &read);
+  if (!mesh) return report_error(mesh.status());
+  const Stopwatch clock;
+  const TopologyReport report = measure_topology(*mesh);
+  const double seconds = clock.seconds();
+  if (options.json) {
+    nlohmann::json json = topology_json(report);
+    json["file"] = options.input;
+    json["format"] = read.format;
+    json["polygons"] = read.polygons;
+    json["triangulated_polygons"] = read.triangulated_polygons;
+    json["seconds"] = seconds;
+    print_json(json);
+  } else {
+    print_table(options.input, read, report);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* verb = app.add_subcommand("info", "Topology report of a mesh");
+  verb->add_option("MESH", options->input, "OBJ, OFF, PLY, STL, glTF or GLB file (optionally .gz)")
+      ->required();
+  verb->add_flag("--json", options->json, "Print one JSON object on stdout");
+  verb->callback([options, &exit_code] { exit_code = run_info(*options); });
+}
+
+}  // namespace ergc::cli

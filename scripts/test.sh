@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The README's test command: install dependencies, build, run the whole suite.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${ERGC_BUILD_DIR:-$root/build}
+bash "$root/scripts/install-deps.sh"
+bash "$root/scripts/build.sh"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)"

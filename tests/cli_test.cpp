@@ -1,0 +1,158 @@
+// The command-line contract of DESIGN.md: exit codes, one-line errors, JSON keys.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "formats/mesh_io.h"
+#include "tests/helpers.h"
+
+namespace ergc {
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+CommandResult run_ergc(const std::string& arguments) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string err_path = (dir / ("ergc_cli_err_" + std::to_string(::getpid()))).string();
+  const std::string command = std::string(ERGC_BINARY) + " " + arguments + " 2>" + err_path;
+  CommandResult run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+    run.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  run.err.assign(std::istreambuf_iterator<char>(err), {});
+  std::filesystem::remove(err_path);
+  return run;
+}
+
+std::string temp_file(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("ergc_cli_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(Cli, VersionAndHelpOnEveryVerb) {
+  EXPECT_EQ(run_ergc("--version").exit_code, 0);
+  EXPECT_NE(run_ergc("--version").out.find("ergc"), std::string::npos);
+  for (const char* verb : {"", "info ", "graph "}) {
+    const CommandResult run = run_ergc(std::string(verb) + "--help");
+    EXPECT_EQ(run.exit_code, 0) << verb;
+    EXPECT_NE(run.out.find("Usage"), std::string::npos) << verb;
+  }
+  EXPECT_EQ(run_ergc("").exit_code, 2);
+  EXPECT_EQ(run_ergc("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_ergc("graph x.off --slices 0").exit_code, 2);
+}
+
+TEST(Cli, UnreadableInputIsExitThreeWithOneLine) {
+  const std::string missing = temp_file("missing.off");
+  CommandResult run = run_ergc("info " + missing);
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_EQ(lines(run.err), 1u) << run.err;
+  EXPECT_EQ(run.err.rfind("ergc: error: " + missing, 0), 0u) << run.err;
+
+  const std::string unknown = temp_file("mesh.xyz");
+  std::ofstream(unknown) << "1 2 3\n";
+  run = run_ergc("info " + unknown);
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_EQ(lines(run.err), 1u);
+  std::filesystem::remove(unknown);
+
+  const std::string garbage = temp_file("garbage.off");
+  std::ofstream(garbage) << "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n";
+  run = run_ergc("graph " + garbage + " --json");
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_EQ(lines(run.err), 1u) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  std::filesystem::remove(garbage);
+}
+
+TEST(Cli, InfoReportsOpenMeshAndGraphRefusesIt) {
+  Mesh mesh = test::make_sphere();
+  mesh.triangles.pop_back();
+  const std::string path = temp_file("open.off");
+  ASSERT_TRUE(formats::write_mesh(mesh, path).is_ok());
+  CommandResult run = run_ergc("info " + path + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto info = nlohmann::json::parse(run.out);
+  for (const char* key :
+       {"vertices", "faces", "edges", "components", "boundary_edges", "nonmanifold_edges", "closed",
+        "manifold", "orientable", "euler", "genus"}) {
+    EXPECT_TRUE(info.contains(key)) << key;
+  }
+  EXPECT_EQ(info["boundary_edges"], 3);
+  EXPECT_EQ(info["closed"], false);
+  run = run_ergc("graph " + path);
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_EQ(lines(run.err), 1u) << run.err;
+  EXPECT_NE(run.err.find("1 boundary loops"), std::string::npos) << run.err;
+  std::filesystem::remove(path);
+}
+
+TEST(Cli, GraphJsonHasTheContractKeysAndWritesEveryExport) {
+  const std::string path = temp_file("torus.ply");
+  ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), path).is_ok());
+  for (const char* ext : {".json", ".dot", ".glb"}) {
+    const std::string out = temp_file(std::string("graph") + ext);
+    const CommandResult run =
+        run_ergc("graph " + path + " --direction z --slices 16 --json -o " + out);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto json = nlohmann::json::parse(run.out);
+    for (const char* key : {"slices", "levels", "refinements", "nodes", "arcs", "loops", "euler",
+                            "genus", "morse_ok", "seconds"}) {
+      EXPECT_TRUE(json.contains(key)) << key;
+    }
+    EXPECT_EQ(json["nodes"]["total"], 4);
+    EXPECT_EQ(json["nodes"]["saddle"], 2);
+    EXPECT_EQ(json["arcs"], 4);
+    EXPECT_EQ(json["loops"], 1);
+    EXPECT_EQ(json["morse_ok"], true);
+    EXPECT_GT(std::filesystem::file_size(out), 100u);
+    if (std::string(ext) == ".json") {
+      std::ifstream in(out);
+      const auto doc = nlohmann::json::parse(in);
+      EXPECT_EQ(doc["nodes"].size(), 4u);
+      EXPECT_EQ(doc["arcs"].size(), 4u);
+      EXPECT_FALSE(doc["contours"][0]["points"].empty());
+    }
+    std::filesystem::remove(out);
+  }
+  // The output never replaces the input.
+  const CommandResult same = run_ergc("graph " + path + " -o " + path);
+  EXPECT_NE(same.exit_code, 0);
+  EXPECT_TRUE(formats::read_mesh(path).has_value());
+  std::filesystem::remove(path);
+}
+
+TEST(Cli, LevelsAndDirectionAreParsed) {
+  const std::string path = temp_file("torus_levels.off");
+  ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), path).is_ok());
+  CommandResult run = run_ergc("graph " + path + " --levels 0 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out)["nodes"]["handle_like"], 2);
+  run = run_ergc("graph " + path + " --direction 0,0,2 --levels 0 --json");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run_ergc("graph " + path + " --direction 0,0,0").exit_code, 2);
+  EXPECT_EQ(run_ergc("graph " + path + " --direction w").exit_code, 2);
+  EXPECT_EQ(run_ergc("graph " + path + " --levels 1,abc").exit_code, 2);
+  EXPECT_EQ(run_ergc("graph " + path + " --levels 5").exit_code, 2);  // outside the mesh
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace ergc
