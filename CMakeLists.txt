@@ -40,6 +40,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(erg)
+add_subdirectory(encoder)
 add_subdirectory(formats)
 add_subdirectory(cli)
 

@@ -3,8 +3,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
 
-#include <cmath>
-
 namespace ergc::erg {
 namespace {
 
@@ -16,14 +14,6 @@ Point2 project(const Vec3& p, const PlaneFrame& frame) {
 }
 
 }  // namespace
-
-PlaneFrame plane_frame(const Vec3& d) {
-  // Any vector not parallel to d seeds the frame.
-  const Vec3 seed = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  Vec3 u = cross(seed, d);
-  u = u * (1.0 / norm(u));
-  return {u, cross(d, u)};
-}
 
 bool loop_contains(const std::vector<Vec3>& outer, const std::vector<Vec3>& inner,
                    const PlaneFrame& frame) {

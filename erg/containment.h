@@ -5,14 +5,9 @@
 #include <vector>
 
 #include "core/mesh.h"
+#include "core/plane_frame.h"
 
 namespace ergc::erg {
-
-//! Orthonormal in-plane axes (u, v) for a unit direction d, with u x v = d.
-struct PlaneFrame {
-  Vec3 u, v;
-};
-PlaneFrame plane_frame(const Vec3& direction);
 
 //! True when loop `outer` contains loop `inner`. Both are simple, disjoint,
 //! closed polygons in planes orthogonal to the frame's normal; they are

@@ -179,7 +179,7 @@ Expected<ReebGraph> build_erg(const PreparedMesh& input, const ErgOptions& optio
   }
 
   // Classification (paper section 3).
-  const PlaneFrame frame = plane_frame(direction);
+  const PlaneFrame frame = PlaneFrame::from_direction(direction);
   const std::size_t region_count = regions.regions.size();
   std::vector<std::uint32_t> region_node(region_count, kNoIndex);
   std::vector<RegionIndex> node_region;

@@ -1,0 +1,75 @@
+#include "encoder/sketch_builder.h"
+
+#include <algorithm>
+#include <map>
+
+#include "core/plane_frame.h"
+
+namespace ergc::encoder {
+
+Sketch build_sketch(const erg::ReebGraph& graph, const TopologyReport& topology,
+                    const SectionOptions& options) {
+  Sketch sketch;
+  sketch.direction = graph.direction;
+  sketch.original.vertices = topology.vertices;
+  sketch.original.faces = topology.faces;
+  sketch.original.euler = topology.euler;
+  sketch.original.bounding_box = topology.bounding_box;
+  for (const ComponentTopology& c : topology.components) {
+    sketch.original.genus_per_component.push_back(static_cast<std::int32_t>(c.genus.value_or(0)));
+  }
+
+  // Which graph contours are kept, in a stable order: first use wins.
+  std::map<std::uint32_t, std::uint32_t> kept;  // graph contour -> sketch contour
+  std::vector<std::uint32_t> order;
+  const auto keep = [&](std::uint32_t c) {
+    auto [it, inserted] = kept.try_emplace(c, static_cast<std::uint32_t>(order.size()));
+    if (inserted) order.push_back(c);
+    return it->second;
+  };
+  for (const erg::Node& node : graph.nodes) {
+    SketchNode out;
+    out.type = static_cast<SketchNodeType>(node.type);
+    out.extremum = static_cast<SketchExtremum>(node.extremum);
+    out.representative = node.representative;
+    out.component = node.component;
+    for (std::uint32_t c : node.contours) out.contours.push_back(keep(c));
+    sketch.nodes.push_back(std::move(out));
+  }
+  for (const erg::Arc& arc : graph.arcs) {
+    SketchArc out;
+    out.lower_node = arc.lower_node;
+    out.upper_node = arc.upper_node;
+    const std::size_t n = arc.contours.size();
+    out.contours.push_back(keep(arc.contours.front()));
+    const int wanted = std::min<int>(options.sections_per_arc, static_cast<int>(n) - 2);
+    for (int k = 1; k <= wanted; ++k) {
+      const std::size_t i =
+          static_cast<std::size_t>(k) * (n - 1) / static_cast<std::size_t>(wanted + 1);
+      if (i > 0 && i + 1 < n) out.contours.push_back(keep(arc.contours[i]));
+    }
+    if (n > 1) out.contours.push_back(keep(arc.contours.back()));
+    out.contours.erase(std::unique(out.contours.begin(), out.contours.end()), out.contours.end());
+    sketch.arcs.push_back(std::move(out));
+  }
+
+  // Only the levels that kept contours lie on, renumbered ascending.
+  std::map<std::uint32_t, std::uint32_t> level_index;
+  for (std::uint32_t c : order) level_index[graph.contours[c].level] = 0;
+  for (auto& [graph_level, index] : level_index) {
+    index = static_cast<std::uint32_t>(sketch.levels.size());
+    sketch.levels.push_back(graph.levels[graph_level]);
+  }
+  const PlaneFrame frame = PlaneFrame::from_direction(graph.direction);
+  for (std::uint32_t c : order) {
+    const erg::Contour& contour = graph.contours[c];
+    SketchContour out;
+    out.level = level_index[contour.level];
+    out.points.reserve(contour.points.size());
+    for (const Vec3& p : contour.points) out.points.push_back({frame.to_u(p), frame.to_v(p)});
+    sketch.contours.push_back(std::move(out));
+  }
+  return sketch;
+}
+
+}  // namespace ergc::encoder
