@@ -126,6 +126,10 @@ Expected<ReebGraph> build_erg(const PreparedMesh& input, const ErgOptions& optio
   graph.requested_levels = static_cast<int>(requested.size());
   std::vector<double> levels =
       place_levels(std::move(requested), heights, referenced, hmin, hmax, &graph.nudged_levels);
+  if (!(hmax > hmin)) {
+    return topology_error("the mesh is flat: every vertex lies at height " + std::to_string(hmin) +
+                          " along the direction; choose another --direction");
+  }
   if (levels.empty()) {
     return usage_error("no level lies strictly inside the height range [" + std::to_string(hmin) +
                        ", " + std::to_string(hmax) + "]");
@@ -157,7 +161,24 @@ Expected<ReebGraph> build_erg(const PreparedMesh& input, const ErgOptions& optio
     const std::size_t before = levels.size();
     for (auto& [r, region_heights] : offending) {
       double level = 0;
-      if (split_level(region_heights, level)) levels.push_back(level);
+      if (split_level(region_heights, level)) {
+        levels.push_back(level);
+        continue;
+      }
+      // All its vertices at one height: a closed component lying flat in a
+      // level plane (zero volume). No level can cut it.
+      std::uint32_t component = 0;
+      for (VertexIndex v = 0; v < vertex_count; ++v) {
+        if (referenced[v] && regions.vertex_region[v] == r) {
+          component = input.vertex_component[v];
+          break;
+        }
+      }
+      return topology_error(
+          "component " + std::to_string(component) + " lies flat in the plane at height " +
+          std::to_string(region_heights[0]) +
+          " orthogonal to the direction, so no level can slice it; choose another "
+          "--direction");
     }
     int ignored = 0;
     levels = place_levels(std::move(levels), heights, referenced, hmin, hmax, &ignored);

@@ -106,7 +106,8 @@ struct ErgTrace {
 //! of genus > 0 (a handle hidden between two levels) or with no boundary (a
 //! component inside one slab) get further levels until none is left.
 //! Fails with kUsage for options it cannot use (no level inside the height
-//! range) and kInternal if an invariant does not hold.
+//! range), kTopology when a component lies flat in a level plane (the height
+//! is constant on it) and kInternal if refinement does not converge.
 Expected<ReebGraph> build_erg(const PreparedMesh& input, const ErgOptions& options,
                               ErgTrace* trace = nullptr);
 

@@ -191,6 +191,25 @@ TEST(Erg, NodesGrowWithDensityAndCyclesDoNot) {
   }
 }
 
+TEST(Erg, FlatComponentIsRefusedAlongItsNormal) {
+  // A closed, zero-volume "pillow": two triangles back to back in z = 0.
+  Mesh mesh = test::make_sphere(1.0, 8, 16);
+  const auto base = static_cast<VertexIndex>(mesh.positions.size());
+  mesh.positions.insert(mesh.positions.end(), {{3, 0, 0.25}, {4, 0, 0.25}, {3, 1, 0.25}});
+  mesh.triangles.push_back({base, base + 1, base + 2});
+  mesh.triangles.push_back({base, base + 2, base + 1});
+  auto prepared = prepare_mesh(mesh);
+  ASSERT_TRUE(prepared.has_value()) << prepared.status().message();
+  const auto flat = build_erg(*prepared, along({0, 0, 1}, 8));
+  ASSERT_FALSE(flat.has_value());
+  EXPECT_EQ(flat.status().code(), StatusCode::kTopology);
+  EXPECT_NE(flat.status().message().find("component 1 lies flat"), std::string::npos)
+      << flat.status().message();
+  const auto across = build_erg(*prepared, along({1, 0, 0}, 8));
+  ASSERT_TRUE(across.has_value()) << across.status().message();
+  EXPECT_TRUE(across->morse_ok());
+}
+
 TEST(Erg, OpenMeshIsRefused) {
   Mesh mesh = test::make_sphere();
   mesh.triangles.pop_back();
