@@ -2,13 +2,14 @@
 // and prints milliseconds per load and million triangles per second: the first
 // load (what one `ergc` run pays: fresh memory), then the median of N loads
 // through read_mesh (file system included) and through read_mesh_from_memory
-// (parsing alone; .gz inflation included).
+// (parsing alone; .gz inflation included), and the CPU time of the latter.
 //
 //   ergc_load_bench [-n N] MESH...
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -25,14 +26,19 @@ double median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+// Median wall-clock milliseconds per call of `load`; `cpu_ms` (when given) gets
+// the median process CPU time, which other processes on the machine disturb less.
 template <typename Load>
-double time_ms(int repeats, Load&& load) {
-  std::vector<double> times;
+double time_ms(int repeats, Load&& load, double* cpu_ms = nullptr) {
+  std::vector<double> times, cpu_times;
   for (int i = 0; i < repeats; ++i) {
+    const std::clock_t cpu_start = std::clock();
     const auto start = Clock::now();
     if (!load()) return -1;
     times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    cpu_times.push_back(1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
   }
+  if (cpu_ms != nullptr) *cpu_ms = median(cpu_times);
   return median(times);
 }
 
@@ -57,8 +63,9 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::printf("%-30s %-28s %8s %9s %9s %7s %9s %7s %9s %7s\n", "file", "format", "vertices",
-              "triangles", "first ms", "Mtri/s", "file ms", "Mtri/s", "memory ms", "Mtri/s");
+  std::printf("%-30s %-28s %8s %9s %9s %7s %9s %7s %9s %7s %7s\n", "file", "format", "vertices",
+              "triangles", "first ms", "Mtri/s", "file ms", "Mtri/s", "memory ms", "Mtri/s",
+              "cpu ms");
   int failures = 0;
   for (const std::string& path : files) {
     ergc::formats::MeshReadInfo info;
@@ -73,16 +80,16 @@ int main(int argc, char** argv) {
     const double triangles = static_cast<double>(mesh->triangle_count());
     const double from_file = time_ms(repeats, [&] { return bool(ergc::formats::read_mesh(path)); });
     ergc::Expected<std::string> bytes = ergc::formats::read_file_bytes(path);
-    const double from_memory = time_ms(repeats, [&] {
-      return bool(ergc::formats::read_mesh_from_memory(*bytes, path));
-    });
+    double cpu = 0;
+    const double from_memory = time_ms(
+        repeats, [&] { return bool(ergc::formats::read_mesh_from_memory(*bytes, path)); }, &cpu);
     const std::string format = info.format + (info.compressed ? ", gzip" : "");
     const std::size_t slash = path.find_last_of('/');
     const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-    std::printf("%-30s %-28s %8zu %9zu %9.1f %7.2f %9.1f %7.2f %9.1f %7.2f\n", name.c_str(),
+    std::printf("%-30s %-28s %8zu %9zu %9.1f %7.2f %9.1f %7.2f %9.1f %7.2f %7.1f\n", name.c_str(),
                 format.c_str(), mesh->vertex_count(), mesh->triangle_count(), first,
                 triangles / first / 1000.0, from_file, triangles / from_file / 1000.0, from_memory,
-                triangles / from_memory / 1000.0);
+                triangles / from_memory / 1000.0, cpu);
   }
   return failures == 0 ? 0 : 1;
 }
