@@ -1,5 +1,9 @@
 add_library(ergc_encoder
+  contour_simplification.cpp
+  quantization.cpp
+  section_selection.cpp
   sketch_builder.cpp
+  sketch_encoder.cpp
 )
 add_library(ergc::encoder ALIAS ergc_encoder)
-target_link_libraries(ergc_encoder PUBLIC ergc::core ergc::erg)
+target_link_libraries(ergc_encoder PUBLIC ergc::core ergc::erg PRIVATE CGAL::CGAL)

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "core/plane_frame.h"
+#include "encoder/section_selection.h"
 
 namespace ergc::encoder {
 
@@ -42,12 +43,11 @@ Sketch build_sketch(const erg::ReebGraph& graph, const TopologyReport& topology,
     out.upper_node = arc.upper_node;
     const std::size_t n = arc.contours.size();
     out.contours.push_back(keep(arc.contours.front()));
-    const int wanted = std::min<int>(options.sections_per_arc, static_cast<int>(n) - 2);
-    for (int k = 1; k <= wanted; ++k) {
-      const std::size_t i =
-          static_cast<std::size_t>(k) * (n - 1) / static_cast<std::size_t>(wanted + 1);
-      if (i > 0 && i + 1 < n) out.contours.push_back(keep(arc.contours[i]));
-    }
+    const std::vector<std::size_t> middle =
+        options.tolerance > 0 ? shape_sections(graph, arc.contours,
+                                               options.tolerance * topology.bounding_box.diagonal())
+                              : even_sections(n, options.sections_per_arc);
+    for (std::size_t i : middle) out.contours.push_back(keep(arc.contours[i]));
     if (n > 1) out.contours.push_back(keep(arc.contours.back()));
     out.contours.erase(std::unique(out.contours.begin(), out.contours.end()), out.contours.end());
     sketch.arcs.push_back(std::move(out));

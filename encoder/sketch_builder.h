@@ -11,6 +11,10 @@ namespace ergc::encoder {
 struct SectionOptions {
   //! Intermediate sections kept per arc, spread evenly along its chain.
   int sections_per_arc = 0;
+  //! When > 0 (relative to the bounding-box diagonal), intermediate sections
+  //! are chosen where the contour shape changes most instead (shape_sections);
+  //! sections_per_arc is then ignored.
+  double tolerance = 0;
 };
 
 //! The sketch of `graph` for the mesh described by `topology`: every node's

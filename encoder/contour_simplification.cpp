@@ -1,0 +1,113 @@
+#include "encoder/contour_simplification.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_plus_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polyline_simplification_2/simplify.h>
+
+#include <exception>
+#include <map>
+#include <vector>
+
+namespace ergc::encoder {
+namespace {
+
+namespace PS = CGAL::Polyline_simplification_2;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_2;
+using Vb = PS::Vertex_base_2<Kernel>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+// Contours of one level never meet, so any intersection between constraints
+// is an error (an exception) rather than a constructed point.
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<
+    Kernel, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
+using Ct = CGAL::Constrained_triangulation_plus_2<Cdt>;
+
+double signed_area(const std::vector<Point>& polygon) {
+  double a = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Point& p = polygon[i];
+    const Point& q = polygon[(i + 1) % polygon.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return a / 2;
+}
+
+std::vector<Point> to_points(const SketchContour& contour) {
+  std::vector<Point> out;
+  out.reserve(contour.points.size());
+  for (const auto& p : contour.points) out.emplace_back(p[0], p[1]);
+  return out;
+}
+
+//! Simplified copies of the contours of one level, or empty when the level
+//! must be left as is (CGAL refused it or a result fails a check).
+std::vector<std::vector<Point>> simplify_level(const std::vector<const SketchContour*>& contours,
+                                               double tolerance) {
+  std::vector<std::vector<Point>> result;
+  try {
+    Ct ct;
+    std::vector<Ct::Constraint_id> ids;
+    std::vector<std::vector<Point>> originals;
+    for (const SketchContour* c : contours) {
+      originals.push_back(to_points(*c));
+      if (!CGAL::is_simple_2(originals.back().begin(), originals.back().end(), Kernel())) {
+        return {};
+      }
+      ids.push_back(ct.insert_constraint(originals.back().begin(), originals.back().end(), true));
+    }
+    PS::simplify(ct, PS::Squared_distance_cost(),
+                 PS::Stop_above_cost_threshold(tolerance * tolerance));
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      std::vector<Point> polygon;
+      for (auto it = ct.vertices_in_constraint_begin(ids[k]);
+           it != ct.vertices_in_constraint_end(ids[k]); ++it) {
+        polygon.push_back((*it)->point());
+      }
+      if (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
+      const double before = signed_area(originals[k]), after = signed_area(polygon);
+      // Keep a contour whose result is too small, flipped or not simple.
+      if (polygon.size() < 3 || (before > 0) != (after > 0) ||
+          !CGAL::is_simple_2(polygon.begin(), polygon.end(), Kernel())) {
+        polygon = originals[k];
+      }
+      result.push_back(std::move(polygon));
+    }
+  } catch (const std::exception&) {
+    return {};
+  }
+  return result;
+}
+
+}  // namespace
+
+SimplificationReport simplify_contours(Sketch& sketch, double tolerance) {
+  SimplificationReport report;
+  for (const SketchContour& c : sketch.contours) report.points_before += c.points.size();
+  if (tolerance > 0) {
+    std::map<std::uint32_t, std::vector<std::size_t>> by_level;
+    for (std::size_t i = 0; i < sketch.contours.size(); ++i) {
+      by_level[sketch.contours[i].level].push_back(i);
+    }
+    for (const auto& [level, indices] : by_level) {
+      std::vector<const SketchContour*> contours;
+      for (std::size_t i : indices) contours.push_back(&sketch.contours[i]);
+      const std::vector<std::vector<Point>> simplified = simplify_level(contours, tolerance);
+      if (simplified.empty()) {
+        ++report.levels_left_as_is;
+        continue;
+      }
+      for (std::size_t k = 0; k < indices.size(); ++k) {
+        auto& points = sketch.contours[indices[k]].points;
+        points.clear();
+        for (const Point& p : simplified[k]) points.push_back({p.x(), p.y()});
+      }
+    }
+  }
+  for (const SketchContour& c : sketch.contours) report.points_after += c.points.size();
+  return report;
+}
+
+}  // namespace ergc::encoder

@@ -1,0 +1,28 @@
+// Contour simplification that cannot change the topology: all contours of one
+// level are simplified together inside a constrained triangulation (CGAL's
+// Polyline_simplification_2), which only removes a vertex when the shortened
+// polygon still crosses no other contour and itself nowhere. Containment
+// between the contours of a level, simplicity and orientation are kept.
+#pragma once
+
+#include <cstddef>
+
+#include "core/sketch.h"
+
+namespace ergc::encoder {
+
+struct SimplificationReport {
+  std::size_t points_before = 0;
+  std::size_t points_after = 0;
+  std::size_t levels_left_as_is = 0;  //!< levels whose contours CGAL could not take (they touch)
+};
+
+//! Removes contour vertices of `sketch` while every removed vertex stays
+//! within `tolerance` (a length in the level plane) of the simplified polygon.
+//! Every contour keeps at least 3 points, its orientation and its simplicity;
+//! no two contours of a level come to cross. Vertices are only removed, never
+//! moved, so points already on the quantization grid stay on it.
+//! A tolerance <= 0 leaves the sketch unchanged.
+SimplificationReport simplify_contours(Sketch& sketch, double tolerance);
+
+}  // namespace ergc::encoder

@@ -1,0 +1,891 @@
+#include "formats/erg_codec.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "core/plane_frame.h"
+#include "formats/atomic_file.h"
+#include "formats/byte_order.h"
+#include "formats/erg_draco.h"
+#include "formats/erg_entropy.h"
+#include "formats/gzip_input.h"
+#include "formats/parse_error.h"
+
+namespace ergc::formats {
+namespace {
+
+constexpr std::size_t kPrefixBytes = 5;  // magic + version
+constexpr char kTagHeader = 'H';
+constexpr char kTagContours = 'C';
+constexpr char kTagGraph = 'G';
+constexpr std::uint8_t kFlagDraco = 1;
+constexpr int kMinBits = 4;
+constexpr int kMaxBits = 24;
+constexpr int kLevelBits = 24;
+// Every point costs at least two binary decisions of >= 0.0227 bits each, so
+// no valid stream holds more than ~176 points per byte; counts above this
+// bound are corrupt and are refused before anything is allocated.
+constexpr std::uint64_t kMaxPointsPerByte = 180;
+constexpr std::uint64_t kMaxItemsPerByte = 64;  // nodes, arcs, contours per byte
+constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 30;
+
+// ---------------------------------------------------------------------------
+// Plain bytes.
+
+void put_varint(std::string& out, std::uint64_t value) {
+  while (value >= 0x80) {
+    out.push_back(static_cast<char>((value & 0x7f) | 0x80));
+    value >>= 7;
+  }
+  out.push_back(static_cast<char>(value));
+}
+std::uint64_t zigzag(std::int64_t v) {
+  return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
+}
+std::int64_t unzigzag(std::uint64_t v) {
+  return static_cast<std::int64_t>(v >> 1) ^ -static_cast<std::int64_t>(v & 1);
+}
+void put_double(std::string& out, double v) { append_le(out, v); }
+
+//! A cursor over one section's payload; offsets in messages are file offsets.
+class Cursor {
+ public:
+  Cursor(std::string_view data, std::size_t base) : data_(data), base_(base) {}
+  std::size_t offset() const { return base_ + position_; }
+  std::size_t remaining() const { return data_.size() - position_; }
+  bool u8(std::uint8_t* v) {
+    if (remaining() < 1) return false;
+    *v = static_cast<std::uint8_t>(data_[position_++]);
+    return true;
+  }
+  bool varint(std::uint64_t* v) {
+    std::uint64_t value = 0;
+    for (int shift = 0; shift < 64; shift += 7) {
+      std::uint8_t byte;
+      if (!u8(&byte)) return false;
+      if (shift == 63 && byte > 1) return false;
+      value |= static_cast<std::uint64_t>(byte & 0x7f) << shift;
+      if ((byte & 0x80) == 0) {
+        // Only the shortest encoding is valid, so that bytes round-trip exactly.
+        if (byte == 0 && shift > 0) return false;
+        *v = value;
+        return true;
+      }
+    }
+    return false;
+  }
+  bool f64(double* v) {
+    if (remaining() < 8) return false;
+    *v = load_le<double>(data_.data() + position_);
+    position_ += 8;
+    return std::isfinite(*v);
+  }
+  std::string_view take(std::size_t n) {
+    const std::string_view s = data_.substr(position_, n);
+    position_ += n;
+    return s;
+  }
+
+ private:
+  std::string_view data_;
+  std::size_t base_;
+  std::size_t position_ = 0;
+};
+
+std::uint32_t crc_of(std::string_view bytes) {
+  return static_cast<std::uint32_t>(
+      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
+}
+
+void put_section(std::string& out, char tag, const std::string& payload) {
+  const std::size_t start = out.size();
+  out.push_back(tag);
+  put_varint(out, payload.size());
+  out += payload;
+  append_le(out, crc_of(std::string_view(out).substr(start)));
+}
+
+const char* section_name(char tag) {
+  switch (tag) {
+    case kTagHeader:
+      return "header";
+    case kTagContours:
+      return "contours";
+    default:
+      return "graph";
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Quantization grid, a pure function of the box, the direction and the bits,
+// so that the writer and the reader agree bit for bit.
+
+struct Grid {
+  PlaneFrame frame;
+  Vec3 box_min;
+  double step = 1;
+  double u_min = 0, v_min = 0;
+  double h_min = 0, h_max = 0;
+  std::int64_t max_q = 0;
+
+  Grid(const BoundingBox& box, const Vec3& direction, int bits)
+      : frame(PlaneFrame::from_direction(direction)), box_min(box.min) {
+    max_q = (std::int64_t{1} << bits) - 1;
+    step = box.diagonal() / static_cast<double>(max_q);
+    u_min = v_min = h_min = HUGE_VAL;
+    h_max = -HUGE_VAL;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 p{(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+                   (corner & 4) ? box.max.z : box.min.z};
+      u_min = std::min(u_min, frame.to_u(p));
+      v_min = std::min(v_min, frame.to_v(p));
+      h_min = std::min(h_min, dot(p, direction));
+      h_max = std::max(h_max, dot(p, direction));
+    }
+  }
+  std::int64_t quantize(double value, double origin) const {
+    const double q = std::nearbyint((value - origin) / step);
+    return static_cast<std::int64_t>(std::clamp(q, 0.0, static_cast<double>(max_q)));
+  }
+  double dequantize(std::int64_t q, double origin) const {
+    return origin + static_cast<double>(q) * step;
+  }
+  double level_step() const { return (h_max - h_min) / static_cast<double>(1 << kLevelBits); }
+};
+
+std::uint8_t direction_code(const Vec3& d) {
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign = 0; sign < 2; ++sign) {
+      Vec3 e;
+      (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = sign ? -1.0 : 1.0;
+      if (d == e) return static_cast<std::uint8_t>(axis + 3 * sign);
+    }
+  }
+  return 6;
+}
+
+Vec3 direction_of_code(std::uint8_t code) {
+  Vec3 e;
+  const double s = code >= 3 ? -1.0 : 1.0;
+  const int axis = code % 3;
+  (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = s;
+  return e;
+}
+
+//! Quantized levels when they stay distinct on the grid, else empty.
+std::vector<std::int64_t> quantized_levels(const std::vector<double>& levels, const Grid& grid) {
+  std::vector<std::int64_t> q;
+  const double lstep = grid.level_step();
+  if (!(lstep > 0)) return {};
+  constexpr std::int64_t kTopLevel = std::int64_t{1} << kLevelBits;
+  for (double h : levels) {
+    const double t = std::nearbyint((h - grid.h_min) / lstep);
+    if (!(t >= 0) || t > static_cast<double>(kTopLevel)) return {};
+    const auto v = static_cast<std::int64_t>(t);
+    if (!q.empty() && v <= q.back()) return {};
+    q.push_back(v);
+  }
+  return q;
+}
+
+// ---------------------------------------------------------------------------
+// The quantized sketch: what both sides serialize from.
+
+struct QuantizedContour {
+  std::uint32_t level = 0;
+  std::vector<std::int32_t> xy;  // x0 y0 x1 y1 ...
+};
+
+int predictor_cost(const std::vector<std::int32_t>& xy, int predictor) {
+  int cost = 0;
+  const std::size_t n = xy.size() / 2;
+  for (std::size_t i = 1; i < n; ++i) {
+    for (int a = 0; a < 2; ++a) {
+      std::int64_t p = xy[2 * (i - 1) + a];
+      if (predictor == 1 && i >= 2) p = 2 * p - xy[2 * (i - 2) + a];
+      const std::int64_t r = xy[2 * i + a] - p;
+      cost += 1 + 2 * std::bit_width(static_cast<std::uint64_t>(r < 0 ? -r : r));
+    }
+  }
+  return cost;
+}
+
+std::int64_t predict(const std::int32_t* xy, std::size_t i, int axis, int predictor) {
+  std::int64_t p = xy[2 * (i - 1) + axis];
+  if (predictor == 1 && i >= 2) p = 2 * p - xy[2 * (i - 2) + axis];
+  return p;
+}
+
+//! The 3D grid point a node's representative is predicted from: the centroid
+//! of its contours' (dequantized) points, lifted to their levels.
+std::array<std::int64_t, 3> representative_prediction(const Sketch& sketch, const SketchNode& node,
+                                                      const Grid& grid) {
+  Vec3 sum;
+  double count = 0;
+  for (std::uint32_t c : node.contours) {
+    const SketchContour& contour = sketch.contours[c];
+    const double h = sketch.levels[contour.level];
+    for (const auto& p : contour.points) {
+      sum = sum + grid.frame.lift(p[0], p[1], h);
+      count += 1;
+    }
+  }
+  std::array<std::int64_t, 3> q{};
+  if (count == 0) return q;
+  const Vec3 c = sum * (1.0 / count);
+  q[0] = grid.quantize(c.x, grid.box_min.x);
+  q[1] = grid.quantize(c.y, grid.box_min.y);
+  q[2] = grid.quantize(c.z, grid.box_min.z);
+  return q;
+}
+
+// Models of the graph stream and the contour stream, shared by both sides.
+struct GraphModels {
+  std::array<Probability, 8> type{};
+  std::array<Probability, 4> extremum{};
+  IntegerModel component, degree, index, rep[3], arc_lower, arc_upper, arc_degree, arc_index;
+  GraphModels() {
+    type.fill(kProbabilityHalf);
+    extremum.fill(kProbabilityHalf);
+  }
+};
+
+void encode_tree(RangeEncoder& rc, Probability* probs, int bits, unsigned value) {
+  unsigned node = 1;
+  for (int i = bits - 1; i >= 0; --i) {
+    const int bit = (value >> i) & 1u;
+    rc.encode_bit(probs[node], bit);
+    node = (node << 1) | static_cast<unsigned>(bit);
+  }
+}
+unsigned decode_tree(RangeDecoder& rc, Probability* probs, int bits) {
+  unsigned node = 1;
+  for (int i = 0; i < bits; ++i)
+    node = (node << 1) | static_cast<unsigned>(rc.decode_bit(probs[node]));
+  return node - (1u << bits);
+}
+
+struct ContourModels {
+  IntegerModel level, count, first[2], residual[2];
+  Probability predictor = kProbabilityHalf;
+};
+
+// ---------------------------------------------------------------------------
+// Validation of a sketch handed to the writer.
+
+Status check_sketch(const Sketch& s, const CodecOptions& options) {
+  if (options.bits < kMinBits || options.bits > kMaxBits) {
+    return usage_error("--bits must be between " + std::to_string(kMinBits) + " and " +
+                       std::to_string(kMaxBits));
+  }
+  const BoundingBox& box = s.original.bounding_box;
+  if (box.empty() || !(box.diagonal() > 0) || !std::isfinite(box.diagonal())) {
+    return internal_error("sketch has an empty or degenerate bounding box");
+  }
+  if (!std::isfinite(s.direction.x) || !std::isfinite(s.direction.y) ||
+      !std::isfinite(s.direction.z) || std::abs(norm(s.direction) - 1) > 1e-9) {
+    return internal_error("sketch direction is not a unit vector");
+  }
+  for (std::size_t i = 0; i < s.levels.size(); ++i) {
+    if (!std::isfinite(s.levels[i]) || (i > 0 && !(s.levels[i] > s.levels[i - 1]))) {
+      return internal_error("sketch levels are not finite and ascending");
+    }
+  }
+  for (const SketchContour& c : s.contours) {
+    if (c.level >= s.levels.size()) return internal_error("contour level out of range");
+    if (c.points.size() < 3) return internal_error("contour with fewer than three points");
+    for (const auto& p : c.points) {
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1])) {
+        return internal_error("non-finite contour point");
+      }
+    }
+  }
+  const std::size_t components = s.original.components();
+  for (const SketchNode& n : s.nodes) {
+    if (static_cast<unsigned>(n.type) > 5 || static_cast<unsigned>(n.extremum) > 2) {
+      return internal_error("bad node type");
+    }
+    if (components > 0 && n.component >= components) {
+      return internal_error("node component out of range");
+    }
+    for (std::uint32_t c : n.contours) {
+      if (c >= s.contours.size()) return internal_error("node contour out of range");
+    }
+  }
+  for (const SketchArc& a : s.arcs) {
+    if (a.lower_node >= s.nodes.size() || a.upper_node >= s.nodes.size()) {
+      return internal_error("arc node out of range");
+    }
+    for (std::uint32_t c : a.contours) {
+      if (c >= s.contours.size()) return internal_error("arc contour out of range");
+    }
+  }
+  if (s.contours.size() >= kMaxCount || s.nodes.size() >= kMaxCount || s.arcs.size() >= kMaxCount) {
+    return internal_error("sketch too large");
+  }
+  return Status::ok();
+}
+
+//! The sketch with every coordinate moved onto the grid (what a reader sees).
+Sketch snap_to_grid(const Sketch& s, const Grid& grid, const std::vector<std::int64_t>& qlevels,
+                    std::vector<QuantizedContour>* quantized) {
+  Sketch out = s;
+  if (!qlevels.empty()) {
+    for (std::size_t i = 0; i < qlevels.size(); ++i) {
+      out.levels[i] = grid.h_min + static_cast<double>(qlevels[i]) * grid.level_step();
+    }
+  }
+  quantized->clear();
+  for (SketchContour& c : out.contours) {
+    QuantizedContour q;
+    q.level = c.level;
+    for (auto& p : c.points) {
+      const std::int64_t x = grid.quantize(p[0], grid.u_min);
+      const std::int64_t y = grid.quantize(p[1], grid.v_min);
+      q.xy.push_back(static_cast<std::int32_t>(x));
+      q.xy.push_back(static_cast<std::int32_t>(y));
+      p = {grid.dequantize(x, grid.u_min), grid.dequantize(y, grid.v_min)};
+    }
+    quantized->push_back(std::move(q));
+  }
+  for (SketchNode& n : out.nodes) {
+    n.representative = {
+        grid.dequantize(grid.quantize(n.representative.x, grid.box_min.x), grid.box_min.x),
+        grid.dequantize(grid.quantize(n.representative.y, grid.box_min.y), grid.box_min.y),
+        grid.dequantize(grid.quantize(n.representative.z, grid.box_min.z), grid.box_min.z)};
+  }
+  return out;
+}
+
+}  // namespace
+
+bool has_erg_magic(std::string_view bytes) {
+  return bytes.size() >= 4 && std::memcmp(bytes.data(), kErgMagic, 4) == 0;
+}
+
+Expected<std::string> encode_sketch(const Sketch& sketch, const CodecOptions& options) {
+  return encode_sketch(sketch, options, nullptr);
+}
+
+Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& options,
+                                    SketchFileInfo* info) {
+  ERGC_RETURN_IF_ERROR(check_sketch(input, options));
+  const Grid grid(input.original.bounding_box, input.direction, options.bits);
+  const std::vector<std::int64_t> qlevels = quantized_levels(input.levels, grid);
+  std::vector<QuantizedContour> quantized;
+  const Sketch s = snap_to_grid(input, grid, qlevels, &quantized);
+
+  std::string out(kErgMagic, 4);
+  out.push_back(static_cast<char>(kErgVersion));
+  std::vector<SectionSize> sizes;
+  const auto add = [&](char tag, const std::string& payload) {
+    const std::size_t before = out.size();
+    put_section(out, tag, payload);
+    sizes.push_back({section_name(tag), out.size() - before});
+  };
+
+  // Header.
+  std::string header;
+  header.push_back(static_cast<char>(options.draco ? kFlagDraco : 0));
+  header.push_back(static_cast<char>(options.bits));
+  put_varint(header, s.original.vertices);
+  put_varint(header, s.original.faces);
+  put_varint(header, zigzag(s.original.euler));
+  put_varint(header, s.original.genus_per_component.size());
+  for (std::int32_t g : s.original.genus_per_component) put_varint(header, zigzag(g));
+  const BoundingBox& box = s.original.bounding_box;
+  for (double v : {box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z}) {
+    put_double(header, v);
+  }
+  const std::uint8_t dcode = direction_code(s.direction);
+  header.push_back(static_cast<char>(dcode));
+  if (dcode == 6) {
+    for (double v : {s.direction.x, s.direction.y, s.direction.z}) put_double(header, v);
+  }
+  put_varint(header, s.levels.size());
+  if (!qlevels.empty() || s.levels.empty()) {
+    header.push_back(0);
+    std::int64_t previous = -1;
+    for (std::int64_t q : qlevels) {
+      put_varint(header, static_cast<std::uint64_t>(q - previous - 1));
+      previous = q;
+    }
+  } else {
+    header.push_back(1);
+    for (double h : s.levels) put_double(header, h);
+  }
+  add(kTagHeader, header);
+
+  // Contours: levels and point counts, then the point stream.
+  std::size_t total_points = 0;
+  for (const QuantizedContour& c : quantized) total_points += c.xy.size() / 2;
+  std::string contours;
+  put_varint(contours, quantized.size());
+  put_varint(contours, total_points);
+  std::string meta_bytes, point_bytes;
+  {
+    ContourModels m;
+    RangeEncoder meta, points;
+    std::int64_t previous_level = 0, previous_count = 0;
+    std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
+    std::vector<std::int32_t> all;
+    for (const QuantizedContour& c : quantized) {
+      const std::int64_t count = static_cast<std::int64_t>(c.xy.size() / 2);
+      m.level.encode(meta, static_cast<std::int64_t>(c.level) - previous_level);
+      m.count.encode_unsigned(meta, static_cast<std::uint64_t>(count - 3),
+                              IntegerModel::bucket_after(previous_count));
+      previous_level = c.level;
+      previous_count = count - 3;
+      if (options.draco) {
+        all.insert(all.end(), c.xy.begin(), c.xy.end());
+        continue;
+      }
+      const int predictor = predictor_cost(c.xy, 1) < predictor_cost(c.xy, 0) ? 1 : 0;
+      points.encode_bit(m.predictor, predictor);
+      std::array<std::int64_t, 2> last_residual{0, 0};
+      for (int a = 0; a < 2; ++a) {
+        m.first[a].encode(points, c.xy[a] - previous_first[a]);
+        previous_first[a] = c.xy[a];
+      }
+      for (std::size_t i = 1; i < static_cast<std::size_t>(count); ++i) {
+        for (int a = 0; a < 2; ++a) {
+          const std::int64_t r = c.xy[2 * i + a] - predict(c.xy.data(), i, a, predictor);
+          m.residual[a].encode(points, r, IntegerModel::bucket_after(last_residual[a]));
+          last_residual[a] = r;
+        }
+      }
+    }
+    meta_bytes = meta.finish();
+    if (options.draco) {
+      auto encoded = draco_encode_points(all);
+      if (!encoded) return encoded.status();
+      point_bytes = std::move(*encoded);
+    } else {
+      point_bytes = points.finish();
+    }
+  }
+  put_varint(contours, meta_bytes.size());
+  contours += meta_bytes;
+  const std::size_t contour_framing = contours.size();
+  contours += point_bytes;
+  add(kTagContours, contours);
+  // Report the point stream apart from the rest of the contour section.
+  sizes.back().bytes -= point_bytes.size();
+  sizes.push_back({options.draco ? "points (draco)" : "points", point_bytes.size()});
+  (void)contour_framing;
+
+  // Graph.
+  std::string graph;
+  put_varint(graph, s.nodes.size());
+  put_varint(graph, s.arcs.size());
+  {
+    GraphModels m;
+    RangeEncoder rc;
+    std::int64_t next_new = 0, previous_component = 0;
+    for (const SketchNode& n : s.nodes) {
+      encode_tree(rc, m.type.data(), 3, static_cast<unsigned>(n.type));
+      encode_tree(rc, m.extremum.data(), 2, static_cast<unsigned>(n.extremum));
+      m.component.encode(rc, static_cast<std::int64_t>(n.component) - previous_component);
+      previous_component = n.component;
+      m.degree.encode_unsigned(rc, n.contours.size());
+      for (std::uint32_t c : n.contours) {
+        m.index.encode(rc, static_cast<std::int64_t>(c) - next_new);
+        next_new = std::max<std::int64_t>(next_new, static_cast<std::int64_t>(c) + 1);
+      }
+      const auto predicted = representative_prediction(s, n, grid);
+      const std::int64_t q[3] = {grid.quantize(n.representative.x, grid.box_min.x),
+                                 grid.quantize(n.representative.y, grid.box_min.y),
+                                 grid.quantize(n.representative.z, grid.box_min.z)};
+      for (int a = 0; a < 3; ++a) m.rep[a].encode(rc, q[a] - predicted[a]);
+    }
+    std::int64_t previous_lower = 0;
+    for (const SketchArc& a : s.arcs) {
+      m.arc_lower.encode(rc, static_cast<std::int64_t>(a.lower_node) - previous_lower);
+      m.arc_upper.encode(rc, static_cast<std::int64_t>(a.upper_node) - a.lower_node);
+      previous_lower = a.lower_node;
+      m.arc_degree.encode_unsigned(rc, a.contours.size());
+      std::int64_t previous =
+          a.lower_node < s.nodes.size() && !s.nodes[a.lower_node].contours.empty()
+              ? s.nodes[a.lower_node].contours.front()
+              : 0;
+      for (std::uint32_t c : a.contours) {
+        m.arc_index.encode(rc, static_cast<std::int64_t>(c) - previous);
+        previous = c;
+      }
+    }
+    graph += rc.finish();
+  }
+  add(kTagGraph, graph);
+
+  if (info != nullptr) {
+    info->version = kErgVersion;
+    info->options = options;
+    info->total_bytes = out.size();
+    info->contours = s.contours.size();
+    info->points = total_points;
+    info->sections = sizes;
+  }
+  return out;
+}
+
+Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name) {
+  return decode_sketch(bytes, name, nullptr);
+}
+
+Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
+                               SketchFileInfo* info) {
+  const auto fail = [&](std::string_view what, std::size_t byte) {
+    return parse_error_at_byte(name, what, byte);
+  };
+  if (bytes.size() < 4 || !has_erg_magic(bytes)) {
+    return fail(bytes.size() < 4 ? "truncated: no .erg magic" : "not an .erg file (bad magic)", 0);
+  }
+  if (bytes.size() < kPrefixBytes) return fail("truncated: no version", 4);
+  const int version = static_cast<std::uint8_t>(bytes[4]);
+  if (version < 1 || version > kErgVersion) {
+    return fail("unsupported version " + std::to_string(version) + " (this reader accepts 1 to " +
+                    std::to_string(kErgVersion) + ")",
+                4);
+  }
+
+  // Split into the three sections, checking framing and CRCs first.
+  std::size_t position = kPrefixBytes;
+  std::string_view payloads[3];
+  std::size_t payload_offsets[3] = {};
+  std::vector<SectionSize> sizes;
+  const char tags[3] = {kTagHeader, kTagContours, kTagGraph};
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t start = position;
+    if (position >= bytes.size()) {
+      return fail(std::string("truncated: missing the ") + section_name(tags[k]) + " section",
+                  position);
+    }
+    if (bytes[position] != tags[k]) {
+      return fail(std::string("expected the ") + section_name(tags[k]) + " section", position);
+    }
+    Cursor cursor(bytes.substr(position + 1), position + 1);
+    std::uint64_t length = 0;
+    if (!cursor.varint(&length)) return fail("truncated or bad section length", position + 1);
+    if (length + 4 > cursor.remaining()) {
+      return fail(std::string("truncated ") + section_name(tags[k]) + " section", position);
+    }
+    const std::size_t payload_start = cursor.offset();
+    const std::size_t end = payload_start + static_cast<std::size_t>(length);
+    const std::uint32_t stored = load_le<std::uint32_t>(bytes.data() + end);
+    // Fuzz builds may skip the checksum so that mutations reach the parsers.
+#ifndef ERGC_FUZZ_SKIP_CRC
+    if (stored != crc_of(bytes.substr(start, end - start))) {
+#else
+    if (false && stored != crc_of(bytes.substr(start, end - start))) {
+#endif
+      return fail(std::string("checksum mismatch in the ") + section_name(tags[k]) + " section",
+                  end);
+    }
+    payloads[k] = bytes.substr(payload_start, static_cast<std::size_t>(length));
+    payload_offsets[k] = payload_start;
+    position = end + 4;
+    sizes.push_back({section_name(tags[k]), position - start});
+  }
+  if (position != bytes.size()) return fail("trailing bytes after the last section", position);
+
+  Sketch s;
+  // Header.
+  Cursor h(payloads[0], payload_offsets[0]);
+  std::uint8_t flags = 0, bits = 0;
+  if (!h.u8(&flags) || !h.u8(&bits)) return fail("truncated header", h.offset());
+  if ((flags & ~kFlagDraco) != 0) return fail("unknown flags", payload_offsets[0]);
+  if (bits < kMinBits || bits > kMaxBits) {
+    return fail("quantization bits out of range", payload_offsets[0] + 1);
+  }
+  std::uint64_t value = 0;
+  if (!h.varint(&s.original.vertices) || !h.varint(&s.original.faces) || !h.varint(&value)) {
+    return fail("bad mesh statistics", h.offset());
+  }
+  s.original.euler = unzigzag(value);
+  std::uint64_t components = 0;
+  if (!h.varint(&components) || components > h.remaining()) {
+    return fail("bad component count", h.offset());
+  }
+  for (std::uint64_t i = 0; i < components; ++i) {
+    if (!h.varint(&value) || unzigzag(value) < 0 || unzigzag(value) > (std::int64_t{1} << 31) - 1) {
+      return fail("bad genus", h.offset());
+    }
+    s.original.genus_per_component.push_back(static_cast<std::int32_t>(unzigzag(value)));
+  }
+  BoundingBox& box = s.original.bounding_box;
+  double* box_values[6] = {&box.min.x, &box.min.y, &box.min.z, &box.max.x, &box.max.y, &box.max.z};
+  for (double* v : box_values) {
+    if (!h.f64(v)) return fail("bad bounding box", h.offset());
+  }
+  if (box.empty() || !(box.min.y <= box.max.y) || !(box.min.z <= box.max.z) ||
+      !(box.diagonal() > 0) || !std::isfinite(box.diagonal())) {
+    return fail("degenerate bounding box", h.offset());
+  }
+  std::uint8_t dcode = 0;
+  if (!h.u8(&dcode) || dcode > 6) return fail("bad direction", h.offset());
+  if (dcode == 6) {
+    if (!h.f64(&s.direction.x) || !h.f64(&s.direction.y) || !h.f64(&s.direction.z) ||
+        std::abs(norm(s.direction) - 1) > 1e-9) {
+      return fail("bad direction", h.offset());
+    }
+  } else {
+    s.direction = direction_of_code(dcode);
+  }
+  const Grid grid(box, s.direction, bits);
+  std::uint64_t level_count = 0;
+  std::uint8_t level_mode = 0;
+  if (!h.varint(&level_count) || level_count > h.remaining() || !h.u8(&level_mode) ||
+      level_mode > 1) {
+    return fail("bad level count", h.offset());
+  }
+  std::int64_t previous_q = -1;
+  for (std::uint64_t i = 0; i < level_count; ++i) {
+    double level = 0;
+    if (level_mode == 0) {
+      if (!h.varint(&value) || value > (std::uint64_t{1} << kLevelBits)) {
+        return fail("bad level", h.offset());
+      }
+      previous_q += static_cast<std::int64_t>(value) + 1;
+      if (previous_q > (std::int64_t{1} << kLevelBits)) return fail("bad level", h.offset());
+      level = grid.h_min + static_cast<double>(previous_q) * grid.level_step();
+    } else if (!h.f64(&level)) {
+      return fail("bad level", h.offset());
+    }
+    if (!s.levels.empty() && !(level > s.levels.back())) {
+      return fail("levels not ascending", h.offset());
+    }
+    s.levels.push_back(level);
+  }
+  if (h.remaining() != 0) return fail("unexpected bytes in the header", h.offset());
+
+  // Contours.
+  Cursor c(payloads[1], payload_offsets[1]);
+  std::uint64_t contour_count = 0, total_points = 0, meta_length = 0;
+  if (!c.varint(&contour_count) || !c.varint(&total_points) || !c.varint(&meta_length)) {
+    return fail("truncated contour counts", c.offset());
+  }
+  if (meta_length > c.remaining()) return fail("bad contour stream length", c.offset());
+  const std::size_t meta_offset = c.offset();
+  const std::string_view meta_bytes = c.take(static_cast<std::size_t>(meta_length));
+  const std::size_t points_offset = c.offset();
+  const std::string_view point_bytes = c.take(c.remaining());
+  if (contour_count > kMaxItemsPerByte * (meta_bytes.size() + 1) ||
+      contour_count * 3 > total_points ||
+      total_points > kMaxPointsPerByte * (point_bytes.size() + 1) || total_points > kMaxCount) {
+    return fail("absurd contour or point count", payload_offsets[1]);
+  }
+  const bool draco = (flags & kFlagDraco) != 0;
+  std::vector<std::int32_t> draco_xy;
+  if (draco) {
+    const std::string problem =
+        draco_decode_points(point_bytes, static_cast<std::size_t>(total_points), &draco_xy);
+    if (!problem.empty()) return fail(problem, points_offset);
+  }
+  {
+    ContourModels m;
+    RangeDecoder meta(meta_bytes), points(point_bytes);
+    std::int64_t previous_level = 0, previous_count = 0;
+    std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
+    std::uint64_t points_left = total_points;
+    std::size_t draco_index = 0;
+    s.contours.reserve(static_cast<std::size_t>(contour_count));
+    std::vector<std::int32_t> xy;
+    for (std::uint64_t k = 0; k < contour_count; ++k) {
+      std::int64_t level_delta = 0;
+      std::uint64_t extra = 0;
+      if (!m.level.decode(meta, &level_delta) ||
+          !m.count.decode_unsigned(meta, &extra, IntegerModel::bucket_after(previous_count))) {
+        return fail("truncated contour stream", meta_offset + meta.position());
+      }
+      const std::int64_t level = previous_level + level_delta;
+      if (level < 0 || static_cast<std::uint64_t>(level) >= s.levels.size()) {
+        return fail("contour level out of range", meta_offset + meta.position());
+      }
+      if (extra > points_left || extra + 3 > points_left) {
+        return fail("contour point count exceeds the total", meta_offset + meta.position());
+      }
+      previous_level = level;
+      previous_count = static_cast<std::int64_t>(extra);
+      const std::size_t count = static_cast<std::size_t>(extra + 3);
+      points_left -= count;
+      xy.assign(2 * count, 0);
+      if (draco) {
+        std::copy_n(draco_xy.begin() + static_cast<std::ptrdiff_t>(2 * draco_index), 2 * count,
+                    xy.begin());
+        draco_index += count;
+      } else {
+        const int predictor = points.decode_bit(m.predictor);
+        for (int a = 0; a < 2; ++a) {
+          std::int64_t r = 0;
+          if (!m.first[a].decode(points, &r)) {
+            return fail("truncated point stream", points_offset + points.position());
+          }
+          previous_first[a] += r;
+          if (previous_first[a] < 0 || previous_first[a] > grid.max_q) {
+            return fail("point off the grid", points_offset + points.position());
+          }
+          xy[a] = static_cast<std::int32_t>(previous_first[a]);
+        }
+        std::array<std::int64_t, 2> last_residual{0, 0};
+        for (std::size_t i = 1; i < count; ++i) {
+          for (int a = 0; a < 2; ++a) {
+            std::int64_t r = 0;
+            if (!m.residual[a].decode(points, &r, IntegerModel::bucket_after(last_residual[a]))) {
+              return fail("truncated point stream", points_offset + points.position());
+            }
+            last_residual[a] = r;
+            const std::int64_t v = predict(xy.data(), i, a, predictor) + r;
+            if (v < 0 || v > grid.max_q) {
+              return fail("point off the grid", points_offset + points.position());
+            }
+            xy[2 * i + a] = static_cast<std::int32_t>(v);
+          }
+        }
+      }
+      SketchContour contour;
+      contour.level = static_cast<std::uint32_t>(level);
+      contour.points.resize(count);
+      for (std::size_t i = 0; i < count; ++i) {
+        if (xy[2 * i] < 0 || xy[2 * i] > grid.max_q || xy[2 * i + 1] < 0 ||
+            xy[2 * i + 1] > grid.max_q) {
+          return fail("point off the grid", points_offset);
+        }
+        contour.points[i] = {grid.dequantize(xy[2 * i], grid.u_min),
+                             grid.dequantize(xy[2 * i + 1], grid.v_min)};
+      }
+      s.contours.push_back(std::move(contour));
+    }
+    if (meta.overrun()) return fail("truncated contour stream", meta_offset + meta_bytes.size());
+    if (!draco && points.overrun())
+      return fail("truncated point stream", points_offset + point_bytes.size());
+    if (points_left != 0) return fail("point counts do not add up", meta_offset);
+  }
+
+  // Graph.
+  Cursor g(payloads[2], payload_offsets[2]);
+  std::uint64_t node_count = 0, arc_count = 0;
+  if (!g.varint(&node_count) || !g.varint(&arc_count)) return fail("truncated graph", g.offset());
+  const std::size_t graph_offset = g.offset();
+  const std::string_view graph_bytes = g.take(g.remaining());
+  if (node_count > kMaxItemsPerByte * (graph_bytes.size() + 1) ||
+      arc_count > kMaxItemsPerByte * (graph_bytes.size() + 1)) {
+    return fail("absurd node or arc count", payload_offsets[2]);
+  }
+  {
+    GraphModels m;
+    RangeDecoder rc(graph_bytes);
+    const auto at = [&] { return graph_offset + rc.position(); };
+    std::int64_t next_new = 0, previous_component = 0;
+    s.nodes.reserve(static_cast<std::size_t>(node_count));
+    for (std::uint64_t k = 0; k < node_count; ++k) {
+      SketchNode n;
+      const unsigned type = decode_tree(rc, m.type.data(), 3);
+      const unsigned extremum = decode_tree(rc, m.extremum.data(), 2);
+      if (type > 5 || extremum > 2) return fail("bad node type", at());
+      n.type = static_cast<SketchNodeType>(type);
+      n.extremum = static_cast<SketchExtremum>(extremum);
+      std::int64_t delta = 0;
+      if (!m.component.decode(rc, &delta)) return fail("truncated graph", at());
+      const std::int64_t component = previous_component + delta;
+      if (component < 0 ||
+          (components > 0 && static_cast<std::uint64_t>(component) >= components) ||
+          (components == 0 && component != 0)) {
+        return fail("node component out of range", at());
+      }
+      previous_component = component;
+      n.component = static_cast<std::uint32_t>(component);
+      std::uint64_t degree = 0;
+      if (!m.degree.decode_unsigned(rc, &degree) || degree > s.contours.size()) {
+        return fail("bad node degree", at());
+      }
+      for (std::uint64_t i = 0; i < degree; ++i) {
+        if (!m.index.decode(rc, &delta)) return fail("truncated graph", at());
+        const std::int64_t index = next_new + delta;
+        if (index < 0 || static_cast<std::uint64_t>(index) >= s.contours.size()) {
+          return fail("node contour out of range", at());
+        }
+        n.contours.push_back(static_cast<std::uint32_t>(index));
+        next_new = std::max(next_new, index + 1);
+      }
+      const auto predicted = representative_prediction(s, n, grid);
+      std::int64_t q[3];
+      for (int a = 0; a < 3; ++a) {
+        if (!m.rep[a].decode(rc, &delta)) return fail("truncated graph", at());
+        q[a] = predicted[a] + delta;
+        if (q[a] < 0 || q[a] > grid.max_q) return fail("representative off the grid", at());
+      }
+      n.representative = {grid.dequantize(q[0], grid.box_min.x),
+                          grid.dequantize(q[1], grid.box_min.y),
+                          grid.dequantize(q[2], grid.box_min.z)};
+      s.nodes.push_back(std::move(n));
+    }
+    std::int64_t previous_lower = 0;
+    s.arcs.reserve(static_cast<std::size_t>(arc_count));
+    for (std::uint64_t k = 0; k < arc_count; ++k) {
+      SketchArc a;
+      std::int64_t delta = 0, delta_upper = 0;
+      if (!m.arc_lower.decode(rc, &delta) || !m.arc_upper.decode(rc, &delta_upper)) {
+        return fail("truncated graph", at());
+      }
+      const std::int64_t lower = previous_lower + delta, upper = lower + delta_upper;
+      if (lower < 0 || upper < 0 || static_cast<std::uint64_t>(lower) >= s.nodes.size() ||
+          static_cast<std::uint64_t>(upper) >= s.nodes.size()) {
+        return fail("arc node out of range", at());
+      }
+      previous_lower = lower;
+      a.lower_node = static_cast<std::uint32_t>(lower);
+      a.upper_node = static_cast<std::uint32_t>(upper);
+      std::uint64_t degree = 0;
+      if (!m.arc_degree.decode_unsigned(rc, &degree) || degree > s.contours.size()) {
+        return fail("bad arc length", at());
+      }
+      std::int64_t previous =
+          s.nodes[a.lower_node].contours.empty() ? 0 : s.nodes[a.lower_node].contours.front();
+      for (std::uint64_t i = 0; i < degree; ++i) {
+        if (!m.arc_index.decode(rc, &delta)) return fail("truncated graph", at());
+        const std::int64_t index = previous + delta;
+        if (index < 0 || static_cast<std::uint64_t>(index) >= s.contours.size()) {
+          return fail("arc contour out of range", at());
+        }
+        a.contours.push_back(static_cast<std::uint32_t>(index));
+        previous = index;
+      }
+      s.arcs.push_back(std::move(a));
+    }
+    if (rc.overrun()) return fail("truncated graph", graph_offset + graph_bytes.size());
+  }
+
+  if (info != nullptr) {
+    info->version = version;
+    info->options.bits = bits;
+    info->options.draco = draco;
+    info->total_bytes = bytes.size();
+    info->contours = s.contours.size();
+    info->points = static_cast<std::size_t>(total_points);
+    // Report the point stream apart from the rest of the contour section.
+    sizes[1].bytes -= point_bytes.size();
+    sizes.insert(sizes.begin() + 2, {draco ? "points (draco)" : "points", point_bytes.size()});
+    info->sections = sizes;
+  }
+  return s;
+}
+
+Status write_sketch(const std::string& path, const Sketch& sketch, const CodecOptions& options,
+                    SketchFileInfo* info) {
+  auto bytes = encode_sketch(sketch, options, info);
+  if (!bytes) return bytes.status();
+  return write_file_atomically(path, *bytes);
+}
+
+Expected<Sketch> read_sketch(const std::string& path, SketchFileInfo* info) {
+  auto bytes = read_file_bytes(path);
+  if (!bytes) return bytes.status();
+  return decode_sketch(*bytes, path, info);
+}
+
+}  // namespace ergc::formats

@@ -1,0 +1,32 @@
+# libFuzzer targets (configure with CXX=clang++ and -DERGC_FUZZ=ON). The
+# codec's sources are compiled into the target itself so that libFuzzer's
+# coverage instrumentation sees them.
+set(ergc_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+add_executable(erg_reader_fuzz
+  erg_reader_fuzz.cpp
+  ${PROJECT_SOURCE_DIR}/formats/erg_codec.cpp
+  ${PROJECT_SOURCE_DIR}/formats/erg_entropy.cpp
+  ${PROJECT_SOURCE_DIR}/formats/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/formats/gzip_input.cpp
+  ${PROJECT_SOURCE_DIR}/formats/huge_pages.cpp
+)
+target_compile_options(erg_reader_fuzz PRIVATE ${ergc_fuzz_flags})
+target_link_options(erg_reader_fuzz PRIVATE ${ergc_fuzz_flags})
+# Draco's point-stream TU is linked uninstrumented (Draco itself is not ours).
+target_link_libraries(erg_reader_fuzz PRIVATE ergc_options ergc_erg_draco ZLIB::ZLIB)
+
+# The same target with checksums ignored, so that mutations reach the section
+# parsers instead of stopping at the CRC check.
+add_executable(erg_payload_fuzz
+  erg_reader_fuzz.cpp
+  ${PROJECT_SOURCE_DIR}/formats/erg_codec.cpp
+  ${PROJECT_SOURCE_DIR}/formats/erg_entropy.cpp
+  ${PROJECT_SOURCE_DIR}/formats/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/formats/gzip_input.cpp
+  ${PROJECT_SOURCE_DIR}/formats/huge_pages.cpp
+)
+target_compile_definitions(erg_payload_fuzz PRIVATE ERGC_FUZZ_SKIP_CRC)
+target_compile_options(erg_payload_fuzz PRIVATE ${ergc_fuzz_flags})
+target_link_options(erg_payload_fuzz PRIVATE ${ergc_fuzz_flags})
+target_link_libraries(erg_payload_fuzz PRIVATE ergc_options ergc_erg_draco ZLIB::ZLIB)

@@ -1,0 +1,343 @@
+// The encoder pipeline: section selection, grid snapping, topology-preserving
+// simplification, and `ergc encode` / `ergc info FILE.erg` on the command line.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "encoder/contour_simplification.h"
+#include "encoder/quantization.h"
+#include "encoder/section_selection.h"
+#include "encoder/sketch_encoder.h"
+#include "erg/reeb_graph.h"
+#include "formats/erg_codec.h"
+#include "formats/mesh_io.h"
+#include "tests/helpers.h"
+
+namespace ergc {
+namespace {
+
+double signed_area(const SketchContour& c) {
+  double a = 0;
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    const auto& p = c.points[i];
+    const auto& q = c.points[(i + 1) % c.points.size()];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return a / 2;
+}
+
+bool segments_cross(const std::array<double, 2>& a, const std::array<double, 2>& b,
+                    const std::array<double, 2>& c, const std::array<double, 2>& d) {
+  const auto orient = [](const auto& p, const auto& q, const auto& r) {
+    const double v = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+    return (v > 0) - (v < 0);
+  };
+  return orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0;
+}
+
+//! No two non-adjacent edges of the contours of one level cross.
+bool level_is_simple(const std::vector<const SketchContour*>& contours) {
+  std::vector<std::pair<std::array<double, 2>, std::array<double, 2>>> edges;
+  std::vector<std::pair<std::size_t, std::size_t>> owner;
+  for (std::size_t k = 0; k < contours.size(); ++k) {
+    const auto& p = contours[k]->points;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      edges.push_back({p[i], p[(i + 1) % p.size()]});
+      owner.push_back({k, i});
+    }
+  }
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    for (std::size_t j = i + 1; j < edges.size(); ++j) {
+      if (segments_cross(edges[i].first, edges[i].second, edges[j].first, edges[j].second)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+//! Two concentric circles and a third circle beside them on one level.
+Sketch nested_circles(int n) {
+  Sketch s;
+  s.levels = {0.0};
+  s.original.bounding_box.extend({-3, -3, -1});
+  s.original.bounding_box.extend({6, 3, 1});
+  const auto circle = [&](double cx, double r, bool ccw) {
+    SketchContour c;
+    for (int i = 0; i < n; ++i) {
+      const double t = 2 * std::numbers::pi * i / n * (ccw ? 1 : -1);
+      // A wobble so that the simplifier has work to do.
+      const double rr = r * (1 + 0.02 * std::sin(7 * t));
+      c.points.push_back({cx + rr * std::cos(t), rr * std::sin(t)});
+    }
+    s.contours.push_back(c);
+  };
+  circle(0, 2.0, true);
+  circle(0, 1.9, false);  // close to the outer one: a careless simplifier would cross it
+  circle(4.5, 1.0, true);
+  return s;
+}
+
+TEST(SectionSelection, EvenSectionsAreStrictlyInside) {
+  EXPECT_TRUE(encoder::even_sections(2, 5).empty());
+  const auto three = encoder::even_sections(10, 3);
+  ASSERT_EQ(three.size(), 3u);
+  for (std::size_t i : three) {
+    EXPECT_GT(i, 0u);
+    EXPECT_LT(i, 9u);
+  }
+  EXPECT_EQ(encoder::even_sections(5, 100).size(), 3u);
+}
+
+TEST(SectionSelection, ToleranceKeepsSectionsWhereTheShapeChanges) {
+  // A sphere's contour radius changes non-linearly with height: a small
+  // tolerance keeps many sections, a large one none.
+  auto prepared = erg::prepare_mesh(test::make_sphere(1.0, 48, 64));
+  ASSERT_TRUE(prepared.has_value());
+  erg::ErgOptions options;
+  options.slices = 24;
+  auto graph = erg::build_erg(*prepared, options);
+  ASSERT_TRUE(graph.has_value());
+  ASSERT_EQ(graph->arcs.size(), 1u);
+  const auto& chain = graph->arcs[0].contours;
+  const auto fine = encoder::shape_sections(*graph, chain, 0.002);
+  const auto coarse = encoder::shape_sections(*graph, chain, 0.05);
+  const auto none = encoder::shape_sections(*graph, chain, 10.0);
+  EXPECT_GT(fine.size(), coarse.size());
+  EXPECT_GT(coarse.size(), 0u);
+  EXPECT_TRUE(none.empty());
+  EXPECT_TRUE(std::is_sorted(fine.begin(), fine.end()));
+  // The sphere is symmetric: the chosen sections are too (roughly).
+  encoder::SectionOptions with_tolerance;
+  with_tolerance.tolerance = 0.01;
+  const Sketch sketch = encoder::build_sketch(*graph, prepared->topology, with_tolerance);
+  EXPECT_GT(sketch.arcs[0].contours.size(), 2u);
+}
+
+TEST(ContourSimplification, KeepsOrientationSimplicityAndContainment) {
+  Sketch s = nested_circles(400);
+  std::vector<double> areas;
+  for (const auto& c : s.contours) areas.push_back(signed_area(c));
+  const auto report = encoder::simplify_contours(s, 0.05);
+  EXPECT_EQ(report.points_before, 1200u);
+  EXPECT_LT(report.points_after, report.points_before / 4);
+  std::vector<const SketchContour*> level;
+  for (std::size_t k = 0; k < s.contours.size(); ++k) {
+    EXPECT_GE(s.contours[k].points.size(), 3u);
+    EXPECT_EQ(signed_area(s.contours[k]) > 0, areas[k] > 0);
+    EXPECT_NEAR(std::abs(signed_area(s.contours[k])), std::abs(areas[k]),
+                0.05 * std::abs(areas[k]));
+    level.push_back(&s.contours[k]);
+  }
+  EXPECT_TRUE(level_is_simple(level));
+  // A huge tolerance still leaves every contour a non-degenerate polygon
+  // that crosses no other.
+  Sketch t = nested_circles(100);
+  encoder::simplify_contours(t, 100.0);
+  level.clear();
+  for (std::size_t k = 0; k < t.contours.size(); ++k) {
+    EXPECT_GE(t.contours[k].points.size(), 3u);
+    EXPECT_EQ(signed_area(t.contours[k]) > 0, areas[k] > 0);
+    level.push_back(&t.contours[k]);
+  }
+  EXPECT_TRUE(level_is_simple(level));
+}
+
+TEST(ContourSimplification, RemovedPointsStayWithinTheTolerance) {
+  Sketch s = nested_circles(300);
+  const Sketch original = s;
+  const double tolerance = 0.03;
+  encoder::simplify_contours(s, tolerance);
+  for (std::size_t k = 0; k < s.contours.size(); ++k) {
+    const auto& simplified = s.contours[k].points;
+    for (const auto& p : original.contours[k].points) {
+      double best = HUGE_VAL;
+      for (std::size_t i = 0; i < simplified.size(); ++i) {
+        const auto& a = simplified[i];
+        const auto& b = simplified[(i + 1) % simplified.size()];
+        const double dx = b[0] - a[0], dy = b[1] - a[1];
+        const double t =
+            std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+        best = std::min(best, std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy));
+      }
+      EXPECT_LE(best, tolerance * 1.0001);
+    }
+  }
+}
+
+TEST(Quantization, SnapsOntoTheCodecGridSoTheCodecLosesNothing) {
+  Sketch s = nested_circles(200);
+  encoder::snap_to_grid(s, 8);
+  auto bytes = formats::encode_sketch(s, formats::CodecOptions{8, false});
+  ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
+  auto back = formats::decode_sketch(*bytes, "q.erg");
+  ASSERT_TRUE(back.has_value());
+  for (std::size_t k = 0; k < s.contours.size(); ++k) {
+    ASSERT_EQ(back->contours[k].points.size(), s.contours[k].points.size());
+    for (std::size_t i = 0; i < s.contours[k].points.size(); ++i) {
+      EXPECT_NEAR(back->contours[k].points[i][0], s.contours[k].points[i][0], 1e-9);
+      EXPECT_NEAR(back->contours[k].points[i][1], s.contours[k].points[i][1], 1e-9);
+    }
+    // No point repeats its predecessor after snapping.
+    const auto& p = s.contours[k].points;
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NE(p[i], p[(i + 1) % p.size()]);
+  }
+}
+
+TEST(EncodePipeline, KeepsTheGraphAndShrinksTheContours) {
+  auto prepared = erg::prepare_mesh(test::make_genus_chain(3));
+  ASSERT_TRUE(prepared.has_value());
+  erg::ErgOptions options;
+  options.slices = 16;
+  auto graph = erg::build_erg(*prepared, options);
+  ASSERT_TRUE(graph.has_value());
+  encoder::EncodeReport report;
+  const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {}, &report);
+  EXPECT_EQ(sketch.nodes.size(), graph->nodes.size());
+  EXPECT_EQ(sketch.arcs.size(), graph->arcs.size());
+  EXPECT_EQ(sketch.original.genus(), 3);
+  EXPECT_GT(report.tolerance, 0);
+  EXPECT_LT(report.simplification.points_after, report.simplification.points_before);
+  std::map<std::uint32_t, std::vector<const SketchContour*>> levels;
+  for (const SketchContour& c : sketch.contours) {
+    EXPECT_GE(c.points.size(), 3u);
+    levels[c.level].push_back(&c);
+  }
+  for (const auto& [level, contours] : levels) EXPECT_TRUE(level_is_simple(contours)) << level;
+  encoder::EncodeOptions off;
+  off.simplify = 0;
+  encoder::EncodeReport unsimplified;
+  encoder::encode_graph(*graph, prepared->topology, off, &unsimplified);
+  EXPECT_EQ(unsimplified.simplification.points_after, unsimplified.simplification.points_before);
+}
+
+// ---------------------------------------------------------------------------
+// The command line.
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+CommandResult run_ergc(const std::string& arguments) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string err_path = (dir / ("ergc_enc_err_" + std::to_string(::getpid()))).string();
+  const std::string command = std::string(ERGC_BINARY) + " " + arguments + " 2>" + err_path;
+  CommandResult run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+    run.out.append(buffer.data(), n);
+  }
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  run.err.assign(std::istreambuf_iterator<char>(err), {});
+  std::filesystem::remove(err_path);
+  return run;
+}
+
+class EncodeCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = (std::filesystem::temp_directory_path() / ("ergc_enc_" + std::to_string(::getpid())))
+               .string();
+    std::filesystem::create_directories(dir_);
+    mesh_ = dir_ + "/torus.off";
+    ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), mesh_).is_ok());
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string dir_, mesh_;
+};
+
+TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
+  const std::string out = dir_ + "/t.erg";
+  const CommandResult run = run_ergc("encode " + mesh_ + " -o " + out + " --slices 12 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key : {"slices", "levels", "refinements", "nodes", "arcs", "loops", "euler",
+                          "genus", "morse_ok", "seconds", "bytes", "sections"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  for (const char* key : {"total", "min", "max", "saddle", "degenerate", "handle_like", "macro"}) {
+    EXPECT_TRUE(json["nodes"].contains(key)) << key;
+  }
+  EXPECT_EQ(json["genus"], 1);
+  EXPECT_EQ(json["bytes"].get<std::size_t>(), std::filesystem::file_size(out));
+  std::size_t sum = 5;
+  for (const auto& [name, bytes] : json["sections"].items()) sum += bytes.get<std::size_t>();
+  EXPECT_EQ(sum, json["bytes"].get<std::size_t>());
+
+  const CommandResult info = run_ergc("info " + out + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto i = nlohmann::json::parse(info.out);
+  EXPECT_EQ(i["genus"], 1);
+  EXPECT_EQ(i["original"]["genus_per_component"], nlohmann::json::array({1}));
+  EXPECT_EQ(i["nodes"]["total"], json["nodes"]["total"]);
+  EXPECT_EQ(i["arcs"], json["arcs"]);
+  EXPECT_EQ(i["version"], 1);
+  EXPECT_EQ(run_ergc("info " + out).exit_code, 0);
+
+  // --draco, --tolerance and --bits produce valid files too.
+  for (const char* extra : {"--draco", "--tolerance 0.01", "--sections 2 --bits 16"}) {
+    const CommandResult other =
+        run_ergc("encode " + mesh_ + " -o " + dir_ + "/o.erg --slices 12 --json " + extra);
+    ASSERT_EQ(other.exit_code, 0) << extra << other.err;
+    EXPECT_EQ(run_ergc("info " + dir_ + "/o.erg --json").exit_code, 0) << extra;
+  }
+  EXPECT_EQ(run_ergc("encode " + mesh_ + " -o x.erg --sections 2 --tolerance 0.1").exit_code, 2);
+  EXPECT_EQ(run_ergc("encode " + mesh_ + " -o x.erg --bits 40").exit_code, 2);
+}
+
+TEST_F(EncodeCli, OpenMeshIsExitFourAndLeavesNoFile) {
+  Mesh open = test::make_sphere();
+  open.triangles.pop_back();
+  const std::string path = dir_ + "/open.off";
+  ASSERT_TRUE(formats::write_mesh(open, path).is_ok());
+  const std::string out = dir_ + "/open.erg";
+  const CommandResult run = run_ergc("encode " + path + " -o " + out);
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
+}
+
+TEST_F(EncodeCli, NeverOverwritesTheInputAndCorruptSketchIsExitThree) {
+  const auto before = std::filesystem::file_size(mesh_);
+  CommandResult run = run_ergc("encode " + mesh_ + " -o " + mesh_);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(std::filesystem::file_size(mesh_), before);
+
+  const std::string out = dir_ + "/c.erg";
+  ASSERT_EQ(run_ergc("encode " + mesh_ + " -o " + out + " --slices 8").exit_code, 0);
+  std::string bytes;
+  {
+    std::ifstream in(out, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] ^= 0x10;
+  {
+    std::ofstream o(out, std::ios::binary | std::ios::trunc);
+    o << bytes;
+  }
+  run = run_ergc("info " + out);
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
+  EXPECT_NE(run.err.find("c.erg"), std::string::npos);
+  // A truncated sketch without the .erg extension is still recognized by its magic.
+  const std::string renamed = dir_ + "/sketch.bin";
+  {
+    std::ofstream o(renamed, std::ios::binary);
+    o << bytes.substr(0, 20);
+  }
+  EXPECT_EQ(run_ergc("info " + renamed).exit_code, 3);
+}
+
+}  // namespace
+}  // namespace ergc
