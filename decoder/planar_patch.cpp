@@ -1,0 +1,167 @@
+#include "decoder/planar_patch.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <list>
+
+namespace ergc::decoder {
+namespace {
+
+constexpr std::uint32_t kUnset = std::numeric_limits<std::uint32_t>::max();
+
+struct VertexInfo {
+  std::uint32_t index = kUnset;
+};
+struct FaceInfo {
+  int nesting = -1;
+};
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K>;
+using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+
+// Nesting depth of every face: flood fill from the infinite face, one more
+// each time a constrained edge is crossed (CGAL's polygon_triangulation example).
+void mark_nesting(Cdt& cdt) {
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
+  std::list<Cdt::Edge> border;
+  const auto flood = [&](Cdt::Face_handle start, int level) {
+    if (start->info().nesting != -1) return;
+    std::list<Cdt::Face_handle> queue{start};
+    while (!queue.empty()) {
+      Cdt::Face_handle f = queue.front();
+      queue.pop_front();
+      if (f->info().nesting != -1) continue;
+      f->info().nesting = level;
+      for (int i = 0; i < 3; ++i) {
+        Cdt::Face_handle n = f->neighbor(i);
+        if (n->info().nesting != -1) continue;
+        if (cdt.is_constrained(Cdt::Edge(f, i))) {
+          border.push_back(Cdt::Edge(f, i));
+        } else {
+          queue.push_back(n);
+        }
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while (!border.empty()) {
+    const Cdt::Edge e = border.front();
+    border.pop_front();
+    Cdt::Face_handle n = e.first->neighbor(e.second);
+    if (n->info().nesting == -1) flood(n, e.first->info().nesting + 1);
+  }
+}
+
+double segment_distance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const double ex = a[0] + t * dx - p[0], ey = a[1] + t * dy - p[1];
+  return std::sqrt(ex * ex + ey * ey);
+}
+
+std::optional<PlanarDomain> triangulate(const std::vector<std::vector<Point2>>& loops,
+                                        double spacing, std::size_t max_steiner) {
+  Cdt cdt;
+  std::uint32_t total = 0;
+  std::vector<std::vector<Cdt::Vertex_handle>> handles(loops.size());
+  double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    if (loops[l].size() < 3) return std::nullopt;
+    for (const Point2& p : loops[l]) {
+      Cdt::Vertex_handle v = cdt.insert(K::Point_2(p[0], p[1]));
+      if (v->info().index != kUnset) return std::nullopt;  // two loop points coincide
+      v->info().index = total++;
+      handles[l].push_back(v);
+      for (int c = 0; c < 2; ++c) lo[c] = std::min(lo[c], p[c]), hi[c] = std::max(hi[c], p[c]);
+    }
+  }
+  for (const auto& ring : handles) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      cdt.insert_constraint(ring[i], ring[(i + 1) % ring.size()]);
+    }
+  }
+  const auto intact = [&] {
+    if (cdt.number_of_vertices() != total) return false;  // crossings added vertices
+    for (const auto& ring : handles) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        if (!cdt.is_edge(ring[i], ring[(i + 1) % ring.size()])) return false;  // split
+      }
+    }
+    return true;
+  };
+  if (!intact()) return std::nullopt;
+  mark_nesting(cdt);
+
+  PlanarDomain domain;
+  const double area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+  if (spacing > 0 && max_steiner > 0) {
+    spacing = std::max(spacing, std::sqrt(area / static_cast<double>(max_steiner)));
+    std::vector<Point2> candidates;
+    for (double x = lo[0] + 0.5 * spacing; x < hi[0]; x += spacing) {
+      for (double y = lo[1] + 0.5 * spacing; y < hi[1]; y += spacing) {
+        Cdt::Face_handle f = cdt.locate(K::Point_2(x, y));
+        if (cdt.is_infinite(f) || f->info().nesting % 2 != 1) continue;
+        candidates.push_back({x, y});
+      }
+    }
+    std::vector<double> distance(loops.size());
+    for (const Point2& p : candidates) {
+      double nearest = HUGE_VAL;
+      for (std::size_t l = 0; l < loops.size(); ++l) {
+        double d = HUGE_VAL;
+        const auto& ring = loops[l];
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+          d = std::min(d, segment_distance(p, ring[i], ring[(i + 1) % ring.size()]));
+        }
+        distance[l] = d;
+        nearest = std::min(nearest, d);
+      }
+      if (nearest < 0.5 * spacing) continue;
+      domain.steiner.push_back(p);
+      domain.loop_distance.insert(domain.loop_distance.end(), distance.begin(), distance.end());
+    }
+    for (std::size_t k = 0; k < domain.steiner.size(); ++k) {
+      Cdt::Vertex_handle v = cdt.insert(K::Point_2(domain.steiner[k][0], domain.steiner[k][1]));
+      if (v->info().index != kUnset) return std::nullopt;
+      v->info().index = total + static_cast<std::uint32_t>(k);
+    }
+    if (cdt.number_of_vertices() != total + domain.steiner.size()) return std::nullopt;
+    mark_nesting(cdt);
+  }
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().nesting % 2 != 1) continue;
+    std::array<std::uint32_t, 3> t{};
+    for (int i = 0; i < 3; ++i) {
+      t[i] = f->vertex(i)->info().index;
+      if (t[i] == kUnset) return std::nullopt;
+    }
+    domain.triangles.push_back(t);  // CGAL's faces are counter-clockwise
+  }
+  return domain;
+}
+
+}  // namespace
+
+std::optional<PlanarDomain> triangulate_domain(const std::vector<std::vector<Point2>>& loops,
+                                               double spacing, std::size_t max_steiner) {
+  try {
+    return triangulate(loops, spacing, max_steiner);
+  } catch (const std::exception&) {
+    return std::nullopt;  // CGAL precondition or intersection failures
+  }
+}
+
+}  // namespace ergc::decoder

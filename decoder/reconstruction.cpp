@@ -1,0 +1,682 @@
+#include "decoder/reconstruction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "core/plane_frame.h"
+#include "decoder/planar_patch.h"
+#include "decoder/smoothing.h"
+#include "decoder/tiling.h"
+
+namespace ergc::decoder {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+//! A decoded contour: its vertices in the output and their plane coordinates.
+struct Ring {
+  std::vector<VertexIndex> vertices;
+  std::vector<Point2> uv;
+  double height = 0;
+};
+
+//! One boundary loop of a node, and whether the node lies above it.
+struct NodeLoop {
+  std::uint32_t contour = 0;
+  bool node_above = false;
+};
+
+std::uint64_t edge_key(VertexIndex a, VertexIndex b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+bool finite(double x) { return std::isfinite(x); }
+
+// ---------------------------------------------------------------- structure
+
+Status check_structure(const Sketch& s, std::vector<std::vector<NodeLoop>>& node_loops) {
+  if (!finite(s.direction.x) || !finite(s.direction.y) || !finite(s.direction.z) ||
+      std::abs(norm(s.direction) - 1.0) > 1e-6) {
+    return bad_input("sketch: the height direction is not a unit vector");
+  }
+  for (std::size_t i = 0; i < s.levels.size(); ++i) {
+    if (!finite(s.levels[i]))
+      return bad_input("sketch: level " + std::to_string(i) + " is not finite");
+  }
+  for (std::size_t c = 0; c < s.contours.size(); ++c) {
+    const SketchContour& contour = s.contours[c];
+    if (contour.level >= s.levels.size()) {
+      return bad_input("sketch: contour " + std::to_string(c) + " names level " +
+                       std::to_string(contour.level) + " of " + std::to_string(s.levels.size()));
+    }
+    if (contour.points.empty())
+      return bad_input("sketch: contour " + std::to_string(c) + " is empty");
+    for (const auto& p : contour.points) {
+      if (!finite(p[0]) || !finite(p[1])) {
+        return bad_input("sketch: contour " + std::to_string(c) + " has a non-finite point");
+      }
+    }
+  }
+  // Every contour bounds exactly one patch below it and one above.
+  std::vector<int> below(s.contours.size(), 0), above(s.contours.size(), 0);
+  node_loops.assign(s.nodes.size(), {});
+  for (std::size_t a = 0; a < s.arcs.size(); ++a) {
+    const SketchArc& arc = s.arcs[a];
+    const std::string name = "sketch: arc " + std::to_string(a);
+    if (arc.lower_node >= s.nodes.size() || arc.upper_node >= s.nodes.size()) {
+      return bad_input(name + " names a node out of range");
+    }
+    if (arc.contours.empty()) return bad_input(name + " has no contour");
+    for (std::uint32_t c : arc.contours) {
+      if (c >= s.contours.size())
+        return bad_input(name + " names contour " + std::to_string(c) + " out of range");
+    }
+    for (std::size_t k = 0; k + 1 < arc.contours.size(); ++k) {
+      ++above[arc.contours[k]];
+      ++below[arc.contours[k + 1]];
+    }
+    ++below[arc.contours.front()];
+    node_loops[arc.lower_node].push_back({arc.contours.front(), false});
+    ++above[arc.contours.back()];
+    node_loops[arc.upper_node].push_back({arc.contours.back(), true});
+  }
+  for (std::size_t c = 0; c < s.contours.size(); ++c) {
+    if (below[c] != 1 || above[c] != 1) {
+      return bad_input("sketch: contour " + std::to_string(c) + " bounds " +
+                       std::to_string(below[c]) + " patches below it and " +
+                       std::to_string(above[c]) + " above (a closed surface needs one each)");
+    }
+  }
+  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+    std::vector<std::uint32_t> from_arcs, listed = s.nodes[n].contours;
+    for (const NodeLoop& l : node_loops[n]) from_arcs.push_back(l.contour);
+    std::sort(from_arcs.begin(), from_arcs.end());
+    std::sort(listed.begin(), listed.end());
+    if (from_arcs != listed || listed.empty()) {
+      return bad_input("sketch: node " + std::to_string(n) +
+                       "'s contours are not the ends of its arcs");
+    }
+    const Vec3& r = s.nodes[n].representative;
+    if (!finite(r.x) || !finite(r.y) || !finite(r.z)) {
+      return bad_input("sketch: node " + std::to_string(n) +
+                       " has a non-finite representative point");
+    }
+  }
+  return Status::ok();
+}
+
+// -------------------------------------------------------------------- rings
+
+double loop_length(const std::vector<Point2>& p) {
+  double length = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Point2& a = p[i];
+    const Point2& b = p[(i + 1) % p.size()];
+    length += std::hypot(b[0] - a[0], b[1] - a[1]);
+  }
+  return length;
+}
+
+// The contour's points without repeats, resampled by arc length when it
+// holds more than its length needs, and never fewer than three distinct points.
+std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing, int max_points) {
+  std::vector<Point2> p;
+  for (const Point2& q : input) {
+    if (p.empty() || q != p.back()) p.push_back(q);
+  }
+  while (p.size() > 1 && p.back() == p.front()) p.pop_back();
+  const double length = loop_length(p);
+  std::size_t wanted = static_cast<std::size_t>(std::ceil(length / std::max(spacing, 1e-300)));
+  wanted = std::clamp<std::size_t>(wanted, 8, static_cast<std::size_t>(std::max(max_points, 8)));
+  if (p.size() >= 3 && p.size() > wanted && length > 0) {
+    std::vector<Point2> out;
+    const double step = length / static_cast<double>(wanted);
+    double walked = 0, next = 0;
+    for (std::size_t i = 0; i < p.size() && out.size() < wanted; ++i) {
+      const Point2& a = p[i];
+      const Point2& b = p[(i + 1) % p.size()];
+      const double seg = std::hypot(b[0] - a[0], b[1] - a[1]);
+      while (next <= walked + seg && out.size() < wanted) {
+        const double t = seg > 0 ? (next - walked) / seg : 0.0;
+        out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+        next += step;
+      }
+      walked += seg;
+    }
+    p.clear();
+    for (const Point2& q : out) {
+      if (p.empty() || q != p.back()) p.push_back(q);
+    }
+    while (p.size() > 1 && p.back() == p.front()) p.pop_back();
+  }
+  if (p.size() < 3) {
+    // A contour collapsed by quantization: a tiny triangle around it.
+    Point2 c{0, 0};
+    for (const Point2& q : p)
+      c[0] += q[0] / static_cast<double>(p.size()), c[1] += q[1] / static_cast<double>(p.size());
+    const double r = std::max({length, std::abs(c[0]) * 1e-9, std::abs(c[1]) * 1e-9, 1e-12});
+    p.clear();
+    for (int k = 0; k < 3; ++k) {
+      const double angle = 2 * kPi * k / 3.0;
+      p.push_back({c[0] + r * std::cos(angle), c[1] + r * std::sin(angle)});
+    }
+  }
+  return p;
+}
+
+// ------------------------------------------------------------------ patches
+
+class Builder {
+ public:
+  Builder(const Sketch& sketch, const DecodeOptions& options, DecodeStats& stats)
+      : sketch_(sketch),
+        options_(options),
+        stats_(stats),
+        frame_(PlaneFrame::from_direction(sketch.direction)) {}
+
+  Mesh build(const std::vector<std::vector<NodeLoop>>& node_loops) {
+    double spacing = options_.ring_spacing;
+    if (spacing <= 0) spacing = sketch_.original.bounding_box.diagonal() / 500.0;
+    if (!(spacing > 0)) spacing = 1e-3;
+    spacing_ = spacing;
+    for (const SketchContour& c : sketch_.contours) {
+      Ring ring;
+      ring.height = sketch_.levels[c.level];
+      ring.uv = ring_points(c.points, spacing, options_.max_ring_points);
+      for (const Point2& p : ring.uv)
+        ring.vertices.push_back(add_vertex(frame_.lift(p[0], p[1], ring.height), false));
+      rings_.push_back(std::move(ring));
+    }
+    for (const SketchArc& arc : sketch_.arcs) {
+      for (std::size_t k = 0; k + 1 < arc.contours.size(); ++k) {
+        const std::size_t first = mesh_.triangles.size();
+        tile_band(mesh_.positions, rings_[arc.contours[k]].vertices,
+                  rings_[arc.contours[k + 1]].vertices, mesh_.triangles);
+        record_edges(first);
+        ++stats_.tubes;
+      }
+    }
+    for (std::size_t n = 0; n < sketch_.nodes.size(); ++n)
+      build_node(sketch_.nodes[n], node_loops[n]);
+    if (options_.smoothing_iterations > 0) {
+      // Hub vertices start far from where they belong: relax them first.
+      smooth_free_vertices(mesh_, hub_, 4 * options_.smoothing_iterations, 0.5);
+      smooth_free_vertices(mesh_, movable_, options_.smoothing_iterations, 0.5, -0.53);
+    }
+    return std::move(mesh_);
+  }
+
+ private:
+  VertexIndex add_vertex(const Vec3& p, bool movable, bool hub = false) {
+    mesh_.positions.push_back(p);
+    movable_.push_back(movable ? 1 : 0);
+    hub_.push_back(hub ? 1 : 0);
+    return static_cast<VertexIndex>(mesh_.positions.size() - 1);
+  }
+
+  void record_edges(std::size_t first) {
+    for (std::size_t t = first; t < mesh_.triangles.size(); ++t) {
+      const Triangle& tri = mesh_.triangles[t];
+      for (int i = 0; i < 3; ++i) edges_.insert(edge_key(tri[i], tri[(i + 1) % 3]));
+    }
+  }
+
+  // The directed boundary a node patch must have along loop l: along the
+  // contour when the node lies above it (the surface above is on the left).
+  std::vector<VertexIndex> patch_boundary(const NodeLoop& l) const {
+    std::vector<VertexIndex> v = rings_[l.contour].vertices;
+    if (!l.node_above) std::reverse(v.begin(), v.end());
+    return v;
+  }
+
+  // A candidate patch is accepted when it is one manifold piece of genus 0
+  // whose boundary is exactly its loops, each run the way `patch_boundary`
+  // says, and it shares no edge with the patches already built.
+  bool acceptable(const std::vector<Triangle>& tris, const std::vector<NodeLoop>& loops,
+                  VertexIndex first_new) const {
+    std::unordered_map<VertexIndex, VertexIndex> local;
+    Mesh patch;
+    for (const Triangle& t : tris) {
+      Triangle out{};
+      for (int i = 0; i < 3; ++i) {
+        auto [it, inserted] =
+            local.try_emplace(t[i], static_cast<VertexIndex>(patch.positions.size()));
+        if (inserted) patch.positions.push_back(mesh_.positions[t[i]]);
+        out[i] = it->second;
+      }
+      patch.triangles.push_back(out);
+    }
+    const TopologyReport r = measure_topology(patch);
+    std::size_t loop_edges = 0;
+    for (const NodeLoop& l : loops) loop_edges += rings_[l.contour].vertices.size();
+    if (!r.manifold || !r.consistently_oriented || r.components.size() != 1 ||
+        r.boundary_loops != loops.size() || r.boundary_edges != loop_edges ||
+        r.components[0].genus.value_or(-1) != 0) {
+      return false;
+    }
+    std::unordered_set<std::uint64_t> directed;
+    for (const Triangle& t : tris) {
+      for (int i = 0; i < 3; ++i) {
+        directed.insert((static_cast<std::uint64_t>(t[i]) << 32) | t[(i + 1) % 3]);
+      }
+    }
+    std::unordered_set<std::uint64_t> boundary;
+    for (const NodeLoop& l : loops) {
+      const std::vector<VertexIndex> b = patch_boundary(l);
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        const VertexIndex u = b[i], v = b[(i + 1) % b.size()];
+        if (!directed.count((static_cast<std::uint64_t>(u) << 32) | v)) return false;
+        boundary.insert(edge_key(u, v));
+      }
+    }
+    for (const Triangle& t : tris) {
+      for (int i = 0; i < 3; ++i) {
+        const VertexIndex u = t[i], v = t[(i + 1) % 3];
+        if (u >= first_new || v >= first_new) continue;
+        const std::uint64_t key = edge_key(u, v);
+        if (!boundary.count(key) && edges_.count(key)) return false;
+      }
+    }
+    return true;
+  }
+
+  void commit(std::vector<Triangle>& tris) {
+    const std::size_t first = mesh_.triangles.size();
+    mesh_.triangles.insert(mesh_.triangles.end(), tris.begin(), tris.end());
+    record_edges(first);
+  }
+
+  void rollback(std::size_t vertex_count) {
+    mesh_.positions.resize(vertex_count);
+    movable_.resize(vertex_count);
+    hub_.resize(vertex_count);
+  }
+
+  void build_node(const SketchNode& node, const std::vector<NodeLoop>& loops) {
+    const VertexIndex first_new = static_cast<VertexIndex>(mesh_.positions.size());
+    std::vector<Triangle> tris;
+    if (planar_patch(node, loops, tris) && acceptable(tris, loops, first_new)) {
+      commit(tris);
+      ++stats_.planar_patches;
+      return;
+    }
+    rollback(first_new);
+    tris.clear();
+    if (split_patch(node, loops, tris) && acceptable(tris, loops, first_new)) {
+      commit(tris);
+      ++stats_.split_patches;
+      return;
+    }
+    rollback(first_new);
+    tris.clear();
+    if (loops.size() == 1) {
+      fan_cap(node, loops[0], tris);
+      ++stats_.fan_caps;
+    } else {
+      hub_patch(node, loops, tris);
+      ++stats_.hub_patches;
+    }
+    // Both fallbacks are correct by construction; acceptable() would only
+    // fail on a bug, which the final topology check then reports.
+    commit(tris);
+  }
+
+  // Constrained Delaunay triangulation of the plane region the loops bound,
+  // its interior points lifted: toward the representative point when all
+  // loops lie on one level (caps, annuli), else blended between the levels.
+  bool planar_patch(const SketchNode& node, const std::vector<NodeLoop>& loops,
+                    std::vector<Triangle>& tris) {
+    std::vector<std::vector<Point2>> uv;
+    std::vector<VertexIndex> index;
+    std::size_t total = 0;
+    bool one_level = true;
+    for (const NodeLoop& l : loops) {
+      uv.push_back(rings_[l.contour].uv);
+      index.insert(index.end(), rings_[l.contour].vertices.begin(),
+                   rings_[l.contour].vertices.end());
+      total += uv.back().size();
+      one_level = one_level && rings_[l.contour].height == rings_[loops[0].contour].height;
+    }
+    const std::size_t max_steiner = std::min<std::size_t>(4 * total, 20000);
+    const auto domain = triangulate_domain(uv, 1.5 * mean_edge(uv), max_steiner);
+    if (!domain || domain->triangles.empty()) return false;
+
+    const double rep_height = dot(node.representative, sketch_.direction);
+    double clearance_max = 0;
+    const std::size_t b = loops.size();
+    for (std::size_t k = 0; k < domain->steiner.size(); ++k) {
+      double nearest = HUGE_VAL;
+      for (std::size_t l = 0; l < b; ++l)
+        nearest = std::min(nearest, domain->loop_distance[k * b + l]);
+      clearance_max = std::max(clearance_max, nearest);
+    }
+    for (std::size_t k = 0; k < domain->steiner.size(); ++k) {
+      double nearest = HUGE_VAL, weight = 0, blended = 0;
+      for (std::size_t l = 0; l < b; ++l) {
+        const double d = std::max(domain->loop_distance[k * b + l], 1e-300);
+        nearest = std::min(nearest, d);
+        weight += 1.0 / (d * d);
+        blended += rings_[loops[l].contour].height / (d * d);
+      }
+      double height = blended / weight;
+      if (one_level) {
+        const double t = std::min(1.0, nearest / std::max(clearance_max, 1e-300));
+        height = rings_[loops[0].contour].height +
+                 (rep_height - rings_[loops[0].contour].height) * std::sqrt(1 - (1 - t) * (1 - t));
+      }
+      const Point2& p = domain->steiner[k];
+      index.push_back(add_vertex(frame_.lift(p[0], p[1], height), true));
+    }
+    bool has_forward = false;
+    const VertexIndex r0 = index[0], r1 = index[1];
+    for (const auto& t : domain->triangles) {
+      Triangle tri{index[t[0]], index[t[1]], index[t[2]]};
+      for (int i = 0; i < 3; ++i) has_forward |= tri[i] == r0 && tri[(i + 1) % 3] == r1;
+      tris.push_back(tri);
+    }
+    // Counter-clockwise seen from above runs the first loop forward exactly
+    // when the triangle on its left is in the region.
+    if (has_forward != loops[0].node_above) {
+      for (Triangle& t : tris) std::swap(t[1], t[2]);
+    }
+    return true;
+  }
+
+  // A saddle with one loop S on one side and k >= 2 on the other: S is cut
+  // in two by a bridge of new vertices across a line that separates the k
+  // partners into two groups, and each half is handled with its group the
+  // same way until each half has one partner, to which it is tiled (the
+  // branching of DESIGN "Reconstruction": pairs of pants whose seams are the
+  // bridges). The first bridge passes through the saddle point.
+  bool split_patch(const SketchNode& node, const std::vector<NodeLoop>& loops,
+                   std::vector<Triangle>& tris) {
+    if (loops.size() < 3) return false;
+    std::size_t above = 0;
+    for (const NodeLoop& l : loops) above += l.node_above ? 1 : 0;
+    const bool single_is_lower = above == 1;  // the node lies above exactly one loop
+    if (above != 1 && above != loops.size() - 1) return false;
+    const NodeLoop* single = nullptr;
+    std::vector<NodeLoop> partners;
+    for (const NodeLoop& l : loops) {
+      if (l.node_above == single_is_lower) {
+        single = &l;
+      } else {
+        partners.push_back(l);
+      }
+    }
+    const Ring& ring = rings_[single->contour];
+    const Point2 saddle{frame_.to_u(node.representative), frame_.to_v(node.representative)};
+    return split(ring.vertices, ring.uv, partners, single_is_lower, &saddle, node.representative,
+                 tris);
+  }
+
+  Point2 centroid(const NodeLoop& l) const {
+    Point2 c{0, 0};
+    for (const Point2& q : rings_[l.contour].uv) c[0] += q[0], c[1] += q[1];
+    const double n = static_cast<double>(rings_[l.contour].uv.size());
+    return {c[0] / n, c[1] / n};
+  }
+
+  bool split(const std::vector<VertexIndex>& vertices, const std::vector<Point2>& uv,
+             std::vector<NodeLoop> partners, bool single_is_lower, const Point2* through,
+             const Vec3& rep, std::vector<Triangle>& tris) {
+    if (partners.size() == 1) {
+      const auto& other = rings_[partners[0].contour].vertices;
+      if (single_is_lower) {
+        tile_band(mesh_.positions, vertices, other, tris);
+      } else {
+        tile_band(mesh_.positions, other, vertices, tris);
+      }
+      return true;
+    }
+    // Order the partners along the axis of their two farthest centroids and
+    // cut at the widest gap.
+    std::vector<Point2> c;
+    for (const NodeLoop& l : partners) c.push_back(centroid(l));
+    Point2 dir{1, 0};
+    double widest = -1;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      for (std::size_t j = i + 1; j < c.size(); ++j) {
+        const double d = std::hypot(c[j][0] - c[i][0], c[j][1] - c[i][1]);
+        if (d > widest) widest = d, dir = {c[j][0] - c[i][0], c[j][1] - c[i][1]};
+      }
+    }
+    const auto along = [&](const Point2& q) { return q[0] * dir[0] + q[1] * dir[1]; };
+    std::vector<std::size_t> order(partners.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t x, std::size_t y) { return along(c[x]) < along(c[y]); });
+    std::size_t cut = 1;
+    double gap = -1;
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      const double g = along(c[order[k]]) - along(c[order[k - 1]]);
+      if (g > gap) gap = g, cut = k;
+    }
+    std::vector<NodeLoop> low, high;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      (k < cut ? low : high).push_back(partners[order[k]]);
+    }
+    const Point2 a = c[order[cut - 1]], b = c[order[cut]];
+    const Point2 origin = through && partners.size() == 2
+                              ? *through
+                              : Point2{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+    const std::size_t n = vertices.size();
+    const auto side = [&](std::size_t i) {
+      const Point2& q = uv[i % n];
+      return (q[0] - origin[0]) * dir[0] + (q[1] - origin[1]) * dir[1] > 0;
+    };
+    // The crossings nearest the cut point, one each way.
+    std::size_t p = n, q = n;
+    double best_p = HUGE_VAL, best_q = HUGE_VAL;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (side(i) == side(i + 1)) continue;
+      const Point2& x = uv[(i + 1) % n];
+      const double d = std::hypot(x[0] - origin[0], x[1] - origin[1]);
+      if (side(i + 1) && d < best_p) best_p = d, p = (i + 1) % n;
+      if (!side(i + 1) && d < best_q) best_q = d, q = (i + 1) % n;
+    }
+    if (p == n || q == n || p == q) return false;
+    const Vec3 from = mesh_.positions[vertices[p]], to = mesh_.positions[vertices[q]];
+    const Vec3 mid = frame_.lift(origin[0], origin[1], dot(rep, frame_.d));
+    const double first = norm(mid - from), length = first + norm(to - mid);
+    const double edge = std::max(loop_length(uv) / static_cast<double>(n), 1e-300);
+    const int count = std::clamp(static_cast<int>(std::lround(length / edge)) - 1, 1, 64);
+    std::vector<VertexIndex> bridge;  // from p's end to q's end
+    std::vector<Point2> bridge_uv;
+    for (int k = 1; k <= count; ++k) {
+      const double t = static_cast<double>(k) / (count + 1) * length;
+      const Vec3 x = t <= first
+                         ? from + (mid - from) * (first > 0 ? t / first : 0.0)
+                         : mid + (to - mid) * ((t - first) / std::max(length - first, 1e-300));
+      bridge.push_back(add_vertex(x, true));
+      bridge_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+    }
+    std::vector<VertexIndex> r1, r2;  // r2: the positive side, toward `high`
+    std::vector<Point2> u1, u2;
+    for (std::size_t i = p;; i = (i + 1) % n) {
+      r2.push_back(vertices[i]);
+      u2.push_back(uv[i]);
+      if (i == q) break;
+    }
+    r2.insert(r2.end(), bridge.rbegin(), bridge.rend());
+    u2.insert(u2.end(), bridge_uv.rbegin(), bridge_uv.rend());
+    for (std::size_t i = q;; i = (i + 1) % n) {
+      r1.push_back(vertices[i]);
+      u1.push_back(uv[i]);
+      if (i == p) break;
+    }
+    r1.insert(r1.end(), bridge.begin(), bridge.end());
+    u1.insert(u1.end(), bridge_uv.begin(), bridge_uv.end());
+    return split(r1, u1, low, single_is_lower, nullptr, rep, tris) &&
+           split(r2, u2, high, single_is_lower, nullptr, rep, tris);
+  }
+
+  static double mean_edge(const std::vector<std::vector<Point2>>& loops) {
+    double length = 0;
+    std::size_t count = 0;
+    for (const auto& l : loops) length += loop_length(l), count += l.size();
+    return count ? length / static_cast<double>(count) : 0.0;
+  }
+
+  void fan_cap(const SketchNode& node, const NodeLoop& loop, std::vector<Triangle>& tris) {
+    const VertexIndex apex = add_vertex(node.representative, false);
+    const std::vector<VertexIndex> b = patch_boundary(loop);
+    for (std::size_t i = 0; i < b.size(); ++i) tris.push_back({b[i], b[(i + 1) % b.size()], apex});
+  }
+
+  // A genus-0 patch with loops.size() boundaries that never fails: a planar
+  // grid of 3 x (2h + 1) cells around the representative point with h =
+  // b - 1 single-cell holes, whose outer boundary and holes are joined to the
+  // loops by tubes. The hub's vertices are smoothed into place afterwards.
+  void hub_patch(const SketchNode& node, const std::vector<NodeLoop>& loops,
+                 std::vector<Triangle>& tris) {
+    const std::size_t h = loops.size() - 1;
+    const std::size_t w = 2 * h + 1;  // cells along x; 3 along y
+    const Vec3 center = node.representative;
+    double radius = 0;
+    for (const NodeLoop& l : loops) radius += loop_length(rings_[l.contour].uv) / (2 * kPi);
+    radius = std::max(0.25 * radius / static_cast<double>(loops.size()), 1e-12);
+    const auto grid = [&](std::size_t x, std::size_t y) {
+      return first_grid_ + static_cast<VertexIndex>(y * (w + 1) + x);
+    };
+    first_grid_ = static_cast<VertexIndex>(mesh_.positions.size());
+    for (std::size_t y = 0; y <= 3; ++y) {
+      for (std::size_t x = 0; x <= w; ++x) {
+        const double a = (static_cast<double>(x) / static_cast<double>(w) - 0.5) * 2 * radius;
+        const double b = (static_cast<double>(y) / 3.0 - 0.5) * 2 * radius;
+        add_vertex(center + frame_.u * a + frame_.v * b, true, true);
+      }
+    }
+    for (std::size_t y = 0; y < 3; ++y) {
+      for (std::size_t x = 0; x < w; ++x) {
+        if (y == 1 && x % 2 == 1) continue;  // a hole
+        tris.push_back({grid(x, y), grid(x + 1, y), grid(x + 1, y + 1)});
+        tris.push_back({grid(x, y), grid(x + 1, y + 1), grid(x, y + 1)});
+      }
+    }
+    // Boundary cycles of the hub, each with the hub on its left.
+    std::vector<std::vector<VertexIndex>> cycles;
+    std::vector<VertexIndex> outer;
+    for (std::size_t x = 0; x < w; ++x) outer.push_back(grid(x, 0));
+    for (std::size_t y = 0; y < 3; ++y) outer.push_back(grid(w, y));
+    for (std::size_t x = w; x > 0; --x) outer.push_back(grid(x, 3));
+    for (std::size_t y = 3; y > 0; --y) outer.push_back(grid(0, y));
+    cycles.push_back(outer);
+    for (std::size_t t = 0; t < h; ++t) {
+      const std::size_t x = 2 * t + 1;
+      cycles.push_back({grid(x + 1, 1), grid(x, 1), grid(x, 2), grid(x + 1, 2)});
+    }
+    // The longest loop takes the outer boundary, the others the holes. Each
+    // hub cycle is laid on its loop (every few vertices, a tenth of the way to
+    // the representative point) so the joining tubes are short; only the
+    // grid's interior moves when smoothed.
+    std::vector<std::size_t> order(loops.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    const auto longest =
+        std::max_element(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+          return loop_length(rings_[loops[x].contour].uv) <
+                 loop_length(rings_[loops[y].contour].uv);
+        });
+    std::iter_swap(order.begin(), longest);
+    for (std::size_t c = 0; c < cycles.size(); ++c) {
+      const NodeLoop& loop = loops[order[c]];
+      const Ring& ring = rings_[loop.contour];
+      std::vector<VertexIndex> cycle = cycles[c];
+      const std::size_t count = cycle.size(), n = ring.vertices.size();
+      for (std::size_t t = 0; t < count; ++t) {
+        // Along the loop when the node is above it, against it otherwise, so
+        // the band below runs the way both rings are laid.
+        const std::size_t i = loop.node_above ? t * n / count : ((count - t) % count) * n / count;
+        const Vec3 on_loop = mesh_.positions[ring.vertices[i % n]];
+        mesh_.positions[cycle[t]] = on_loop + (center - on_loop) * 0.1;
+        movable_[cycle[t]] = 0;
+        hub_[cycle[t]] = 0;
+      }
+      if (loop.node_above) {
+        tile_band(mesh_.positions, ring.vertices, cycle, tris);
+      } else {
+        std::reverse(cycle.begin(), cycle.end());
+        tile_band(mesh_.positions, cycle, ring.vertices, tris);
+      }
+    }
+  }
+
+  const Sketch& sketch_;
+  const DecodeOptions& options_;
+  DecodeStats& stats_;
+  PlaneFrame frame_;
+  double spacing_ = 0;
+  Mesh mesh_;
+  std::vector<std::uint8_t> movable_, hub_;
+  std::vector<Ring> rings_;
+  std::unordered_set<std::uint64_t> edges_;
+  VertexIndex first_grid_ = 0;
+};
+
+}  // namespace
+
+Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& options,
+                                   DecodeStats* stats) {
+  std::vector<std::vector<NodeLoop>> node_loops;
+  ERGC_RETURN_IF_ERROR(check_structure(sketch, node_loops));
+  DecodeStats local;
+  Builder builder(sketch, options, stats ? *stats : local);
+  return builder.build(node_loops);
+}
+
+namespace {
+
+std::string describe(long genus, std::size_t components, const std::vector<long>& per) {
+  std::string s = "genus " + std::to_string(genus) + " in " + std::to_string(components) +
+                  (components == 1 ? " component" : " components");
+  if (components > 1) {
+    s += " (";
+    for (std::size_t i = 0; i < per.size(); ++i) s += (i ? "," : "") + std::to_string(per[i]);
+    s += ")";
+  }
+  return s;
+}
+
+}  // namespace
+
+TopologyCheck check_topology(const Mesh& mesh, const OriginalStats& original) {
+  TopologyCheck check;
+  check.report = measure_topology(mesh);
+  const TopologyReport& r = check.report;
+  std::vector<long> got, want;
+  for (const ComponentTopology& c : r.components) got.push_back(c.genus.value_or(-1));
+  for (std::int32_t g : original.genus_per_component) want.push_back(g);
+  std::sort(got.begin(), got.end());
+  std::sort(want.begin(), want.end());
+  check.ok = r.closed && r.manifold && r.orientable && r.consistently_oriented && got == want;
+  if (!check.ok) {
+    std::string what = "decoded surface has " +
+                       describe(r.genus.value_or(-1), r.components.size(), got) +
+                       ", the original " + describe(original.genus(), original.components(), want);
+    if (!r.closed || !r.manifold || !r.consistently_oriented)
+      what += "; it is " +
+              (r.defects().empty() ? std::string("not consistently oriented") : r.defects());
+    check.message = what;
+  }
+  return check;
+}
+
+Expected<Mesh> decode_surface(const Sketch& sketch, const DecodeOptions& options,
+                              DecodeStats* stats, TopologyCheck* check) {
+  auto mesh = reconstruct_surface(sketch, options, stats);
+  if (!mesh) return mesh.status();
+  TopologyCheck local = check_topology(*mesh, sketch.original);
+  const bool ok = local.ok;
+  std::string message = local.message;
+  if (check) *check = std::move(local);
+  if (!ok) return topology_error(message);
+  return mesh;
+}
+
+}  // namespace ergc::decoder

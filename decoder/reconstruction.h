@@ -1,0 +1,76 @@
+// Sketch -> closed surface (paper section 6, Fig. 12; DESIGN "Reconstruction"):
+// a tube per arc segment, a genus-0 patch per node, blending, and the check
+// that the result has the original's topology.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "core/mesh.h"
+#include "core/sketch.h"
+#include "core/status.h"
+#include "core/topology.h"
+
+namespace ergc::decoder {
+
+struct DecodeOptions {
+  //! Contours are resampled by arc length to this spacing when they hold more
+  //! points than it needs; 0 means the original bounding box diagonal / 500.
+  double ring_spacing = 0;
+  //! Upper bound on the points of one decoded contour.
+  int max_ring_points = 512;
+  //! Taubin lambda|mu passes over the free (non-contour) vertices; 0 disables blending.
+  int smoothing_iterations = 10;
+};
+
+//! How the node patches were built, for reports and tests.
+struct DecodeStats {
+  std::size_t tubes = 0;           //!< bands between consecutive sections of an arc
+  std::size_t planar_patches = 0;  //!< constrained Delaunay patches (caps, annuli, branchings)
+  std::size_t split_patches = 0;  //!< saddles whose single loop is cut by a bridge for two partners
+  std::size_t fan_caps = 0;       //!< fallback caps: a fan to the representative point
+  std::size_t hub_patches = 0;    //!< fallback: every loop joined by a short tube to a hub
+};
+
+//! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a
+//! band tiled between consecutive sections (decoder/tiling.h); every node a
+//! genus-0 patch with exactly its boundary loops: the constrained Delaunay
+//! triangulation of the plane region its loops bound, lifted toward the
+//! representative point (caps of extrema, annuli of degenerate nodes,
+//! branchings of saddles whose loops nest in projection), else for a saddle
+//! with one loop against two a branching by a bridge through the saddle
+//! point that cuts the one loop into two halves tiled to the two, and
+//! otherwise the combinatorial fallback that always works: each loop joined through a short
+//! tube to a planar hub with one hole per further loop (a fan for a single
+//! loop). Each patch is checked on its own (one piece, manifold, genus 0, its
+//! boundary exactly its loops in the right direction, no edge shared with
+//! another patch) before it is accepted, so the glued surface is closed,
+//! manifold and consistently oriented by construction, with Euler
+//! characteristic sum(2 - b) over the nodes. Then the free vertices are
+//! smoothed with the contours held (decoder/smoothing.h).
+//!
+//! The surface is oriented as the contours are: outward when the original was.
+//! Fails with kBadInput when the sketch's structure is inconsistent (an index
+//! out of range, a contour not bounding exactly one patch above and one
+//! below, a node whose loops do not match its arcs' ends, a non-finite value).
+Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& options = {},
+                                   DecodeStats* stats = nullptr);
+
+//! The decoder's proof: its output measured and compared with the original.
+struct TopologyCheck {
+  TopologyReport report;
+  bool ok = false;  //!< closed, manifold, consistently oriented, same genus per component
+  std::string
+      message;  //!< when not ok: both values, e.g. "genus 3 in 1 component, original 4 in 1"
+};
+
+//! Measures `mesh` and compares it with `original`: components and genus per
+//! component as multisets (component order differs between meshes).
+TopologyCheck check_topology(const Mesh& mesh, const OriginalStats& original);
+
+//! reconstruct_surface, then check_topology: kTopology naming both values when
+//! the check fails. `check` (optional) receives the measurement either way.
+Expected<Mesh> decode_surface(const Sketch& sketch, const DecodeOptions& options = {},
+                              DecodeStats* stats = nullptr, TopologyCheck* check = nullptr);
+
+}  // namespace ergc::decoder

@@ -1,0 +1,27 @@
+// Tiling between two parallel contours (paper section 6; DESIGN
+// "Reconstruction"): the band of triangles that joins two closed vertex rings.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace ergc::decoder {
+
+//! Appends to `out` the triangles of a band joining ring `a` to ring `b`
+//! (vertex indices into `positions`, each ring at least 3 distinct vertices,
+//! both running in the same rotational sense). The band lies on the left of
+//! `a` and on the right of `b`: its triangles use a's edges as given and b's
+//! reversed, so it glues consistently to patches on the other sides.
+//!
+//! The starting points are aligned first (b's vertex nearest a[0] is paired
+//! with it); then the optimal tiling for that pairing is found by dynamic
+//! programming over the m x n grid of the toroidal graph (Fuchs, Kedem and
+//! Uselton 1977, with the pairing of the first vertices fixed), minimizing the
+//! total length of the spanning edges. O(m n) time, m + n triangles; every
+//! spanning edge joins a distinct vertex pair, so the band is a manifold annulus.
+void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
+               std::span<const VertexIndex> b, std::vector<Triangle>& out);
+
+}  // namespace ergc::decoder

@@ -1,0 +1,105 @@
+#include "formats/draco_glb.h"
+
+#include <draco/compression/encode.h>
+#include <draco/mesh/mesh.h>
+
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+namespace ergc::formats {
+namespace {
+
+void append_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+}  // namespace
+
+Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits) {
+  const std::size_t n = mesh.positions.size();
+  if (n == 0 || mesh.triangles.empty() || n > std::numeric_limits<std::uint32_t>::max()) {
+    return internal_error("draco glb: the mesh is empty or too large");
+  }
+  draco::Mesh dm;
+  dm.set_num_points(static_cast<std::uint32_t>(n));
+  draco::GeometryAttribute position;
+  position.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false,
+                sizeof(float) * 3, 0);
+  const int attribute = dm.AddAttribute(position, true, static_cast<std::uint32_t>(n));
+  if (attribute < 0) return internal_error("draco glb: cannot add the position attribute");
+  float lo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF}, hi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = mesh.positions[i];
+    const float xyz[3] = {static_cast<float>(p.x), static_cast<float>(p.y),
+                          static_cast<float>(p.z)};
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(xyz[c])) return internal_error("draco glb: a coordinate is not finite");
+      lo[c] = std::min(lo[c], xyz[c]);
+      hi[c] = std::max(hi[c], xyz[c]);
+    }
+    dm.attribute(attribute)->SetAttributeValue(
+        draco::AttributeValueIndex(static_cast<std::uint32_t>(i)), xyz);
+  }
+  for (const Triangle& t : mesh.triangles) {
+    draco::Mesh::Face face;
+    for (int c = 0; c < 3; ++c) {
+      if (t[c] >= n) return internal_error("draco glb: a triangle index is out of range");
+      face[c] = draco::PointIndex(t[c]);
+    }
+    dm.AddFace(face);
+  }
+  draco::Encoder encoder;
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, position_bits);
+  encoder.SetSpeedOptions(5, 5);
+  draco::EncoderBuffer buffer;
+  const draco::Status status = encoder.EncodeMeshToBuffer(dm, &buffer);
+  if (!status.ok()) return internal_error(std::string("draco glb: ") + status.error_msg());
+
+  nlohmann::json gltf;
+  gltf["asset"] = {{"version", "2.0"}, {"generator", "ergc " ERGC_VERSION}};
+  gltf["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+  gltf["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+  gltf["scene"] = 0;
+  gltf["scenes"] = {{{"nodes", {0}}}};
+  gltf["nodes"] = {{{"mesh", 0}, {"name", "mesh"}}};
+  nlohmann::json primitive = {
+      {"attributes", {{"POSITION", 0}}},
+      {"indices", 1},
+      {"mode", 4},
+      {"extensions",
+       {{"KHR_draco_mesh_compression",
+         {{"bufferView", 0},
+          {"attributes", {{"POSITION", dm.attribute(attribute)->unique_id()}}}}}}}};
+  gltf["meshes"] = {{{"name", "mesh"}, {"primitives", {primitive}}}};
+  gltf["accessors"] = {
+      {{"componentType", 5126},
+       {"count", n},
+       {"type", "VEC3"},
+       {"min", {lo[0], lo[1], lo[2]}},
+       {"max", {hi[0], hi[1], hi[2]}}},
+      {{"componentType", 5125}, {"count", 3 * mesh.triangles.size()}, {"type", "SCALAR"}}};
+  gltf["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", buffer.size()}}};
+  gltf["buffers"] = {{{"byteLength", buffer.size()}}};
+
+  std::string json = gltf.dump();
+  while (json.size() % 4 != 0) json.push_back(' ');
+  std::string bin(buffer.data(), buffer.size());
+  while (bin.size() % 4 != 0) bin.push_back('\0');
+  std::string glb;
+  glb.reserve(12 + 8 + json.size() + 8 + bin.size());
+  glb += "glTF";
+  append_u32(glb, 2);
+  append_u32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  append_u32(glb, static_cast<std::uint32_t>(json.size()));
+  append_u32(glb, 0x4E4F534A);  // JSON
+  glb += json;
+  append_u32(glb, static_cast<std::uint32_t>(bin.size()));
+  append_u32(glb, 0x004E4942);  // BIN
+  glb += bin;
+  return glb;
+}
+
+}  // namespace ergc::formats

@@ -1,0 +1,126 @@
+// Mesh comparison (issue 5): sampled symmetric distances and self-intersection,
+// and the decoder's fidelity measured with them.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "compare/mesh_distance.h"
+#include "core/topology.h"
+#include "decoder/reconstruction.h"
+#include "encoder/sketch_builder.h"
+#include "erg/reeb_graph.h"
+#include "formats/mesh_io.h"
+#include "tests/helpers.h"
+#include "tests/manifest.h"
+
+namespace ergc {
+namespace {
+
+Mesh decoded(const Mesh& mesh, Vec3 direction, int slices, int sections) {
+  auto prepared = erg::prepare_mesh(mesh);
+  EXPECT_TRUE(prepared.has_value());
+  erg::ErgOptions options;
+  options.direction = direction;
+  options.slices = slices;
+  auto graph = erg::build_erg(*prepared, options);
+  EXPECT_TRUE(graph.has_value());
+  auto out = decoder::decode_surface(encoder::build_sketch(*graph, prepared->topology, {sections}));
+  EXPECT_TRUE(out.has_value()) << out.status().message();
+  return out ? *out : Mesh{};
+}
+
+TEST(Compare, IdenticalMeshesAreAtDistanceZero) {
+  const Mesh s = test::make_sphere();
+  const auto d = compare::mesh_distance(s, s, 1000);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(d->hausdorff, 0.0, 1e-12);
+  EXPECT_NEAR(d->mean, 0.0, 1e-12);
+}
+
+TEST(Compare, ConcentricSpheresAreTheirRadiiApart) {
+  const auto d =
+      compare::mesh_distance(test::make_sphere(1.0, 48, 96), test::make_sphere(1.5, 48, 96), 20000);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(d->hausdorff, 0.5, 0.01);
+  EXPECT_NEAR(d->mean, 0.5, 0.01);
+}
+
+TEST(Compare, EmptyMeshIsAUsageError) {
+  EXPECT_EQ(compare::mesh_distance(Mesh{}, test::make_sphere()).status().code(),
+            StatusCode::kUsage);
+}
+
+TEST(Compare, SelfIntersectionIsFound) {
+  EXPECT_EQ(compare::self_intersects(test::make_torus()), std::optional<bool>(false));
+  Mesh two = test::make_sphere();
+  test::append(two, test::make_sphere(1.0, 24, 48, {0.5, 0, 0}));
+  EXPECT_EQ(compare::self_intersects(two), std::optional<bool>(true));
+}
+
+TEST(Compare, MoreSectionsGiveASmallerDistanceOnAnalyticShapes) {
+  struct Shape {
+    const char* name;
+    Mesh mesh;
+  };
+  const Shape shapes[] = {{"sphere", test::make_sphere()},
+                          {"torus standing", test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0})},
+                          {"torus lying", test::make_torus()},
+                          {"plate", test::make_plate_with_holes(3)}};
+  for (const Shape& shape : shapes) {
+    SCOPED_TRACE(shape.name);
+    const double diagonal = shape.mesh.bounding_box().diagonal();
+    double coarse = 0, fine = 0;
+    for (int slices : {8, 128}) {
+      const Mesh out = decoded(shape.mesh, {0, 0, 1}, slices, 1000);
+      const auto d = compare::mesh_distance(shape.mesh, out, 20000);
+      ASSERT_TRUE(d.has_value());
+      (slices == 8 ? coarse : fine) = d->hausdorff;
+    }
+    EXPECT_LT(fine, coarse);
+    EXPECT_LT(fine / diagonal, 0.02);
+    const auto none =
+        compare::mesh_distance(shape.mesh, decoded(shape.mesh, {0, 0, 1}, 32, 0), 20000);
+    const auto all =
+        compare::mesh_distance(shape.mesh, decoded(shape.mesh, {0, 0, 1}, 32, 1000), 20000);
+    EXPECT_LE(all->hausdorff, none->hausdorff * 1.0001);
+  }
+}
+
+// The README's table: run with --gtest_also_run_disabled_tests.
+TEST(Compare, DISABLED_CorpusTable) {
+  std::printf("| mesh | triangles | 32 | 32+sections | 128 | 128+sections | decode s (128+s) |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const test::ManifestRow& row : test::manifest_rows({"good", "valid"})) {
+    auto mesh = formats::read_mesh(test::shared_mesh(row.file));
+    if (!mesh) continue;
+    auto prepared = erg::prepare_mesh(*mesh);
+    if (!prepared) continue;
+    std::printf("| %s | %zu |", row.file.c_str(), mesh->triangles.size());
+    double seconds = 0;
+    for (int slices : {32, 128}) {
+      erg::ErgOptions options;
+      options.slices = slices;
+      auto graph = erg::build_erg(*prepared, options);
+      for (int sections : {0, 1000}) {
+        const Sketch sketch = encoder::build_sketch(*graph, prepared->topology, {sections});
+        const auto start = std::chrono::steady_clock::now();
+        auto out = decoder::decode_surface(sketch);
+        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!out) {
+          std::printf(" FAIL |");
+          continue;
+        }
+        const auto d = compare::mesh_distance(*mesh, *out, 20000);
+        const auto si = compare::self_intersects(*out);
+        std::printf(" %.2f%%%s |", 100 * d->hausdorff / prepared->topology.bounding_box.diagonal(),
+                    si && *si ? " SI" : "");
+      }
+    }
+    std::printf(" %.3f |\n", seconds);
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+}  // namespace ergc

@@ -1,0 +1,286 @@
+// The decoder (issue 5): every decoded surface is closed, manifold,
+// consistently oriented and has the original's genus per component.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/topology.h"
+#include "decoder/reconstruction.h"
+#include "encoder/sketch_builder.h"
+#include "erg/reeb_graph.h"
+#include "formats/erg_codec.h"
+#include "formats/mesh_io.h"
+#include "tests/helpers.h"
+#include "tests/manifest.h"
+
+namespace ergc {
+namespace {
+
+Sketch sketch_of(const Mesh& mesh, Vec3 direction = {0, 0, 1}, int slices = 32,
+                 int sections_per_arc = 0) {
+  auto prepared = erg::prepare_mesh(mesh);
+  EXPECT_TRUE(prepared.has_value()) << prepared.status().message();
+  erg::ErgOptions options;
+  options.direction = direction;
+  options.slices = slices;
+  auto graph = erg::build_erg(*prepared, options);
+  EXPECT_TRUE(graph.has_value()) << graph.status().message();
+  return encoder::build_sketch(*graph, prepared->topology, {sections_per_arc});
+}
+
+decoder::TopologyCheck decode_and_check(const Sketch& sketch, Mesh* out = nullptr,
+                                        decoder::DecodeStats* stats = nullptr) {
+  decoder::TopologyCheck check;
+  auto mesh = decoder::decode_surface(sketch, {}, stats, &check);
+  EXPECT_TRUE(mesh.has_value()) << mesh.status().message();
+  if (mesh && out) *out = *mesh;
+  return check;
+}
+
+void expect_genus(const decoder::TopologyCheck& check, std::vector<long> genus) {
+  EXPECT_TRUE(check.ok) << check.message;
+  EXPECT_TRUE(check.report.closed);
+  EXPECT_TRUE(check.report.manifold);
+  EXPECT_TRUE(check.report.consistently_oriented);
+  std::vector<long> got;
+  for (const ComponentTopology& c : check.report.components) got.push_back(c.genus.value_or(-1));
+  std::sort(got.begin(), got.end());
+  std::sort(genus.begin(), genus.end());
+  EXPECT_EQ(got, genus);
+}
+
+double signed_volume(const Mesh& m) {
+  double v = 0;
+  for (const Triangle& t : m.triangles) {
+    v += dot(m.positions[t[0]], cross(m.positions[t[1]], m.positions[t[2]]));
+  }
+  return v / 6.0;
+}
+
+TEST(Decoder, SphereDecodesToOneOutwardGenusZeroComponent) {
+  for (int slices : {1, 4, 32}) {
+    Mesh out;
+    decoder::DecodeStats stats;
+    // With every section kept the tubes follow the sphere.
+    expect_genus(
+        decode_and_check(sketch_of(test::make_sphere(), {0, 0, 1}, slices, 1000), &out, &stats),
+        {0});
+    EXPECT_GT(signed_volume(out), 0.5 * 4.18879);  // outward, and roughly the ball
+    EXPECT_LT(signed_volume(out), 1.05 * 4.18879);
+    EXPECT_EQ(stats.planar_patches, 2u);  // both caps by triangulation, no fallback
+  }
+}
+
+TEST(Decoder, TorusStandingAndLyingDecodesToGenusOne) {
+  for (Vec3 axis : {Vec3{0, 0, 1}, Vec3{1, 0, 0}}) {
+    const Mesh torus = test::make_torus(1.0, 0.35, 64, 32, axis);
+    for (int slices : {8, 32, 128}) {
+      SCOPED_TRACE(testing::Message() << "axis " << axis.x << " slices " << slices);
+      Mesh out;
+      expect_genus(decode_and_check(sketch_of(torus, {0, 0, 1}, slices), &out), {1});
+      EXPECT_GT(signed_volume(out), 0);
+    }
+  }
+}
+
+TEST(Decoder, GenusThreePlateAndChainsAndSeveralComponents) {
+  expect_genus(decode_and_check(sketch_of(test::make_plate_with_holes(3), {1, 0, 0})), {3});
+  expect_genus(decode_and_check(sketch_of(test::make_plate_with_holes(3), {0, 0, 1})), {3});
+  expect_genus(decode_and_check(sketch_of(test::make_genus_chain(2), {0, 1, 0})), {2});
+  Mesh two = test::make_sphere();
+  test::append(two, test::make_torus(1.0, 0.3, 48, 24, {0, 1, 0}, {4, 0, 0}));
+  expect_genus(decode_and_check(sketch_of(two, {0, 0, 1}, 16)), {0, 1});
+}
+
+TEST(Decoder, ContourVerticesAreKeptAndSectionsAreUsed) {
+  const Sketch none = sketch_of(test::make_torus(), {1, 0, 0}, 32, 0);
+  const Sketch all = sketch_of(test::make_torus(), {1, 0, 0}, 32, 1000);
+  EXPECT_GT(all.contours.size(), none.contours.size());
+  decoder::DecodeStats a, b;
+  decode_and_check(none, nullptr, &a);
+  decode_and_check(all, nullptr, &b);
+  EXPECT_GT(b.tubes, a.tubes);
+}
+
+TEST(Decoder, InconsistentSketchIsBadInput) {
+  Sketch s = sketch_of(test::make_sphere());
+  Sketch broken = s;
+  broken.arcs[0].contours.push_back(static_cast<std::uint32_t>(broken.contours.size()));
+  EXPECT_EQ(decoder::reconstruct_surface(broken).status().code(), StatusCode::kBadInput);
+  broken = s;
+  broken.arcs.clear();
+  EXPECT_EQ(decoder::reconstruct_surface(broken).status().code(), StatusCode::kBadInput);
+  broken = s;
+  broken.contours[0].level = 99;
+  EXPECT_EQ(decoder::reconstruct_surface(broken).status().code(), StatusCode::kBadInput);
+  broken = s;
+  broken.nodes[0].representative.x = HUGE_VAL;
+  EXPECT_EQ(decoder::reconstruct_surface(broken).status().code(), StatusCode::kBadInput);
+}
+
+TEST(Decoder, WrongOriginalGenusIsATopologyError) {
+  Sketch s = sketch_of(test::make_torus());
+  s.original.genus_per_component = {2};
+  decoder::TopologyCheck check;
+  const auto mesh = decoder::decode_surface(s, {}, nullptr, &check);
+  ASSERT_FALSE(mesh.has_value());
+  EXPECT_EQ(mesh.status().code(), StatusCode::kTopology);
+  EXPECT_NE(mesh.status().message().find("genus 1"), std::string::npos) << mesh.status().message();
+  EXPECT_NE(mesh.status().message().find("original genus 2"), std::string::npos);
+}
+
+TEST(Decoder, CollapsedContoursStillGiveAClosedSurface) {
+  Sketch s = sketch_of(test::make_torus(), {0, 0, 1}, 8);
+  for (SketchContour& c : s.contours) {
+    for (auto& p : c.points) p = c.points.front();  // quantized to one point
+  }
+  expect_genus(decode_and_check(s), {1});
+}
+
+std::string row_name(const testing::TestParamInfo<test::ManifestRow>& info) {
+  std::string name = info.param.file;
+  std::replace_if(
+      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
+      '_');
+  return name;
+}
+
+class DecodeCorpus : public testing::TestWithParam<test::ManifestRow> {};
+
+TEST_P(DecodeCorpus, EveryDirectionAndDensityKeepsTheGenus) {
+  const test::ManifestRow& row = GetParam();
+  auto mesh = formats::read_mesh(test::shared_mesh(row.file));
+  ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
+  auto prepared = erg::prepare_mesh(std::move(*mesh));
+  ASSERT_TRUE(prepared.has_value()) << prepared.status().message();
+  for (Vec3 direction : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
+    for (int slices : {8, 32, 128}) {
+      SCOPED_TRACE(testing::Message() << "direction " << direction.x << "," << direction.y << ","
+                                      << direction.z << " slices " << slices);
+      erg::ErgOptions options;
+      options.direction = direction;
+      options.slices = slices;
+      const auto graph = erg::build_erg(*prepared, options);
+      ASSERT_TRUE(graph.has_value()) << graph.status().message();
+      const Sketch sketch =
+          encoder::build_sketch(*graph, prepared->topology, {slices == 32 ? 1000 : 0});
+      expect_genus(decode_and_check(sketch), row.genus);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, DecodeCorpus,
+                         testing::ValuesIn(test::manifest_rows({"good", "valid"})), row_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(DecodeCorpus);
+
+// The decode and compare verbs through the binary (DESIGN's CLI contract).
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+CliRun run_ergc(const std::string& arguments) {
+  const std::string err_path =
+      (std::filesystem::temp_directory_path() / ("ergc_dec_err_" + std::to_string(::getpid())))
+          .string();
+  FILE* pipe =
+      ::popen((std::string(ERGC_BINARY) + " " + arguments + " 2>" + err_path).c_str(), "r");
+  CliRun run;
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+    run.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  run.err.assign(std::istreambuf_iterator<char>(err), {});
+  std::filesystem::remove(err_path);
+  return run;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("ergc_dec_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
+  const std::string erg = temp_path("torus.erg");
+  ASSERT_TRUE(
+      formats::write_sketch(erg, sketch_of(test::make_torus(), {1, 0, 0}, 32, 4), {}).is_ok());
+  for (const char* ext : {"glb", "gltf", "obj", "ply", "off", "stl"}) {
+    const std::string out = temp_path(std::string("torus.") + ext);
+    const CliRun run = run_ergc("decode " + erg + " -o " + out + " --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto json = nlohmann::json::parse(run.out);
+    for (const char* key :
+         {"vertices", "faces", "closed", "manifold", "euler", "genus", "components",
+          "original_genus", "original_components", "topology_ok", "seconds"}) {
+      EXPECT_TRUE(json.contains(key)) << key;
+    }
+    EXPECT_EQ(json["genus"], 1);
+    EXPECT_EQ(json["topology_ok"], true);
+    auto back = formats::read_mesh(out);
+    ASSERT_TRUE(back.has_value()) << ext << ": " << back.status().message();
+    const TopologyReport r = measure_topology(*back);
+    EXPECT_TRUE(r.closed) << ext;
+    EXPECT_EQ(r.genus.value_or(-1), 1) << ext;
+    std::filesystem::remove(out);
+  }
+  const std::string draco = temp_path("torus_draco.glb");
+  EXPECT_EQ(run_ergc("decode " + erg + " -o " + draco + " --draco").exit_code, 0);
+  EXPECT_GT(std::filesystem::file_size(draco), 0u);
+  std::filesystem::remove(draco);
+  EXPECT_EQ(run_ergc("decode " + erg + " -o " + temp_path("x.obj") + " --draco").exit_code, 2);
+  EXPECT_EQ(run_ergc("decode " + erg + " -o " + temp_path("x.xyz")).exit_code, 2);
+  EXPECT_EQ(run_ergc("decode " + temp_path("missing.erg") + " -o " + temp_path("x.glb")).exit_code,
+            3);
+  std::filesystem::remove(erg);
+}
+
+TEST(DecodeCli, TopologyMismatchIsExitFourAndLeavesNoFile) {
+  Sketch s = sketch_of(test::make_torus());
+  s.original.genus_per_component = {3};
+  const std::string erg = temp_path("liar.erg"), out = temp_path("liar.glb");
+  ASSERT_TRUE(formats::write_sketch(erg, s, {}).is_ok());
+  const CliRun run = run_ergc("decode " + erg + " -o " + out);
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_NE(run.err.find("genus 1"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("original genus 3"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(erg);
+}
+
+TEST(CompareCli, KeysAndRequireSameTopology) {
+  const std::string a = temp_path("a.off"), b = temp_path("b.off"), c = temp_path("c.off");
+  ASSERT_TRUE(formats::write_mesh(test::make_torus(), a).is_ok());
+  ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24), b).is_ok());
+  ASSERT_TRUE(formats::write_mesh(test::make_sphere(), c).is_ok());
+  CliRun run = run_ergc("compare " + a + " " + b + " --json --require-same-topology");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key : {"topology_equal", "hausdorff", "hausdorff_rel", "mean", "mean_rel",
+                          "diagonal", "self_intersects", "a", "b", "graph_a", "graph_b"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["topology_equal"], true);
+  EXPECT_EQ(json["self_intersects"], false);
+  EXPECT_LT(json["hausdorff_rel"].template get<double>(), 0.01);
+  EXPECT_EQ(json["graph_a"]["loops"], 1);
+  run = run_ergc("compare " + a + " " + c + " --json");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(run.out)["topology_equal"], false);
+  run = run_ergc("compare " + a + " " + c + " --require-same-topology");
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  for (const auto& f : {a, b, c}) std::filesystem::remove(f);
+}
+
+}  // namespace
+}  // namespace ergc
