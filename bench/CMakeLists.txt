@@ -4,3 +4,6 @@ set_target_properties(ergc_erg_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJE
 add_executable(ergc_load_bench load_bench.cpp)
 target_link_libraries(ergc_load_bench PRIVATE ergc::formats)
 set_target_properties(ergc_load_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(ergc_sketch_size sketch_size.cpp)
+target_link_libraries(ergc_sketch_size PRIVATE ergc::encoder ergc::formats nlohmann_json::nlohmann_json)
+set_target_properties(ergc_sketch_size PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

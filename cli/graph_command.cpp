@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command_support.h"
+#include "cli/repair_command.h"
 #include "erg/reeb_graph.h"
 #include "formats/atomic_file.h"
 #include "formats/graph_export.h"
@@ -19,6 +20,7 @@ struct GraphOptions {
   std::string levels;
   std::string direction = "z";
   bool json = false;
+  bool repair = false;
 };
 
 void print_summary(const erg::ReebGraph& g, double seconds) {
@@ -54,6 +56,13 @@ int run_graph(const GraphOptions& options, bool levels_given) {
   auto mesh = formats::read_mesh(options.input);
   if (!mesh) return report_error(mesh.status());
   const Stopwatch clock;
+  repair::RepairReport repairs;
+  if (options.repair) {
+    auto repaired = repair::repair_mesh(*mesh, &repairs);
+    if (!repaired) return report_error(repaired.status().with_context(options.input));
+    note(options.input + ": repaired: " + repairs.summary(), options.json);
+    *mesh = std::move(*repaired);
+  }
   auto prepared = erg::prepare_mesh(std::move(*mesh));
   if (!prepared) return report_error(prepared.status().with_context(options.input));
   if (prepared->orientation.flipped_faces > 0) {
@@ -74,6 +83,7 @@ int run_graph(const GraphOptions& options, bool levels_given) {
   if (options.json) {
     nlohmann::json json = formats::graph_summary(*graph);
     json["seconds"] = seconds;
+    if (options.repair) json["repair"] = repair_json(repairs);
     print_json(json);
   } else {
     print_summary(*graph, seconds);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/command_support.h"
+#include "cli/encode_command.h"
 #include "formats/mesh_io.h"
 
 namespace ergc::cli {
@@ -67,6 +68,7 @@ void print_table(const std::string& path, const formats::MeshReadInfo& read,
 }
 
 int run_info(const InfoOptions& options) {
+  if (is_sketch_file(options.input)) return run_sketch_info(options.input, options.json);
   formats::MeshReadInfo read;
   auto mesh = formats::read_mesh(options.input, &read);
   if (!mesh) return report_error(mesh.status());

@@ -5,9 +5,13 @@
 #include <iostream>
 #include <new>
 
+#include "cli/compare_command.h"
+#include "cli/decode_command.h"
+#include "cli/encode_command.h"
 #include "cli/graph_command.h"
 #include "cli/huge_pages.h"
 #include "cli/info_command.h"
+#include "cli/repair_command.h"
 
 int main(int argc, char** argv) {
   ergc::cli::enable_huge_pages(argv);
@@ -18,6 +22,10 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   ergc::cli::add_info_command(app, exit_code);
   ergc::cli::add_graph_command(app, exit_code);
+  ergc::cli::add_encode_command(app, exit_code);
+  ergc::cli::add_decode_command(app, exit_code);
+  ergc::cli::add_compare_command(app, exit_code);
+  ergc::cli::add_repair_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The main job on a bundled sample: installs, builds, then measures the mesh
-# and extracts its extended Reeb graph, checking loops == genus, and writes the
-# graph as GLB (T* coloured by region, contours, the graph itself).
+# The main job on a bundled sample: installs, builds, measures the mesh, encodes
+# it to a .erg shape sketch, decodes that to a GLB surface and prints the
+# decoder's genus check (decode exits 4, writing nothing, if it fails).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ERGC_BUILD_DIR:-$root/build}
@@ -14,12 +14,17 @@ mkdir -p "$out"
 name=$(basename "${sample%%.*}")
 
 "$ergc" info "$sample"
-"$ergc" graph "$sample" --slices 32 -o "$out/$name.graph.glb"
-genus=$("$ergc" info "$sample" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["genus"])')
-loops=$("$ergc" graph "$sample" --slices 32 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["loops"])')
-if [[ "$genus" != "$loops" ]]; then
-  echo "topology check FAILED: genus $genus, graph loops $loops" >&2
-  exit 4
-fi
-echo "topology check ok: genus $genus = $loops independent cycles of the graph"
-echo "GLB: $out/$name.graph.glb"
+"$ergc" encode "$sample" -o "$out/$name.erg" --slices 64 --sections 4
+report=$("$ergc" decode "$out/$name.erg" -o "$out/$name.glb" --json)
+status=$?
+python3 - "$report" <<'PY'
+import json, sys
+r = json.loads(sys.argv[1])
+state = "ok" if r["topology_ok"] else "FAILED"
+print(f"topology check {state}: decoded genus {r['genus']} in {r['components']} component(s), "
+      f"original genus {r['original_genus']} in {r['original_components']}; "
+      f"{r['vertices']} vertices, {r['faces']} triangles, closed={r['closed']}, manifold={r['manifold']}")
+PY
+echo "sketch: $out/$name.erg ($(stat -c %s "$out/$name.erg") bytes)"
+echo "GLB: $out/$name.glb"
+exit $status

@@ -8,6 +8,7 @@ packages=(
   build-essential cmake pkg-config
   libopenmesh-dev   # half-edge mesh (used where mutable connectivity is needed)
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # CGAL and its number types
+  libeigen3-dev     # CGAL hole fairing (sparse solver)
   libdraco-dev draco  # Draco library and draco_encoder (benchmarks)
   libtinygltf-dev nlohmann-json3-dev  # glTF/GLB I/O and JSON output
   libcli11-dev      # command line parsing
@@ -23,6 +24,19 @@ for pkg in "${packages[@]}"; do
     missing+=("$pkg")
   fi
 done
+
+# The Khronos glTF validator for the test suite (npm package gltf-validator,
+# pinned by tests/package-lock.json); skipped when node_modules is present or
+# npm is missing (the test then reports itself skipped).
+tests_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests"
+if [[ ! -d "$tests_dir/node_modules/gltf-validator" ]]; then
+  if command -v npm >/dev/null 2>&1; then
+    echo "install-deps: npm ci in tests/ (gltf-validator)"
+    (cd "$tests_dir" && npm ci --no-audit --no-fund --loglevel=error)
+  else
+    echo "install-deps: npm not found; the glTF validator test will be skipped"
+  fi
+fi
 
 if ((${#missing[@]} == 0)); then
   echo "install-deps: all ${#packages[@]} packages present"

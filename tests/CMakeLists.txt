@@ -4,9 +4,15 @@ include(GoogleTest)
 add_executable(ergc_tests
   helpers.cpp
   cli_test.cpp
+  compare_test.cpp
+  codec_test.cpp
   corpus_test.cpp
+  encoder_test.cpp
+  decoder_test.cpp
   erg_test.cpp
+  formats_test.cpp
   manifest.cpp
+  repair_test.cpp
   topology_test.cpp
 )
 target_link_libraries(ergc_tests PRIVATE ergc::core ergc::erg ergc::formats GTest::gtest_main
@@ -16,4 +22,13 @@ target_compile_definitions(ergc_tests PRIVATE
   ERGC_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   ERGC_BINARY="$<TARGET_FILE:ergc>")
 add_dependencies(ergc_tests ergc)
+target_link_libraries(ergc_tests PRIVATE ergc::encoder ZLIB::ZLIB)
+target_link_libraries(ergc_tests PRIVATE ergc::decoder ergc::encoder ergc::compare)
+target_link_libraries(ergc_tests PRIVATE ergc::repair)
 gtest_discover_tests(ergc_tests DISCOVERY_TIMEOUT 60)
+
+# Every GLB ergc writes passes the Khronos glTF validator (npm gltf-validator).
+add_test(NAME gltf_validator
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh $<TARGET_FILE:ergc>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -1,0 +1,72 @@
+#include "cli/repair_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "cli/command_support.h"
+#include "formats/atomic_file.h"
+#include "formats/mesh_io.h"
+
+namespace ergc::cli {
+namespace {
+
+struct RepairOptions {
+  std::string input;
+  std::string output;
+  bool json = false;
+};
+
+int run_repair(const RepairOptions& options) {
+  const Status same = formats::refuse_to_overwrite_input(options.input, options.output);
+  if (!same.is_ok()) return report_error(same);
+  auto mesh = formats::read_mesh(options.input);
+  if (!mesh) return report_error(mesh.status());
+  const Stopwatch clock;
+  repair::RepairReport report;
+  auto repaired = repair::repair_mesh(*mesh, &report);
+  if (!repaired) return report_error(repaired.status().with_context(options.input));
+  const double seconds = clock.seconds();
+  const Status written = formats::write_mesh(*repaired, options.output);
+  if (!written.is_ok()) return report_error(written);
+  const TopologyReport topology = measure_topology(*repaired);
+  if (options.json) {
+    nlohmann::json json = repair_json(report);
+    json["topology"] = topology_json(topology);
+    json["seconds"] = seconds;
+    print_json(json);
+  } else {
+    std::printf("%s: %s\n", options.input.c_str(), report.summary().c_str());
+    std::printf("result: %zu vertices, %zu faces, %zu components, genus %s, closed %s\n",
+                topology.vertices, topology.faces, topology.components.size(),
+                topology.genus ? std::to_string(*topology.genus).c_str() : "-",
+                topology.closed ? "yes" : "no");
+    std::printf("written %s\n", options.output.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+nlohmann::json repair_json(const repair::RepairReport& r) {
+  return {{"welded_vertices", r.welded_vertices},
+          {"degenerate_faces_removed", r.degenerate_faces_removed},
+          {"duplicate_faces_removed", r.duplicate_faces_removed},
+          {"isolated_vertices_removed", r.isolated_vertices_removed},
+          {"flipped_faces", r.flipped_faces},
+          {"nonmanifold_vertices_split", r.nonmanifold_vertices_split},
+          {"holes_filled", r.holes_filled},
+          {"hole_faces_added", r.hole_faces_added},
+          {"holes_unfaired", r.holes_unfaired}};
+}
+
+void add_repair_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<RepairOptions>();
+  CLI::App* verb = app.add_subcommand("repair", "Make a mesh a closed orientable manifold");
+  verb->add_option("IN", options->input, "mesh to repair")->required();
+  verb->add_option("-o,--output", options->output, "repaired mesh (.obj .off .ply .stl .glb)")
+      ->required();
+  verb->add_flag("--json", options->json, "print one JSON object on stdout");
+  verb->callback([options, &exit_code] { exit_code = run_repair(*options); });
+}
+
+}  // namespace ergc::cli
