@@ -4,6 +4,7 @@ add_executable(ergc
   decode_command.cpp
   encode_command.cpp
   graph_command.cpp
+  graph_input.cpp
   huge_pages.cpp
   info_command.cpp
   main.cpp

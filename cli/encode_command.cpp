@@ -6,6 +6,8 @@
 #include <memory>
 
 #include "cli/command_support.h"
+#include "cli/graph_input.h"
+#include "cli/repair_command.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
 #include "formats/atomic_file.h"
@@ -17,11 +19,8 @@ namespace ergc::cli {
 namespace {
 
 struct EncodeCliOptions {
-  std::string input;
+  GraphInputOptions in;
   std::string output;
-  int slices = 32;
-  std::string levels;
-  std::string direction = "z";
   int sections = 0;
   double tolerance = 0;
   int bits = 12;
@@ -53,32 +52,12 @@ nlohmann::json sections_json(const formats::SketchFileInfo& info) {
   return sections;
 }
 
-int run_encode(const EncodeCliOptions& options, bool levels_given) {
-  erg::ErgOptions erg_options;
-  auto direction = parse_direction(options.direction);
-  if (!direction) return report_error(direction.status());
-  erg_options.direction = *direction;
-  erg_options.slices = options.slices;
-  if (levels_given) {
-    auto levels = parse_levels(options.levels);
-    if (!levels) return report_error(levels.status());
-    erg_options.levels = *levels;
-  }
-  const Status same = formats::refuse_to_overwrite_input(options.input, options.output);
-  if (!same.is_ok()) return report_error(same);
-
-  auto mesh = formats::read_mesh(options.input);
-  if (!mesh) return report_error(mesh.status());
-  const Stopwatch clock;
-  auto prepared = erg::prepare_mesh(std::move(*mesh));
-  if (!prepared) return report_error(prepared.status().with_context(options.input));
-  if (prepared->orientation.flipped_faces > 0) {
-    note(options.input + ": reoriented " + std::to_string(prepared->orientation.flipped_faces) +
-             " faces for a consistent outward winding",
-         options.json);
-  }
-  auto graph = erg::build_erg(*prepared, erg_options);
-  if (!graph) return report_error(graph.status().with_context(options.input));
+int run_encode(const EncodeCliOptions& options) {
+  auto run = run_graph_pipeline(options.in, options.output, options.json, false);
+  if (!run) return report_error(run.status());
+  const Stopwatch& clock = (*run)->clock;
+  const erg::ReebGraph* graph = &(*run)->graph;
+  const erg::PreparedMesh* prepared = &(*run)->prepared;
 
   encoder::EncodeOptions encode_options;
   encode_options.sections.sections_per_arc = options.sections;
@@ -110,6 +89,7 @@ int run_encode(const EncodeCliOptions& options, bool levels_given) {
     json["bits"] = options.bits;
     json["draco"] = options.draco;
     json["output"] = options.output;
+    if ((*run)->repairs) json["repair"] = repair_json(*(*run)->repairs);
     print_json(json);
   } else {
     std::printf("sketch      %zu bytes: ", bytes->size());
@@ -232,13 +212,8 @@ int run_sketch_info(const std::string& path, bool json) {
 void add_encode_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<EncodeCliOptions>();
   CLI::App* verb = app.add_subcommand("encode", "Shape sketch (.erg) of a closed mesh");
-  verb->add_option("MESH", options->input, "closed orientable manifold mesh")->required();
+  add_graph_input_options(verb, options->in);
   verb->add_option("-o,--output", options->output, "the .erg file to write")->required();
-  auto* slices = verb->add_option("--slices", options->slices, "number of uniform levels")
-                     ->check(CLI::Range(1, 1 << 20));
-  auto* levels = verb->add_option("--levels", options->levels, "explicit heights a,b,c");
-  slices->excludes(levels);
-  verb->add_option("--direction", options->direction, "height direction: x, y, z or X,Y,Z");
   auto* sections = verb->add_option("--sections", options->sections,
                                     "intermediate sections per arc, spread evenly")
                        ->check(CLI::Range(0, 1 << 20));
@@ -256,8 +231,7 @@ void add_encode_command(CLI::App& app, int& exit_code) {
                    "(0: off; default half the level spacing)")
       ->check(CLI::NonNegativeNumber);
   verb->add_flag("--json", options->json, "print one JSON object on stdout");
-  verb->callback(
-      [options, levels, &exit_code] { exit_code = run_encode(*options, levels->count() > 0); });
+  verb->callback([options, &exit_code] { exit_code = run_encode(*options); });
 }
 
 }  // namespace ergc::cli

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command_support.h"
+#include "cli/graph_input.h"
 #include "cli/repair_command.h"
 #include "erg/reeb_graph.h"
 #include "formats/atomic_file.h"
@@ -14,13 +15,9 @@ namespace ergc::cli {
 namespace {
 
 struct GraphOptions {
-  std::string input;
+  GraphInputOptions in;
   std::string output;
-  int slices = 32;
-  std::string levels;
-  std::string direction = "z";
   bool json = false;
-  bool repair = false;
 };
 
 void print_summary(const erg::ReebGraph& g, double seconds) {
@@ -37,59 +34,27 @@ void print_summary(const erg::ReebGraph& g, double seconds) {
   std::printf("time        %.3f s\n", seconds);
 }
 
-int run_graph(const GraphOptions& options, bool levels_given) {
-  erg::ErgOptions erg_options;
-  auto direction = parse_direction(options.direction);
-  if (!direction) return report_error(direction.status());
-  erg_options.direction = *direction;
-  erg_options.slices = options.slices;
-  if (levels_given) {
-    auto levels = parse_levels(options.levels);
-    if (!levels) return report_error(levels.status());
-    erg_options.levels = *levels;
-  }
-  if (!options.output.empty()) {
-    const Status same = formats::refuse_to_overwrite_input(options.input, options.output);
-    if (!same.is_ok()) return report_error(same);
-  }
-
-  auto mesh = formats::read_mesh(options.input);
-  if (!mesh) return report_error(mesh.status());
-  const Stopwatch clock;
-  repair::RepairReport repairs;
-  if (options.repair) {
-    auto repaired = repair::repair_mesh(*mesh, &repairs);
-    if (!repaired) return report_error(repaired.status().with_context(options.input));
-    note(options.input + ": repaired: " + repairs.summary(), options.json);
-    *mesh = std::move(*repaired);
-  }
-  auto prepared = erg::prepare_mesh(std::move(*mesh));
-  if (!prepared) return report_error(prepared.status().with_context(options.input));
-  if (prepared->orientation.flipped_faces > 0) {
-    note(options.input + ": reoriented " + std::to_string(prepared->orientation.flipped_faces) +
-             " faces for a consistent outward winding",
-         options.json);
-  }
-  erg::ErgTrace trace;
-  const bool wants_trace = !options.output.empty();
-  auto graph = erg::build_erg(*prepared, erg_options, wants_trace ? &trace : nullptr);
-  if (!graph) return report_error(graph.status().with_context(options.input));
-  const double seconds = clock.seconds();
+int run_graph(const GraphOptions& options) {
+  auto run = run_graph_pipeline(options.in, options.output, options.json, !options.output.empty());
+  if (!run) return report_error(run.status());
+  const double seconds = (*run)->clock.seconds();
+  const erg::ReebGraph& graph = (*run)->graph;
 
   if (!options.output.empty()) {
-    const Status written = formats::write_graph(options.output, *graph, *prepared, trace);
+    const Status written =
+        formats::write_graph(options.output, graph, (*run)->prepared, (*run)->trace);
     if (!written.is_ok()) return report_error(written);
   }
   if (options.json) {
-    nlohmann::json json = formats::graph_summary(*graph);
+    nlohmann::json json = formats::graph_summary(graph);
     json["seconds"] = seconds;
-    if (options.repair) json["repair"] = repair_json(repairs);
+    if ((*run)->repairs) json["repair"] = repair_json(*(*run)->repairs);
     print_json(json);
   } else {
-    print_summary(*graph, seconds);
+    print_summary(graph, seconds);
     if (!options.output.empty()) std::printf("written     %s\n", options.output.c_str());
   }
-  return graph->morse_ok() ? 0 : 1;
+  return graph.morse_ok() ? 0 : 1;
 }
 
 }  // namespace
@@ -97,16 +62,10 @@ int run_graph(const GraphOptions& options, bool levels_given) {
 void add_graph_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<GraphOptions>();
   CLI::App* verb = app.add_subcommand("graph", "Extended Reeb graph of a closed mesh");
-  verb->add_option("MESH", options->input, "closed orientable manifold mesh")->required();
+  add_graph_input_options(verb, options->in);
   verb->add_option("-o,--output", options->output, "write the graph: .json, .dot or .glb");
-  auto* slices = verb->add_option("--slices", options->slices, "number of uniform levels")
-                     ->check(CLI::Range(1, 1 << 20));
-  auto* levels = verb->add_option("--levels", options->levels, "explicit heights a,b,c");
-  slices->excludes(levels);
-  verb->add_option("--direction", options->direction, "height direction: x, y, z or X,Y,Z");
   verb->add_flag("--json", options->json, "print one JSON object on stdout");
-  verb->callback(
-      [options, levels, &exit_code] { exit_code = run_graph(*options, levels->count() > 0); });
+  verb->callback([options, &exit_code] { exit_code = run_graph(*options); });
 }
 
 }  // namespace ergc::cli
