@@ -619,6 +619,12 @@ class BinaryBody {
     if (min_size == 0) return Status::ok();  // no properties: nothing stored
     ERGC_RETURN_IF_ERROR(check_count(element, min_size));
     if (!element.has_lists()) {
+      // check_count only bounds absurd claims; the element must also fit.
+      if (element.count > remaining() / min_size) {
+        const std::size_t complete = remaining() / min_size;
+        pos_ += complete * min_size;
+        return ends_inside(element, complete);
+      }
       pos_ += static_cast<std::size_t>(element.count) * min_size;
       return Status::ok();
     }

@@ -1253,5 +1253,19 @@ TEST(Triangulation, SquareWithAReflexCornerAndADegeneratePolygon) {
   EXPECT_EQ(triangles.size(), 3u);
 }
 
+// Inputs the fuzzers found, kept so the fixes stay fixed.
+TEST(FuzzRegressions, PlyElementSkippedPastTheEndIsRefused) {
+  // A binary PLY whose first (skipped) element claims more bytes than follow:
+  // skipping it used to move past the end, and the vertex reader then read
+  // out of bounds.
+  const std::string path =
+      std::string(ERGC_TEST_DATA) + "/fuzz_regressions/ply_skipped_element_overrun.ply";
+  const auto mesh = read_mesh(path);
+  ASSERT_FALSE(mesh.has_value());
+  EXPECT_EQ(mesh.status().code(), StatusCode::kBadInput);
+  EXPECT_NE(mesh.status().message().find("file ends inside"), std::string::npos)
+      << mesh.status().message();
+}
+
 }  // namespace
 }  // namespace ergc::formats
