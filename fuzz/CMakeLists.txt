@@ -30,3 +30,31 @@ target_compile_definitions(erg_payload_fuzz PRIVATE ERGC_FUZZ_SKIP_CRC)
 target_compile_options(erg_payload_fuzz PRIVATE ${ergc_fuzz_flags})
 target_link_options(erg_payload_fuzz PRIVATE ${ergc_fuzz_flags})
 target_link_libraries(erg_payload_fuzz PRIVATE ergc_options ergc_erg_draco ZLIB::ZLIB)
+
+# The mesh readers, instrumented once and shared by one target per format.
+add_library(ergc_fuzz_mesh_readers OBJECT
+  ${PROJECT_SOURCE_DIR}/core/mesh.cpp
+  ${PROJECT_SOURCE_DIR}/formats/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/formats/gltf_io.cpp
+  ${PROJECT_SOURCE_DIR}/formats/gzip_input.cpp
+  ${PROJECT_SOURCE_DIR}/formats/huge_pages.cpp
+  ${PROJECT_SOURCE_DIR}/formats/mesh_io.cpp
+  ${PROJECT_SOURCE_DIR}/formats/mesh_writers.cpp
+  ${PROJECT_SOURCE_DIR}/formats/obj_reader.cpp
+  ${PROJECT_SOURCE_DIR}/formats/off_reader.cpp
+  ${PROJECT_SOURCE_DIR}/formats/ply_reader.cpp
+  ${PROJECT_SOURCE_DIR}/formats/polygon_triangulation.cpp
+  ${PROJECT_SOURCE_DIR}/formats/stl_reader.cpp
+  ${PROJECT_SOURCE_DIR}/formats/vertex_welding.cpp
+)
+target_compile_options(ergc_fuzz_mesh_readers PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+target_link_libraries(ergc_fuzz_mesh_readers PRIVATE ergc_options nlohmann_json::nlohmann_json
+                      ZLIB::ZLIB)
+foreach(format obj off ply stl glb gltf)
+  add_executable(mesh_${format}_fuzz mesh_reader_fuzz.cpp)
+  target_compile_definitions(mesh_${format}_fuzz PRIVATE ERGC_FUZZ_EXT=".${format}")
+  target_compile_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
+  target_link_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
+  target_link_libraries(mesh_${format}_fuzz PRIVATE ergc_options ergc_fuzz_mesh_readers ZLIB::ZLIB)
+endforeach()

@@ -1,0 +1,30 @@
+// libFuzzer target for one mesh reader, chosen at build time by ERGC_FUZZ_EXT
+// (".obj", ".off", ".ply", ".stl", ".glb", ".gltf"): any bytes must give a
+// mesh that keeps the Mesh invariant (indices in range, finite coordinates)
+// or a kBadInput status; never a crash, a hang or an outsized allocation.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "formats/mesh_io.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  const auto mesh = ergc::formats::read_mesh_from_memory(bytes, "fuzz" ERGC_FUZZ_EXT);
+  if (!mesh) {
+    if (mesh.status().code() != ergc::StatusCode::kBadInput) std::abort();
+    return 0;
+  }
+  const std::size_t vertices = mesh->positions.size();
+  for (const ergc::Triangle& t : mesh->triangles) {
+    for (ergc::VertexIndex v : t) {
+      if (v >= vertices) std::abort();
+    }
+  }
+  for (const ergc::Vec3& p : mesh->positions) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) std::abort();
+  }
+  return 0;
+}

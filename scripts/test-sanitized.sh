@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The test suite a second time, built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (ERGC_SANITIZE=ON) in build-asan/; any report
+# fails the run (UBSan does not recover, ASan aborts on the first error).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${ERGC_ASAN_BUILD_DIR:-$root/build-asan}
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERGC_SANITIZE=ON \
+  -DERGC_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)" --target ergc ergc_tests
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
