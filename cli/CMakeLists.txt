@@ -1,4 +1,5 @@
 add_executable(ergc
+  batch_encode.cpp batch_inputs.cpp progress.cpp
   command_support.cpp
   compare_command.cpp
   decode_command.cpp

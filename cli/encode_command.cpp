@@ -5,6 +5,7 @@
 #include <fstream>
 #include <memory>
 
+#include "cli/batch_encode.h"
 #include "cli/command_support.h"
 #include "cli/graph_input.h"
 #include "cli/repair_command.h"
@@ -17,17 +18,6 @@
 
 namespace ergc::cli {
 namespace {
-
-struct EncodeCliOptions {
-  GraphInputOptions in;
-  std::string output;
-  int sections = 0;
-  double tolerance = 0;
-  int bits = 12;
-  bool draco = false;
-  double simplify = -1;
-  bool json = false;
-};
 
 const char* node_type_name(SketchNodeType type) {
   switch (type) {
@@ -52,9 +42,50 @@ nlohmann::json sections_json(const formats::SketchFileInfo& info) {
   return sections;
 }
 
+void print_encode_text(const EncodeResult& r) {
+  std::printf("sketch      %zu bytes: ", r.bytes);
+  const char* sep = "";
+  for (const formats::SectionSize& s : r.info.sections) {
+    std::printf("%s%s %zu", sep, s.name.c_str(), s.bytes);
+    sep = ", ";
+  }
+  std::printf("\ncontours    %zu with %zu points (%zu before simplifying within %g)\n",
+              r.info.contours, r.info.points, r.points_before, r.tolerance);
+  std::printf("graph       %zu nodes, %zu arcs, genus %ld, invariants %s\n", r.nodes, r.arcs,
+              r.genus, r.morse_ok ? "ok" : "VIOLATED");
+  std::printf("time        %.3f s\n", r.seconds);
+  std::printf("written     %s\n", r.output.c_str());
+}
+
 int run_encode(const EncodeCliOptions& options) {
-  auto run = run_graph_pipeline(options.in, options.output, options.json, false);
-  if (!run) return report_error(run.status());
+  const EncodeResult result =
+      encode_mesh_file(options, options.in.input, options.output, options.json);
+  if (!result.status.is_ok()) return report_error(result.status);
+  if (options.json) {
+    print_json(result.json);
+  } else {
+    print_encode_text(result);
+  }
+  return result.exit_code;
+}
+
+}  // namespace
+
+EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string& input,
+                              const std::string& output, bool quiet,
+                              const std::function<bool()>& begin_write,
+                              const std::function<void()>& end_write) {
+  EncodeResult result;
+  result.output = output;
+  const auto fail = [&result](const Status& status) {
+    result.status = status;
+    result.exit_code = static_cast<int>(status.code());
+    return result;
+  };
+  GraphInputOptions in = options.in;
+  in.input = input;
+  auto run = run_graph_pipeline(in, output, quiet, false);
+  if (!run) return fail(run.status());
   const Stopwatch& clock = (*run)->clock;
   const erg::ReebGraph* graph = &(*run)->graph;
   const erg::PreparedMesh* prepared = &(*run)->prepared;
@@ -69,47 +100,47 @@ int run_encode(const EncodeCliOptions& options) {
   formats::CodecOptions codec;
   codec.bits = options.bits;
   codec.draco = options.draco;
-  formats::SketchFileInfo info;
-  auto bytes = formats::encode_sketch(sketch, codec, &info);
-  if (!bytes) return report_error(bytes.status().with_context(options.output));
+  auto bytes = formats::encode_sketch(sketch, codec, &result.info);
+  if (!bytes) return fail(bytes.status().with_context(output));
   const double seconds = clock.seconds();
 
-  const Status written = formats::write_file_atomically(options.output, *bytes);
-  if (!written.is_ok()) return report_error(written);
-
-  if (options.json) {
-    nlohmann::json json = formats::graph_summary(*graph);
-    json["seconds"] = seconds;
-    json["bytes"] = bytes->size();
-    json["sections"] = sections_json(info);
-    json["contours"] = info.contours;
-    json["points"] = info.points;
-    json["points_before_simplification"] = report.simplification.points_before;
-    json["simplify_tolerance"] = report.tolerance;
-    json["bits"] = options.bits;
-    json["draco"] = options.draco;
-    json["output"] = options.output;
-    if ((*run)->repairs) json["repair"] = repair_json(*(*run)->repairs);
-    print_json(json);
-  } else {
-    std::printf("sketch      %zu bytes: ", bytes->size());
-    const char* sep = "";
-    for (const formats::SectionSize& s : info.sections) {
-      std::printf("%s%s %zu", sep, s.name.c_str(), s.bytes);
-      sep = ", ";
-    }
-    std::printf("\ncontours    %zu with %zu points (%zu before simplifying within %g)\n",
-                info.contours, info.points, report.simplification.points_before, report.tolerance);
-    const erg::NodeCounts n = graph->node_counts();
-    std::printf("graph       %zu nodes, %zu arcs, genus %ld, invariants %s\n", n.total,
-                graph->arcs.size(), graph->genus(), graph->morse_ok() ? "ok" : "VIOLATED");
-    std::printf("time        %.3f s\n", seconds);
-    std::printf("written     %s\n", options.output.c_str());
+  // The batch's interrupt check: once a signal has arrived, abandon the file
+  // rather than start writing it.
+  if (begin_write && !begin_write()) {
+    result.abandoned = true;
+    return fail(internal_error(input + ": abandoned (interrupted)"));
   }
-  return graph->morse_ok() ? 0 : 1;
-}
+  const Status written = formats::write_file_atomically(output, *bytes);
+  if (end_write) end_write();
+  if (!written.is_ok()) return fail(written);
 
-}  // namespace
+  result.seconds = seconds;
+  result.bytes = bytes->size();
+  result.triangles = sketch.original.faces;
+  result.points_before = report.simplification.points_before;
+  result.tolerance = report.tolerance;
+  const erg::NodeCounts n = graph->node_counts();
+  result.nodes = n.total;
+  result.arcs = graph->arcs.size();
+  result.genus = graph->genus();
+  result.morse_ok = graph->morse_ok();
+  result.exit_code = result.morse_ok ? 0 : 1;
+
+  nlohmann::json json = formats::graph_summary(*graph);
+  json["seconds"] = seconds;
+  json["bytes"] = bytes->size();
+  json["sections"] = sections_json(result.info);
+  json["contours"] = result.info.contours;
+  json["points"] = result.info.points;
+  json["points_before_simplification"] = report.simplification.points_before;
+  json["simplify_tolerance"] = report.tolerance;
+  json["bits"] = options.bits;
+  json["draco"] = options.draco;
+  json["output"] = output;
+  if ((*run)->repairs) json["repair"] = repair_json(*(*run)->repairs);
+  result.json = std::move(json);
+  return result;
+}
 
 bool is_sketch_file(const std::string& path) {
   if (path.size() >= 4) {
@@ -213,7 +244,16 @@ void add_encode_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<EncodeCliOptions>();
   CLI::App* verb = app.add_subcommand("encode", "Shape sketch (.erg) of a closed mesh");
   add_graph_input_options(verb, options->in);
-  verb->add_option("-o,--output", options->output, "the .erg file to write")->required();
+  // Batch mode takes several meshes or directories where the shared options
+  // take one MESH.
+  verb->remove_option(verb->get_option("MESH"));
+  verb->add_option("MESH", options->inputs,
+                   "closed orientable manifold mesh; or several, or directories (batch mode)")
+      ->required();
+  verb->add_option("-o,--output", options->output,
+                   "the .erg file to write; in batch mode the output directory (created if "
+                   "missing), each output DIR/<relative path>.erg")
+      ->required();
   auto* sections = verb->add_option("--sections", options->sections,
                                     "intermediate sections per arc, spread evenly")
                        ->check(CLI::Range(0, 1 << 20));
@@ -230,8 +270,23 @@ void add_encode_command(CLI::App& app, int& exit_code) {
                    "contour simplification tolerance relative to the bounding-box diagonal "
                    "(0: off; default half the level spacing)")
       ->check(CLI::NonNegativeNumber);
-  verb->add_flag("--json", options->json, "print one JSON object on stdout");
-  verb->callback([options, &exit_code] { exit_code = run_encode(*options); });
+  verb->add_flag("--json", options->json,
+                 "print one JSON object on stdout (batch: one per file, then a summary)");
+  verb->add_option("-j,--jobs", options->jobs,
+                   "batch: files encoded in parallel (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  verb->add_option("--shard", options->shard,
+                   "batch: encode only share I of N (0 <= I < N): the inputs whose index in "
+                   "the sorted list of relative paths is I modulo N");
+  verb->footer(std::string(kBatchHelp));
+  verb->callback([options, &exit_code] {
+    if (is_batch(*options)) {
+      exit_code = run_batch_encode(*options);
+    } else {
+      options->in.input = options->inputs.front();
+      exit_code = run_encode(*options);
+    }
+  });
 }
 
 }  // namespace ergc::cli

@@ -1,0 +1,92 @@
+#include "cli/progress.h"
+
+#include <unistd.h>
+
+namespace ergc::cli {
+namespace {
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char text[32];
+  if (s >= 3600) {
+    std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  } else {
+    std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
+  }
+  return text;
+}
+
+}  // namespace
+
+ProgressBar::ProgressBar(std::size_t total_items, std::uint64_t total_weight, bool enabled)
+    : total_items_(total_items),
+      total_weight_(total_weight),
+      enabled_(enabled),
+      start_(std::chrono::steady_clock::now()) {
+  std::lock_guard lock(mutex_);
+  draw_locked();
+}
+
+bool ProgressBar::stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+void ProgressBar::finished(std::uint64_t weight, bool ok) {
+  std::lock_guard lock(mutex_);
+  ++done_;
+  if (!ok) ++failed_;
+  done_weight_ += weight;
+  draw_locked();
+}
+
+void ProgressBar::print_line(std::FILE* stream, const std::string& line) {
+  std::lock_guard lock(mutex_);
+  clear_locked();
+  std::fputs(line.c_str(), stream);
+  std::fputc('\n', stream);
+  std::fflush(stream);
+  draw_locked();
+}
+
+void ProgressBar::redraw() {
+  std::lock_guard lock(mutex_);
+  draw_locked();
+}
+
+void ProgressBar::finish() {
+  std::lock_guard lock(mutex_);
+  clear_locked();
+  enabled_ = false;
+}
+
+void ProgressBar::clear_locked() {
+  if (!drawn_) return;
+  std::fputs("\r\033[K", stderr);
+  std::fflush(stderr);
+  drawn_ = false;
+}
+
+void ProgressBar::draw_locked() {
+  if (!enabled_) return;
+  constexpr int kWidth = 30;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double fraction = total_weight_ > 0  ? static_cast<double>(done_weight_) / total_weight_
+                          : total_items_ > 0 ? static_cast<double>(done_) / total_items_
+                                             : 1.0;
+  const int filled = static_cast<int>(fraction * kWidth);
+  std::string bar(static_cast<std::size_t>(filled), '=');
+  if (filled < kWidth) bar += '>';
+  bar.resize(kWidth, ' ');
+  std::string eta = "--:--";
+  if (fraction > 0 && done_ < total_items_) eta = clock_text(elapsed * (1 - fraction) / fraction);
+  if (done_ == total_items_) eta = "0:00";
+  char text[256];
+  std::snprintf(text, sizeof text, "\r\033[K[%s] %zu/%zu files", bar.c_str(), done_, total_items_);
+  std::string line = text;
+  if (failed_ > 0) line += ", " + std::to_string(failed_) + " failed";
+  line += ", " + clock_text(elapsed) + " elapsed, ETA " + eta;
+  std::fputs(line.c_str(), stderr);
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+}  // namespace ergc::cli
