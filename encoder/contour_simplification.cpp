@@ -8,6 +8,7 @@
 
 #include <exception>
 #include <map>
+#include <set>
 #include <vector>
 
 namespace ergc::encoder {
@@ -81,7 +82,57 @@ std::vector<std::vector<Point>> simplify_level(const std::vector<const SketchCon
   return result;
 }
 
+using StrictCdt =
+    CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+
+std::vector<Point> to_points(const std::vector<std::array<double, 2>>& points) {
+  std::vector<Point> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.emplace_back(p[0], p[1]);
+  return out;
+}
+
 }  // namespace
+
+bool level_stays_consistent(const std::vector<const SketchContour*>& before,
+                            const std::vector<std::vector<std::array<double, 2>>>& after) {
+  if (before.size() != after.size()) return false;
+  std::vector<std::vector<Point>> old_polygons, new_polygons;
+  for (std::size_t k = 0; k < before.size(); ++k) {
+    old_polygons.push_back(to_points(*before[k]));
+    new_polygons.push_back(to_points(after[k]));
+    const auto& p = new_polygons.back();
+    if (p.size() < 3 || !CGAL::is_simple_2(p.begin(), p.end(), Kernel())) return false;
+    if ((signed_area(old_polygons.back()) > 0) != (signed_area(p) > 0)) return false;
+  }
+  std::set<std::pair<double, double>> seen;
+  std::size_t total = 0;
+  for (const auto& p : after) {
+    total += p.size();
+    for (const auto& q : p) seen.insert({q[0], q[1]});
+  }
+  if (seen.size() != total) return false;  // a vertex shared by two polygons (or repeated)
+  const std::size_t n = before.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const auto side = [&](const std::vector<std::vector<Point>>& polygons) {
+        return CGAL::bounded_side_2(polygons[j].begin(), polygons[j].end(), polygons[i].front(),
+                                    Kernel());
+      };
+      const auto was = side(old_polygons), is = side(new_polygons);
+      if (is == CGAL::ON_BOUNDARY || was != is) return false;
+    }
+  }
+  if (n < 2) return true;
+  try {
+    StrictCdt cdt;
+    for (const auto& p : new_polygons) cdt.insert_constraint(p.begin(), p.end(), true);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
+}
 
 SimplificationReport simplify_contours(Sketch& sketch, double tolerance) {
   SimplificationReport report;

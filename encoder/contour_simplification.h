@@ -5,7 +5,9 @@
 // between the contours of a level, simplicity and orientation are kept.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include "core/sketch.h"
 
@@ -24,5 +26,12 @@ struct SimplificationReport {
 //! moved, so points already on the quantization grid stay on it.
 //! A tolerance <= 0 leaves the sketch unchanged.
 SimplificationReport simplify_contours(Sketch& sketch, double tolerance);
+
+//! True when `after` (new point lists for the contours `before` of one level,
+//! in the same order) keeps what the topology depends on: every polygon has at
+//! least 3 points, is simple and keeps its orientation, no two polygons meet
+//! (not even touching), and which contour lies inside which is unchanged.
+bool level_stays_consistent(const std::vector<const SketchContour*>& before,
+                            const std::vector<std::vector<std::array<double, 2>>>& after);
 
 }  // namespace ergc::encoder

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/plane_frame.h"
+#include "encoder/contour_simplification.h"
 
 namespace ergc::encoder {
 
@@ -40,6 +42,78 @@ std::size_t snap_to_grid(Sketch& sketch, int bits) {
     contour.points = std::move(out);
   }
   return removed;
+}
+
+int coarse_shift_for(const Sketch& sketch, int bits, double max_step) {
+  const BoundingBox& box = sketch.original.bounding_box;
+  if (box.empty() || bits < 1 || bits > 30) return 0;
+  const double step = box.diagonal() / static_cast<double>((std::int64_t{1} << bits) - 1);
+  if (!(step > 0) || !(max_step > 0)) return 0;
+  int shift = 0;
+  while (shift + 1 < bits && step * static_cast<double>(std::int64_t{1} << (shift + 1)) <= max_step)
+    ++shift;
+  return shift;
+}
+
+std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
+  const BoundingBox& box = sketch.original.bounding_box;
+  if (shift <= 0 || box.empty() || bits < 1 || bits > 30 || shift >= bits) {
+    snap_to_grid(sketch, bits);
+    return 0;
+  }
+  const PlaneFrame frame = PlaneFrame::from_direction(sketch.direction);
+  const std::int64_t max_q = (std::int64_t{1} << bits) - 1;
+  const double step = box.diagonal() / static_cast<double>(max_q);
+  const double coarse = step * static_cast<double>(std::int64_t{1} << shift);
+  const double max_k = static_cast<double>(max_q >> shift);
+  double u_min = HUGE_VAL, v_min = HUGE_VAL;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p{(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+                 (corner & 4) ? box.max.z : box.min.z};
+    u_min = std::min(u_min, frame.to_u(p));
+    v_min = std::min(v_min, frame.to_v(p));
+  }
+  const auto snap = [&](double value, double origin) {
+    const double k = std::clamp(std::nearbyint((value - origin) / coarse), 0.0, max_k);
+    // k * 2^shift grid steps, computed as the codec dequantizes grid values.
+    return origin + k * static_cast<double>(std::int64_t{1} << shift) * step;
+  };
+  std::map<std::uint32_t, std::vector<std::size_t>> by_level;
+  for (std::size_t i = 0; i < sketch.contours.size(); ++i) {
+    by_level[sketch.contours[i].level].push_back(i);
+  }
+  std::size_t fine_levels = 0;
+  for (const auto& [level, indices] : by_level) {
+    std::vector<const SketchContour*> before;
+    std::vector<std::vector<std::array<double, 2>>> after;
+    for (std::size_t i : indices) {
+      before.push_back(&sketch.contours[i]);
+      std::vector<std::array<double, 2>> out;
+      for (const auto& p : sketch.contours[i].points) {
+        const std::array<double, 2> q{snap(p[0], u_min), snap(p[1], v_min)};
+        if (!out.empty() && out.back() == q) continue;
+        out.push_back(q);
+      }
+      while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+      after.push_back(std::move(out));
+    }
+    if (level_stays_consistent(before, after)) {
+      for (std::size_t k = 0; k < indices.size(); ++k) {
+        sketch.contours[indices[k]].points = std::move(after[k]);
+      }
+    } else {
+      ++fine_levels;
+      Sketch one;
+      one.original = sketch.original;
+      one.direction = sketch.direction;
+      for (std::size_t i : indices) one.contours.push_back(sketch.contours[i]);
+      snap_to_grid(one, bits);
+      for (std::size_t k = 0; k < indices.size(); ++k) {
+        sketch.contours[indices[k]].points = std::move(one.contours[k].points);
+      }
+    }
+  }
+  return fine_levels;
 }
 
 }  // namespace ergc::encoder

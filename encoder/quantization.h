@@ -15,4 +15,16 @@ namespace ergc::encoder {
 //! 3 points. Returns the number of points removed.
 std::size_t snap_to_grid(Sketch& sketch, int bits);
 
+//! Like snap_to_grid, but level by level onto the coarser grid of step
+//! 2^shift grid steps (same origin; a sub-grid of the codec's, which stores
+//! such contours in fewer bits): a level whose snapped contours would lose
+//! simplicity, orientation, separation or containment
+//! (level_stays_consistent) is snapped onto the fine grid instead. Returns
+//! the number of levels left on the fine grid.
+std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift);
+
+//! The coarsest shift s (0 <= s < bits) whose grid step, 2^s times the
+//! diagonal / (2^bits - 1), stays <= max_step.
+int coarse_shift_for(const Sketch& sketch, int bits, double max_step);
+
 }  // namespace ergc::encoder

@@ -8,7 +8,6 @@ Sketch encode_graph(const erg::ReebGraph& graph, const TopologyReport& topology,
                     const EncodeOptions& options, EncodeReport* report) {
   Sketch sketch = build_sketch(graph, topology, options.sections);
   EncodeReport local;
-  local.snapped_duplicates = snap_to_grid(sketch, options.bits);
   const double diagonal = topology.bounding_box.diagonal();
   if (options.simplify >= 0) {
     local.tolerance = options.simplify * diagonal;
@@ -24,7 +23,16 @@ Sketch encode_graph(const erg::ReebGraph& graph, const TopologyReport& topology,
   } else {
     local.tolerance = kDefaultSimplifyFraction * diagonal / 32;
   }
+  local.snapped_duplicates = snap_to_grid(sketch, options.bits);
   local.simplification = simplify_contours(sketch, local.tolerance);
+  // The simplified vertices, moved onto the coarse grid level by level.
+  local.grid_shift =
+      options.grid_fraction > 0 && local.tolerance > 0
+          ? coarse_shift_for(sketch, options.bits, options.grid_fraction * local.tolerance)
+          : 0;
+  if (local.grid_shift > 0) {
+    local.fine_levels = snap_to_coarse_grid(sketch, options.bits, local.grid_shift);
+  }
   if (report != nullptr) *report = local;
   return sketch;
 }

@@ -221,6 +221,46 @@ std::int64_t predict(const std::int32_t* xy, std::size_t i, int axis, int predic
   return p;
 }
 
+//! The largest s <= max_shift such that every grid value of the contour is a
+//! multiple of 2^s (the encoder may snap a level onto a coarser grid).
+int common_shift(const std::vector<std::int32_t>& xy, int max_shift) {
+  int s = max_shift;
+  for (std::int32_t v : xy) {
+    s = std::min(s, std::countr_zero(static_cast<std::uint32_t>(v) | (1u << max_shift)));
+  }
+  return s;
+}
+
+//! The context of a point residual: the bit length of the mean magnitude of
+//! the latest residual on each axis (for y, x's residual of the same point).
+int residual_bucket(const std::array<std::int64_t, 2>& last) {
+  return IntegerModel::bucket_after((std::abs(last[0]) + std::abs(last[1]) + 1) / 2);
+}
+
+//! Levels mode 2: the quantized levels as (multiple, remainder) of their most
+//! common gap, range coded.
+struct LevelModels {
+  IntegerModel first, gap, multiple, remainder;
+};
+
+std::int64_t common_gap(const std::vector<std::int64_t>& q) {
+  std::vector<std::int64_t> gaps;
+  for (std::size_t i = 1; i < q.size(); ++i) gaps.push_back(q[i] - q[i - 1]);
+  if (gaps.empty()) return 1;
+  std::sort(gaps.begin(), gaps.end());
+  std::int64_t best = gaps[0], best_run = 0;
+  for (std::size_t i = 0; i < gaps.size();) {
+    std::size_t j = i;
+    while (j < gaps.size() && gaps[j] == gaps[i]) ++j;
+    if (static_cast<std::int64_t>(j - i) > best_run) {
+      best_run = static_cast<std::int64_t>(j - i);
+      best = gaps[i];
+    }
+    i = j;
+  }
+  return best;
+}
+
 //! The 3D grid point a node's representative is predicted from: the centroid
 //! of its contours' (dequantized) points, lifted to their levels.
 std::array<std::int64_t, 3> representative_prediction(const Sketch& sketch, const SketchNode& node,
@@ -271,7 +311,7 @@ unsigned decode_tree(RangeDecoder& rc, Probability* probs, int bits) {
 }
 
 struct ContourModels {
-  IntegerModel level, count, first[2], residual[2];
+  IntegerModel level, count, shift, first[2], residual[2];
   Probability predictor = kProbabilityHalf;
 };
 
@@ -408,13 +448,25 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
     for (double v : {s.direction.x, s.direction.y, s.direction.z}) put_double(header, v);
   }
   put_varint(header, s.levels.size());
-  if (!qlevels.empty() || s.levels.empty()) {
+  if (s.levels.empty()) {
     header.push_back(0);
-    std::int64_t previous = -1;
-    for (std::int64_t q : qlevels) {
-      put_varint(header, static_cast<std::uint64_t>(q - previous - 1));
-      previous = q;
+  } else if (!qlevels.empty()) {
+    header.push_back(2);
+    const std::int64_t gap = common_gap(qlevels);
+    put_varint(header, static_cast<std::uint64_t>(gap));
+    LevelModels m;
+    RangeEncoder rc;
+    m.first.encode_unsigned(rc, static_cast<std::uint64_t>(qlevels[0]));
+    std::int64_t previous_multiple = 1;
+    for (std::size_t i = 1; i < qlevels.size(); ++i) {
+      const std::int64_t d = qlevels[i] - qlevels[i - 1];
+      const std::int64_t multiple = (d + gap / 2) / gap;
+      m.multiple.encode_unsigned(rc, static_cast<std::uint64_t>(multiple),
+                                 IntegerModel::bucket_after(previous_multiple));
+      m.remainder.encode(rc, d - multiple * gap);
+      previous_multiple = multiple;
     }
+    header += rc.finish();
   } else {
     header.push_back(1);
     for (double h : s.levels) put_double(header, h);
@@ -431,7 +483,7 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   {
     ContourModels m;
     RangeEncoder meta, points;
-    std::int64_t previous_level = 0, previous_count = 0;
+    std::int64_t previous_level = 0, previous_count = 0, previous_shift = 0;
     std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
     std::vector<std::int32_t> all;
     for (const QuantizedContour& c : quantized) {
@@ -441,21 +493,27 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
                               IntegerModel::bucket_after(previous_count));
       previous_level = c.level;
       previous_count = count - 3;
+      const int shift = common_shift(c.xy, options.bits - 1);
+      m.shift.encode_unsigned(meta, static_cast<std::uint64_t>(shift),
+                              IntegerModel::bucket_after(previous_shift));
+      previous_shift = shift;
+      std::vector<std::int32_t> w(c.xy.size());
+      for (std::size_t i = 0; i < w.size(); ++i) w[i] = c.xy[i] >> shift;
       if (options.draco) {
-        all.insert(all.end(), c.xy.begin(), c.xy.end());
+        all.insert(all.end(), w.begin(), w.end());
         continue;
       }
-      const int predictor = predictor_cost(c.xy, 1) < predictor_cost(c.xy, 0) ? 1 : 0;
+      const int predictor = predictor_cost(w, 1) < predictor_cost(w, 0) ? 1 : 0;
       points.encode_bit(m.predictor, predictor);
       std::array<std::int64_t, 2> last_residual{0, 0};
       for (int a = 0; a < 2; ++a) {
-        m.first[a].encode(points, c.xy[a] - previous_first[a]);
+        m.first[a].encode(points, w[a] - (previous_first[a] >> shift));
         previous_first[a] = c.xy[a];
       }
       for (std::size_t i = 1; i < static_cast<std::size_t>(count); ++i) {
         for (int a = 0; a < 2; ++a) {
-          const std::int64_t r = c.xy[2 * i + a] - predict(c.xy.data(), i, a, predictor);
-          m.residual[a].encode(points, r, IntegerModel::bucket_after(last_residual[a]));
+          const std::int64_t r = w[2 * i + a] - predict(w.data(), i, a, predictor);
+          m.residual[a].encode(points, r, residual_bucket(last_residual));
           last_residual[a] = r;
         }
       }
@@ -639,14 +697,50 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   const Grid grid(box, s.direction, bits);
   std::uint64_t level_count = 0;
   std::uint8_t level_mode = 0;
-  if (!h.varint(&level_count) || level_count > h.remaining() || !h.u8(&level_mode) ||
-      level_mode > 1) {
+  if (!h.varint(&level_count) || level_count > kMaxPointsPerByte * (h.remaining() + 1) ||
+      !h.u8(&level_mode) || level_mode > 2 || (level_mode != 2 && level_count > h.remaining())) {
     return fail("bad level count", h.offset());
   }
-  std::int64_t previous_q = -1;
+  constexpr std::int64_t kTopLevel = std::int64_t{1} << kLevelBits;
+  std::uint64_t level_gap = 0;
+  if (level_mode == 2 && (!h.varint(&level_gap) || level_gap < 1 ||
+                          level_gap > static_cast<std::uint64_t>(kTopLevel))) {
+    return fail("bad level gap", h.offset());
+  }
+  const std::size_t level_stream_offset = h.offset();
+  const std::string_view level_bytes = level_mode == 2 ? h.take(h.remaining()) : std::string_view();
+  LevelModels level_models;
+  RangeDecoder level_rc(level_bytes);
+  std::int64_t previous_q = -1, previous_multiple = 1;
   for (std::uint64_t i = 0; i < level_count; ++i) {
     double level = 0;
-    if (level_mode == 0) {
+    if (level_mode == 2) {
+      const std::size_t at = level_stream_offset + level_rc.position();
+      if (i == 0) {
+        std::uint64_t q0 = 0;
+        if (!level_models.first.decode_unsigned(level_rc, &q0) ||
+            q0 > static_cast<std::uint64_t>(kTopLevel)) {
+          return fail("bad level", at);
+        }
+        previous_q = static_cast<std::int64_t>(q0);
+      } else {
+        std::uint64_t multiple = 0;
+        std::int64_t remainder = 0;
+        if (!level_models.multiple.decode_unsigned(level_rc, &multiple,
+                                                   IntegerModel::bucket_after(previous_multiple)) ||
+            multiple > static_cast<std::uint64_t>(kTopLevel) ||
+            !level_models.remainder.decode(level_rc, &remainder)) {
+          return fail("bad level", at);
+        }
+        previous_multiple = static_cast<std::int64_t>(multiple);
+        const std::int64_t d =
+            static_cast<std::int64_t>(multiple) * static_cast<std::int64_t>(level_gap) + remainder;
+        if (d < 1 || d > kTopLevel) return fail("levels not ascending", at);
+        previous_q += d;
+        if (previous_q > kTopLevel) return fail("bad level", at);
+      }
+      level = grid.h_min + static_cast<double>(previous_q) * grid.level_step();
+    } else if (level_mode == 0) {
       if (!h.varint(&value) || value > (std::uint64_t{1} << kLevelBits)) {
         return fail("bad level", h.offset());
       }
@@ -661,6 +755,8 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
     }
     s.levels.push_back(level);
   }
+  if (level_mode == 2 && level_rc.overrun())
+    return fail("truncated levels", level_stream_offset + level_bytes.size());
   if (h.remaining() != 0) return fail("unexpected bytes in the header", h.offset());
 
   // Contours.
@@ -689,7 +785,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   {
     ContourModels m;
     RangeDecoder meta(meta_bytes), points(point_bytes);
-    std::int64_t previous_level = 0, previous_count = 0;
+    std::int64_t previous_level = 0, previous_count = 0, previous_shift = 0;
     std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
     std::uint64_t points_left = total_points;
     std::size_t draco_index = 0;
@@ -711,6 +807,15 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
       }
       previous_level = level;
       previous_count = static_cast<std::int64_t>(extra);
+      std::uint64_t shift_value = 0;
+      if (!m.shift.decode_unsigned(meta, &shift_value,
+                                   IntegerModel::bucket_after(previous_shift)) ||
+          shift_value >= bits) {
+        return fail("bad contour grid shift", meta_offset + meta.position());
+      }
+      const int shift = static_cast<int>(shift_value);
+      previous_shift = shift;
+      const std::int64_t max_w = grid.max_q >> shift;
       const std::size_t count = static_cast<std::size_t>(extra + 3);
       points_left -= count;
       xy.assign(2 * count, 0);
@@ -725,22 +830,23 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
           if (!m.first[a].decode(points, &r)) {
             return fail("truncated point stream", points_offset + points.position());
           }
-          previous_first[a] += r;
-          if (previous_first[a] < 0 || previous_first[a] > grid.max_q) {
+          const std::int64_t v = (previous_first[a] >> shift) + r;
+          if (v < 0 || v > max_w) {
             return fail("point off the grid", points_offset + points.position());
           }
-          xy[a] = static_cast<std::int32_t>(previous_first[a]);
+          previous_first[a] = v << shift;
+          xy[a] = static_cast<std::int32_t>(v);
         }
         std::array<std::int64_t, 2> last_residual{0, 0};
         for (std::size_t i = 1; i < count; ++i) {
           for (int a = 0; a < 2; ++a) {
             std::int64_t r = 0;
-            if (!m.residual[a].decode(points, &r, IntegerModel::bucket_after(last_residual[a]))) {
+            if (!m.residual[a].decode(points, &r, residual_bucket(last_residual))) {
               return fail("truncated point stream", points_offset + points.position());
             }
             last_residual[a] = r;
             const std::int64_t v = predict(xy.data(), i, a, predictor) + r;
-            if (v < 0 || v > grid.max_q) {
+            if (v < 0 || v > max_w) {
               return fail("point off the grid", points_offset + points.position());
             }
             xy[2 * i + a] = static_cast<std::int32_t>(v);
@@ -751,10 +857,11 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
       contour.level = static_cast<std::uint32_t>(level);
       contour.points.resize(count);
       for (std::size_t i = 0; i < count; ++i) {
-        if (xy[2 * i] < 0 || xy[2 * i] > grid.max_q || xy[2 * i + 1] < 0 ||
-            xy[2 * i + 1] > grid.max_q) {
+        if (xy[2 * i] < 0 || xy[2 * i] > max_w || xy[2 * i + 1] < 0 || xy[2 * i + 1] > max_w) {
           return fail("point off the grid", points_offset);
         }
+        xy[2 * i] <<= shift;
+        xy[2 * i + 1] <<= shift;
         contour.points[i] = {grid.dequantize(xy[2 * i], grid.u_min),
                              grid.dequantize(xy[2 * i + 1], grid.v_min)};
       }

@@ -118,6 +118,65 @@ TEST(Codec, RoundTripIsOnTheGridAndByteExact) {
   }
 }
 
+TEST(Codec, CoarseSubGridContoursCostFewerBytesAndRoundTripExactly) {
+  const Mesh torus = test::make_torus(1.0, 0.35, 48, 24);
+  auto prepared = erg::prepare_mesh(torus);
+  ASSERT_TRUE(prepared.has_value());
+  erg::ErgOptions erg_options;
+  erg_options.slices = 12;
+  auto graph = erg::build_erg(*prepared, erg_options);
+  ASSERT_TRUE(graph.has_value());
+  std::size_t sizes[2] = {};
+  for (int coarse = 0; coarse < 2; ++coarse) {
+    encoder::EncodeOptions encode;
+    encode.grid_fraction = coarse ? 1.0 : 0.0;
+    encoder::EncodeReport report;
+    const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, encode, &report);
+    EXPECT_EQ(report.grid_shift > 0, coarse == 1);
+    auto bytes = formats::encode_sketch(sketch, {});
+    ASSERT_TRUE(bytes.has_value());
+    sizes[coarse] = bytes->size();
+    auto decoded = formats::decode_sketch(*bytes, "t.erg");
+    ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+    ASSERT_EQ(decoded->contours.size(), sketch.contours.size());
+    const double step = sketch.original.bounding_box.diagonal() / 4095;
+    for (std::size_t c = 0; c < sketch.contours.size(); ++c) {
+      ASSERT_EQ(decoded->contours[c].points.size(), sketch.contours[c].points.size());
+      for (std::size_t i = 0; i < sketch.contours[c].points.size(); ++i) {
+        EXPECT_NEAR(decoded->contours[c].points[i][0], sketch.contours[c].points[i][0],
+                    1e-9 * step);
+        EXPECT_NEAR(decoded->contours[c].points[i][1], sketch.contours[c].points[i][1],
+                    1e-9 * step);
+      }
+    }
+    auto again = formats::encode_sketch(*decoded, {});
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(*again, *bytes);
+  }
+  EXPECT_LT(sizes[1], sizes[0]);
+}
+
+TEST(Codec, IrregularAndSparseLevelsRoundTrip) {
+  Sketch sketch = sketch_of(test::make_torus(1.0, 0.35, 48, 24), 12, 2);
+  ASSERT_GE(sketch.levels.size(), 4u);
+  // Gaps of 1, 2, 4, ... times a spacing, plus an irregular nudge.
+  const double lo = sketch.levels.front(), hi = sketch.levels.back();
+  const std::size_t n = sketch.levels.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i * i) / static_cast<double>((n - 1) * (n - 1));
+    sketch.levels[i] = lo + (hi - lo) * t + (i == 2 ? 1e-4 : 0.0);
+  }
+  auto bytes = formats::encode_sketch(sketch, {});
+  ASSERT_TRUE(bytes.has_value());
+  auto decoded = formats::decode_sketch(*bytes, "t.erg");
+  ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+  ASSERT_EQ(decoded->levels.size(), n);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(decoded->levels[i], sketch.levels[i], 1e-6);
+  auto again = formats::encode_sketch(*decoded, {});
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(*again, *bytes);
+}
+
 TEST(Codec, MoreBitsMeanFinerPointsAndMoreBytes) {
   const Sketch sketch = sketch_of(test::make_sphere(), 8);
   std::size_t previous = 0;
