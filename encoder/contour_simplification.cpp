@@ -43,43 +43,31 @@ std::vector<Point> to_points(const SketchContour& contour) {
   return out;
 }
 
-//! Simplified copies of the contours of one level, or empty when the level
-//! must be left as is (CGAL refused it or a result fails a check).
-std::vector<std::vector<Point>> simplify_level(const std::vector<const SketchContour*>& contours,
-                                               double tolerance) {
-  std::vector<std::vector<Point>> result;
+//! A simplified copy of one contour, or the contour itself when CGAL refuses
+//! it or the result is too small, flipped or not simple.
+std::vector<Point> simplify_contour(const SketchContour& contour, double tolerance) {
+  std::vector<Point> original = to_points(contour);
   try {
+    if (!CGAL::is_simple_2(original.begin(), original.end(), Kernel())) return original;
     Ct ct;
-    std::vector<Ct::Constraint_id> ids;
-    std::vector<std::vector<Point>> originals;
-    for (const SketchContour* c : contours) {
-      originals.push_back(to_points(*c));
-      if (!CGAL::is_simple_2(originals.back().begin(), originals.back().end(), Kernel())) {
-        return {};
-      }
-      ids.push_back(ct.insert_constraint(originals.back().begin(), originals.back().end(), true));
-    }
+    const Ct::Constraint_id id = ct.insert_constraint(original.begin(), original.end(), true);
     PS::simplify(ct, PS::Squared_distance_cost(),
                  PS::Stop_above_cost_threshold(tolerance * tolerance));
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      std::vector<Point> polygon;
-      for (auto it = ct.vertices_in_constraint_begin(ids[k]);
-           it != ct.vertices_in_constraint_end(ids[k]); ++it) {
-        polygon.push_back((*it)->point());
-      }
-      if (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
-      const double before = signed_area(originals[k]), after = signed_area(polygon);
-      // Keep a contour whose result is too small, flipped or not simple.
-      if (polygon.size() < 3 || (before > 0) != (after > 0) ||
-          !CGAL::is_simple_2(polygon.begin(), polygon.end(), Kernel())) {
-        polygon = originals[k];
-      }
-      result.push_back(std::move(polygon));
+    std::vector<Point> polygon;
+    for (auto it = ct.vertices_in_constraint_begin(id); it != ct.vertices_in_constraint_end(id);
+         ++it) {
+      polygon.push_back((*it)->point());
     }
+    if (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
+    const double before = signed_area(original), after = signed_area(polygon);
+    if (polygon.size() < 3 || (before > 0) != (after > 0) ||
+        !CGAL::is_simple_2(polygon.begin(), polygon.end(), Kernel())) {
+      return original;
+    }
+    return polygon;
   } catch (const std::exception&) {
-    return {};
+    return original;
   }
-  return result;
 }
 
 using StrictCdt =
@@ -145,15 +133,21 @@ SimplificationReport simplify_contours(Sketch& sketch, double tolerance) {
     for (const auto& [level, indices] : by_level) {
       std::vector<const SketchContour*> contours;
       for (std::size_t i : indices) contours.push_back(&sketch.contours[i]);
-      const std::vector<std::vector<Point>> simplified = simplify_level(contours, tolerance);
-      if (simplified.empty()) {
+      // One contour per triangulation: CGAL orders the constraints of a
+      // shared one by handle address, so a joint simplification differs from
+      // run to run. The level is then checked as a whole (simple, oriented,
+      // disjoint, same nesting) and kept as it was if the contours met.
+      std::vector<std::vector<std::array<double, 2>>> simplified;
+      for (const SketchContour* c : contours) {
+        auto& out = simplified.emplace_back();
+        for (const Point& p : simplify_contour(*c, tolerance)) out.push_back({p.x(), p.y()});
+      }
+      if (!level_stays_consistent(contours, simplified)) {
         ++report.levels_left_as_is;
         continue;
       }
       for (std::size_t k = 0; k < indices.size(); ++k) {
-        auto& points = sketch.contours[indices[k]].points;
-        points.clear();
-        for (const Point& p : simplified[k]) points.push_back({p.x(), p.y()});
+        sketch.contours[indices[k]].points = std::move(simplified[k]);
       }
     }
   }

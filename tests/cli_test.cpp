@@ -154,5 +154,26 @@ TEST(Cli, LevelsAndDirectionAreParsed) {
   std::filesystem::remove(path);
 }
 
+TEST(Cli, EncodeIsDeterministicAcrossProcesses) {
+  // A CAD mesh with many collinear contour points: a joint CGAL
+  // simplification of a level ordered its contours by handle address, so
+  // address-space randomisation changed the bytes from run to run.
+  const std::string mesh = test::shared_mesh("good/1002_tray_bottom.STL");
+  if (mesh.empty()) GTEST_SKIP() << "corpus not present";
+  std::string first;
+  for (int run = 0; run < 4; ++run) {
+    const std::string out = temp_file("tray_" + std::to_string(run) + ".erg");
+    ASSERT_EQ(run_ergc("encode " + mesh + " -o " + out).exit_code, 0);
+    std::ifstream in(out, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::filesystem::remove(out);
+    if (run == 0) {
+      first = bytes;
+    } else {
+      EXPECT_EQ(bytes, first) << "run " << run;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ergc
