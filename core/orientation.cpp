@@ -23,41 +23,55 @@ void flip_triangle(Mesh& mesh, MeshEdges& edges, FaceIndex t) {
 
 }  // namespace
 
+std::vector<FaceIndex> propagate_orientation(const Mesh& mesh, const MeshEdges& edges,
+                                             std::vector<std::uint8_t>& flips) {
+  const std::size_t face_count = mesh.triangles.size();
+  constexpr std::uint8_t kUnset = 2;
+  flips.assign(face_count, kUnset);
+  std::vector<FaceIndex> twisted;
+  std::vector<FaceIndex> stack;
+  for (FaceIndex seed = 0; seed < face_count; ++seed) {
+    if (flips[seed] != kUnset) continue;
+    flips[seed] = 0;
+    stack.push_back(seed);
+    bool agrees = true;
+    while (!stack.empty()) {
+      const FaceIndex t = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        const EdgeIndex e = edges.triangle_edges[t][i];
+        if (e == kNoIndex || edges.face_count[e] != 2) continue;
+        const auto [c0, c1] = edges.corners[e];
+        const std::uint32_t mine = c0 / 3 == t ? c0 : c1, theirs = c0 / 3 == t ? c1 : c0;
+        const FaceIndex u = theirs / 3;
+        const bool same_way =
+            edges.runs_forward(mesh, mine, e) == edges.runs_forward(mesh, theirs, e);
+        const auto wanted = static_cast<std::uint8_t>(flips[t] ^ (same_way ? 1 : 0));
+        if (flips[u] == kUnset) {
+          flips[u] = wanted;
+          stack.push_back(u);
+        } else if (flips[u] != wanted) {
+          agrees = false;
+        }
+      }
+    }
+    if (!agrees) twisted.push_back(seed);
+  }
+  return twisted;
+}
+
 Expected<OrientationFix> orient_consistently(Mesh& mesh, MeshEdges& edges,
                                              const std::vector<std::uint32_t>& vertex_component,
                                              std::size_t component_count) {
   const std::size_t face_count = mesh.triangles.size();
   OrientationFix fix;
   // flip[t]: whether t must turn to agree with its component's first triangle.
-  std::vector<signed char> flip(face_count, 0);
+  std::vector<std::uint8_t> flip(face_count, 0);
   if (edges.same_direction_edges > 0) {
-    std::fill(flip.begin(), flip.end(), -1);
-    std::vector<FaceIndex> stack;
-    for (FaceIndex seed = 0; seed < face_count; ++seed) {
-      if (flip[seed] != -1) continue;
-      flip[seed] = 0;
-      stack.push_back(seed);
-      while (!stack.empty()) {
-        const FaceIndex t = stack.back();
-        stack.pop_back();
-        for (int i = 0; i < 3; ++i) {
-          const EdgeIndex e = edges.triangle_edges[t][i];
-          if (e == kNoIndex || edges.face_count[e] != 2) continue;
-          const auto [c0, c1] = edges.corners[e];
-          const std::uint32_t mine = c0 / 3 == t ? c0 : c1, theirs = c0 / 3 == t ? c1 : c0;
-          const FaceIndex u = theirs / 3;
-          const bool same_way =
-              edges.runs_forward(mesh, mine, e) == edges.runs_forward(mesh, theirs, e);
-          const signed char wanted = static_cast<signed char>(flip[t] ^ (same_way ? 1 : 0));
-          if (flip[u] == -1) {
-            flip[u] = wanted;
-            stack.push_back(u);
-          } else if (flip[u] != wanted) {
-            return topology_error("a component is not orientable (a Moebius-like twist at face " +
-                                  std::to_string(u) + ")");
-          }
-        }
-      }
+    const std::vector<FaceIndex> twisted = propagate_orientation(mesh, edges, flip);
+    if (!twisted.empty()) {
+      return topology_error("a component is not orientable (a Moebius-like twist near face " +
+                            std::to_string(twisted.front()) + ")");
     }
   }
   // Outward: the signed volume (divergence theorem) of a closed, consistently

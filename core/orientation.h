@@ -15,6 +15,14 @@ struct OrientationFix {
   std::size_t flipped_components = 0;  //!< components turned so their normals point out
 };
 
+//! Relative winding: sets flips[t] (0 or 1) so that, after reversing the
+//! triangles with flips[t] = 1, every manifold edge is traversed in opposite
+//! directions, the first triangle of each edge-connected patch keeping its
+//! winding. Returns the first triangles of the patches where no choice agrees
+//! (non-orientable ones); their flips are left as far as propagation got.
+std::vector<FaceIndex> propagate_orientation(const Mesh& mesh, const MeshEdges& edges,
+                                             std::vector<std::uint8_t>& flips);
+
 //! Flips triangles so that every manifold edge is traversed in opposite
 //! directions by its two triangles, then turns each closed component so its
 //! signed volume is positive (normals point outward). Requires a manifold mesh

@@ -1,7 +1,9 @@
 #include "core/topology.h"
 
 #include <algorithm>
+
 #include <sstream>
+#include "core/orientation.h"
 
 namespace ergc {
 
@@ -139,34 +141,9 @@ TopologyReport measure_topology(const Mesh& mesh, const MeshEdges& edges,
   // over manifold edges; a contradiction means no choice of flips makes the
   // component consistent.
   if (edges.same_direction_edges > 0) {
-    std::vector<signed char> flip(face_count, -1);
-    std::vector<FaceIndex> stack;
-    for (FaceIndex seed = 0; seed < face_count; ++seed) {
-      if (flip[seed] != -1) continue;
-      flip[seed] = 0;
-      stack.push_back(seed);
-      bool ok = true;
-      while (!stack.empty()) {
-        const FaceIndex t = stack.back();
-        stack.pop_back();
-        for (int i = 0; i < 3; ++i) {
-          const EdgeIndex e = edges.triangle_edges[t][i];
-          if (e == kNoIndex || edges.face_count[e] != 2) continue;
-          const auto [c0, c1] = edges.corners[e];
-          const std::uint32_t mine = c0 / 3 == t ? c0 : c1, theirs = c0 / 3 == t ? c1 : c0;
-          const FaceIndex u = theirs / 3;
-          const bool same_way =
-              edges.runs_forward(mesh, mine, e) == edges.runs_forward(mesh, theirs, e);
-          const signed char wanted = static_cast<signed char>(flip[t] ^ (same_way ? 1 : 0));
-          if (flip[u] == -1) {
-            flip[u] = wanted;
-            stack.push_back(u);
-          } else if (flip[u] != wanted) {
-            ok = false;
-          }
-        }
-      }
-      if (!ok) report.components[vertex_component[mesh.triangles[seed][0]]].orientable = false;
+    std::vector<std::uint8_t> flips;
+    for (FaceIndex seed : propagate_orientation(mesh, edges, flips)) {
+      report.components[vertex_component[mesh.triangles[seed][0]]].orientable = false;
     }
   }
 

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(ergc_tests
   helpers.cpp
   batch_test.cpp
+  cli_runner.cpp
   cli_test.cpp
   compare_test.cpp
   codec_test.cpp

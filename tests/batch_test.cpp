@@ -18,34 +18,15 @@
 
 #include "formats/erg_codec.h"
 #include "formats/mesh_io.h"
+#include "tests/cli_runner.h"
 #include "tests/helpers.h"
 
 namespace ergc {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-CommandResult run_ergc(const std::string& arguments) {
-  const std::string err_path =
-      (fs::temp_directory_path() / ("ergc_batch_err_" + std::to_string(::getpid()))).string();
-  const std::string command = std::string(ERGC_BINARY) + " " + arguments + " 2>" + err_path;
-  CommandResult run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    run.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  run.err.assign(std::istreambuf_iterator<char>(err), {});
-  fs::remove(err_path);
-  return run;
-}
+using test::CommandResult;
+using test::run_ergc;
 
 std::vector<nlohmann::json> json_lines(const std::string& text) {
   std::vector<nlohmann::json> objects;
@@ -195,7 +176,18 @@ TEST_F(Batch, SigtermLeavesOnlyCompleteOutputs) {
             "--json", static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // Signal once the batch is under way (its first output exists): a signal
+  // during start-up (before the handlers are installed, e.g. while the
+  // binary re-executes itself for huge pages, slow under sanitizers) simply
+  // ends the process before it has written anything.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto started = [&] {
+    std::error_code error;  // files come and go while we look: no exceptions
+    return fs::exists(output, error) && !fs::is_empty(output, error);
+  };
+  while (!started() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   ::kill(child, SIGTERM);
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);

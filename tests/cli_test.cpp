@@ -9,38 +9,14 @@
 #include <fstream>
 
 #include "formats/mesh_io.h"
+#include "tests/cli_runner.h"
 #include "tests/helpers.h"
 
 namespace ergc {
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-CommandResult run_ergc(const std::string& arguments) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string err_path = (dir / ("ergc_cli_err_" + std::to_string(::getpid()))).string();
-  const std::string command = std::string(ERGC_BINARY) + " " + arguments + " 2>" + err_path;
-  CommandResult run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    run.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  run.err.assign(std::istreambuf_iterator<char>(err), {});
-  std::filesystem::remove(err_path);
-  return run;
-}
-
-std::string temp_file(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("ergc_cli_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
+using test::CommandResult;
+using test::run_ergc;
 
 std::size_t lines(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -60,20 +36,20 @@ TEST(Cli, VersionAndHelpOnEveryVerb) {
 }
 
 TEST(Cli, UnreadableInputIsExitThreeWithOneLine) {
-  const std::string missing = temp_file("missing.off");
+  const std::string missing = test::temp_path("missing.off");
   CommandResult run = run_ergc("info " + missing);
   EXPECT_EQ(run.exit_code, 3);
   EXPECT_EQ(lines(run.err), 1u) << run.err;
   EXPECT_EQ(run.err.rfind("ergc: error: " + missing, 0), 0u) << run.err;
 
-  const std::string unknown = temp_file("mesh.xyz");
+  const std::string unknown = test::temp_path("mesh.xyz");
   std::ofstream(unknown) << "1 2 3\n";
   run = run_ergc("info " + unknown);
   EXPECT_EQ(run.exit_code, 3);
   EXPECT_EQ(lines(run.err), 1u);
   std::filesystem::remove(unknown);
 
-  const std::string garbage = temp_file("garbage.off");
+  const std::string garbage = test::temp_path("garbage.off");
   std::ofstream(garbage) << "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n";
   run = run_ergc("graph " + garbage + " --json");
   EXPECT_EQ(run.exit_code, 3);
@@ -85,7 +61,7 @@ TEST(Cli, UnreadableInputIsExitThreeWithOneLine) {
 TEST(Cli, InfoReportsOpenMeshAndGraphRefusesIt) {
   Mesh mesh = test::make_sphere();
   mesh.triangles.pop_back();
-  const std::string path = temp_file("open.off");
+  const std::string path = test::temp_path("open.off");
   ASSERT_TRUE(formats::write_mesh(mesh, path).is_ok());
   CommandResult run = run_ergc("info " + path + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -105,10 +81,10 @@ TEST(Cli, InfoReportsOpenMeshAndGraphRefusesIt) {
 }
 
 TEST(Cli, GraphJsonHasTheContractKeysAndWritesEveryExport) {
-  const std::string path = temp_file("torus.ply");
+  const std::string path = test::temp_path("torus.ply");
   ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), path).is_ok());
   for (const char* ext : {".json", ".dot", ".glb"}) {
-    const std::string out = temp_file(std::string("graph") + ext);
+    const std::string out = test::temp_path(std::string("graph") + ext);
     const CommandResult run =
         run_ergc("graph " + path + " --direction z --slices 16 --json -o " + out);
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -140,7 +116,7 @@ TEST(Cli, GraphJsonHasTheContractKeysAndWritesEveryExport) {
 }
 
 TEST(Cli, LevelsAndDirectionAreParsed) {
-  const std::string path = temp_file("torus_levels.off");
+  const std::string path = test::temp_path("torus_levels.off");
   ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), path).is_ok());
   CommandResult run = run_ergc("graph " + path + " --levels 0 --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -162,7 +138,7 @@ TEST(Cli, EncodeIsDeterministicAcrossProcesses) {
   if (mesh.empty()) GTEST_SKIP() << "corpus not present";
   std::string first;
   for (int run = 0; run < 4; ++run) {
-    const std::string out = temp_file("tray_" + std::to_string(run) + ".erg");
+    const std::string out = test::temp_path("tray_" + std::to_string(run) + ".erg");
     ASSERT_EQ(run_ergc("encode " + mesh + " -o " + out).exit_code, 0);
     std::ifstream in(out, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), {});

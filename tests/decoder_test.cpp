@@ -17,6 +17,7 @@
 #include "erg/reeb_graph.h"
 #include "formats/erg_codec.h"
 #include "formats/mesh_io.h"
+#include "tests/cli_runner.h"
 #include "tests/helpers.h"
 #include "tests/manifest.h"
 
@@ -181,34 +182,9 @@ INSTANTIATE_TEST_SUITE_P(Meshes, DecodeCorpus,
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(DecodeCorpus);
 
 // The decode and compare verbs through the binary (DESIGN's CLI contract).
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-CliRun run_ergc(const std::string& arguments) {
-  const std::string err_path =
-      (std::filesystem::temp_directory_path() / ("ergc_dec_err_" + std::to_string(::getpid())))
-          .string();
-  FILE* pipe =
-      ::popen((std::string(ERGC_BINARY) + " " + arguments + " 2>" + err_path).c_str(), "r");
-  CliRun run;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    run.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  run.err.assign(std::istreambuf_iterator<char>(err), {});
-  std::filesystem::remove(err_path);
-  return run;
-}
-
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("ergc_dec_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
+using test::run_ergc;
+using test::temp_path;
+using CliRun = test::CommandResult;
 
 TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
   const std::string erg = temp_path("torus.erg");

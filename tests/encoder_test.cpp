@@ -18,6 +18,7 @@
 #include "erg/reeb_graph.h"
 #include "formats/erg_codec.h"
 #include "formats/mesh_io.h"
+#include "tests/cli_runner.h"
 #include "tests/helpers.h"
 
 namespace ergc {
@@ -262,28 +263,8 @@ TEST(EncodePipeline, KeepsTheGraphAndShrinksTheContours) {
 // ---------------------------------------------------------------------------
 // The command line.
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-CommandResult run_ergc(const std::string& arguments) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string err_path = (dir / ("ergc_enc_err_" + std::to_string(::getpid()))).string();
-  const std::string command = std::string(ERGC_BINARY) + " " + arguments + " 2>" + err_path;
-  CommandResult run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
-    run.out.append(buffer.data(), n);
-  }
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  run.err.assign(std::istreambuf_iterator<char>(err), {});
-  std::filesystem::remove(err_path);
-  return run;
-}
+using test::CommandResult;
+using test::run_ergc;
 
 class EncodeCli : public ::testing::Test {
  protected:
