@@ -567,10 +567,11 @@ class SceneCollector {
           primitive.indices, 1, &index_count, [&](std::size_t i, const double* value) -> Status {
             if (i == 0) order.reserve(accessor_count(primitive.indices));
             if (!(*value >= 0 && *value < static_cast<double>(vertex_count))) {
-              return accessors_.error(what + " index " + std::to_string(i) + " refers to vertex " +
-                                      std::to_string(static_cast<long long>(*value)) +
-                                      " but there are " + std::to_string(vertex_count) +
-                                      " vertices");
+              return accessors_.error(
+                  what + " index " + std::to_string(i) + " refers to vertex " +
+                  (std::abs(*value) < 9e18 ? std::to_string(static_cast<long long>(*value))
+                                           : std::string("(not a finite integer)")) +
+                  " but there are " + std::to_string(vertex_count) + " vertices");
             }
             order.push_back(static_cast<VertexIndex>(*value));
             return Status::ok();
