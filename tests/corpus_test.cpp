@@ -13,14 +13,6 @@
 namespace ergc {
 namespace {
 
-std::string row_name(const testing::TestParamInfo<test::ManifestRow>& info) {
-  std::string name = info.param.file;
-  std::replace_if(
-      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
-      '_');
-  return name;
-}
-
 class ClosedCorpus : public testing::TestWithParam<test::ManifestRow> {};
 
 TEST_P(ClosedCorpus, InfoMatchesManifest) {
@@ -75,7 +67,8 @@ TEST_P(ClosedCorpus, ErgLoopsEqualGenusInEveryDirectionAndDensity) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, ClosedCorpus,
-                         testing::ValuesIn(test::manifest_rows({"good", "valid"})), row_name);
+                         testing::ValuesIn(test::manifest_rows({"good", "valid"})),
+                         test::ManifestRowName());
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ClosedCorpus);
 
 class BadCorpus : public testing::TestWithParam<test::ManifestRow> {};
@@ -101,7 +94,7 @@ TEST_P(BadCorpus, MalformedIsRefusedOthersAreMeasured) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, BadCorpus, testing::ValuesIn(test::manifest_rows({"bad"})),
-                         row_name);
+                         test::ManifestRowName());
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BadCorpus);
 
 }  // namespace

@@ -145,14 +145,6 @@ TEST(Decoder, CollapsedContoursStillGiveAClosedSurface) {
   expect_genus(decode_and_check(s), {1});
 }
 
-std::string row_name(const testing::TestParamInfo<test::ManifestRow>& info) {
-  std::string name = info.param.file;
-  std::replace_if(
-      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
-      '_');
-  return name;
-}
-
 class DecodeCorpus : public testing::TestWithParam<test::ManifestRow> {};
 
 TEST_P(DecodeCorpus, EveryDirectionAndDensityKeepsTheGenus) {
@@ -178,7 +170,8 @@ TEST_P(DecodeCorpus, EveryDirectionAndDensityKeepsTheGenus) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, DecodeCorpus,
-                         testing::ValuesIn(test::manifest_rows({"good", "valid"})), row_name);
+                         testing::ValuesIn(test::manifest_rows({"good", "valid"})),
+                         test::ManifestRowName());
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(DecodeCorpus);
 
 // The decode and compare verbs through the binary (DESIGN's CLI contract).

@@ -1,6 +1,7 @@
 #include "tests/manifest.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -42,6 +43,14 @@ std::vector<long> parse_genus(const std::string& text) {
 }
 
 }  // namespace
+
+std::string test_name(const ManifestRow& row) {
+  std::string name = row.file;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
 
 std::vector<ManifestRow> read_manifest() {
   const std::string path = shared_mesh("MANIFEST.tsv");

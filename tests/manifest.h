@@ -21,6 +21,16 @@ struct ManifestRow {
 //! gtest prints a row by its file name.
 inline void PrintTo(const ManifestRow& row, std::ostream* out) { *out << row.file; }
 
+//! A gtest parameter name for a row: its file with every character that is
+//! not a letter or digit replaced by '_' ("good/bunny.off" -> good_bunny_off).
+std::string test_name(const ManifestRow& row);
+struct ManifestRowName {
+  template <typename ParamInfo>
+  std::string operator()(const ParamInfo& info) const {
+    return test_name(info.param);
+  }
+};
+
 //! All rows, or none when the corpus is absent.
 std::vector<ManifestRow> read_manifest();
 

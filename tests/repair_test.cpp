@@ -150,13 +150,7 @@ std::vector<test::ManifestRow> repairable_rows() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, RepairCorpus, testing::ValuesIn(repairable_rows()),
-                         [](const testing::TestParamInfo<test::ManifestRow>& info) {
-                           std::string name = info.param.file;
-                           for (char& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name;
-                         });
+                         test::ManifestRowName());
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RepairCorpus);
 
 }  // namespace
