@@ -7,3 +7,6 @@ set_target_properties(ergc_load_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJ
 add_executable(ergc_sketch_size sketch_size.cpp)
 target_link_libraries(ergc_sketch_size PRIVATE ergc::encoder ergc::formats nlohmann_json::nlohmann_json)
 set_target_properties(ergc_sketch_size PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(ergc_loop_subdivide loop_subdivide.cpp)
+target_link_libraries(ergc_loop_subdivide PRIVATE ergc::formats OpenMeshCore)
+set_target_properties(ergc_loop_subdivide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
