@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "formats/byte_order.h"
@@ -321,47 +322,44 @@ const std::string& element_word(const PlyElement& element) { return element.name
 // ---------------------------------------------------------------------------
 // Binary bodies.
 
-template <bool kBig>
-double load_double(const char* p, PlyType type) {
+// One stored value of any PLY type as `Result`. Integer results are only
+// asked of integer properties (list counts and indices, checked by plan()),
+// so a float property there reads as 0 rather than through a lossy cast.
+template <bool kBig, typename Result>
+Result load_as(const char* p, PlyType type) {
   switch (type) {
     case PlyType::kInt8:
-      return load<kBig, std::int8_t>(p);
+      return static_cast<Result>(load<kBig, std::int8_t>(p));
     case PlyType::kUInt8:
-      return load<kBig, std::uint8_t>(p);
+      return static_cast<Result>(load<kBig, std::uint8_t>(p));
     case PlyType::kInt16:
-      return load<kBig, std::int16_t>(p);
+      return static_cast<Result>(load<kBig, std::int16_t>(p));
     case PlyType::kUInt16:
-      return load<kBig, std::uint16_t>(p);
+      return static_cast<Result>(load<kBig, std::uint16_t>(p));
     case PlyType::kInt32:
-      return load<kBig, std::int32_t>(p);
+      return static_cast<Result>(load<kBig, std::int32_t>(p));
     case PlyType::kUInt32:
-      return load<kBig, std::uint32_t>(p);
+      return static_cast<Result>(load<kBig, std::uint32_t>(p));
     case PlyType::kFloat32:
-      return load<kBig, float>(p);
     case PlyType::kFloat64:
-      return load<kBig, double>(p);
+      if constexpr (std::is_floating_point_v<Result>) {
+        return type == PlyType::kFloat32 ? static_cast<Result>(load<kBig, float>(p))
+                                         : static_cast<Result>(load<kBig, double>(p));
+      } else {
+        return 0;
+      }
   }
   return 0;
 }
 
 template <bool kBig>
+double load_double(const char* p, PlyType type) {
+  return load_as<kBig, double>(p, type);
+}
+
+template <bool kBig>
 std::int64_t load_integer(const char* p, PlyType type) {
-  switch (type) {
-    case PlyType::kInt8:
-      return load<kBig, std::int8_t>(p);
-    case PlyType::kUInt8:
-      return load<kBig, std::uint8_t>(p);
-    case PlyType::kInt16:
-      return load<kBig, std::int16_t>(p);
-    case PlyType::kUInt16:
-      return load<kBig, std::uint16_t>(p);
-    case PlyType::kInt32:
-      return load<kBig, std::int32_t>(p);
-    case PlyType::kUInt32:
-      return load<kBig, std::uint32_t>(p);
-    default:
-      return 0;  // list counts and indices are integers (checked by plan())
-  }
+  return load_as<kBig, std::int64_t>(p, type);
 }
 
 template <bool kBig>
