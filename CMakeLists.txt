@@ -18,6 +18,7 @@ option(ERGC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(ERGC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ERGC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
+find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)  # Debian's config has no version file
 find_package(CGAL CONFIG REQUIRED)
@@ -31,6 +32,7 @@ add_library(ergc_options INTERFACE)
 target_compile_options(ergc_options INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${ERGC_WARNINGS_AS_ERRORS}>:-Werror>)
 target_include_directories(ergc_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(ergc_options INTERFACE Threads::Threads)  # batch encode, compare
 target_compile_definitions(ergc_options INTERFACE ERGC_VERSION="${PROJECT_VERSION}")
 if(ERGC_SANITIZE)
   target_compile_options(ergc_options INTERFACE -fsanitize=address,undefined

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/command_support.h"
+#include "cli/progress.h"
 #include "compare/mesh_distance.h"
 #include "erg/levels.h"
 #include "erg/reeb_graph.h"
@@ -74,12 +75,22 @@ std::string topology_line(const TopologyReport& r) {
 int run_compare(const CompareOptions& options) {
   auto direction = parse_direction(options.direction);
   if (!direction) return report_error(direction.status());
+  // Large meshes take tens of seconds (mostly the distance queries): say
+  // which step runs, on a terminal only.
+  StageProgress progress("compare", !options.json && ProgressBar::stderr_is_terminal());
+  const auto fail = [&](const Status& status) {
+    progress.clear();
+    return report_error(status);
+  };
+  progress.stage(std::string("reading ").append(options.a));
   auto a = formats::read_mesh(options.a);
-  if (!a) return report_error(a.status());
+  if (!a) return fail(a.status());
+  progress.stage(std::string("reading ").append(options.b));
   auto b = formats::read_mesh(options.b);
-  if (!b) return report_error(b.status());
+  if (!b) return fail(b.status());
   const Stopwatch clock;
 
+  progress.stage("topology and graphs");
   const TopologyReport ta = measure_topology(*a), tb = measure_topology(*b);
   const bool equal = same_topology(ta, tb);
 
@@ -94,9 +105,13 @@ int run_compare(const CompareOptions& options) {
   nlohmann::json ga = graph_of(*a, *direction, levels, graph_a);
   nlohmann::json gb = graph_of(*b, *direction, levels, graph_b);
 
-  auto distance = compare::mesh_distance(*a, *b, static_cast<std::size_t>(options.samples));
-  if (!distance) return report_error(distance.status());
+  progress.stage("distances");
+  auto distance = compare::mesh_distance(*a, *b, static_cast<std::size_t>(options.samples),
+                                         [&](double done) { progress.fraction(done); });
+  if (!distance) return fail(distance.status());
+  progress.stage(std::string("self-intersection of ").append(options.b));
   const std::optional<bool> intersects = compare::self_intersects(*b);
+  progress.clear();
   const double diagonal = ta.bounding_box.diagonal();
   const double seconds = clock.seconds();
   const auto rel = [&](double x) { return diagonal > 0 ? x / diagonal : 0.0; };

@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <utility>
+
 namespace ergc::cli {
 namespace {
 
@@ -84,6 +87,41 @@ void ProgressBar::draw_locked() {
   std::string line = text;
   if (failed_ > 0) line += ", " + std::to_string(failed_) + " failed";
   line += ", " + clock_text(elapsed) + " elapsed, ETA " + eta;
+  std::fputs(line.c_str(), stderr);
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+StageProgress::StageProgress(std::string verb, bool enabled)
+    : verb_(std::move(verb)), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+
+StageProgress::~StageProgress() { clear(); }
+
+void StageProgress::stage(const std::string& name) {
+  stage_ = name;
+  draw(-1);
+}
+
+void StageProgress::fraction(double done) {
+  const auto now = std::chrono::steady_clock::now();
+  if (drawn_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  draw(std::clamp(done, 0.0, 1.0));
+}
+
+void StageProgress::clear() {
+  if (!drawn_) return;
+  std::fputs("\r\033[K", stderr);
+  std::fflush(stderr);
+  drawn_ = false;
+}
+
+void StageProgress::draw(double fraction) {
+  if (!enabled_) return;
+  last_draw_ = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(last_draw_ - start_).count();
+  std::string line = "\r\033[Kergc " + verb_ + ": " + stage_;
+  if (fraction >= 0) line += " " + std::to_string(static_cast<int>(fraction * 100)) + "%";
+  line += " (" + clock_text(elapsed) + ")";
   std::fputs(line.c_str(), stderr);
   std::fflush(stderr);
   drawn_ = true;

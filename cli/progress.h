@@ -1,5 +1,6 @@
-// A one-line progress bar on stderr for batch work: counts, failures, elapsed
-// time and ETA. Thread-safe; also serializes the lines printed around it.
+// Progress on stderr, drawn only on a terminal: a one-line bar for batch
+// work (counts, failures, elapsed time, ETA) and a stage line for the long
+// steps of one large file.
 #pragma once
 
 #include <chrono>
@@ -47,6 +48,34 @@ class ProgressBar {
   std::uint64_t done_weight_ = 0;
   bool drawn_ = false;
   const std::chrono::steady_clock::time_point start_;
+};
+
+//! "ergc VERB: stage 42% (3 s)" on one line of stderr while one large input
+//! is worked on; cleared when the next output is printed or on destruction.
+//! For the calling thread only. Draws nothing unless `enabled`.
+class StageProgress {
+ public:
+  StageProgress(std::string verb, bool enabled);
+  ~StageProgress();
+  StageProgress(const StageProgress&) = delete;
+  StageProgress& operator=(const StageProgress&) = delete;
+
+  //! Starts a stage ("reading A", "distances"); its fraction is unknown.
+  void stage(const std::string& name);
+  //! The current stage's done fraction in [0, 1]; redrawn at most 10 times a second.
+  void fraction(double done);
+  //! Clears the line (call before printing results); stage() draws again.
+  void clear();
+
+ private:
+  void draw(double fraction);
+
+  const std::string verb_;
+  const bool enabled_;
+  std::string stage_;
+  bool drawn_ = false;
+  const std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_;
 };
 
 }  // namespace ergc::cli

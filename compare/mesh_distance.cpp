@@ -10,9 +10,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
+#include <mutex>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace ergc::compare {
@@ -67,31 +72,100 @@ std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris,
   return out;
 }
 
-// Largest and summed distance from the points to the tree's surface.
-std::array<double, 2> one_side(const std::vector<Point>& points, const Tree& tree) {
-  double largest = 0, sum = 0;
-  for (const Point& p : points) {
-    const double d = std::sqrt(tree.squared_distance(p));
-    largest = std::max(largest, d);
-    sum += d;
+// One batch of distance queries: `points` against `tree`.
+struct QuerySet {
+  const std::vector<Point>* points;
+  const Tree* tree;
+};
+
+// Largest and summed distance of each query set's points to its tree,
+// answered by `threads` workers taking fixed chunks in turn. Each chunk's sum
+// is kept and the chunks are added in order, so the result is the same for
+// any number of threads. The calling thread reports progress meanwhile.
+std::vector<std::array<double, 2>> answer(const std::vector<QuerySet>& sets, unsigned threads,
+                                          const std::function<void(double)>& on_progress) {
+  constexpr std::size_t kChunk = 4096;
+  struct Chunk {
+    std::size_t set, begin, end;
+  };
+  std::vector<Chunk> chunks;
+  std::size_t total = 0;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    const std::size_t n = sets[s].points->size();
+    for (std::size_t i = 0; i < n; i += kChunk) chunks.push_back({s, i, std::min(n, i + kChunk)});
+    total += n;
   }
-  return {largest, sum};
+  std::vector<std::array<double, 2>> per_chunk(chunks.size(), {0.0, 0.0});
+  std::atomic<std::size_t> next{0}, answered{0};
+  std::mutex mutex;
+  std::condition_variable all_done;
+  std::size_t workers_left = threads;
+  const auto work = [&] {
+    for (std::size_t c = next++; c < chunks.size(); c = next++) {
+      const Chunk& chunk = chunks[c];
+      const QuerySet& set = sets[chunk.set];
+      double largest = 0, sum = 0;
+      for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
+        const double d = std::sqrt(set.tree->squared_distance((*set.points)[i]));
+        largest = std::max(largest, d);
+        sum += d;
+      }
+      per_chunk[c] = {largest, sum};
+      answered += chunk.end - chunk.begin;
+    }
+    std::lock_guard lock(mutex);
+    if (--workers_left == 0) all_done.notify_one();
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+  {
+    std::unique_lock lock(mutex);
+    while (!all_done.wait_for(lock, std::chrono::milliseconds(100),
+                              [&] { return workers_left == 0; })) {
+      if (on_progress && total > 0) on_progress(static_cast<double>(answered) / total);
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  std::vector<std::array<double, 2>> out(sets.size(), {0.0, 0.0});
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    auto& o = out[chunks[c].set];
+    o[0] = std::max(o[0], per_chunk[c][0]);
+    o[1] += per_chunk[c][1];
+  }
+  return out;
 }
+
+unsigned worker_count() { return std::clamp(std::thread::hardware_concurrency(), 1u, 16u); }
 
 }  // namespace
 
-Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh) {
+Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh,
+                                       const std::function<void(double)>& on_progress) {
   const std::vector<Triangle3> ta = triangles_of(a), tb = triangles_of(b);
   if (ta.empty() || tb.empty()) {
     return usage_error("compare: both meshes need a triangle of non-zero area");
   }
-  Tree tree_a(ta.begin(), ta.end()), tree_b(tb.begin(), tb.end());
-  tree_a.accelerate_distance_queries();
-  tree_b.accelerate_distance_queries();
+  // The trees are independent: build them side by side (the larger mesh's
+  // tree is most of the time spent before the queries).
+  Tree tree_a, tree_b;
+  const auto build = [](Tree& tree, const std::vector<Triangle3>& tris) {
+    tree.insert(tris.begin(), tris.end());
+    tree.build();
+    tree.accelerate_distance_queries();
+  };
+  if (worker_count() > 1) {
+    std::thread other([&] { build(tree_b, tb); });
+    build(tree_a, ta);
+    other.join();
+  } else {
+    build(tree_a, ta);
+    build(tree_b, tb);
+  }
   const std::vector<Point> sa = samples_of(a, ta, samples_per_mesh);
   const std::vector<Point> sb = samples_of(b, tb, samples_per_mesh);
-  const auto ab = one_side(sa, tree_b);
-  const auto ba = one_side(sb, tree_a);
+  const auto sides = answer({{&sa, &tree_b}, {&sb, &tree_a}}, worker_count(), on_progress);
+  const auto& ab = sides[0];
+  const auto& ba = sides[1];
   DistanceReport r;
   r.a_to_b = ab[0];
   r.b_to_a = ba[0];

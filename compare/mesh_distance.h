@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 
 #include "core/mesh.h"
@@ -24,8 +25,14 @@ struct DistanceReport {
 //! reproducible), each measured to the nearest point of the other surface
 //! through a CGAL AABB tree of its triangles. Both meshes need at least one
 //! non-degenerate triangle (else kUsage).
+//!
+//! The two trees are built and the queries answered on all cores; the result
+//! does not depend on the number of threads (sums are taken per fixed chunk,
+//! in order). `on_progress`, when set, is called on the calling thread with
+//! the fraction of queries answered, about ten times a second.
 Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b,
-                                       std::size_t samples_per_mesh = 100000);
+                                       std::size_t samples_per_mesh = 100000,
+                                       const std::function<void(double)>& on_progress = {});
 
 //! Whether two non-adjacent triangles of `mesh` intersect (CGAL
 //! Polygon_mesh_processing::does_self_intersect; triangles sharing a vertex or

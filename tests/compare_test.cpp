@@ -51,6 +51,24 @@ TEST(Compare, EmptyMeshIsAUsageError) {
             StatusCode::kUsage);
 }
 
+TEST(Compare, ParallelQueriesAreReproducibleAndReportMonotoneProgress) {
+  // Enough samples for dozens of query chunks shared by the worker threads.
+  const Mesh inner = test::make_sphere(1.0, 24, 48), outer = test::make_sphere(1.5, 24, 48);
+  std::vector<double> seen;
+  const auto first =
+      compare::mesh_distance(inner, outer, 60000, [&](double done) { seen.push_back(done); });
+  const auto second = compare::mesh_distance(inner, outer, 60000);
+  ASSERT_TRUE(first.has_value() && second.has_value());
+  EXPECT_NEAR(first->hausdorff, 0.5, 0.02);
+  EXPECT_EQ(first->hausdorff, second->hausdorff);
+  EXPECT_EQ(first->mean, second->mean);  // per-chunk sums added in order
+  EXPECT_EQ(first->samples, second->samples);
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_GE(seen[i], i ? seen[i - 1] : 0.0);
+    EXPECT_LE(seen[i], 1.0);
+  }
+}
+
 TEST(Compare, SelfIntersectionIsFound) {
   EXPECT_EQ(compare::self_intersects(test::make_torus()), std::optional<bool>(false));
   Mesh two = test::make_sphere();
