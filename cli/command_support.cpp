@@ -4,6 +4,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "cli/progress.h"
+
 namespace ergc::cli {
 namespace {
 
@@ -30,12 +32,15 @@ Expected<std::vector<double>> parse_numbers(const std::string& text, const char*
 }  // namespace
 
 int report_error(const Status& status) {
+  clear_stage_line();
   std::cerr << "ergc: error: " << status.message() << '\n';
   return static_cast<int>(status.code());
 }
 
 void note(const std::string& message, bool quiet) {
-  if (!quiet) std::cerr << "ergc: note: " << message << '\n';
+  if (quiet) return;
+  clear_stage_line();
+  std::cerr << "ergc: note: " << message << '\n';
 }
 
 Expected<Vec3> parse_direction(const std::string& text) {

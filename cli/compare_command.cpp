@@ -78,16 +78,12 @@ int run_compare(const CompareOptions& options) {
   // Large meshes take tens of seconds (mostly the distance queries): say
   // which step runs, on a terminal only.
   StageProgress progress("compare", !options.json && ProgressBar::stderr_is_terminal());
-  const auto fail = [&](const Status& status) {
-    progress.clear();
-    return report_error(status);
-  };
   progress.stage(std::string("reading ").append(options.a));
   auto a = formats::read_mesh(options.a);
-  if (!a) return fail(a.status());
+  if (!a) return report_error(a.status());
   progress.stage(std::string("reading ").append(options.b));
   auto b = formats::read_mesh(options.b);
-  if (!b) return fail(b.status());
+  if (!b) return report_error(b.status());
   const Stopwatch clock;
 
   progress.stage("topology and graphs");
@@ -108,7 +104,7 @@ int run_compare(const CompareOptions& options) {
   progress.stage("distances");
   auto distance = compare::mesh_distance(*a, *b, static_cast<std::size_t>(options.samples),
                                          [&](double done) { progress.fraction(done); });
-  if (!distance) return fail(distance.status());
+  if (!distance) return report_error(distance.status());
   progress.stage(std::string("self-intersection of ").append(options.b));
   const std::optional<bool> intersects = compare::self_intersects(*b);
   progress.clear();

@@ -8,6 +8,7 @@
 #include "cli/batch_encode.h"
 #include "cli/command_support.h"
 #include "cli/graph_input.h"
+#include "cli/progress.h"
 #include "cli/repair_command.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
@@ -58,9 +59,11 @@ void print_encode_text(const EncodeResult& r) {
 }
 
 int run_encode(const EncodeCliOptions& options) {
+  StageProgress progress("encode", !options.json && ProgressBar::stderr_is_terminal());
   const EncodeResult result =
       encode_mesh_file(options, options.in.input, options.output, options.json);
   if (!result.status.is_ok()) return report_error(result.status);
+  progress.clear();
   if (options.json) {
     print_json(result.json);
   } else {
@@ -90,6 +93,7 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   const erg::ReebGraph* graph = &(*run)->graph;
   const erg::PreparedMesh* prepared = &(*run)->prepared;
 
+  show_stage("choosing, simplifying and coding the sections");
   encoder::EncodeOptions encode_options;
   encode_options.sections.sections_per_arc = options.sections;
   encode_options.sections.tolerance = options.tolerance;
@@ -110,6 +114,7 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
     result.abandoned = true;
     return fail(internal_error(input + ": abandoned (interrupted)"));
   }
+  show_stage(std::string("writing ").append(output));
   const Status written = formats::write_file_atomically(output, *bytes);
   if (end_write) end_write();
   if (!written.is_ok()) return fail(written);

@@ -5,6 +5,7 @@
 
 #include "cli/command_support.h"
 #include "cli/graph_input.h"
+#include "cli/progress.h"
 #include "cli/repair_command.h"
 #include "erg/reeb_graph.h"
 #include "formats/atomic_file.h"
@@ -35,16 +36,19 @@ void print_summary(const erg::ReebGraph& g, double seconds) {
 }
 
 int run_graph(const GraphOptions& options) {
+  StageProgress progress("graph", !options.json && ProgressBar::stderr_is_terminal());
   auto run = run_graph_pipeline(options.in, options.output, options.json, !options.output.empty());
   if (!run) return report_error(run.status());
   const double seconds = (*run)->clock.seconds();
   const erg::ReebGraph& graph = (*run)->graph;
 
   if (!options.output.empty()) {
+    progress.stage(std::string("writing ").append(options.output));
     const Status written =
         formats::write_graph(options.output, graph, (*run)->prepared, (*run)->trace);
     if (!written.is_ok()) return report_error(written);
   }
+  progress.clear();
   if (options.json) {
     nlohmann::json json = formats::graph_summary(graph);
     json["seconds"] = seconds;

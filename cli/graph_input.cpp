@@ -1,5 +1,6 @@
 #include "cli/graph_input.h"
 
+#include "cli/progress.h"
 #include "formats/atomic_file.h"
 #include "formats/mesh_io.h"
 
@@ -33,10 +34,12 @@ Expected<std::unique_ptr<GraphRun>> run_graph_pipeline(const GraphInputOptions& 
     if (!same.is_ok()) return same;
   }
 
+  show_stage(std::string("reading ").append(options.input));
   auto mesh = formats::read_mesh(options.input);
   if (!mesh) return mesh.status();
   auto run = std::make_unique<GraphRun>();
   if (options.repair) {
+    show_stage("repairing");
     repair::RepairReport repairs;
     auto repaired = repair::repair_mesh(*mesh, &repairs);
     if (!repaired) return repaired.status().with_context(options.input);
@@ -44,6 +47,7 @@ Expected<std::unique_ptr<GraphRun>> run_graph_pipeline(const GraphInputOptions& 
     *mesh = std::move(*repaired);
     run->repairs = repairs;
   }
+  show_stage("checking topology and orientation");
   auto prepared = erg::prepare_mesh(std::move(*mesh));
   if (!prepared) return prepared.status().with_context(options.input);
   if (prepared->orientation.flipped_faces > 0) {
@@ -52,6 +56,7 @@ Expected<std::unique_ptr<GraphRun>> run_graph_pipeline(const GraphInputOptions& 
          quiet);
   }
   run->prepared = std::move(*prepared);
+  show_stage("building the Reeb graph");
   auto graph = erg::build_erg(run->prepared, erg_options, keep_trace ? &run->trace : nullptr);
   if (!graph) return graph.status().with_context(options.input);
   run->graph = std::move(*graph);

@@ -7,6 +7,7 @@
 
 #include "cli/command_support.h"
 #include "cli/encode_command.h"
+#include "cli/progress.h"
 #include "formats/mesh_io.h"
 
 namespace ergc::cli {
@@ -69,12 +70,16 @@ void print_table(const std::string& path, const formats::MeshReadInfo& read,
 
 int run_info(const InfoOptions& options) {
   if (is_sketch_file(options.input)) return run_sketch_info(options.input, options.json);
+  StageProgress progress("info", !options.json && ProgressBar::stderr_is_terminal());
+  progress.stage(std::string("reading ").append(options.input));
   formats::MeshReadInfo read;
   auto mesh = formats::read_mesh(options.input, &read);
   if (!mesh) return report_error(mesh.status());
   const Stopwatch clock;
+  progress.stage("measuring");
   const TopologyReport report = measure_topology(*mesh);
   const double seconds = clock.seconds();
+  progress.clear();
   if (options.json) {
     nlohmann::json json = topology_json(report);
     json["file"] = options.input;

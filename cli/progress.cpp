@@ -92,10 +92,19 @@ void ProgressBar::draw_locked() {
   drawn_ = true;
 }
 
-StageProgress::StageProgress(std::string verb, bool enabled)
-    : verb_(std::move(verb)), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+namespace {
+StageProgress* active_stage_line = nullptr;
+}  // namespace
 
-StageProgress::~StageProgress() { clear(); }
+StageProgress::StageProgress(std::string verb, bool enabled)
+    : verb_(std::move(verb)), enabled_(enabled), start_(std::chrono::steady_clock::now()) {
+  if (enabled_) active_stage_line = this;
+}
+
+StageProgress::~StageProgress() {
+  clear();
+  if (active_stage_line == this) active_stage_line = nullptr;
+}
 
 void StageProgress::stage(const std::string& name) {
   stage_ = name;
@@ -119,12 +128,19 @@ void StageProgress::draw(double fraction) {
   if (!enabled_) return;
   last_draw_ = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(last_draw_ - start_).count();
-  std::string line = "\r\033[Kergc " + verb_ + ": " + stage_;
-  if (fraction >= 0) line += " " + std::to_string(static_cast<int>(fraction * 100)) + "%";
-  line += " (" + clock_text(elapsed) + ")";
-  std::fputs(line.c_str(), stderr);
+  std::fprintf(stderr, "\r\033[Kergc %s: %s", verb_.c_str(), stage_.c_str());
+  if (fraction >= 0) std::fprintf(stderr, " %d%%", static_cast<int>(fraction * 100));
+  std::fprintf(stderr, " (%s)", clock_text(elapsed).c_str());
   std::fflush(stderr);
   drawn_ = true;
+}
+
+void show_stage(const std::string& name) {
+  if (active_stage_line) active_stage_line->stage(name);
+}
+
+void clear_stage_line() {
+  if (active_stage_line) active_stage_line->clear();
 }
 
 }  // namespace ergc::cli

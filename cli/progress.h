@@ -50,9 +50,11 @@ class ProgressBar {
   const std::chrono::steady_clock::time_point start_;
 };
 
-//! "ergc VERB: stage 42% (3 s)" on one line of stderr while one large input
-//! is worked on; cleared when the next output is printed or on destruction.
-//! For the calling thread only. Draws nothing unless `enabled`.
+//! "ergc VERB: stage 42% (0:03)" on one line of stderr while one large input
+//! is worked on. While one that is enabled exists it is the active stage line:
+//! show_stage() names its stage from anywhere in the verb, and the error and
+//! note printers clear it first. For the main thread of a single-file verb
+//! (batch mode has its ProgressBar). Draws nothing unless `enabled`.
 class StageProgress {
  public:
   StageProgress(std::string verb, bool enabled);
@@ -77,5 +79,11 @@ class StageProgress {
   const std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
 };
+
+//! Names the active StageProgress's stage; a no-op when there is none.
+void show_stage(const std::string& name);
+
+//! Clears the active stage line, if one is drawn, before a message is printed.
+void clear_stage_line();
 
 }  // namespace ergc::cli

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command_support.h"
+#include "cli/progress.h"
 #include "formats/atomic_file.h"
 #include "formats/mesh_io.h"
 
@@ -19,16 +20,21 @@ struct RepairOptions {
 int run_repair(const RepairOptions& options) {
   const Status same = formats::refuse_to_overwrite_input(options.input, options.output);
   if (!same.is_ok()) return report_error(same);
+  StageProgress progress("repair", !options.json && ProgressBar::stderr_is_terminal());
+  progress.stage(std::string("reading ").append(options.input));
   auto mesh = formats::read_mesh(options.input);
   if (!mesh) return report_error(mesh.status());
   const Stopwatch clock;
+  progress.stage("repairing");
   repair::RepairReport report;
   auto repaired = repair::repair_mesh(*mesh, &report);
   if (!repaired) return report_error(repaired.status().with_context(options.input));
   const double seconds = clock.seconds();
+  progress.stage(std::string("writing ").append(options.output));
   const Status written = formats::write_mesh(*repaired, options.output);
   if (!written.is_ok()) return report_error(written);
   const TopologyReport topology = measure_topology(*repaired);
+  progress.clear();
   if (options.json) {
     nlohmann::json json = repair_json(report);
     json["topology"] = topology_json(topology);

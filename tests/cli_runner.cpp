@@ -1,5 +1,6 @@
 #include "tests/cli_runner.h"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,6 +27,32 @@ CommandResult run_ergc(const std::string& arguments) {
   std::ifstream err(err_path);
   run.err.assign(std::istreambuf_iterator<char>(err), {});
   std::filesystem::remove(err_path);
+  return run;
+}
+
+CommandResult run_ergc_on_terminal(const std::string& arguments) {
+  CommandResult run;
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) return run;
+  const std::string terminal = ::ptsname(master);
+  // Held open here too, so what the child wrote stays readable after it exits.
+  const int slave = ::open(terminal.c_str(), O_RDWR | O_NOCTTY);
+  const std::string command = std::string(ERGC_BINARY) + " " + arguments + " 2>" + terminal;
+  if (FILE* pipe = ::popen(command.c_str(), "r")) {
+    std::array<char, 4096> buffer;
+    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+      run.out.append(buffer.data(), n);
+    }
+    const int status = ::pclose(pipe);
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    ::fcntl(master, F_SETFL, O_NONBLOCK);
+    std::array<char, 4096> buffer_err;
+    for (ssize_t n; (n = ::read(master, buffer_err.data(), buffer_err.size())) > 0;) {
+      run.err.append(buffer_err.data(), static_cast<std::size_t>(n));
+    }
+  }
+  if (slave >= 0) ::close(slave);
+  ::close(master);
   return run;
 }
 

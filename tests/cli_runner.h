@@ -14,6 +14,10 @@ struct CommandResult {
 //! stderr. Arguments go through the shell: quote what needs it.
 CommandResult run_ergc(const std::string& arguments);
 
+//! Like run_ergc, with stderr on a pseudo-terminal (as an interactive user
+//! sees it); `err` holds what the terminal received.
+CommandResult run_ergc_on_terminal(const std::string& arguments);
+
 //! A path in the temporary directory unique to this test process.
 std::string temp_path(const std::string& name);
 

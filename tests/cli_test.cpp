@@ -35,6 +35,30 @@ TEST(Cli, VersionAndHelpOnEveryVerb) {
   EXPECT_EQ(run_ergc("graph x.off --slices 0").exit_code, 2);
 }
 
+TEST(Cli, StageLineOnlyOnATerminalAndNeverUnderJson) {
+  const std::string mesh = test::temp_path("stage_torus.off");
+  ASSERT_TRUE(formats::write_mesh(test::make_torus(), mesh).is_ok());
+  const CommandResult shown = test::run_ergc_on_terminal("graph " + mesh);
+  EXPECT_EQ(shown.exit_code, 0);
+  EXPECT_NE(shown.err.find("ergc graph: building the Reeb graph"), std::string::npos) << shown.err;
+  EXPECT_NE(shown.out.find("loops       1"), std::string::npos);  // results untouched on stdout
+  const CommandResult json = test::run_ergc_on_terminal("graph " + mesh + " --json");
+  EXPECT_EQ(json.err, "");
+  EXPECT_EQ(nlohmann::json::parse(json.out)["loops"], 1);
+  EXPECT_EQ(run_ergc("graph " + mesh).err, "");  // stderr not a terminal
+  // An error clears the line first, so the message still starts its own line.
+  Mesh open = test::make_torus();
+  open.triangles.pop_back();
+  const std::string open_mesh = test::temp_path("stage_open.off");
+  ASSERT_TRUE(formats::write_mesh(open, open_mesh).is_ok());
+  const CommandResult error = test::run_ergc_on_terminal("graph " + open_mesh);
+  EXPECT_EQ(error.exit_code, 4);
+  EXPECT_NE(error.err.find("(0:00)\r\033[Kergc: error: " + open_mesh), std::string::npos)
+      << error.err;
+  std::filesystem::remove(mesh);
+  std::filesystem::remove(open_mesh);
+}
+
 TEST(Cli, UnreadableInputIsExitThreeWithOneLine) {
   const std::string missing = test::temp_path("missing.off");
   CommandResult run = run_ergc("info " + missing);
