@@ -44,6 +44,53 @@ std::size_t snap_to_grid(Sketch& sketch, int bits) {
   return removed;
 }
 
+void round_box_to_float(Sketch& sketch) {
+  BoundingBox& box = sketch.original.bounding_box;
+  if (box.empty()) return;
+  const auto down = [](double v) {
+    float f = static_cast<float>(v);
+    if (static_cast<double>(f) > v) f = std::nextafter(f, -HUGE_VALF);
+    return static_cast<double>(f);
+  };
+  const auto up = [](double v) {
+    float f = static_cast<float>(v);
+    if (static_cast<double>(f) < v) f = std::nextafter(f, HUGE_VALF);
+    return static_cast<double>(f);
+  };
+  box.min = {down(box.min.x), down(box.min.y), down(box.min.z)};
+  box.max = {up(box.max.x), up(box.max.y), up(box.max.z)};
+}
+
+std::size_t snap_representatives(Sketch& sketch, int bits, int shift) {
+  const BoundingBox& box = sketch.original.bounding_box;
+  if (box.empty() || bits < 1 || bits > 30 || shift < 0 || shift >= bits) return 0;
+  const std::int64_t max_q = (std::int64_t{1} << bits) - 1;
+  const double step = box.diagonal() / static_cast<double>(max_q);
+  const auto snap = [&](double value, double origin, int s) {
+    const double k = std::clamp(std::nearbyint((value - origin) / (step * std::ldexp(1.0, s))), 0.0,
+                                static_cast<double>(max_q >> s));
+    // k * 2^s grid steps, computed as the codec dequantizes grid values.
+    return origin + k * std::ldexp(1.0, s) * step;
+  };
+  const auto snapped = [&](const Vec3& p, int s) {
+    return Vec3{snap(p.x, box.min.x, s), snap(p.y, box.min.y, s), snap(p.z, box.min.z, s)};
+  };
+  std::size_t fine = 0;
+  for (SketchNode& node : sketch.nodes) {
+    const Vec3 coarse = snapped(node.representative, shift);
+    bool keeps_sides = true;
+    for (std::uint32_t c : node.contours) {
+      const double level = sketch.levels[sketch.contours[c].level];
+      const double before = dot(node.representative, sketch.direction) - level;
+      const double after = dot(coarse, sketch.direction) - level;
+      if (after == 0 || (before < 0) != (after < 0)) keeps_sides = false;
+    }
+    if (!keeps_sides) ++fine;
+    node.representative = keeps_sides ? coarse : snapped(node.representative, 0);
+  }
+  return fine;
+}
+
 int coarse_shift_for(const Sketch& sketch, int bits, double max_step) {
   const BoundingBox& box = sketch.original.bounding_box;
   if (box.empty() || bits < 1 || bits > 30) return 0;

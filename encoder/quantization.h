@@ -23,6 +23,18 @@ std::size_t snap_to_grid(Sketch& sketch, int bits);
 //! the number of levels left on the fine grid.
 std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift);
 
+//! Rounds the sketch's bounding box outward to float32 values, which is how
+//! the container (version 2) stores it: the grid is a function of the box,
+//! so it must be the stored box before anything is snapped onto the grid.
+void round_box_to_float(Sketch& sketch);
+
+//! Moves each node's representative onto the sub-grid of 2^shift grid steps
+//! along the x, y and z axes (the codec's representative grid), like the
+//! contour points, unless that would move it onto or across the level of one
+//! of its contours (a cap must stay on its side); such representatives go
+//! onto the fine grid. Returns how many stayed on the fine grid.
+std::size_t snap_representatives(Sketch& sketch, int bits, int shift);
+
 //! The coarsest shift s (0 <= s < bits) whose grid step, 2^s times the
 //! diagonal / (2^bits - 1), stays <= max_step.
 int coarse_shift_for(const Sketch& sketch, int bits, double max_step);

@@ -23,6 +23,7 @@ Sketch encode_graph(const erg::ReebGraph& graph, const TopologyReport& topology,
   } else {
     local.tolerance = kDefaultSimplifyFraction * diagonal / 32;
   }
+  round_box_to_float(sketch);
   local.snapped_duplicates = snap_to_grid(sketch, options.bits);
   local.simplification = simplify_contours(sketch, local.tolerance);
   // The simplified vertices, moved onto the coarse grid level by level.
@@ -32,6 +33,7 @@ Sketch encode_graph(const erg::ReebGraph& graph, const TopologyReport& topology,
           : 0;
   if (local.grid_shift > 0) {
     local.fine_levels = snap_to_coarse_grid(sketch, options.bits, local.grid_shift);
+    local.fine_representatives = snap_representatives(sketch, options.bits, local.grid_shift);
   }
   if (report != nullptr) *report = local;
   return sketch;

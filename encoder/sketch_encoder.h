@@ -36,6 +36,8 @@ struct EncodeReport {
   std::size_t snapped_duplicates = 0;
   int grid_shift = 0;           //!< contour points on a grid of 2^grid_shift codec steps
   std::size_t fine_levels = 0;  //!< levels left on the fine grid to keep their topology
+  //! node representatives left on the fine grid to stay on their side of their levels
+  std::size_t fine_representatives = 0;
   SimplificationReport simplification;
 };
 

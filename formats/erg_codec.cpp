@@ -24,6 +24,10 @@ constexpr char kTagHeader = 'H';
 constexpr char kTagContours = 'C';
 constexpr char kTagGraph = 'G';
 constexpr std::uint8_t kFlagDraco = 1;
+// Version 2: the box is stored as f64 (else f32) because one of its values is
+// not a float; the encoder rounds boxes outward to floats, so only sketches
+// read from version 1 files need it.
+constexpr std::uint8_t kFlagBoxF64 = 2;
 constexpr int kMinBits = 4;
 constexpr int kMaxBits = 24;
 constexpr int kLevelBits = 24;
@@ -85,6 +89,12 @@ class Cursor {
     position_ += 8;
     return std::isfinite(*v);
   }
+  bool f32(double* v) {
+    if (remaining() < 4) return false;
+    *v = load_le<float>(data_.data() + position_);
+    position_ += 4;
+    return std::isfinite(*v);
+  }
   std::string_view take(std::size_t n) {
     const std::string_view s = data_.substr(position_, n);
     position_ += n;
@@ -102,24 +112,16 @@ std::uint32_t crc_of(std::string_view bytes) {
       crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
 }
 
-void put_section(std::string& out, char tag, const std::string& payload) {
+//! A version 2 section: length, payload, CRC. (Version 1 led with a tag
+//! byte; the order is fixed, so the tag only repeated what the reader knew.)
+void put_section(std::string& out, const std::string& payload) {
   const std::size_t start = out.size();
-  out.push_back(tag);
   put_varint(out, payload.size());
   out += payload;
   append_le(out, crc_of(std::string_view(out).substr(start)));
 }
 
-const char* section_name(char tag) {
-  switch (tag) {
-    case kTagHeader:
-      return "header";
-    case kTagContours:
-      return "contours";
-    default:
-      return "graph";
-  }
-}
+constexpr const char* kSectionNames[3] = {"header", "contours", "graph"};
 
 // ---------------------------------------------------------------------------
 // Quantization grid, a pure function of the box, the direction and the bits,
@@ -201,24 +203,184 @@ struct QuantizedContour {
   std::vector<std::int32_t> xy;  // x0 y0 x1 y1 ...
 };
 
+//! How a contour's points are predicted from the ones before: version 1
+//! has the first two; version 2 adds turning the previous edge by the exterior
+//! angle of a regular polygon with the contour's point count, because the
+//! simplified contours are short, roughly convex loops (a few points each)
+//! whose edges turn by about that angle at every vertex.
+enum PointPredictor : int { kPreviousPoint = 0, kLinear = 1, kTurnLeft = 2, kTurnRight = 3 };
+constexpr int kPredictorsV2 = 4;
+
+//! The rotation by the exterior angle 2 pi / n of a regular n-gon as Q14
+//! cosine and sine. Integer arithmetic only (Cayley form with
+//! t = tan(pi / n) ~ pi / n + (pi / n)^3 / 3 in Q16), so that every platform
+//! predicts the same grid points.
+struct PolygonTurn {
+  std::int64_t cos_q14 = 1 << 14, sin_q14 = 0;
+  explicit PolygonTurn(std::size_t n) {
+    constexpr std::int64_t kPiQ16 = 205887;  // round(pi * 2^16)
+    const auto count = static_cast<std::int64_t>(std::max<std::size_t>(n, 3));
+    const std::int64_t a = (kPiQ16 + count / 2) / count;
+    const std::int64_t t = a + a * a / 65536 * a / (3 * 65536);
+    const std::int64_t t2 = t * t / 65536;
+    cos_q14 = ((65536 - t2) << 14) / (65536 + t2);
+    sin_q14 = ((2 * t) << 14) / (65536 + t2);
+  }
+};
+
+std::int64_t round_q14(std::int64_t v) { return (v >= 0 ? v + 8192 : v - 8192) / 16384; }
+
+//! The prediction of coordinate `axis` of point i >= 1 from points 0..i-1.
+std::int64_t predict(const std::int32_t* xy, std::size_t i, int axis, int predictor,
+                     const PolygonTurn& turn) {
+  const std::int64_t p = xy[2 * (i - 1) + axis];
+  if (predictor == kPreviousPoint || i < 2) return p;
+  const std::int64_t ex = xy[2 * (i - 1)] - xy[2 * (i - 2)];
+  const std::int64_t ey = xy[2 * (i - 1) + 1] - xy[2 * (i - 2) + 1];
+  if (predictor == kLinear) return p + (axis == 0 ? ex : ey);
+  const std::int64_t s = predictor == kTurnLeft ? turn.sin_q14 : -turn.sin_q14;
+  return p + round_q14(axis == 0 ? turn.cos_q14 * ex - s * ey : s * ex + turn.cos_q14 * ey);
+}
+
+//! About the bits a residual costs (the binarization's length and mantissa).
+int residual_cost(std::int64_t r) {
+  return 1 + 2 * std::bit_width(static_cast<std::uint64_t>(r < 0 ? -r : r));
+}
+
+//! A predicted grid value on the grid of 2^shift steps (rounded to nearest).
+std::int64_t shifted_prediction(std::int64_t predicted, int shift) {
+  return shift == 0 ? predicted : (predicted + (std::int64_t{1} << (shift - 1))) >> shift;
+}
+
+//! About the bits the residuals of `predictor` cost, to choose the cheapest.
 int predictor_cost(const std::vector<std::int32_t>& xy, int predictor) {
   int cost = 0;
   const std::size_t n = xy.size() / 2;
+  const PolygonTurn turn(n);
   for (std::size_t i = 1; i < n; ++i) {
     for (int a = 0; a < 2; ++a) {
-      std::int64_t p = xy[2 * (i - 1) + a];
-      if (predictor == 1 && i >= 2) p = 2 * p - xy[2 * (i - 2) + a];
-      const std::int64_t r = xy[2 * i + a] - p;
-      cost += 1 + 2 * std::bit_width(static_cast<std::uint64_t>(r < 0 ? -r : r));
+      cost += residual_cost(xy[2 * i + a] - predict(xy.data(), i, a, predictor, turn));
     }
   }
   return cost;
 }
 
-std::int64_t predict(const std::int32_t* xy, std::size_t i, int axis, int predictor) {
-  std::int64_t p = xy[2 * (i - 1) + axis];
-  if (predictor == 1 && i >= 2) p = 2 * p - xy[2 * (i - 2) + axis];
-  return p;
+// Version 2's reference prediction: a contour predicted from an earlier one
+// of about the same shape, walking that contour's vertices. A tube's
+// contours one level apart repeat most of each other's vertices (the mesh is
+// often a prism or a gently changing sweep there), which no predictor along
+// the loop itself can see.
+constexpr int kReferenceDisplaced = 1;  // add the latest point's displacement from its vertex
+constexpr int kReferenceBackward = 2;   // walk the reference against its orientation
+// The encoder compares a contour with at most this many earlier contours,
+// the ones whose bounding boxes are nearest to its own.
+constexpr std::size_t kReferenceCandidates = 8;
+// And tries advances of at most this many reference vertices per point.
+constexpr std::size_t kMaxTriedAdvance = 16;
+
+//! A walk along a reference contour (grid values `reference`, full grid)
+//! predicting the points of a contour with grid shift `shift`.
+struct ReferenceWalk {
+  const std::vector<std::int32_t>& reference;
+  int shift;
+  int mode;
+  std::size_t size() const { return reference.size() / 2; }
+  std::int64_t vertex(std::size_t j, int axis) const {
+    return shifted_prediction(reference[2 * j + axis], shift);
+  }
+  std::size_t advance(std::size_t j, std::size_t by) const {
+    const std::size_t m = size();
+    return (mode & kReferenceBackward) ? (j + m - by % m) % m : (j + by) % m;
+  }
+};
+
+//! The encoder's choice for one contour: which earlier contour (`back`
+//! contours before it; 0 = none), the walk's mode, its first vertex and the
+//! advance before each further point.
+struct ReferencePlan {
+  std::size_t back = 0;
+  int mode = 0;
+  std::size_t start = 0;
+  std::vector<std::size_t> advances;
+  int cost = 0;
+};
+
+//! The cheapest greedy walk of `walk` predicting the shifted points `w`.
+ReferencePlan plan_walk(const ReferenceWalk& walk, const std::vector<std::int32_t>& w) {
+  ReferencePlan plan;
+  plan.mode = walk.mode;
+  const std::size_t m = walk.size(), n = w.size() / 2;
+  int best = std::numeric_limits<int>::max();
+  for (std::size_t j = 0; j < m; ++j) {
+    const int cost = residual_cost(static_cast<std::int64_t>(j)) +
+                     residual_cost(w[0] - walk.vertex(j, 0)) +
+                     residual_cost(w[1] - walk.vertex(j, 1));
+    if (cost < best) {
+      best = cost;
+      plan.start = j;
+    }
+  }
+  plan.cost = best;
+  std::size_t j = plan.start;
+  std::array<std::int64_t, 2> displacement{w[0] - walk.vertex(j, 0), w[1] - walk.vertex(j, 1)};
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::array<std::int64_t, 2> offset =
+        (walk.mode & kReferenceDisplaced) ? displacement : std::array<std::int64_t, 2>{0, 0};
+    std::size_t best_advance = 0;
+    best = std::numeric_limits<int>::max();
+    for (std::size_t by = 0; by < std::min(m, kMaxTriedAdvance + 1); ++by) {
+      const std::size_t k = walk.advance(j, by);
+      const int cost = residual_cost(static_cast<std::int64_t>(by) - 1) +
+                       residual_cost(w[2 * i] - walk.vertex(k, 0) - offset[0]) +
+                       residual_cost(w[2 * i + 1] - walk.vertex(k, 1) - offset[1]);
+      if (cost < best) {
+        best = cost;
+        best_advance = by;
+      }
+    }
+    plan.cost += best;
+    plan.advances.push_back(best_advance);
+    j = walk.advance(j, best_advance);
+    displacement = {w[2 * i] - walk.vertex(j, 0), w[2 * i + 1] - walk.vertex(j, 1)};
+  }
+  return plan;
+}
+
+//! The best reference plan for contour `k` among the earlier contours with
+//! the nearest bounding boxes (plan.back == 0 when none is given).
+ReferencePlan plan_reference(const std::vector<QuantizedContour>& contours, std::size_t k,
+                             const std::vector<std::int32_t>& w, int shift) {
+  const auto box_of = [](const std::vector<std::int32_t>& xy) {
+    std::array<std::int32_t, 4> box{xy[0], xy[1], xy[0], xy[1]};
+    for (std::size_t i = 0; i < xy.size(); i += 2) {
+      box = {std::min(box[0], xy[i]), std::min(box[1], xy[i + 1]), std::max(box[2], xy[i]),
+             std::max(box[3], xy[i + 1])};
+    }
+    return box;
+  };
+  const auto box = box_of(contours[k].xy);
+  std::vector<std::pair<std::int64_t, std::size_t>> nearest;  // (box distance, back)
+  for (std::size_t back = 1; back <= k; ++back) {
+    const auto other = box_of(contours[k - back].xy);
+    std::int64_t distance = 0;
+    for (int i = 0; i < 4; ++i) distance += std::abs(std::int64_t{box[i]} - other[i]);
+    nearest.push_back({distance, back});
+  }
+  const std::size_t kept = std::min(nearest.size(), kReferenceCandidates);
+  std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(kept),
+                    nearest.end());
+  ReferencePlan best;
+  best.cost = std::numeric_limits<int>::max();
+  for (std::size_t i = 0; i < kept; ++i) {
+    const std::size_t back = nearest[i].second;
+    for (int mode = 0; mode < 4; ++mode) {
+      ReferencePlan plan = plan_walk({contours[k - back].xy, shift, mode}, w);
+      plan.back = back;
+      plan.cost += residual_cost(static_cast<std::int64_t>(back)) + 2;
+      if (plan.cost < best.cost) best = std::move(plan);
+    }
+  }
+  return best;
 }
 
 //! The largest s <= max_shift such that every grid value of the contour is a
@@ -288,7 +450,8 @@ std::array<std::int64_t, 3> representative_prediction(const Sketch& sketch, cons
 struct GraphModels {
   std::array<Probability, 8> type{};
   std::array<Probability, 4> extremum{};
-  IntegerModel component, degree, index, rep[3], arc_lower, arc_upper, arc_degree, arc_index;
+  IntegerModel component, degree, index, rep[3], rep_shift, arc_lower, arc_upper, arc_degree,
+      arc_index;
   GraphModels() {
     type.fill(kProbabilityHalf);
     extremum.fill(kProbabilityHalf);
@@ -312,7 +475,15 @@ unsigned decode_tree(RangeDecoder& rc, Probability* probs, int bits) {
 
 struct ContourModels {
   IntegerModel level, count, shift, first[2], residual[2];
-  Probability predictor = kProbabilityHalf;
+  // Version 2's reference prediction.
+  IntegerModel reference, start, advance;
+  std::array<Probability, 4> reference_mode{};
+  //! Version 1 reads predictor[1] as one bit; version 2 a 2-bit tree.
+  std::array<Probability, kPredictorsV2> predictor{};
+  ContourModels() {
+    predictor.fill(kProbabilityHalf);
+    reference_mode.fill(kProbabilityHalf);
+  }
 };
 
 // ---------------------------------------------------------------------------
@@ -423,24 +594,33 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   std::string out(kErgMagic, 4);
   out.push_back(static_cast<char>(kErgVersion));
   std::vector<SectionSize> sizes;
-  const auto add = [&](char tag, const std::string& payload) {
+  const auto add = [&](const char* name, const std::string& payload) {
     const std::size_t before = out.size();
-    put_section(out, tag, payload);
-    sizes.push_back({section_name(tag), out.size() - before});
+    put_section(out, payload);
+    sizes.push_back({name, out.size() - before});
   };
 
   // Header.
   std::string header;
-  header.push_back(static_cast<char>(options.draco ? kFlagDraco : 0));
+  const BoundingBox& box = s.original.bounding_box;
+  const double box_values[6] = {box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z};
+  const bool box_is_float = std::all_of(std::begin(box_values), std::end(box_values), [](double v) {
+    return static_cast<double>(static_cast<float>(v)) == v;
+  });
+  header.push_back(
+      static_cast<char>((options.draco ? kFlagDraco : 0) | (box_is_float ? 0 : kFlagBoxF64)));
   header.push_back(static_cast<char>(options.bits));
   put_varint(header, s.original.vertices);
   put_varint(header, s.original.faces);
   put_varint(header, zigzag(s.original.euler));
   put_varint(header, s.original.genus_per_component.size());
   for (std::int32_t g : s.original.genus_per_component) put_varint(header, zigzag(g));
-  const BoundingBox& box = s.original.bounding_box;
-  for (double v : {box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z}) {
-    put_double(header, v);
+  for (double v : box_values) {
+    if (box_is_float) {
+      append_le(header, static_cast<float>(v));
+    } else {
+      put_double(header, v);
+    }
   }
   const std::uint8_t dcode = direction_code(s.direction);
   header.push_back(static_cast<char>(dcode));
@@ -471,7 +651,7 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
     header.push_back(1);
     for (double h : s.levels) put_double(header, h);
   }
-  add(kTagHeader, header);
+  add("header", header);
 
   // Contours: levels and point counts, then the point stream.
   std::size_t total_points = 0;
@@ -486,7 +666,9 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
     std::int64_t previous_level = 0, previous_count = 0, previous_shift = 0;
     std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
     std::vector<std::int32_t> all;
-    for (const QuantizedContour& c : quantized) {
+    std::int64_t previous_back = 0;
+    for (std::size_t k = 0; k < quantized.size(); ++k) {
+      const QuantizedContour& c = quantized[k];
       const std::int64_t count = static_cast<std::int64_t>(c.xy.size() / 2);
       m.level.encode(meta, static_cast<std::int64_t>(c.level) - previous_level);
       m.count.encode_unsigned(meta, static_cast<std::uint64_t>(count - 3),
@@ -503,16 +685,57 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
         all.insert(all.end(), w.begin(), w.end());
         continue;
       }
-      const int predictor = predictor_cost(w, 1) < predictor_cost(w, 0) ? 1 : 0;
-      points.encode_bit(m.predictor, predictor);
+      int predictor = kPreviousPoint;
+      int best_cost = predictor_cost(w, predictor);
+      for (int candidate = 1; candidate < kPredictorsV2; ++candidate) {
+        const int cost = predictor_cost(w, candidate);
+        if (cost < best_cost) {
+          predictor = candidate;
+          best_cost = cost;
+        }
+      }
+      for (int a = 0; a < 2; ++a) best_cost += residual_cost(w[a] - (previous_first[a] >> shift));
+      const ReferencePlan plan = plan_reference(quantized, k, w, shift);
+      const bool referenced = plan.back > 0 && plan.cost < best_cost;
+      m.reference.encode_unsigned(points, referenced ? plan.back : 0,
+                                  IntegerModel::bucket_after(previous_back));
+      previous_back = referenced ? static_cast<std::int64_t>(plan.back) : 0;
       std::array<std::int64_t, 2> last_residual{0, 0};
+      if (referenced) {
+        const ReferenceWalk walk{quantized[k - plan.back].xy, shift, plan.mode};
+        encode_tree(points, m.reference_mode.data(), 2, static_cast<unsigned>(plan.mode));
+        m.start.encode_unsigned(points, plan.start);
+        std::size_t j = plan.start;
+        std::array<std::int64_t, 2> offset{0, 0};
+        std::int64_t previous_advance = 1;
+        for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i) {
+          if (i > 0) {
+            m.advance.encode_unsigned(points, plan.advances[i - 1],
+                                      IntegerModel::bucket_after(previous_advance));
+            previous_advance = static_cast<std::int64_t>(plan.advances[i - 1]);
+            j = walk.advance(j, plan.advances[i - 1]);
+          }
+          for (int a = 0; a < 2; ++a) {
+            const std::int64_t r = w[2 * i + a] - walk.vertex(j, a) - offset[a];
+            m.residual[a].encode(points, r, residual_bucket(last_residual));
+            last_residual[a] = r;
+          }
+          if (plan.mode & kReferenceDisplaced) {
+            offset = {w[2 * i] - walk.vertex(j, 0), w[2 * i + 1] - walk.vertex(j, 1)};
+          }
+        }
+        for (int a = 0; a < 2; ++a) previous_first[a] = c.xy[a];
+        continue;
+      }
+      encode_tree(points, m.predictor.data(), 2, static_cast<unsigned>(predictor));
+      const PolygonTurn turn(static_cast<std::size_t>(count));
       for (int a = 0; a < 2; ++a) {
         m.first[a].encode(points, w[a] - (previous_first[a] >> shift));
         previous_first[a] = c.xy[a];
       }
       for (std::size_t i = 1; i < static_cast<std::size_t>(count); ++i) {
         for (int a = 0; a < 2; ++a) {
-          const std::int64_t r = w[2 * i + a] - predict(w.data(), i, a, predictor);
+          const std::int64_t r = w[2 * i + a] - predict(w.data(), i, a, predictor, turn);
           m.residual[a].encode(points, r, residual_bucket(last_residual));
           last_residual[a] = r;
         }
@@ -531,7 +754,7 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   contours += meta_bytes;
   const std::size_t contour_framing = contours.size();
   contours += point_bytes;
-  add(kTagContours, contours);
+  add("contours", contours);
   // Report the point stream apart from the rest of the contour section.
   sizes.back().bytes -= point_bytes.size();
   sizes.push_back({options.draco ? "points (draco)" : "points", point_bytes.size()});
@@ -544,7 +767,7 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   {
     GraphModels m;
     RangeEncoder rc;
-    std::int64_t next_new = 0, previous_component = 0;
+    std::int64_t next_new = 0, previous_component = 0, previous_rep_shift = 0;
     for (const SketchNode& n : s.nodes) {
       encode_tree(rc, m.type.data(), 3, static_cast<unsigned>(n.type));
       encode_tree(rc, m.extremum.data(), 2, static_cast<unsigned>(n.extremum));
@@ -559,7 +782,18 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
       const std::int64_t q[3] = {grid.quantize(n.representative.x, grid.box_min.x),
                                  grid.quantize(n.representative.y, grid.box_min.y),
                                  grid.quantize(n.representative.z, grid.box_min.z)};
-      for (int a = 0; a < 3; ++a) m.rep[a].encode(rc, q[a] - predicted[a]);
+      // Version 2: the representative's grid shift (the encoder moves it onto
+      // the contours' coarse grid), then the residuals on that grid.
+      const int shift =
+          common_shift({static_cast<std::int32_t>(q[0]), static_cast<std::int32_t>(q[1]),
+                        static_cast<std::int32_t>(q[2])},
+                       options.bits - 1);
+      m.rep_shift.encode_unsigned(rc, static_cast<std::uint64_t>(shift),
+                                  IntegerModel::bucket_after(previous_rep_shift));
+      previous_rep_shift = shift;
+      for (int a = 0; a < 3; ++a) {
+        m.rep[a].encode(rc, (q[a] >> shift) - shifted_prediction(predicted[a], shift));
+      }
     }
     std::int64_t previous_lower = 0;
     for (const SketchArc& a : s.arcs) {
@@ -578,7 +812,7 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
     }
     graph += rc.finish();
   }
-  add(kTagGraph, graph);
+  add("graph", graph);
 
   if (info != nullptr) {
     info->version = kErgVersion;
@@ -616,22 +850,22 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   std::string_view payloads[3];
   std::size_t payload_offsets[3] = {};
   std::vector<SectionSize> sizes;
-  const char tags[3] = {kTagHeader, kTagContours, kTagGraph};
+  const char v1_tags[3] = {kTagHeader, kTagContours, kTagGraph};
+  const std::size_t tag_bytes = version == 1 ? 1 : 0;
   for (int k = 0; k < 3; ++k) {
+    const std::string section = kSectionNames[k];
     const std::size_t start = position;
     if (position >= bytes.size()) {
-      return fail(std::string("truncated: missing the ") + section_name(tags[k]) + " section",
-                  position);
+      return fail("truncated: missing the " + section + " section", position);
     }
-    if (bytes[position] != tags[k]) {
-      return fail(std::string("expected the ") + section_name(tags[k]) + " section", position);
+    if (version == 1 && bytes[position] != v1_tags[k]) {
+      return fail("expected the " + section + " section", position);
     }
-    Cursor cursor(bytes.substr(position + 1), position + 1);
+    Cursor cursor(bytes.substr(position + tag_bytes), position + tag_bytes);
     std::uint64_t length = 0;
-    if (!cursor.varint(&length)) return fail("truncated or bad section length", position + 1);
-    if (length + 4 > cursor.remaining()) {
-      return fail(std::string("truncated ") + section_name(tags[k]) + " section", position);
-    }
+    if (!cursor.varint(&length))
+      return fail("truncated or bad section length", position + tag_bytes);
+    if (length + 4 > cursor.remaining()) return fail("truncated " + section + " section", position);
     const std::size_t payload_start = cursor.offset();
     const std::size_t end = payload_start + static_cast<std::size_t>(length);
     const std::uint32_t stored = load_le<std::uint32_t>(bytes.data() + end);
@@ -641,13 +875,12 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
 #else
     if (false && stored != crc_of(bytes.substr(start, end - start))) {
 #endif
-      return fail(std::string("checksum mismatch in the ") + section_name(tags[k]) + " section",
-                  end);
+      return fail("checksum mismatch in the " + section + " section", end);
     }
     payloads[k] = bytes.substr(payload_start, static_cast<std::size_t>(length));
     payload_offsets[k] = payload_start;
     position = end + 4;
-    sizes.push_back({section_name(tags[k]), position - start});
+    sizes.push_back({section, position - start});
   }
   if (position != bytes.size()) return fail("trailing bytes after the last section", position);
 
@@ -656,7 +889,8 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   Cursor h(payloads[0], payload_offsets[0]);
   std::uint8_t flags = 0, bits = 0;
   if (!h.u8(&flags) || !h.u8(&bits)) return fail("truncated header", h.offset());
-  if ((flags & ~kFlagDraco) != 0) return fail("unknown flags", payload_offsets[0]);
+  const std::uint8_t known_flags = version == 1 ? kFlagDraco : kFlagDraco | kFlagBoxF64;
+  if ((flags & ~known_flags) != 0) return fail("unknown flags", payload_offsets[0]);
   if (bits < kMinBits || bits > kMaxBits) {
     return fail("quantization bits out of range", payload_offsets[0] + 1);
   }
@@ -677,8 +911,9 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   }
   BoundingBox& box = s.original.bounding_box;
   double* box_values[6] = {&box.min.x, &box.min.y, &box.min.z, &box.max.x, &box.max.y, &box.max.z};
+  const bool box_is_f64 = version == 1 || (flags & kFlagBoxF64) != 0;
   for (double* v : box_values) {
-    if (!h.f64(v)) return fail("bad bounding box", h.offset());
+    if (!(box_is_f64 ? h.f64(v) : h.f32(v))) return fail("bad bounding box", h.offset());
   }
   if (box.empty() || !(box.min.y <= box.max.y) || !(box.min.z <= box.max.z) ||
       !(box.diagonal() > 0) || !std::isfinite(box.diagonal())) {
@@ -791,6 +1026,8 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
     std::size_t draco_index = 0;
     s.contours.reserve(static_cast<std::size_t>(contour_count));
     std::vector<std::int32_t> xy;
+    std::vector<std::vector<std::int32_t>> decoded_xy;  // full-grid values, for references
+    std::int64_t previous_back = 0;
     for (std::uint64_t k = 0; k < contour_count; ++k) {
       std::int64_t level_delta = 0;
       std::uint64_t extra = 0;
@@ -824,32 +1061,82 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
                     xy.begin());
         draco_index += count;
       } else {
-        const int predictor = points.decode_bit(m.predictor);
-        for (int a = 0; a < 2; ++a) {
-          std::int64_t r = 0;
-          if (!m.first[a].decode(points, &r)) {
-            return fail("truncated point stream", points_offset + points.position());
-          }
-          const std::int64_t v = (previous_first[a] >> shift) + r;
-          if (v < 0 || v > max_w) {
-            return fail("point off the grid", points_offset + points.position());
-          }
-          previous_first[a] = v << shift;
-          xy[a] = static_cast<std::int32_t>(v);
+        std::uint64_t back = 0;
+        if (version >= 2 && (!m.reference.decode_unsigned(
+                                 points, &back, IntegerModel::bucket_after(previous_back)) ||
+                             back > k)) {
+          return fail("bad reference contour", points_offset + points.position());
         }
-        std::array<std::int64_t, 2> last_residual{0, 0};
-        for (std::size_t i = 1; i < count; ++i) {
+        previous_back = static_cast<std::int64_t>(back);
+        if (back > 0) {
+          const int mode = static_cast<int>(decode_tree(points, m.reference_mode.data(), 2));
+          const ReferenceWalk walk{decoded_xy[static_cast<std::size_t>(k - back)], shift, mode};
+          std::uint64_t start = 0;
+          if (!m.start.decode_unsigned(points, &start) || start >= walk.size()) {
+            return fail("bad reference vertex", points_offset + points.position());
+          }
+          std::size_t j = static_cast<std::size_t>(start);
+          std::array<std::int64_t, 2> offset{0, 0}, last_residual{0, 0};
+          std::int64_t previous_advance = 1;
+          for (std::size_t i = 0; i < count; ++i) {
+            if (i > 0) {
+              std::uint64_t by = 0;
+              if (!m.advance.decode_unsigned(points, &by,
+                                             IntegerModel::bucket_after(previous_advance)) ||
+                  by >= walk.size()) {
+                return fail("bad reference advance", points_offset + points.position());
+              }
+              previous_advance = static_cast<std::int64_t>(by);
+              j = walk.advance(j, static_cast<std::size_t>(by));
+            }
+            for (int a = 0; a < 2; ++a) {
+              std::int64_t r = 0;
+              if (!m.residual[a].decode(points, &r, residual_bucket(last_residual))) {
+                return fail("truncated point stream", points_offset + points.position());
+              }
+              last_residual[a] = r;
+              const std::int64_t v = walk.vertex(j, a) + offset[a] + r;
+              if (v < 0 || v > max_w) {
+                return fail("point off the grid", points_offset + points.position());
+              }
+              xy[2 * i + a] = static_cast<std::int32_t>(v);
+            }
+            if (mode & kReferenceDisplaced) {
+              offset = {xy[2 * i] - walk.vertex(j, 0), xy[2 * i + 1] - walk.vertex(j, 1)};
+            }
+          }
+          for (int a = 0; a < 2; ++a) previous_first[a] = std::int64_t{xy[a]} << shift;
+        } else {
+          const int predictor = version == 1
+                                    ? points.decode_bit(m.predictor[1])
+                                    : static_cast<int>(decode_tree(points, m.predictor.data(), 2));
+          const PolygonTurn turn(count);
           for (int a = 0; a < 2; ++a) {
             std::int64_t r = 0;
-            if (!m.residual[a].decode(points, &r, residual_bucket(last_residual))) {
+            if (!m.first[a].decode(points, &r)) {
               return fail("truncated point stream", points_offset + points.position());
             }
-            last_residual[a] = r;
-            const std::int64_t v = predict(xy.data(), i, a, predictor) + r;
+            const std::int64_t v = (previous_first[a] >> shift) + r;
             if (v < 0 || v > max_w) {
               return fail("point off the grid", points_offset + points.position());
             }
-            xy[2 * i + a] = static_cast<std::int32_t>(v);
+            previous_first[a] = v << shift;
+            xy[a] = static_cast<std::int32_t>(v);
+          }
+          std::array<std::int64_t, 2> last_residual{0, 0};
+          for (std::size_t i = 1; i < count; ++i) {
+            for (int a = 0; a < 2; ++a) {
+              std::int64_t r = 0;
+              if (!m.residual[a].decode(points, &r, residual_bucket(last_residual))) {
+                return fail("truncated point stream", points_offset + points.position());
+              }
+              last_residual[a] = r;
+              const std::int64_t v = predict(xy.data(), i, a, predictor, turn) + r;
+              if (v < 0 || v > max_w) {
+                return fail("point off the grid", points_offset + points.position());
+              }
+              xy[2 * i + a] = static_cast<std::int32_t>(v);
+            }
           }
         }
       }
@@ -866,6 +1153,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
                              grid.dequantize(xy[2 * i + 1], grid.v_min)};
       }
       s.contours.push_back(std::move(contour));
+      decoded_xy.push_back(xy);
     }
     if (meta.overrun()) return fail("truncated contour stream", meta_offset + meta_bytes.size());
     if (!draco && points.overrun())
@@ -887,7 +1175,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
     GraphModels m;
     RangeDecoder rc(graph_bytes);
     const auto at = [&] { return graph_offset + rc.position(); };
-    std::int64_t next_new = 0, previous_component = 0;
+    std::int64_t next_new = 0, previous_component = 0, previous_rep_shift = 0;
     s.nodes.reserve(static_cast<std::size_t>(node_count));
     for (std::uint64_t k = 0; k < node_count; ++k) {
       SketchNode n;
@@ -920,11 +1208,23 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
         next_new = std::max(next_new, index + 1);
       }
       const auto predicted = representative_prediction(s, n, grid);
+      int shift = 0;
+      if (version >= 2) {
+        std::uint64_t shift_value = 0;
+        if (!m.rep_shift.decode_unsigned(rc, &shift_value,
+                                         IntegerModel::bucket_after(previous_rep_shift)) ||
+            shift_value >= bits) {
+          return fail("bad representative grid shift", at());
+        }
+        shift = static_cast<int>(shift_value);
+        previous_rep_shift = shift;
+      }
       std::int64_t q[3];
       for (int a = 0; a < 3; ++a) {
         if (!m.rep[a].decode(rc, &delta)) return fail("truncated graph", at());
-        q[a] = predicted[a] + delta;
-        if (q[a] < 0 || q[a] > grid.max_q) return fail("representative off the grid", at());
+        const std::int64_t w = shifted_prediction(predicted[a], shift) + delta;
+        if (w < 0 || w > (grid.max_q >> shift)) return fail("representative off the grid", at());
+        q[a] = w << shift;
       }
       n.representative = {grid.dequantize(q[0], grid.box_min.x),
                           grid.dequantize(q[1], grid.box_min.y),

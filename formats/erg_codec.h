@@ -21,7 +21,7 @@
 namespace ergc::formats {
 
 //! The container version this build writes; readers accept 1..kErgVersion.
-inline constexpr std::uint8_t kErgVersion = 1;
+inline constexpr std::uint8_t kErgVersion = 2;
 //! The four magic bytes every .erg file starts with: "ERG" 0x1A.
 inline constexpr char kErgMagic[4] = {'E', 'R', 'G', '\x1a'};
 

@@ -1,6 +1,7 @@
 // libFuzzer target for the .erg reader: any bytes must give a Sketch or a
 // kBadInput status, never a crash, a hang or an outsized allocation; and
-// whatever decodes must re-encode to the same bytes.
+// whatever decodes (any version) must be accepted by the writer. Seeds: the
+// golden files of every version in tests/data.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>

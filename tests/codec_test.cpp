@@ -1,6 +1,6 @@
 // The .erg container: round trips, byte-exact re-encoding, golden files of
-// format version 1, and untrusted input (every truncation, random bit flips,
-// wrong magic, future versions, absurd counts).
+// format versions 1 and 2, and untrusted input in both versions (every
+// truncation, random bit flips, wrong magic, future versions, absurd counts).
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -203,17 +203,26 @@ TEST(Codec, InvalidSketchIsRefusedByTheWriter) {
   EXPECT_EQ(formats::encode_sketch(broken, {}).status().code(), StatusCode::kInternal);
 }
 
-class CorruptInput : public ::testing::Test {
+//! Corrupt variants of one valid file per format version: version 1 from its
+//! golden file, the current version freshly written.
+class CorruptInput : public ::testing::TestWithParam<int> {
  protected:
   void SetUp() override {
-    auto encoded = formats::encode_sketch(sketch_of(test::make_torus(1.0, 0.35, 32, 16), 6), {});
-    ASSERT_TRUE(encoded.has_value());
-    bytes_ = *encoded;
+    if (GetParam() == 1) {
+      bytes_ = read_bytes(std::string(ERGC_TEST_DATA) + "/torus_v1.erg");
+    } else {
+      auto encoded = formats::encode_sketch(sketch_of(test::make_torus(1.0, 0.35, 32, 16), 6), {});
+      ASSERT_TRUE(encoded.has_value());
+      bytes_ = *encoded;
+    }
+    ASSERT_GT(bytes_.size(), 5u);
+    ASSERT_EQ(bytes_[4], GetParam());
   }
   std::string bytes_;
 };
+INSTANTIATE_TEST_SUITE_P(Versions, CorruptInput, ::testing::Values(1, int{formats::kErgVersion}));
 
-TEST_F(CorruptInput, EveryTruncationIsBadInput) {
+TEST_P(CorruptInput, EveryTruncationIsBadInput) {
   for (std::size_t n = 0; n < bytes_.size(); ++n) {
     auto decoded = formats::decode_sketch(std::string_view(bytes_).substr(0, n), "cut.erg");
     ASSERT_FALSE(decoded.has_value()) << n;
@@ -227,7 +236,7 @@ TEST_F(CorruptInput, EveryTruncationIsBadInput) {
   EXPECT_NE(decoded.status().message().find("trailing"), std::string::npos);
 }
 
-TEST_F(CorruptInput, RandomBitFlipsAreBadInputQuickly) {
+TEST_P(CorruptInput, RandomBitFlipsAreBadInputQuickly) {
   std::mt19937 random(2026);
   const auto start = std::chrono::steady_clock::now();
   for (int trial = 0; trial < 4000; ++trial) {
@@ -244,19 +253,24 @@ TEST_F(CorruptInput, RandomBitFlipsAreBadInputQuickly) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
 
-TEST_F(CorruptInput, WrongMagicAndFutureVersion) {
+TEST_P(CorruptInput, WrongMagicAndFutureVersion) {
   std::string wrong = bytes_;
   wrong[0] = 'X';
   auto decoded = formats::decode_sketch(wrong, "m.erg");
   ASSERT_FALSE(decoded.has_value());
   EXPECT_NE(decoded.status().message().find("bad magic"), std::string::npos);
-  std::string future = bytes_;
-  future[4] = 2;
-  decoded = formats::decode_sketch(future, "v.erg");
-  ASSERT_FALSE(decoded.has_value());
-  EXPECT_EQ(decoded.status().code(), StatusCode::kBadInput);
-  EXPECT_NE(decoded.status().message().find("unsupported version 2"), std::string::npos);
-  EXPECT_NE(decoded.status().message().find("(byte 4)"), std::string::npos);
+  for (int version : {0, formats::kErgVersion + 1}) {
+    std::string other = bytes_;
+    other[4] = static_cast<char>(version);
+    decoded = formats::decode_sketch(other, "v.erg");
+    ASSERT_FALSE(decoded.has_value());
+    EXPECT_EQ(decoded.status().code(), StatusCode::kBadInput);
+    EXPECT_NE(decoded.status().message().find("unsupported version " + std::to_string(version) +
+                                              " (this reader accepts 1 to 2)"),
+              std::string::npos)
+        << decoded.status().message();
+    EXPECT_NE(decoded.status().message().find("(byte 4)"), std::string::npos);
+  }
 }
 
 void put_varint(std::string& out, std::uint64_t v) {
@@ -267,9 +281,10 @@ void put_varint(std::string& out, std::uint64_t v) {
   out.push_back(static_cast<char>(v));
 }
 
-//! The bytes of one section with a correct CRC, as a crafted file would have.
-std::string section(char tag, const std::string& payload) {
-  std::string out(1, tag);
+//! The bytes of one section with a correct CRC, as a crafted file of
+//! `version` would have (version 1 leads with the tag).
+std::string section(int version, char tag, const std::string& payload) {
+  std::string out = version == 1 ? std::string(1, tag) : std::string();
   put_varint(out, payload.size());
   out += payload;
   const auto crc = static_cast<std::uint32_t>(
@@ -280,10 +295,11 @@ std::string section(char tag, const std::string& payload) {
 
 // A file whose checksums are right but whose counts are absurd must be
 // refused before anything is allocated, and quickly.
-TEST_F(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
+TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
   // Keep the real header section, then forge the contour section.
+  const int version = GetParam();
   const std::size_t header_end = [&] {
-    std::size_t length = 0, shift = 0, i = 6;
+    std::size_t length = 0, shift = 0, i = version == 1 ? 6 : 5;
     for (;; ++i, shift += 7) {
       length |= static_cast<std::size_t>(bytes_[i] & 0x7f) << shift;
       if ((bytes_[i] & 0x80) == 0) break;
@@ -297,7 +313,8 @@ TEST_F(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
     put_varint(payload, points);      // total points
     put_varint(payload, 4);           // meta stream length
     payload += std::string(8, '\0');
-    const std::string forged = prefix + section('C', payload) + section('G', "\x01\x01\0\0\0\0");
+    const std::string forged =
+        prefix + section(version, 'C', payload) + section(version, 'G', "\x01\x01\0\0\0\0");
     const auto start = std::chrono::steady_clock::now();
     auto decoded = formats::decode_sketch(forged, "forged.erg");
     ASSERT_FALSE(decoded.has_value());
@@ -314,9 +331,10 @@ TEST_F(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
   put_varint(header, 10);
   put_varint(header, 4);
   put_varint(header, std::uint64_t{1} << 50);
-  const std::string forged = std::string(formats::kErgMagic, 4) + '\x01' + section('H', header) +
-                             section('C', std::string(3, '\0')) +
-                             section('G', std::string(2, '\0'));
+  const std::string forged = std::string(formats::kErgMagic, 4) + static_cast<char>(version) +
+                             section(version, 'H', header) +
+                             section(version, 'C', std::string(3, '\0')) +
+                             section(version, 'G', std::string(2, '\0'));
   auto decoded = formats::decode_sketch(forged, "forged.erg");
   ASSERT_FALSE(decoded.has_value());
   EXPECT_NE(decoded.status().message().find("component count"), std::string::npos)
@@ -342,31 +360,90 @@ struct Golden {
   bool draco;
 };
 
-TEST(GoldenFiles, Version1FilesDecodeAndReencodeByteExactly) {
+//! Decodes a golden file and checks what it pins: version, counts, and the
+//! graph invariants (one component in each file).
+Sketch decode_golden(const Golden& g, int version, std::string* bytes,
+                     formats::SketchFileInfo* info) {
+  const std::string path = std::string(ERGC_TEST_DATA) + "/" + g.file;
+  *bytes = read_bytes(path);
+  auto sketch = formats::decode_sketch(*bytes, path, info);
+  EXPECT_TRUE(sketch.has_value()) << sketch.status().message();
+  if (!sketch) return {};
+  EXPECT_EQ(info->version, version) << g.file;
+  EXPECT_EQ(info->options.draco, g.draco) << g.file;
+  EXPECT_EQ(sketch->nodes.size(), g.nodes) << g.file;
+  EXPECT_EQ(sketch->arcs.size(), g.arcs) << g.file;
+  EXPECT_EQ(sketch->original.genus(), g.genus) << g.file;
+  EXPECT_EQ(static_cast<std::int64_t>(sketch->arcs.size()) -
+                static_cast<std::int64_t>(sketch->nodes.size()) + 1,
+            g.genus);
+  std::int64_t node_sum = 0;
+  for (const SketchNode& n : sketch->nodes)
+    node_sum += 2 - static_cast<std::int64_t>(n.contours.size());
+  EXPECT_EQ(node_sum, sketch->original.euler) << g.file;
+  return *sketch;
+}
+
+void expect_same_sketch(const Sketch& a, const Sketch& b, const std::string& what) {
+  EXPECT_EQ(a.original.vertices, b.original.vertices) << what;
+  EXPECT_EQ(a.original.faces, b.original.faces) << what;
+  EXPECT_EQ(a.original.euler, b.original.euler) << what;
+  EXPECT_EQ(a.original.genus_per_component, b.original.genus_per_component) << what;
+  EXPECT_EQ(a.original.bounding_box.min, b.original.bounding_box.min) << what;
+  EXPECT_EQ(a.original.bounding_box.max, b.original.bounding_box.max) << what;
+  EXPECT_EQ(a.direction, b.direction) << what;
+  EXPECT_EQ(a.levels, b.levels) << what;
+  ASSERT_EQ(a.contours.size(), b.contours.size()) << what;
+  for (std::size_t c = 0; c < a.contours.size(); ++c) {
+    EXPECT_EQ(a.contours[c].level, b.contours[c].level) << what << " contour " << c;
+    EXPECT_EQ(a.contours[c].points, b.contours[c].points) << what << " contour " << c;
+  }
+  ASSERT_EQ(a.nodes.size(), b.nodes.size()) << what;
+  for (std::size_t n = 0; n < a.nodes.size(); ++n) {
+    EXPECT_EQ(a.nodes[n].type, b.nodes[n].type) << what << " node " << n;
+    EXPECT_EQ(a.nodes[n].extremum, b.nodes[n].extremum) << what << " node " << n;
+    EXPECT_EQ(a.nodes[n].contours, b.nodes[n].contours) << what << " node " << n;
+    EXPECT_EQ(a.nodes[n].representative, b.nodes[n].representative) << what << " node " << n;
+    EXPECT_EQ(a.nodes[n].component, b.nodes[n].component) << what << " node " << n;
+  }
+  ASSERT_EQ(a.arcs.size(), b.arcs.size()) << what;
+  for (std::size_t k = 0; k < a.arcs.size(); ++k) {
+    EXPECT_EQ(a.arcs[k].lower_node, b.arcs[k].lower_node) << what << " arc " << k;
+    EXPECT_EQ(a.arcs[k].upper_node, b.arcs[k].upper_node) << what << " arc " << k;
+    EXPECT_EQ(a.arcs[k].contours, b.arcs[k].contours) << what << " arc " << k;
+  }
+}
+
+// Version 1 is no longer written, but its files keep decoding, and the
+// current writer carries their sketch over without loss (the f64 box flag).
+TEST(GoldenFiles, Version1FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) {
   const Golden goldens[] = {{"sphere_v1.erg", 2, 1, 0, false},
                             {"torus_v1.erg", 4, 4, 1, false},
                             {"fertility_v1.erg", 11, 14, 4, false},
                             {"fertility_draco_v1.erg", 11, 14, 4, true}};
   for (const Golden& g : goldens) {
-    const std::string path = std::string(ERGC_TEST_DATA) + "/" + g.file;
-    const std::string bytes = read_bytes(path);
+    std::string bytes;
     formats::SketchFileInfo info;
-    auto sketch = formats::decode_sketch(bytes, path, &info);
-    ASSERT_TRUE(sketch.has_value()) << sketch.status().message();
-    EXPECT_EQ(info.version, 1);
-    EXPECT_EQ(info.options.draco, g.draco) << g.file;
-    EXPECT_EQ(sketch->nodes.size(), g.nodes) << g.file;
-    EXPECT_EQ(sketch->arcs.size(), g.arcs) << g.file;
-    EXPECT_EQ(sketch->original.genus(), g.genus) << g.file;
-    // The graph's cycles are the genus (one component in each file).
-    EXPECT_EQ(static_cast<std::int64_t>(sketch->arcs.size()) -
-                  static_cast<std::int64_t>(sketch->nodes.size()) + 1,
-              g.genus);
-    std::int64_t node_sum = 0;
-    for (const SketchNode& n : sketch->nodes)
-      node_sum += 2 - static_cast<std::int64_t>(n.contours.size());
-    EXPECT_EQ(node_sum, sketch->original.euler) << g.file;
-    auto again = formats::encode_sketch(*sketch, info.options);
+    const Sketch sketch = decode_golden(g, 1, &bytes, &info);
+    auto current = formats::encode_sketch(sketch, info.options);
+    ASSERT_TRUE(current.has_value()) << g.file;
+    EXPECT_EQ((*current)[4], formats::kErgVersion);
+    auto back = formats::decode_sketch(*current, g.file);
+    ASSERT_TRUE(back.has_value()) << back.status().message();
+    expect_same_sketch(*back, sketch, g.file);
+  }
+}
+
+TEST(GoldenFiles, Version2FilesDecodeAndReencodeByteExactly) {
+  const Golden goldens[] = {{"sphere_v2.erg", 2, 1, 0, false},
+                            {"torus_v2.erg", 4, 4, 1, false},
+                            {"fertility_v2.erg", 11, 14, 4, false},
+                            {"fertility_draco_v2.erg", 11, 14, 4, true}};
+  for (const Golden& g : goldens) {
+    std::string bytes;
+    formats::SketchFileInfo info;
+    const Sketch sketch = decode_golden(g, 2, &bytes, &info);
+    auto again = formats::encode_sketch(sketch, info.options);
     ASSERT_TRUE(again.has_value());
     EXPECT_EQ(*again, bytes) << g.file;
   }

@@ -233,6 +233,60 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
   }
 }
 
+TEST(Quantization, BoxIsRoundedOutwardToFloats) {
+  Sketch s;
+  s.original.bounding_box.extend({-0.1, 1.0 / 3, -1e-9});
+  s.original.bounding_box.extend({0.7, 2.0 / 3, 1});
+  const BoundingBox before = s.original.bounding_box;
+  encoder::round_box_to_float(s);
+  const BoundingBox& box = s.original.bounding_box;
+  for (int a = 0; a < 3; ++a) {
+    const double lo[2] = {(&before.min.x)[a], (&box.min.x)[a]};
+    const double hi[2] = {(&before.max.x)[a], (&box.max.x)[a]};
+    EXPECT_LE(lo[1], lo[0]);
+    EXPECT_GE(hi[1], hi[0]);
+    EXPECT_EQ(static_cast<double>(static_cast<float>(lo[1])), lo[1]);
+    EXPECT_EQ(static_cast<double>(static_cast<float>(hi[1])), hi[1]);
+    EXPECT_NEAR(lo[1], lo[0], 1e-6);
+    EXPECT_NEAR(hi[1], hi[0], 1e-6);
+  }
+  EXPECT_EQ(box.max.z, 1.0);  // already a float: unchanged
+}
+
+TEST(Quantization, RepresentativesGoOntoTheCoarseGridButStayOnTheirSide) {
+  Sketch s = nested_circles(40);
+  s.levels = {0.0, 0.56};
+  s.contours[2].level = 1;
+  SketchNode max_node, min_node;
+  max_node.type = SketchNodeType::kMaximum;
+  max_node.contours = {2};
+  max_node.representative = {4.5, 0.01, 0.57};  // the coarse grid would put it at 0.547
+  min_node.type = SketchNodeType::kMinimum;
+  min_node.contours = {0};
+  min_node.representative = {0.03, 0.02, -0.4};
+  s.nodes = {max_node, min_node};
+  const int shift = 6;  // a coarse step of ~0.17, far more than 0.02
+  EXPECT_EQ(encoder::snap_representatives(s, 12, shift), 1u);
+  const double step = s.original.bounding_box.diagonal() / 4095;
+  const BoundingBox& box = s.original.bounding_box;
+  // The minimum went onto the coarse grid; the maximum stayed fine, above 0.56.
+  const Vec3& coarse = s.nodes[1].representative;
+  for (double offset : {coarse.x - box.min.x, coarse.y - box.min.y, coarse.z - box.min.z}) {
+    const double units = offset / (step * 64);
+    EXPECT_NEAR(units, std::nearbyint(units), 1e-9);
+  }
+  EXPECT_GT(s.nodes[0].representative.z, 0.56);
+  EXPECT_LT(norm(s.nodes[0].representative - max_node.representative), step);
+  // The codec stores both without further loss.
+  auto bytes = formats::encode_sketch(s, formats::CodecOptions{12, false});
+  ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
+  auto back = formats::decode_sketch(*bytes, "r.erg");
+  ASSERT_TRUE(back.has_value()) << back.status().message();
+  for (std::size_t n = 0; n < 2; ++n) {
+    EXPECT_LT(norm(back->nodes[n].representative - s.nodes[n].representative), 1e-9);
+  }
+}
+
 TEST(EncodePipeline, KeepsTheGraphAndShrinksTheContours) {
   auto prepared = erg::prepare_mesh(test::make_genus_chain(3));
   ASSERT_TRUE(prepared.has_value());
@@ -304,7 +358,7 @@ TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
   EXPECT_EQ(i["original"]["genus_per_component"], nlohmann::json::array({1}));
   EXPECT_EQ(i["nodes"]["total"], json["nodes"]["total"]);
   EXPECT_EQ(i["arcs"], json["arcs"]);
-  EXPECT_EQ(i["version"], 1);
+  EXPECT_EQ(i["version"], 2);
   EXPECT_EQ(run_ergc("info " + out).exit_code, 0);
 
   // --draco, --tolerance and --bits produce valid files too.
