@@ -36,6 +36,9 @@ constexpr int kLevelBits = 24;
 // bound are corrupt and are refused before anything is allocated.
 constexpr std::uint64_t kMaxPointsPerByte = 180;
 constexpr std::uint64_t kMaxItemsPerByte = 64;  // nodes, arcs, contours per byte
+// Version 2's implied arcs cost nothing of their own: each is bounded by a
+// node's contour entry instead, which costs at least one binary decision.
+constexpr std::uint64_t kMaxImpliedArcsPerByte = 400;
 constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 30;
 
 // ---------------------------------------------------------------------------
@@ -177,6 +180,14 @@ Vec3 direction_of_code(std::uint8_t code) {
   const int axis = code % 3;
   (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = s;
   return e;
+}
+
+//! The face count of a closed triangle mesh with the vertices and Euler
+//! characteristic of `stats` (3F = 2E, so F = 2 (V - chi)): v2 stores the
+//! face count as the difference from it, zero for every mesh ergc encodes.
+//! Modulo 2^64, so that any value round-trips.
+std::uint64_t closed_mesh_faces(const OriginalStats& stats) {
+  return 2 * (stats.vertices - static_cast<std::uint64_t>(stats.euler));
 }
 
 //! Quantized levels when they stay distinct on the grid, else empty.
@@ -402,7 +413,7 @@ int residual_bucket(const std::array<std::int64_t, 2>& last) {
 //! Levels mode 2: the quantized levels as (multiple, remainder) of their most
 //! common gap, range coded.
 struct LevelModels {
-  IntegerModel first, gap, multiple, remainder;
+  IntegerModel first, first_remainder, multiple, remainder;
 };
 
 std::int64_t common_gap(const std::vector<std::int64_t>& q) {
@@ -421,6 +432,14 @@ std::int64_t common_gap(const std::vector<std::int64_t>& q) {
     i = j;
   }
   return best;
+}
+
+//! v2's context of a representative's residuals: on which side of its
+//! contours the node lies (a maximum's representative is above them).
+int representative_bucket(const SketchNode& node) {
+  if (node.type == SketchNodeType::kMinimum || node.extremum == SketchExtremum::kMinimum) return 1;
+  if (node.type == SketchNodeType::kMaximum || node.extremum == SketchExtremum::kMaximum) return 2;
+  return 0;
 }
 
 //! The 3D grid point a node's representative is predicted from: the centroid
@@ -449,12 +468,15 @@ std::array<std::int64_t, 3> representative_prediction(const Sketch& sketch, cons
 // Models of the graph stream and the contour stream, shared by both sides.
 struct GraphModels {
   std::array<Probability, 8> type{};
-  std::array<Probability, 4> extremum{};
+  //! The extremum side's tree: v1 one for all nodes, v2 one per node type
+  //! (a minimum is always on the minimum side, a saddle on none).
+  std::array<std::array<Probability, 4>, 6> extremum{};
+  Probability implied_arcs = kProbabilityHalf;  // v2: the arcs follow from the nodes
   IntegerModel component, degree, index, rep[3], rep_shift, arc_lower, arc_upper, arc_degree,
       arc_index;
   GraphModels() {
     type.fill(kProbabilityHalf);
-    extremum.fill(kProbabilityHalf);
+    for (auto& tree : extremum) tree.fill(kProbabilityHalf);
   }
 };
 
@@ -484,6 +506,211 @@ struct ContourModels {
     predictor.fill(kProbabilityHalf);
     reference_mode.fill(kProbabilityHalf);
   }
+};
+
+// ---------------------------------------------------------------------------
+// Version 2's implied arcs. Every boundary contour of a node lies on its
+// upper side (the higher of the node's two levels, or all of them for a
+// minimum) or its lower side, and starts or ends exactly one arc. So the
+// arcs follow from the nodes: walking the nodes in order and each node's
+// upper-side contours in order, a contour that another node has on its
+// lower side is an empty arc to that node; any other one starts an arc
+// through its intermediate sections up to a lower-side contour that no
+// other node shares, named by its rank among the unmatched ones above,
+// nearest first (the arcs of a sketch are in this order when the graph
+// builder made them). The file only holds the intermediates and the ranks.
+
+// The implied form is only used (and accepted) for at most this many arc
+// ends to choose from, so that finding them stays cheap (quadratic in this).
+constexpr std::size_t kMaxImpliedArcEnds = 1024;
+
+//! What the implied arcs need to know of a contour: its level and the mean
+//! of its grid values (integer, so that both sides rank alike).
+struct ContourPlace {
+  std::uint32_t level = 0;
+  std::int64_t x = 0, y = 0;
+};
+
+std::vector<ContourPlace> contour_places(const Sketch& s,
+                                         const std::vector<std::vector<std::int32_t>>& xy) {
+  std::vector<ContourPlace> places(s.contours.size());
+  for (std::size_t c = 0; c < places.size(); ++c) {
+    std::int64_t sx = 0, sy = 0;
+    for (std::size_t i = 0; i < xy[c].size(); i += 2) {
+      sx += xy[c][i];
+      sy += xy[c][i + 1];
+    }
+    const auto n = static_cast<std::int64_t>(std::max<std::size_t>(xy[c].size() / 2, 1));
+    places[c] = {s.contours[c].level, sx / n, sy / n};
+  }
+  return places;
+}
+
+//! The choices the file makes for one arc of the implied form, in stream
+//! order: the intermediate sections, then the rank of the upper end.
+class ImpliedArcChoices {
+ public:
+  virtual ~ImpliedArcChoices() = default;
+  virtual bool intermediates(std::size_t arc, std::vector<std::uint32_t>* contours) = 0;
+  //! `candidates` are sorted nearest first; sets the chosen position.
+  virtual bool rank(std::size_t arc, const std::vector<std::uint32_t>& candidates,
+                    std::size_t* position) = 0;
+};
+
+//! The arcs the nodes of `s` imply with the given choices; false when the
+//! nodes do not fit the scheme or a choice fails.
+bool implied_arcs(const Sketch& s, const std::vector<ContourPlace>& places,
+                  ImpliedArcChoices& choices, std::vector<SketchArc>* arcs) {
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> lower_of(s.contours.size(), kNone);  // node it starts up from
+  std::vector<std::uint32_t> upper_of(s.contours.size(), kNone);  // node it ends at
+  std::vector<std::vector<bool>> upward(s.nodes.size());
+  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+    const SketchNode& node = s.nodes[n];
+    if (node.contours.empty()) return false;
+    std::uint32_t lo = kNone, hi = 0;
+    for (std::uint32_t c : node.contours) {
+      lo = std::min(lo, places[c].level);
+      hi = std::max(hi, places[c].level);
+    }
+    const bool minimum_like =
+        node.type == SketchNodeType::kMinimum || node.extremum == SketchExtremum::kMinimum;
+    const bool maximum_like =
+        node.type == SketchNodeType::kMaximum || node.extremum == SketchExtremum::kMaximum;
+    if (lo == hi && minimum_like == maximum_like) return false;
+    for (std::uint32_t c : node.contours) {
+      const std::uint32_t level = places[c].level;
+      if (lo != hi && level != lo && level != hi) return false;
+      const bool up = lo == hi ? minimum_like : level == hi;
+      std::uint32_t& owner = up ? lower_of[c] : upper_of[c];
+      if (owner != kNone) return false;
+      owner = static_cast<std::uint32_t>(n);
+      upward[n].push_back(up);
+    }
+  }
+  std::vector<std::uint32_t> open_ends;  // lower-side contours no node starts from
+  for (std::size_t c = 0; c < s.contours.size(); ++c) {
+    if (upper_of[c] != kNone && lower_of[c] == kNone)
+      open_ends.push_back(static_cast<std::uint32_t>(c));
+  }
+  if (open_ends.size() > kMaxImpliedArcEnds) return false;
+  std::vector<bool> matched(s.contours.size(), false);
+  arcs->clear();
+  std::vector<std::uint32_t> candidates;
+  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+    for (std::size_t i = 0; i < s.nodes[n].contours.size(); ++i) {
+      if (!upward[n][i]) continue;
+      const std::uint32_t c = s.nodes[n].contours[i];
+      SketchArc arc;
+      arc.lower_node = static_cast<std::uint32_t>(n);
+      arc.contours = {c};
+      if (upper_of[c] != kNone) {
+        arc.upper_node = upper_of[c];
+        arcs->push_back(std::move(arc));
+        continue;
+      }
+      std::vector<std::uint32_t> middle;
+      if (!choices.intermediates(arcs->size(), &middle)) return false;
+      arc.contours.insert(arc.contours.end(), middle.begin(), middle.end());
+      const ContourPlace& from = places[arc.contours.back()];
+      std::vector<std::pair<std::int64_t, std::uint32_t>> keyed;
+      for (std::uint32_t e : open_ends) {
+        if (matched[e] || places[e].level <= from.level) continue;
+        keyed.push_back({std::abs(places[e].x - from.x) + std::abs(places[e].y - from.y), e});
+      }
+      std::sort(keyed.begin(), keyed.end());
+      candidates.clear();
+      for (const auto& [key, e] : keyed) candidates.push_back(e);
+      std::size_t position = 0;
+      if (!choices.rank(arcs->size(), candidates, &position) || position >= candidates.size()) {
+        return false;
+      }
+      const std::uint32_t end = candidates[position];
+      matched[end] = true;
+      arc.contours.push_back(end);
+      arc.upper_node = upper_of[end];
+      arcs->push_back(std::move(arc));
+    }
+  }
+  return true;
+}
+
+//! The encoder's side: the choices that reproduce the sketch's own arcs,
+//! recorded for the stream (an intermediate count, its contours, a rank).
+class RecordedArcChoices : public ImpliedArcChoices {
+ public:
+  explicit RecordedArcChoices(const std::vector<SketchArc>& expected) : expected_(expected) {}
+  bool intermediates(std::size_t arc, std::vector<std::uint32_t>* contours) override {
+    if (arc >= expected_.size() || expected_[arc].contours.size() < 2) return false;
+    const auto& all = expected_[arc].contours;
+    contours->assign(all.begin() + 1, all.end() - 1);
+    symbols_.push_back(contours->size());
+    symbols_.insert(symbols_.end(), contours->begin(), contours->end());
+    return true;
+  }
+  bool rank(std::size_t arc, const std::vector<std::uint32_t>& candidates,
+            std::size_t* position) override {
+    const auto it = std::find(candidates.begin(), candidates.end(), expected_[arc].contours.back());
+    if (it == candidates.end()) return false;
+    *position = static_cast<std::size_t>(it - candidates.begin());
+    symbols_.push_back(*position);
+    return true;
+  }
+  const std::vector<std::uint64_t>& symbols() const { return symbols_; }
+
+ private:
+  const std::vector<SketchArc>& expected_;
+  std::vector<std::uint64_t> symbols_;
+};
+
+bool same_arcs(const std::vector<SketchArc>& a, const std::vector<SketchArc>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k].lower_node != b[k].lower_node || a[k].upper_node != b[k].upper_node ||
+        a[k].contours != b[k].contours) {
+      return false;
+    }
+  }
+  return true;
+}
+
+//! The models of the implied arcs' stream, and the one index predictor.
+struct ImpliedArcModels {
+  IntegerModel count, index, rank;
+  std::int64_t previous_index = -1;
+};
+
+//! The reader's side: the choices as the stream holds them.
+class DecodedArcChoices : public ImpliedArcChoices {
+ public:
+  DecodedArcChoices(RangeDecoder& rc, ImpliedArcModels& m, std::size_t contours)
+      : rc_(rc), m_(m), contours_(contours) {}
+  bool intermediates(std::size_t, std::vector<std::uint32_t>* out) override {
+    std::uint64_t count = 0;
+    if (!m_.count.decode_unsigned(rc_, &count) || count > contours_) return false;
+    out->clear();
+    for (std::uint64_t i = 0; i < count; ++i) {
+      std::int64_t delta = 0;
+      if (!m_.index.decode(rc_, &delta)) return false;
+      const std::int64_t index = m_.previous_index + 1 + delta;
+      if (index < 0 || static_cast<std::uint64_t>(index) >= contours_) return false;
+      out->push_back(static_cast<std::uint32_t>(index));
+      m_.previous_index = index;
+    }
+    return true;
+  }
+  bool rank(std::size_t, const std::vector<std::uint32_t>& candidates,
+            std::size_t* position) override {
+    std::uint64_t value = 0;
+    if (!m_.rank.decode_unsigned(rc_, &value) || value >= candidates.size()) return false;
+    *position = static_cast<std::size_t>(value);
+    return true;
+  }
+
+ private:
+  RangeDecoder& rc_;
+  ImpliedArcModels& m_;
+  std::size_t contours_;
 };
 
 // ---------------------------------------------------------------------------
@@ -611,8 +838,9 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
       static_cast<char>((options.draco ? kFlagDraco : 0) | (box_is_float ? 0 : kFlagBoxF64)));
   header.push_back(static_cast<char>(options.bits));
   put_varint(header, s.original.vertices);
-  put_varint(header, s.original.faces);
   put_varint(header, zigzag(s.original.euler));
+  put_varint(header,
+             zigzag(static_cast<std::int64_t>(s.original.faces - closed_mesh_faces(s.original))));
   put_varint(header, s.original.genus_per_component.size());
   for (std::int32_t g : s.original.genus_per_component) put_varint(header, zigzag(g));
   for (double v : box_values) {
@@ -636,7 +864,11 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
     put_varint(header, static_cast<std::uint64_t>(gap));
     LevelModels m;
     RangeEncoder rc;
-    m.first.encode_unsigned(rc, static_cast<std::uint64_t>(qlevels[0]));
+    // v2: the first level as a multiple of the gap past half a gap (slice
+    // levels sit half a spacing inside the range), so it costs a few bits.
+    const std::int64_t first_multiple = qlevels[0] / gap;  // the nearest to (q0 - gap/2) / gap
+    m.first.encode_unsigned(rc, static_cast<std::uint64_t>(first_multiple));
+    m.first_remainder.encode(rc, qlevels[0] - gap / 2 - first_multiple * gap);
     std::int64_t previous_multiple = 1;
     for (std::size_t i = 1; i < qlevels.size(); ++i) {
       const std::int64_t d = qlevels[i] - qlevels[i - 1];
@@ -662,7 +894,10 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   std::string meta_bytes, point_bytes;
   {
     ContourModels m;
-    RangeEncoder meta, points;
+    // The meta values go into the point stream (one coder, one flush) unless
+    // Draco holds the points.
+    RangeEncoder meta_rc, points;
+    RangeEncoder& meta = options.draco ? meta_rc : points;
     std::int64_t previous_level = 0, previous_count = 0, previous_shift = 0;
     std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
     std::vector<std::int32_t> all;
@@ -741,8 +976,8 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
         }
       }
     }
-    meta_bytes = meta.finish();
     if (options.draco) {
+      meta_bytes = meta_rc.finish();
       auto encoded = draco_encode_points(all);
       if (!encoded) return encoded.status();
       point_bytes = std::move(*encoded);
@@ -750,15 +985,15 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
       point_bytes = points.finish();
     }
   }
-  put_varint(contours, meta_bytes.size());
-  contours += meta_bytes;
-  const std::size_t contour_framing = contours.size();
+  if (options.draco) {
+    put_varint(contours, meta_bytes.size());
+    contours += meta_bytes;
+  }
   contours += point_bytes;
   add("contours", contours);
   // Report the point stream apart from the rest of the contour section.
   sizes.back().bytes -= point_bytes.size();
   sizes.push_back({options.draco ? "points (draco)" : "points", point_bytes.size()});
-  (void)contour_framing;
 
   // Graph.
   std::string graph;
@@ -770,7 +1005,8 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
     std::int64_t next_new = 0, previous_component = 0, previous_rep_shift = 0;
     for (const SketchNode& n : s.nodes) {
       encode_tree(rc, m.type.data(), 3, static_cast<unsigned>(n.type));
-      encode_tree(rc, m.extremum.data(), 2, static_cast<unsigned>(n.extremum));
+      encode_tree(rc, m.extremum[static_cast<unsigned>(n.type)].data(), 2,
+                  static_cast<unsigned>(n.extremum));
       m.component.encode(rc, static_cast<std::int64_t>(n.component) - previous_component);
       previous_component = n.component;
       m.degree.encode_unsigned(rc, n.contours.size());
@@ -792,11 +1028,34 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
                                   IntegerModel::bucket_after(previous_rep_shift));
       previous_rep_shift = shift;
       for (int a = 0; a < 3; ++a) {
-        m.rep[a].encode(rc, (q[a] >> shift) - shifted_prediction(predicted[a], shift));
+        m.rep[a].encode(rc, (q[a] >> shift) - shifted_prediction(predicted[a], shift),
+                        representative_bucket(n));
+      }
+    }
+    std::vector<std::vector<std::int32_t>> grid_xy;
+    for (const QuantizedContour& c : quantized) grid_xy.push_back(c.xy);
+    RecordedArcChoices recorded(s.arcs);
+    std::vector<SketchArc> implied;
+    const bool use_implied = implied_arcs(s, contour_places(s, grid_xy), recorded, &implied) &&
+                             same_arcs(implied, s.arcs);
+    rc.encode_bit(m.implied_arcs, use_implied ? 1 : 0);
+    if (use_implied) {
+      ImpliedArcModels am;
+      const std::vector<std::uint64_t>& symbols = recorded.symbols();
+      for (std::size_t p = 0; p < symbols.size();) {
+        const std::uint64_t count = symbols[p++];
+        am.count.encode_unsigned(rc, count);
+        for (std::uint64_t i = 0; i < count; ++i) {
+          const auto index = static_cast<std::int64_t>(symbols[p++]);
+          am.index.encode(rc, index - (am.previous_index + 1));
+          am.previous_index = index;
+        }
+        am.rank.encode_unsigned(rc, symbols[p++]);
       }
     }
     std::int64_t previous_lower = 0;
-    for (const SketchArc& a : s.arcs) {
+    const std::vector<SketchArc> none;
+    for (const SketchArc& a : use_implied ? none : s.arcs) {
       m.arc_lower.encode(rc, static_cast<std::int64_t>(a.lower_node) - previous_lower);
       m.arc_upper.encode(rc, static_cast<std::int64_t>(a.upper_node) - a.lower_node);
       previous_lower = a.lower_node;
@@ -894,11 +1153,15 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   if (bits < kMinBits || bits > kMaxBits) {
     return fail("quantization bits out of range", payload_offsets[0] + 1);
   }
-  std::uint64_t value = 0;
-  if (!h.varint(&s.original.vertices) || !h.varint(&s.original.faces) || !h.varint(&value)) {
+  std::uint64_t value = 0, faces = 0;
+  if (!h.varint(&s.original.vertices) || !h.varint(version == 1 ? &faces : &value) ||
+      !h.varint(version == 1 ? &value : &faces)) {
     return fail("bad mesh statistics", h.offset());
   }
   s.original.euler = unzigzag(value);
+  s.original.faces =
+      version == 1 ? faces
+                   : closed_mesh_faces(s.original) + static_cast<std::uint64_t>(unzigzag(faces));
   std::uint64_t components = 0;
   if (!h.varint(&components) || components > h.remaining()) {
     return fail("bad component count", h.offset());
@@ -945,7 +1208,8 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   const std::size_t level_stream_offset = h.offset();
   const std::string_view level_bytes = level_mode == 2 ? h.take(h.remaining()) : std::string_view();
   LevelModels level_models;
-  RangeDecoder level_rc(level_bytes);
+  const StreamEnd stream_end = version == 1 ? StreamEnd::kComplete : StreamEnd::kTrimmed;
+  RangeDecoder level_rc(level_bytes, stream_end);
   std::int64_t previous_q = -1, previous_multiple = 1;
   for (std::uint64_t i = 0; i < level_count; ++i) {
     double level = 0;
@@ -958,6 +1222,15 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
           return fail("bad level", at);
         }
         previous_q = static_cast<std::int64_t>(q0);
+        if (version >= 2) {
+          std::int64_t remainder = 0;
+          if (!level_models.first_remainder.decode(level_rc, &remainder)) {
+            return fail("bad level", at);
+          }
+          const auto half = static_cast<std::int64_t>(level_gap / 2);
+          previous_q = previous_q * static_cast<std::int64_t>(level_gap) + half + remainder;
+          if (previous_q < 0 || previous_q > kTopLevel) return fail("bad level", at);
+        }
       } else {
         std::uint64_t multiple = 0;
         std::int64_t remainder = 0;
@@ -996,8 +1269,12 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
 
   // Contours.
   Cursor c(payloads[1], payload_offsets[1]);
+  const bool draco = (flags & kFlagDraco) != 0;
+  // v2 interleaves the meta values with range-coded points (one coder).
+  const bool merged_meta = version >= 2 && !draco;
   std::uint64_t contour_count = 0, total_points = 0, meta_length = 0;
-  if (!c.varint(&contour_count) || !c.varint(&total_points) || !c.varint(&meta_length)) {
+  if (!c.varint(&contour_count) || !c.varint(&total_points) ||
+      (!merged_meta && !c.varint(&meta_length))) {
     return fail("truncated contour counts", c.offset());
   }
   if (meta_length > c.remaining()) return fail("bad contour stream length", c.offset());
@@ -1005,13 +1282,14 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   const std::string_view meta_bytes = c.take(static_cast<std::size_t>(meta_length));
   const std::size_t points_offset = c.offset();
   const std::string_view point_bytes = c.take(c.remaining());
-  if (contour_count > kMaxItemsPerByte * (meta_bytes.size() + 1) ||
+  if (contour_count > kMaxItemsPerByte * ((merged_meta ? point_bytes : meta_bytes).size() + 1) ||
       contour_count * 3 > total_points ||
       total_points > kMaxPointsPerByte * (point_bytes.size() + 1) || total_points > kMaxCount) {
     return fail("absurd contour or point count", payload_offsets[1]);
   }
-  const bool draco = (flags & kFlagDraco) != 0;
   std::vector<std::int32_t> draco_xy;
+  // Every contour's full-grid values, for reference prediction and implied arcs.
+  std::vector<std::vector<std::int32_t>> decoded_xy;
   if (draco) {
     const std::string problem =
         draco_decode_points(point_bytes, static_cast<std::size_t>(total_points), &draco_xy);
@@ -1019,28 +1297,29 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   }
   {
     ContourModels m;
-    RangeDecoder meta(meta_bytes), points(point_bytes);
+    RangeDecoder meta_rc(meta_bytes, stream_end), points(point_bytes, stream_end);
+    RangeDecoder& meta = merged_meta ? points : meta_rc;
+    const std::size_t meta_at = merged_meta ? points_offset : meta_offset;
     std::int64_t previous_level = 0, previous_count = 0, previous_shift = 0;
     std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
     std::uint64_t points_left = total_points;
     std::size_t draco_index = 0;
     s.contours.reserve(static_cast<std::size_t>(contour_count));
     std::vector<std::int32_t> xy;
-    std::vector<std::vector<std::int32_t>> decoded_xy;  // full-grid values, for references
     std::int64_t previous_back = 0;
     for (std::uint64_t k = 0; k < contour_count; ++k) {
       std::int64_t level_delta = 0;
       std::uint64_t extra = 0;
       if (!m.level.decode(meta, &level_delta) ||
           !m.count.decode_unsigned(meta, &extra, IntegerModel::bucket_after(previous_count))) {
-        return fail("truncated contour stream", meta_offset + meta.position());
+        return fail("truncated contour stream", meta_at + meta.position());
       }
       const std::int64_t level = previous_level + level_delta;
       if (level < 0 || static_cast<std::uint64_t>(level) >= s.levels.size()) {
-        return fail("contour level out of range", meta_offset + meta.position());
+        return fail("contour level out of range", meta_at + meta.position());
       }
       if (extra > points_left || extra + 3 > points_left) {
-        return fail("contour point count exceeds the total", meta_offset + meta.position());
+        return fail("contour point count exceeds the total", meta_at + meta.position());
       }
       previous_level = level;
       previous_count = static_cast<std::int64_t>(extra);
@@ -1048,7 +1327,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
       if (!m.shift.decode_unsigned(meta, &shift_value,
                                    IntegerModel::bucket_after(previous_shift)) ||
           shift_value >= bits) {
-        return fail("bad contour grid shift", meta_offset + meta.position());
+        return fail("bad contour grid shift", meta_at + meta.position());
       }
       const int shift = static_cast<int>(shift_value);
       previous_shift = shift;
@@ -1155,7 +1434,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
       s.contours.push_back(std::move(contour));
       decoded_xy.push_back(xy);
     }
-    if (meta.overrun()) return fail("truncated contour stream", meta_offset + meta_bytes.size());
+    if (meta.overrun()) return fail("truncated contour stream", meta_at + meta.position());
     if (!draco && points.overrun())
       return fail("truncated point stream", points_offset + point_bytes.size());
     if (points_left != 0) return fail("point counts do not add up", meta_offset);
@@ -1168,20 +1447,22 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   const std::size_t graph_offset = g.offset();
   const std::string_view graph_bytes = g.take(g.remaining());
   if (node_count > kMaxItemsPerByte * (graph_bytes.size() + 1) ||
-      arc_count > kMaxItemsPerByte * (graph_bytes.size() + 1)) {
+      arc_count >
+          (version == 1 ? kMaxItemsPerByte : kMaxImpliedArcsPerByte) * (graph_bytes.size() + 1)) {
     return fail("absurd node or arc count", payload_offsets[2]);
   }
   {
     GraphModels m;
-    RangeDecoder rc(graph_bytes);
+    RangeDecoder rc(graph_bytes, stream_end);
     const auto at = [&] { return graph_offset + rc.position(); };
     std::int64_t next_new = 0, previous_component = 0, previous_rep_shift = 0;
     s.nodes.reserve(static_cast<std::size_t>(node_count));
     for (std::uint64_t k = 0; k < node_count; ++k) {
       SketchNode n;
       const unsigned type = decode_tree(rc, m.type.data(), 3);
-      const unsigned extremum = decode_tree(rc, m.extremum.data(), 2);
-      if (type > 5 || extremum > 2) return fail("bad node type", at());
+      if (type > 5) return fail("bad node type", at());
+      const unsigned extremum = decode_tree(rc, m.extremum[version == 1 ? 0 : type].data(), 2);
+      if (extremum > 2) return fail("bad node type", at());
       n.type = static_cast<SketchNodeType>(type);
       n.extremum = static_cast<SketchExtremum>(extremum);
       std::int64_t delta = 0;
@@ -1221,7 +1502,9 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
       }
       std::int64_t q[3];
       for (int a = 0; a < 3; ++a) {
-        if (!m.rep[a].decode(rc, &delta)) return fail("truncated graph", at());
+        if (!m.rep[a].decode(rc, &delta, version == 1 ? 0 : representative_bucket(n))) {
+          return fail("truncated graph", at());
+        }
         const std::int64_t w = shifted_prediction(predicted[a], shift) + delta;
         if (w < 0 || w > (grid.max_q >> shift)) return fail("representative off the grid", at());
         q[a] = w << shift;
@@ -1231,9 +1514,17 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
                           grid.dequantize(q[2], grid.box_min.z)};
       s.nodes.push_back(std::move(n));
     }
+    if (version >= 2 && rc.decode_bit(m.implied_arcs) == 1) {
+      ImpliedArcModels am;
+      DecodedArcChoices choices(rc, am, s.contours.size());
+      if (!implied_arcs(s, contour_places(s, decoded_xy), choices, &s.arcs) ||
+          s.arcs.size() != arc_count) {
+        return fail("bad implied arcs", at());
+      }
+    }
     std::int64_t previous_lower = 0;
     s.arcs.reserve(static_cast<std::size_t>(arc_count));
-    for (std::uint64_t k = 0; k < arc_count; ++k) {
+    for (std::uint64_t k = s.arcs.size(); k < arc_count; ++k) {
       SketchArc a;
       std::int64_t delta = 0, delta_upper = 0;
       if (!m.arc_lower.decode(rc, &delta) || !m.arc_upper.decode(rc, &delta_upper)) {

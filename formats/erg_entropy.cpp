@@ -53,18 +53,38 @@ void RangeEncoder::encode_direct(std::uint32_t value, int count) {
 }
 
 std::string RangeEncoder::finish() {
+  // Any value in [low, low + range) decodes the same: take the one with the
+  // most trailing zero bits, so that the flushed bytes end in zeros.
+  for (int zero_bits = 32; zero_bits > 0; --zero_bits) {
+    const std::uint64_t mask = (std::uint64_t{1} << zero_bits) - 1;
+    const std::uint64_t value = (low_ + mask) & ~mask;
+    if (value < low_ + range_) {
+      low_ = value;
+      break;
+    }
+  }
   for (int i = 0; i < 5; ++i) shift_low();
+  std::size_t trimmed = 0;
+  while (trimmed < kTrimmedZeroBytes && out_.size() > 1 && out_.back() == 0) {
+    out_.pop_back();
+    ++trimmed;
+  }
   // The first byte of an LZMA range coder stream is always zero: drop it.
   return out_.substr(1);
 }
 
-RangeDecoder::RangeDecoder(std::string_view bytes) : bytes_(bytes) {
+RangeDecoder::RangeDecoder(std::string_view bytes, StreamEnd end)
+    : bytes_(bytes), implicit_zeros_(end == StreamEnd::kTrimmed ? kTrimmedZeroBytes : 0) {
   for (int i = 0; i < 4; ++i) code_ = (code_ << 8) | next_byte();
 }
 
 std::uint8_t RangeDecoder::next_byte() {
   if (position_ >= bytes_.size()) {
-    overrun_ = true;
+    if (position_ >= bytes_.size() + implicit_zeros_) {
+      overrun_ = true;
+    } else {
+      ++position_;
+    }
     return 0;
   }
   return static_cast<std::uint8_t>(bytes_[position_++]);

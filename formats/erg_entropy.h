@@ -2,7 +2,8 @@
 // "Entropy coding"): LZMA's coder (11-bit probabilities, shift 5) and an
 // adaptive Exp-Golomb binarization of signed integers with context buckets.
 // The decoder is safe for untrusted input: reading past the end yields zero
-// bytes and sets overrun(), which callers turn into an error.
+// bytes and, beyond the bytes a trimmed stream may omit, sets overrun(),
+// which callers turn into an error.
 #pragma once
 
 #include <array>
@@ -16,12 +17,21 @@ namespace ergc::formats {
 using Probability = std::uint16_t;
 inline constexpr Probability kProbabilityHalf = 1024;
 
+//! How a stream ends. Format version 1's streams hold every byte the coder
+//! flushed; version 2's encoder ends on the value with the most trailing
+//! zero bits and drops up to kTrimmedZeroBytes trailing zero bytes, which
+//! the decoder reads back as zeros (a few bytes a stream, for sketches of a
+//! few hundred bytes).
+enum class StreamEnd { kComplete, kTrimmed };
+inline constexpr std::size_t kTrimmedZeroBytes = 4;
+
 class RangeEncoder {
  public:
   void encode_bit(Probability& p, int bit);
   //! `count` raw bits of `value`, most significant first, each with probability 1/2.
   void encode_direct(std::uint32_t value, int count);
-  //! Flushes the coder; the encoder must not be used afterwards.
+  //! Flushes the coder, trimmed (StreamEnd::kTrimmed); the encoder must not
+  //! be used afterwards.
   std::string finish();
 
  private:
@@ -35,7 +45,7 @@ class RangeEncoder {
 
 class RangeDecoder {
  public:
-  explicit RangeDecoder(std::string_view bytes);
+  explicit RangeDecoder(std::string_view bytes, StreamEnd end = StreamEnd::kTrimmed);
   int decode_bit(Probability& p);
   std::uint32_t decode_direct(int count);
   //! True once the decoder needed bytes beyond its input (corrupt or truncated).
@@ -46,6 +56,7 @@ class RangeDecoder {
  private:
   std::uint8_t next_byte();
   std::string_view bytes_;
+  std::size_t implicit_zeros_ = 0;
   std::size_t position_ = 0;
   std::uint32_t range_ = 0xFFFFFFFFu;
   std::uint32_t code_ = 0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -67,6 +68,37 @@ TEST(EntropyCoder, SkewedDataCompresses) {
   formats::IntegerModel model;
   for (int i = 0; i < 10000; ++i) model.encode(rc, i % 17 == 0 ? 1 : 0);
   EXPECT_LT(rc.finish().size(), 550u);  // entropy ~0.33 bits per value, not 1+
+}
+
+// Version 2 streams end on the value with the most trailing zero bits and
+// drop up to four trailing zero bytes; the decoder reads them back as zeros,
+// and no further.
+TEST(EntropyCoder, TrimmedStreamsDecodeAndStillDetectOverruns) {
+  bool any_trimmed = false;
+  for (int length : {1, 2, 3, 7, 50}) {
+    formats::RangeEncoder rc;
+    formats::IntegerModel model;
+    for (int i = 0; i < length; ++i) model.encode(rc, (i * 37) % 11 - 5);
+    const std::string bytes = rc.finish();
+    formats::RangeDecoder dec(bytes, formats::StreamEnd::kTrimmed);
+    formats::IntegerModel model2;
+    for (int i = 0; i < length; ++i) {
+      std::int64_t v = 0;
+      ASSERT_TRUE(model2.decode(dec, &v));
+      EXPECT_EQ(v, (i * 37) % 11 - 5);
+    }
+    EXPECT_FALSE(dec.overrun());
+    // A stream read as complete (version 1) may not lack those bytes.
+    formats::RangeDecoder strict(bytes, formats::StreamEnd::kComplete);
+    formats::IntegerModel model3;
+    std::int64_t v = 0;
+    for (int i = 0; i < length; ++i) model3.decode(strict, &v);
+    const bool trimmed = dec.position() > bytes.size();
+    EXPECT_LE(dec.position(), bytes.size() + formats::kTrimmedZeroBytes);
+    EXPECT_EQ(strict.overrun(), trimmed);
+    any_trimmed = any_trimmed || trimmed;
+  }
+  EXPECT_TRUE(any_trimmed);
 }
 
 TEST(Codec, RoundTripIsOnTheGridAndByteExact) {
@@ -191,6 +223,33 @@ TEST(Codec, MoreBitsMeanFinerPointsAndMoreBytes) {
   formats::CodecOptions bad;
   bad.bits = 30;
   EXPECT_EQ(formats::encode_sketch(sketch, bad).status().code(), StatusCode::kUsage);
+}
+
+// The arcs of a graph-built sketch follow from its nodes and are not stored;
+// arcs in any other order are stored one by one and still round-trip.
+TEST(Codec, ArcsInAnotherOrderAreStoredExplicitlyAndRoundTrip) {
+  const Sketch sketch = sketch_of(test::make_genus_chain(3), 16);
+  ASSERT_GE(sketch.arcs.size(), 3u);
+  Sketch reordered = sketch;
+  std::reverse(reordered.arcs.begin(), reordered.arcs.end());
+  std::size_t sizes[2] = {};
+  for (const Sketch* s : std::array<const Sketch*, 2>{&sketch, &reordered}) {
+    auto bytes = formats::encode_sketch(*s, {});
+    ASSERT_TRUE(bytes.has_value());
+    sizes[s == &reordered] = bytes->size();
+    auto decoded = formats::decode_sketch(*bytes, "a.erg");
+    ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+    ASSERT_EQ(decoded->arcs.size(), s->arcs.size());
+    for (std::size_t k = 0; k < s->arcs.size(); ++k) {
+      EXPECT_EQ(decoded->arcs[k].lower_node, s->arcs[k].lower_node) << k;
+      EXPECT_EQ(decoded->arcs[k].upper_node, s->arcs[k].upper_node) << k;
+      EXPECT_EQ(decoded->arcs[k].contours, s->arcs[k].contours) << k;
+    }
+    auto again = formats::encode_sketch(*decoded, {});
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(*again, *bytes);
+  }
+  EXPECT_LT(sizes[0], sizes[1]);
 }
 
 TEST(Codec, InvalidSketchIsRefusedByTheWriter) {
