@@ -111,8 +111,6 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
   const PlaneFrame frame = PlaneFrame::from_direction(sketch.direction);
   const std::int64_t max_q = (std::int64_t{1} << bits) - 1;
   const double step = box.diagonal() / static_cast<double>(max_q);
-  const double coarse = step * static_cast<double>(std::int64_t{1} << shift);
-  const double max_k = static_cast<double>(max_q >> shift);
   double u_min = HUGE_VAL, v_min = HUGE_VAL;
   for (int corner = 0; corner < 8; ++corner) {
     const Vec3 p{(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
@@ -120,10 +118,12 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
     u_min = std::min(u_min, frame.to_u(p));
     v_min = std::min(v_min, frame.to_v(p));
   }
-  const auto snap = [&](double value, double origin) {
-    const double k = std::clamp(std::nearbyint((value - origin) / coarse), 0.0, max_k);
-    // k * 2^shift grid steps, computed as the codec dequantizes grid values.
-    return origin + k * static_cast<double>(std::int64_t{1} << shift) * step;
+  const auto snap = [&](double value, double origin, int s) {
+    const double scale = static_cast<double>(std::int64_t{1} << s);
+    const double k = std::clamp(std::nearbyint((value - origin) / (step * scale)), 0.0,
+                                static_cast<double>(max_q >> s));
+    // k * 2^s grid steps, computed as the codec dequantizes grid values.
+    return origin + k * scale * step;
   };
   std::map<std::uint32_t, std::vector<std::size_t>> by_level;
   for (std::size_t i = 0; i < sketch.contours.size(); ++i) {
@@ -132,23 +132,30 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
   std::size_t fine_levels = 0;
   for (const auto& [level, indices] : by_level) {
     std::vector<const SketchContour*> before;
-    std::vector<std::vector<std::array<double, 2>>> after;
-    for (std::size_t i : indices) {
-      before.push_back(&sketch.contours[i]);
-      std::vector<std::array<double, 2>> out;
-      for (const auto& p : sketch.contours[i].points) {
-        const std::array<double, 2> q{snap(p[0], u_min), snap(p[1], v_min)};
-        if (!out.empty() && out.back() == q) continue;
-        out.push_back(q);
+    for (std::size_t i : indices) before.push_back(&sketch.contours[i]);
+    // The coarsest sub-grid, at most `shift`, that keeps the level's topology:
+    // a level with a thin gap still saves bits on a grid finer than `shift`.
+    bool snapped = false;
+    for (int s = shift; s >= 1 && !snapped; --s) {
+      std::vector<std::vector<std::array<double, 2>>> after;
+      for (std::size_t i : indices) {
+        std::vector<std::array<double, 2>> out;
+        for (const auto& p : sketch.contours[i].points) {
+          const std::array<double, 2> q{snap(p[0], u_min, s), snap(p[1], v_min, s)};
+          if (!out.empty() && out.back() == q) continue;
+          out.push_back(q);
+        }
+        while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+        after.push_back(std::move(out));
       }
-      while (out.size() > 1 && out.back() == out.front()) out.pop_back();
-      after.push_back(std::move(out));
+      if (level_stays_consistent(before, after)) {
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+          sketch.contours[indices[k]].points = std::move(after[k]);
+        }
+        snapped = true;
+      }
     }
-    if (level_stays_consistent(before, after)) {
-      for (std::size_t k = 0; k < indices.size(); ++k) {
-        sketch.contours[indices[k]].points = std::move(after[k]);
-      }
-    } else {
+    if (!snapped) {
       ++fine_levels;
       Sketch one;
       one.original = sketch.original;

@@ -19,8 +19,9 @@ std::size_t snap_to_grid(Sketch& sketch, int bits);
 //! 2^shift grid steps (same origin; a sub-grid of the codec's, which stores
 //! such contours in fewer bits): a level whose snapped contours would lose
 //! simplicity, orientation, separation or containment
-//! (level_stays_consistent) is snapped onto the fine grid instead. Returns
-//! the number of levels left on the fine grid.
+//! (level_stays_consistent) goes onto the coarsest finer sub-grid that
+//! keeps them, or the fine grid when none does. Returns the number of
+//! levels left on the fine grid.
 std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift);
 
 //! Rounds the sketch's bounding box outward to float32 values, which is how

@@ -253,6 +253,68 @@ std::int64_t predict(const std::int32_t* xy, std::size_t i, int axis, int predic
   return p + round_q14(axis == 0 ? turn.cos_q14 * ex - s * ey : s * ex + turn.cos_q14 * ey);
 }
 
+//! v2 codes the residual of a point predicted along an edge in that edge's
+//! frame (along it, across it): a simplified contour's edges vary in length
+//! far more than in direction, so the across part stays small. The map is an
+//! exactly invertible integer rotation (quarter turns, then three lifting
+//! shears with Q16 factors), so both sides agree bit for bit; a zero edge is
+//! the identity.
+class EdgeFrame {
+ public:
+  EdgeFrame(std::int64_t tx, std::int64_t ty) {
+    if (tx == 0 && ty == 0) return;
+    // Quarter turns until the edge is within 45 degrees of +x.
+    while (!(tx > 0 && std::abs(ty) <= tx)) {
+      const std::int64_t x = tx;
+      tx = ty;
+      ty = -x;
+      ++quarter_turns_;
+    }
+    // Exact in binary64 (|t| < 2^26), and sqrt and / are correctly rounded,
+    // so these factors are the same on every IEEE-754 platform.
+    const double x = static_cast<double>(tx), y = static_cast<double>(ty);
+    const double length = std::sqrt(x * x + y * y);
+    tan_half_q16_ = static_cast<std::int64_t>(std::nearbyint(y / (length + x) * 65536.0));
+    sin_q16_ = static_cast<std::int64_t>(std::nearbyint(y / length * 65536.0));
+  }
+  //! (dx, dy) -> (along, across).
+  std::array<std::int64_t, 2> to_frame(std::array<std::int64_t, 2> d) const {
+    for (int k = 0; k < quarter_turns_; ++k) d = {d[1], -d[0]};
+    d[0] += shear(tan_half_q16_, d[1]);
+    d[1] -= shear(sin_q16_, d[0]);
+    d[0] += shear(tan_half_q16_, d[1]);
+    return d;
+  }
+  //! (along, across) -> (dx, dy), the inverse of to_frame.
+  std::array<std::int64_t, 2> from_frame(std::array<std::int64_t, 2> r) const {
+    r[0] -= shear(tan_half_q16_, r[1]);
+    r[1] += shear(sin_q16_, r[0]);
+    r[0] -= shear(tan_half_q16_, r[1]);
+    for (int k = 0; k < quarter_turns_; ++k) r = {-r[1], r[0]};
+    return r;
+  }
+
+ private:
+  static std::int64_t shear(std::int64_t factor_q16, std::int64_t v) {
+    const std::int64_t p = factor_q16 * v;
+    return (p >= 0 ? p + 32768 : p - 32768) / 65536;
+  }
+  int quarter_turns_ = 0;
+  std::int64_t tan_half_q16_ = 0, sin_q16_ = 0;
+};
+
+//! The prediction of point i >= 1 and the frame its residual is coded in.
+struct PointPrediction {
+  std::array<std::int64_t, 2> point;
+  EdgeFrame frame;
+};
+PointPrediction predict_point(const std::int32_t* xy, std::size_t i, int predictor,
+                              const PolygonTurn& turn) {
+  const std::array<std::int64_t, 2> point{predict(xy, i, 0, predictor, turn),
+                                          predict(xy, i, 1, predictor, turn)};
+  return {point, EdgeFrame(point[0] - xy[2 * (i - 1)], point[1] - xy[2 * (i - 1) + 1])};
+}
+
 //! About the bits a residual costs (the binarization's length and mantissa).
 int residual_cost(std::int64_t r) {
   return 1 + 2 * std::bit_width(static_cast<std::uint64_t>(r < 0 ? -r : r));
@@ -269,9 +331,10 @@ int predictor_cost(const std::vector<std::int32_t>& xy, int predictor) {
   const std::size_t n = xy.size() / 2;
   const PolygonTurn turn(n);
   for (std::size_t i = 1; i < n; ++i) {
-    for (int a = 0; a < 2; ++a) {
-      cost += residual_cost(xy[2 * i + a] - predict(xy.data(), i, a, predictor, turn));
-    }
+    const PointPrediction predicted = predict_point(xy.data(), i, predictor, turn);
+    const auto r = predicted.frame.to_frame(
+        {xy[2 * i] - predicted.point[0], xy[2 * i + 1] - predicted.point[1]});
+    cost += residual_cost(r[0]) + residual_cost(r[1]);
   }
   return cost;
 }
@@ -283,6 +346,8 @@ int predictor_cost(const std::vector<std::int32_t>& xy, int predictor) {
 // the loop itself can see.
 constexpr int kReferenceDisplaced = 1;  // add the latest point's displacement from its vertex
 constexpr int kReferenceBackward = 2;   // walk the reference against its orientation
+constexpr int kReferenceTangent = 4;    // residuals along and across the reference
+constexpr int kReferenceModes = 8;
 // The encoder compares a contour with at most this many earlier contours,
 // the ones whose bounding boxes are nearest to its own.
 constexpr std::size_t kReferenceCandidates = 8;
@@ -302,6 +367,20 @@ struct ReferenceWalk {
   std::size_t advance(std::size_t j, std::size_t by) const {
     const std::size_t m = size();
     return (mode & kReferenceBackward) ? (j + m - by % m) % m : (j + by) % m;
+  }
+  //! The frame a residual from vertex j is coded in: in tangent mode the
+  //! reference's tangent there (the chord of its neighbours), as a point of a
+  //! smooth contour one level on tends to slide along it; else x and y, which
+  //! suit axis-aligned (CAD) contours better.
+  EdgeFrame tangent_frame(std::size_t j) const {
+    if (!(mode & kReferenceTangent)) return EdgeFrame(0, 0);
+    const std::size_t m = size(), next = (j + 1) % m, previous = (j + m - 1) % m;
+    return EdgeFrame(vertex(next, 0) - vertex(previous, 0), vertex(next, 1) - vertex(previous, 1));
+  }
+  //! The coded residual of point (x, y) predicted from vertex j plus `offset`.
+  std::array<std::int64_t, 2> residual(std::int64_t x, std::int64_t y, std::size_t j,
+                                       const std::array<std::int64_t, 2>& offset) const {
+    return tangent_frame(j).to_frame({x - vertex(j, 0) - offset[0], y - vertex(j, 1) - offset[1]});
   }
 };
 
@@ -323,9 +402,9 @@ ReferencePlan plan_walk(const ReferenceWalk& walk, const std::vector<std::int32_
   const std::size_t m = walk.size(), n = w.size() / 2;
   int best = std::numeric_limits<int>::max();
   for (std::size_t j = 0; j < m; ++j) {
-    const int cost = residual_cost(static_cast<std::int64_t>(j)) +
-                     residual_cost(w[0] - walk.vertex(j, 0)) +
-                     residual_cost(w[1] - walk.vertex(j, 1));
+    const auto r = walk.residual(w[0], w[1], j, {0, 0});
+    const int cost =
+        residual_cost(static_cast<std::int64_t>(j)) + residual_cost(r[0]) + residual_cost(r[1]);
     if (cost < best) {
       best = cost;
       plan.start = j;
@@ -341,9 +420,9 @@ ReferencePlan plan_walk(const ReferenceWalk& walk, const std::vector<std::int32_
     best = std::numeric_limits<int>::max();
     for (std::size_t by = 0; by < std::min(m, kMaxTriedAdvance + 1); ++by) {
       const std::size_t k = walk.advance(j, by);
-      const int cost = residual_cost(static_cast<std::int64_t>(by) - 1) +
-                       residual_cost(w[2 * i] - walk.vertex(k, 0) - offset[0]) +
-                       residual_cost(w[2 * i + 1] - walk.vertex(k, 1) - offset[1]);
+      const auto r = walk.residual(w[2 * i], w[2 * i + 1], k, offset);
+      const int cost = residual_cost(static_cast<std::int64_t>(by) - 1) + residual_cost(r[0]) +
+                       residual_cost(r[1]);
       if (cost < best) {
         best = cost;
         best_advance = by;
@@ -384,7 +463,7 @@ ReferencePlan plan_reference(const std::vector<QuantizedContour>& contours, std:
   best.cost = std::numeric_limits<int>::max();
   for (std::size_t i = 0; i < kept; ++i) {
     const std::size_t back = nearest[i].second;
-    for (int mode = 0; mode < 4; ++mode) {
+    for (int mode = 0; mode < kReferenceModes; ++mode) {
       ReferencePlan plan = plan_walk({contours[k - back].xy, shift, mode}, w);
       plan.back = back;
       plan.cost += residual_cost(static_cast<std::int64_t>(back)) + 2;
@@ -499,7 +578,7 @@ struct ContourModels {
   IntegerModel level, count, shift, first[2], residual[2];
   // Version 2's reference prediction.
   IntegerModel reference, start, advance;
-  std::array<Probability, 4> reference_mode{};
+  std::array<Probability, kReferenceModes> reference_mode{};
   //! Version 1 reads predictor[1] as one bit; version 2 a 2-bit tree.
   std::array<Probability, kPredictorsV2> predictor{};
   ContourModels() {
@@ -938,7 +1017,7 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
       std::array<std::int64_t, 2> last_residual{0, 0};
       if (referenced) {
         const ReferenceWalk walk{quantized[k - plan.back].xy, shift, plan.mode};
-        encode_tree(points, m.reference_mode.data(), 2, static_cast<unsigned>(plan.mode));
+        encode_tree(points, m.reference_mode.data(), 3, static_cast<unsigned>(plan.mode));
         m.start.encode_unsigned(points, plan.start);
         std::size_t j = plan.start;
         std::array<std::int64_t, 2> offset{0, 0};
@@ -950,10 +1029,10 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
             previous_advance = static_cast<std::int64_t>(plan.advances[i - 1]);
             j = walk.advance(j, plan.advances[i - 1]);
           }
+          const auto r = walk.residual(w[2 * i], w[2 * i + 1], j, offset);
           for (int a = 0; a < 2; ++a) {
-            const std::int64_t r = w[2 * i + a] - walk.vertex(j, a) - offset[a];
-            m.residual[a].encode(points, r, residual_bucket(last_residual));
-            last_residual[a] = r;
+            m.residual[a].encode(points, r[a], residual_bucket(last_residual));
+            last_residual[a] = r[a];
           }
           if (plan.mode & kReferenceDisplaced) {
             offset = {w[2 * i] - walk.vertex(j, 0), w[2 * i + 1] - walk.vertex(j, 1)};
@@ -969,10 +1048,12 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
         previous_first[a] = c.xy[a];
       }
       for (std::size_t i = 1; i < static_cast<std::size_t>(count); ++i) {
+        const PointPrediction predicted = predict_point(w.data(), i, predictor, turn);
+        const auto r = predicted.frame.to_frame(
+            {w[2 * i] - predicted.point[0], w[2 * i + 1] - predicted.point[1]});
         for (int a = 0; a < 2; ++a) {
-          const std::int64_t r = w[2 * i + a] - predict(w.data(), i, a, predictor, turn);
-          m.residual[a].encode(points, r, residual_bucket(last_residual));
-          last_residual[a] = r;
+          m.residual[a].encode(points, r[a], residual_bucket(last_residual));
+          last_residual[a] = r[a];
         }
       }
     }
@@ -1348,7 +1429,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
         }
         previous_back = static_cast<std::int64_t>(back);
         if (back > 0) {
-          const int mode = static_cast<int>(decode_tree(points, m.reference_mode.data(), 2));
+          const int mode = static_cast<int>(decode_tree(points, m.reference_mode.data(), 3));
           const ReferenceWalk walk{decoded_xy[static_cast<std::size_t>(k - back)], shift, mode};
           std::uint64_t start = 0;
           if (!m.start.decode_unsigned(points, &start) || start >= walk.size()) {
@@ -1368,13 +1449,16 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
               previous_advance = static_cast<std::int64_t>(by);
               j = walk.advance(j, static_cast<std::size_t>(by));
             }
+            std::array<std::int64_t, 2> r{0, 0};
             for (int a = 0; a < 2; ++a) {
-              std::int64_t r = 0;
-              if (!m.residual[a].decode(points, &r, residual_bucket(last_residual))) {
+              if (!m.residual[a].decode(points, &r[a], residual_bucket(last_residual))) {
                 return fail("truncated point stream", points_offset + points.position());
               }
-              last_residual[a] = r;
-              const std::int64_t v = walk.vertex(j, a) + offset[a] + r;
+              last_residual[a] = r[a];
+            }
+            const auto d = walk.tangent_frame(j).from_frame(r);
+            for (int a = 0; a < 2; ++a) {
+              const std::int64_t v = walk.vertex(j, a) + offset[a] + d[a];
               if (v < 0 || v > max_w) {
                 return fail("point off the grid", points_offset + points.position());
               }
@@ -1404,13 +1488,18 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
           }
           std::array<std::int64_t, 2> last_residual{0, 0};
           for (std::size_t i = 1; i < count; ++i) {
+            std::array<std::int64_t, 2> r{0, 0};
             for (int a = 0; a < 2; ++a) {
-              std::int64_t r = 0;
-              if (!m.residual[a].decode(points, &r, residual_bucket(last_residual))) {
+              if (!m.residual[a].decode(points, &r[a], residual_bucket(last_residual))) {
                 return fail("truncated point stream", points_offset + points.position());
               }
-              last_residual[a] = r;
-              const std::int64_t v = predict(xy.data(), i, a, predictor, turn) + r;
+              last_residual[a] = r[a];
+            }
+            // v1 codes residuals on the x and y axes; v2 in the edge's frame.
+            const PointPrediction predicted = predict_point(xy.data(), i, predictor, turn);
+            const auto d = version == 1 ? r : predicted.frame.from_frame(r);
+            for (int a = 0; a < 2; ++a) {
+              const std::int64_t v = predicted.point[a] + d[a];
               if (v < 0 || v > max_w) {
                 return fail("point off the grid", points_offset + points.position());
               }

@@ -192,7 +192,7 @@ TEST(Quantization, SnapsOntoTheCodecGridSoTheCodecLosesNothing) {
   }
 }
 
-TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
+TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOnAFinerSubGridIfNeeded) {
   const Sketch original = nested_circles(200);
   const double diagonal = original.original.bounding_box.diagonal();
   const double step = diagonal / 4095;
@@ -201,9 +201,10 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
   for (int shift : {2, 6}) {
     Sketch s = original;
     // At shift 6 the grid step (0.17) exceeds the 0.1 gap between the nested
-    // circles, so the level must stay on the fine grid.
+    // circles, so the level goes onto a finer sub-grid that keeps them apart
+    // (still coarser than the fine grid, so no level stays fine).
     const std::size_t fine = encoder::snap_to_coarse_grid(s, 12, shift);
-    EXPECT_EQ(fine, shift == 6 ? 1u : 0u);
+    EXPECT_EQ(fine, 0u);
     std::vector<const SketchContour*> level;
     for (const auto& c : s.contours) level.push_back(&c);
     EXPECT_TRUE(level_is_simple(level));
@@ -214,7 +215,6 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
     ASSERT_TRUE(bytes.has_value());
     auto back = formats::decode_sketch(*bytes, "q.erg");
     ASSERT_TRUE(back.has_value()) << back.status().message();
-    const int effective = fine ? 0 : shift;
     for (std::size_t k = 0; k < s.contours.size(); ++k) {
       ASSERT_EQ(back->contours[k].points.size(), s.contours[k].points.size());
       for (std::size_t i = 0; i < s.contours[k].points.size(); ++i) {
@@ -222,14 +222,12 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
         EXPECT_NEAR(back->contours[k].points[i][1], s.contours[k].points[i][1], 1e-9);
       }
     }
-    if (effective > 0) {
-      // Fewer bytes than the same sketch on the fine grid.
-      Sketch fine_sketch = original;
-      encoder::snap_to_grid(fine_sketch, 12);
-      auto fine_bytes = formats::encode_sketch(fine_sketch, formats::CodecOptions{12, false});
-      ASSERT_TRUE(fine_bytes.has_value());
-      EXPECT_LT(bytes->size(), fine_bytes->size());
-    }
+    // Fewer bytes than the same sketch on the fine grid.
+    Sketch fine_sketch = original;
+    encoder::snap_to_grid(fine_sketch, 12);
+    auto fine_bytes = formats::encode_sketch(fine_sketch, formats::CodecOptions{12, false});
+    ASSERT_TRUE(fine_bytes.has_value());
+    EXPECT_LT(bytes->size(), fine_bytes->size());
   }
 }
 
