@@ -1,7 +1,9 @@
 #include "encoder/quantization.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 #include "core/plane_frame.h"
@@ -59,6 +61,27 @@ void round_box_to_float(Sketch& sketch) {
   };
   box.min = {down(box.min.x), down(box.min.y), down(box.min.z)};
   box.max = {up(box.max.x), up(box.max.y), up(box.max.z)};
+  // Shorter still: floats whose low mantissa byte is zero (the container
+  // stores those in three bytes), when that grows the box by at most
+  // kShortBoxGrowth of its diagonal (the grid step grows by as little).
+  constexpr double kShortBoxGrowth = 1e-4;
+  const auto shorten = [](double v, bool outward_up) {
+    const auto bits = std::bit_cast<std::uint32_t>(static_cast<float>(v));
+    const std::uint32_t truncated = bits & ~0xffu;  // toward zero
+    const bool away_from_zero = (bits & 0xffu) != 0 && (outward_up == (v > 0));
+    return static_cast<double>(std::bit_cast<float>(truncated + (away_from_zero ? 0x100u : 0u)));
+  };
+  const BoundingBox short_box{
+      {shorten(box.min.x, false), shorten(box.min.y, false), shorten(box.min.z, false)},
+      {shorten(box.max.x, true), shorten(box.max.y, true), shorten(box.max.z, true)}};
+  const double allowed = kShortBoxGrowth * box.diagonal();
+  const double growth[6] = {box.min.x - short_box.min.x, box.min.y - short_box.min.y,
+                            box.min.z - short_box.min.z, short_box.max.x - box.max.x,
+                            short_box.max.y - box.max.y, short_box.max.z - box.max.z};
+  if (std::all_of(std::begin(growth), std::end(growth),
+                  [&](double g) { return g >= 0 && g <= allowed; })) {
+    box = short_box;
+  }
 }
 
 std::size_t snap_representatives(Sketch& sketch, int bits, int shift) {

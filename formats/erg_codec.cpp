@@ -28,6 +28,13 @@ constexpr std::uint8_t kFlagDraco = 1;
 // not a float; the encoder rounds boxes outward to floats, so only sketches
 // read from version 1 files need it.
 constexpr std::uint8_t kFlagBoxF64 = 2;
+// Version 2: the box is stored as the top three bytes of f32 values (their
+// low mantissa byte is zero: the encoder rounds the box outward to such
+// values when that grows it by at most 1e-4 of its diagonal).
+constexpr std::uint8_t kFlagBoxF24 = 4;
+// Version 2 keeps the level mode and the direction code in the flags byte.
+constexpr int kLevelModeShift = 3;  // bits 3-4
+constexpr int kDirectionShift = 5;  // bits 5-7
 constexpr int kMinBits = 4;
 constexpr int kMaxBits = 24;
 constexpr int kLevelBits = 24;
@@ -90,6 +97,17 @@ class Cursor {
     if (remaining() < 8) return false;
     *v = load_le<double>(data_.data() + position_);
     position_ += 8;
+    return std::isfinite(*v);
+  }
+  //! The top three bytes of an f32 (its low mantissa byte zero).
+  bool f24(double* v) {
+    if (remaining() < 3) return false;
+    std::uint32_t top = 0;
+    for (int k = 0; k < 3; ++k) {
+      top |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(data_[position_ + k])) << (8 * k);
+    }
+    position_ += 3;
+    *v = std::bit_cast<float>(top << 8);
     return std::isfinite(*v);
   }
   bool f32(double* v) {
@@ -913,8 +931,16 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   const bool box_is_float = std::all_of(std::begin(box_values), std::end(box_values), [](double v) {
     return static_cast<double>(static_cast<float>(v)) == v;
   });
-  header.push_back(
-      static_cast<char>((options.draco ? kFlagDraco : 0) | (box_is_float ? 0 : kFlagBoxF64)));
+  const bool box_is_short =
+      box_is_float && std::all_of(std::begin(box_values), std::end(box_values), [](double v) {
+        return (std::bit_cast<std::uint32_t>(static_cast<float>(v)) & 0xffu) == 0;
+      });
+  const std::uint8_t dcode = direction_code(s.direction);
+  const std::uint8_t level_mode = s.levels.empty() ? 0 : !qlevels.empty() ? 2 : 1;
+  header.push_back(static_cast<char>((options.draco ? kFlagDraco : 0) |
+                                     (box_is_float ? 0 : kFlagBoxF64) |
+                                     (box_is_short ? kFlagBoxF24 : 0) |
+                                     (level_mode << kLevelModeShift) | (dcode << kDirectionShift)));
   header.push_back(static_cast<char>(options.bits));
   put_varint(header, s.original.vertices);
   put_varint(header, zigzag(s.original.euler));
@@ -923,22 +949,20 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   put_varint(header, s.original.genus_per_component.size());
   for (std::int32_t g : s.original.genus_per_component) put_varint(header, zigzag(g));
   for (double v : box_values) {
-    if (box_is_float) {
+    if (box_is_short) {
+      const std::uint32_t top = std::bit_cast<std::uint32_t>(static_cast<float>(v)) >> 8;
+      for (int k = 0; k < 3; ++k) header.push_back(static_cast<char>((top >> (8 * k)) & 0xffu));
+    } else if (box_is_float) {
       append_le(header, static_cast<float>(v));
     } else {
       put_double(header, v);
     }
   }
-  const std::uint8_t dcode = direction_code(s.direction);
-  header.push_back(static_cast<char>(dcode));
   if (dcode == 6) {
     for (double v : {s.direction.x, s.direction.y, s.direction.z}) put_double(header, v);
   }
   put_varint(header, s.levels.size());
-  if (s.levels.empty()) {
-    header.push_back(0);
-  } else if (!qlevels.empty()) {
-    header.push_back(2);
+  if (level_mode == 2) {
     const std::int64_t gap = common_gap(qlevels);
     put_varint(header, static_cast<std::uint64_t>(gap));
     LevelModels m;
@@ -958,8 +982,7 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
       previous_multiple = multiple;
     }
     header += rc.finish();
-  } else {
-    header.push_back(1);
+  } else if (level_mode == 1) {
     for (double h : s.levels) put_double(header, h);
   }
   add("header", header);
@@ -1229,8 +1252,10 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   Cursor h(payloads[0], payload_offsets[0]);
   std::uint8_t flags = 0, bits = 0;
   if (!h.u8(&flags) || !h.u8(&bits)) return fail("truncated header", h.offset());
-  const std::uint8_t known_flags = version == 1 ? kFlagDraco : kFlagDraco | kFlagBoxF64;
-  if ((flags & ~known_flags) != 0) return fail("unknown flags", payload_offsets[0]);
+  if (version == 1 ? (flags & ~kFlagDraco) != 0
+                   : (flags & kFlagBoxF64) != 0 && (flags & kFlagBoxF24) != 0) {
+    return fail("unknown flags", payload_offsets[0]);
+  }
   if (bits < kMinBits || bits > kMaxBits) {
     return fail("quantization bits out of range", payload_offsets[0] + 1);
   }
@@ -1256,15 +1281,17 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   BoundingBox& box = s.original.bounding_box;
   double* box_values[6] = {&box.min.x, &box.min.y, &box.min.z, &box.max.x, &box.max.y, &box.max.z};
   const bool box_is_f64 = version == 1 || (flags & kFlagBoxF64) != 0;
+  const bool box_is_short = version >= 2 && (flags & kFlagBoxF24) != 0;
   for (double* v : box_values) {
-    if (!(box_is_f64 ? h.f64(v) : h.f32(v))) return fail("bad bounding box", h.offset());
+    const bool read = box_is_short ? h.f24(v) : box_is_f64 ? h.f64(v) : h.f32(v);
+    if (!read) return fail("bad bounding box", h.offset());
   }
   if (box.empty() || !(box.min.y <= box.max.y) || !(box.min.z <= box.max.z) ||
       !(box.diagonal() > 0) || !std::isfinite(box.diagonal())) {
     return fail("degenerate bounding box", h.offset());
   }
-  std::uint8_t dcode = 0;
-  if (!h.u8(&dcode) || dcode > 6) return fail("bad direction", h.offset());
+  std::uint8_t dcode = static_cast<std::uint8_t>(flags >> kDirectionShift);
+  if ((version == 1 && !h.u8(&dcode)) || dcode > 6) return fail("bad direction", h.offset());
   if (dcode == 6) {
     if (!h.f64(&s.direction.x) || !h.f64(&s.direction.y) || !h.f64(&s.direction.z) ||
         std::abs(norm(s.direction) - 1) > 1e-9) {
@@ -1275,9 +1302,10 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   }
   const Grid grid(box, s.direction, bits);
   std::uint64_t level_count = 0;
-  std::uint8_t level_mode = 0;
+  std::uint8_t level_mode = (flags >> kLevelModeShift) & 3u;
   if (!h.varint(&level_count) || level_count > kMaxPointsPerByte * (h.remaining() + 1) ||
-      !h.u8(&level_mode) || level_mode > 2 || (level_mode != 2 && level_count > h.remaining())) {
+      (version == 1 && !h.u8(&level_mode)) || level_mode > 2 ||
+      (level_mode != 2 && level_count > h.remaining())) {
     return fail("bad level count", h.offset());
   }
   constexpr std::int64_t kTopLevel = std::int64_t{1} << kLevelBits;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -231,24 +232,38 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOnAFinerSubGridIfNeeded) 
   }
 }
 
-TEST(Quantization, BoxIsRoundedOutwardToFloats) {
+TEST(Quantization, BoxIsRoundedOutwardToShortFloats) {
   Sketch s;
   s.original.bounding_box.extend({-0.1, 1.0 / 3, -1e-9});
   s.original.bounding_box.extend({0.7, 2.0 / 3, 1});
   const BoundingBox before = s.original.bounding_box;
   encoder::round_box_to_float(s);
   const BoundingBox& box = s.original.bounding_box;
+  const double allowed = 1e-4 * before.diagonal();
   for (int a = 0; a < 3; ++a) {
     const double lo[2] = {(&before.min.x)[a], (&box.min.x)[a]};
     const double hi[2] = {(&before.max.x)[a], (&box.max.x)[a]};
     EXPECT_LE(lo[1], lo[0]);
     EXPECT_GE(hi[1], hi[0]);
-    EXPECT_EQ(static_cast<double>(static_cast<float>(lo[1])), lo[1]);
-    EXPECT_EQ(static_cast<double>(static_cast<float>(hi[1])), hi[1]);
-    EXPECT_NEAR(lo[1], lo[0], 1e-6);
-    EXPECT_NEAR(hi[1], hi[0], 1e-6);
+    EXPECT_NEAR(lo[1], lo[0], allowed);
+    EXPECT_NEAR(hi[1], hi[0], allowed);
+    // Floats whose low mantissa byte is zero: three bytes each in the file.
+    for (double v : {lo[1], hi[1]}) {
+      EXPECT_EQ(static_cast<double>(static_cast<float>(v)), v);
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(static_cast<float>(v)) & 0xffu, 0u) << v;
+    }
   }
-  EXPECT_EQ(box.max.z, 1.0);  // already a float: unchanged
+  EXPECT_EQ(box.max.z, 1.0);  // already short: unchanged
+
+  // Far from the origin, short floats would grow the box too much: floats.
+  Sketch far;
+  far.original.bounding_box.extend({1000.1, 0, 0});
+  far.original.bounding_box.extend({1000.3, 0.2, 0.2});
+  encoder::round_box_to_float(far);
+  EXPECT_NE(
+      std::bit_cast<std::uint32_t>(static_cast<float>(far.original.bounding_box.min.x)) & 0xffu,
+      0u);
+  EXPECT_NEAR(far.original.bounding_box.min.x, 1000.1, 1e-4);
 }
 
 TEST(Quantization, RepresentativesGoOntoTheCoarseGridButStayOnTheirSide) {
