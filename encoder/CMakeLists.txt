@@ -1,5 +1,6 @@
 add_library(ergc_encoder
   contour_simplification.cpp
+  reach_simplification.cpp
   quantization.cpp
   section_selection.cpp
   sketch_builder.cpp

@@ -11,6 +11,8 @@
 #include <set>
 #include <vector>
 
+#include "encoder/reach_simplification.h"
+
 namespace ergc::encoder {
 namespace {
 
@@ -137,12 +139,20 @@ SimplificationReport simplify_contours(Sketch& sketch, double tolerance) {
       // shared one by handle address, so a joint simplification differs from
       // run to run. The level is then checked as a whole (simple, oriented,
       // disjoint, same nesting) and kept as it was if the contours met.
-      std::vector<std::vector<std::array<double, 2>>> simplified;
+      std::vector<std::vector<std::array<double, 2>>> simplified, reached;
+      std::size_t simplified_points = 0, reached_points = 0;
       for (const SketchContour* c : contours) {
         auto& out = simplified.emplace_back();
         for (const Point& p : simplify_contour(*c, tolerance)) out.push_back({p.x(), p.y()});
+        simplified_points += out.size();
+        reached_points += reached.emplace_back(reach_simplify(c->points, tolerance)).size();
       }
-      if (!level_stays_consistent(contours, simplified)) {
+      // The greedy reach keeps fewer, more even vertices on smooth contours;
+      // the least-cost removal is the fallback when the reach's shortcuts
+      // would make the level's contours meet.
+      if (reached_points < simplified_points && level_stays_consistent(contours, reached)) {
+        simplified = std::move(reached);
+      } else if (!level_stays_consistent(contours, simplified)) {
         ++report.levels_left_as_is;
         continue;
       }

@@ -21,6 +21,8 @@ struct SimplificationReport {
 
 //! Removes contour vertices of `sketch` while every removed vertex stays
 //! within `tolerance` (a length in the level plane) of the simplified polygon.
+//! Per level, the greedy reach (reach_simplify) when it keeps fewer vertices
+//! and the level's topology holds, else CGAL's least-cost removal.
 //! Every contour keeps at least 3 points, its orientation and its simplicity;
 //! no two contours of a level come to cross. Vertices are only removed, never
 //! moved, so points already on the quantization grid stay on it.

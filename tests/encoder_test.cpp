@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include "encoder/contour_simplification.h"
 #include "encoder/quantization.h"
+#include "encoder/reach_simplification.h"
 #include "encoder/section_selection.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
@@ -125,17 +127,28 @@ TEST(SectionSelection, ToleranceKeepsSectionsWhereTheShapeChanges) {
 
 TEST(ContourSimplification, KeepsOrientationSimplicityAndContainment) {
   Sketch s = nested_circles(400);
-  std::vector<double> areas;
-  for (const auto& c : s.contours) areas.push_back(signed_area(c));
-  const auto report = encoder::simplify_contours(s, 0.05);
+  std::vector<double> areas, perimeters;
+  for (const auto& c : s.contours) {
+    areas.push_back(signed_area(c));
+    double perimeter = 0;
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const auto& a = c.points[i];
+      const auto& b = c.points[(i + 1) % c.points.size()];
+      perimeter += std::hypot(b[0] - a[0], b[1] - a[1]);
+    }
+    perimeters.push_back(perimeter);
+  }
+  const double tolerance = 0.05;
+  const auto report = encoder::simplify_contours(s, tolerance);
   EXPECT_EQ(report.points_before, 1200u);
   EXPECT_LT(report.points_after, report.points_before / 4);
   std::vector<const SketchContour*> level;
   for (std::size_t k = 0; k < s.contours.size(); ++k) {
     EXPECT_GE(s.contours[k].points.size(), 3u);
     EXPECT_EQ(signed_area(s.contours[k]) > 0, areas[k] > 0);
+    // Every removed vertex is within the tolerance of the new boundary.
     EXPECT_NEAR(std::abs(signed_area(s.contours[k])), std::abs(areas[k]),
-                0.05 * std::abs(areas[k]));
+                tolerance * perimeters[k]);
     level.push_back(&s.contours[k]);
   }
   EXPECT_TRUE(level_is_simple(level));
@@ -150,6 +163,36 @@ TEST(ContourSimplification, KeepsOrientationSimplicityAndContainment) {
     level.push_back(&t.contours[k]);
   }
   EXPECT_TRUE(level_is_simple(level));
+}
+
+TEST(ReachSimplification, KeepsFewerEvenVerticesWithinTheTolerance) {
+  const Sketch circles = nested_circles(400);
+  const auto& circle = circles.contours[2].points;  // radius 1, slightly wobbly
+  const double tolerance = 0.01;
+  const auto reached = encoder::reach_simplify(circle, tolerance);
+  // Chords of a unit circle whose sagitta is the tolerance: 2 pi / 0.28, 22.
+  EXPECT_LE(reached.size(), 24u);
+  // A cyclic subsequence of the input from its earliest kept vertex...
+  std::size_t next = 0;
+  for (const auto& p : reached) {
+    const auto it = std::find(circle.begin() + static_cast<std::ptrdiff_t>(next), circle.end(), p);
+    ASSERT_NE(it, circle.end());
+    next = static_cast<std::size_t>(it - circle.begin()) + 1;
+  }
+  // ...within the tolerance of every input vertex.
+  for (const auto& p : circle) {
+    double nearest = HUGE_VAL;
+    for (std::size_t i = 0; i < reached.size(); ++i) {
+      const auto& a = reached[i];
+      const auto& b = reached[(i + 1) % reached.size()];
+      const double dx = b[0] - a[0], dy = b[1] - a[1];
+      const double t =
+          std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      nearest = std::min(nearest, std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy));
+    }
+    EXPECT_LE(nearest, tolerance + 1e-12);
+  }
+  EXPECT_EQ(encoder::reach_simplify(circle, tolerance), reached);  // deterministic
 }
 
 TEST(ContourSimplification, RemovedPointsStayWithinTheTolerance) {
