@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -398,6 +399,60 @@ TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
   ASSERT_FALSE(decoded.has_value());
   EXPECT_NE(decoded.status().message().find("component count"), std::string::npos)
       << decoded.status().message();
+}
+
+//! The sections of a version 2 file: (start of the length varint, start of
+//! the payload, payload length) each.
+std::vector<std::array<std::size_t, 3>> v2_sections(const std::string& bytes) {
+  std::vector<std::array<std::size_t, 3>> sections;
+  std::size_t position = 5;
+  while (position < bytes.size()) {
+    std::size_t length = 0, shift = 0, i = position;
+    for (;; ++i, shift += 7) {
+      length |= static_cast<std::size_t>(bytes[i] & 0x7f) << shift;
+      if ((bytes[i] & 0x80) == 0) break;
+    }
+    sections.push_back({position, i + 1, length});
+    position = i + 1 + length + 4;
+  }
+  return sections;
+}
+
+// Bit flips inside the payloads with the checksums fixed up, as a forger
+// (or erg_payload_fuzz) would: the parsers themselves must refuse or accept
+// every variant, never crash, and whatever they accept must be writable.
+TEST(CorruptPayloads, Version2FlipsWithValidChecksumsAreRefusedOrValid) {
+  std::mt19937 random(4);
+  for (const char* file : {"torus_v2.erg", "fertility_v2.erg", "fertility_draco_v2.erg"}) {
+    const std::string bytes = read_bytes(std::string(ERGC_TEST_DATA) + "/" + file);
+    const auto sections = v2_sections(bytes);
+    ASSERT_EQ(sections.size(), 3u) << file;
+    std::size_t accepted = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+      std::string flipped = bytes;
+      const auto& section = sections[random() % 3];
+      if (section[2] == 0) continue;
+      for (int f = 1 + static_cast<int>(random() % 3); f > 0; --f) {
+        flipped[section[1] + random() % section[2]] ^= static_cast<char>(1u << (random() % 8));
+      }
+      for (const auto& [start, payload, length] : sections) {
+        const auto crc = static_cast<std::uint32_t>(
+            crc32(0L, reinterpret_cast<const Bytef*>(flipped.data() + start),
+                  static_cast<uInt>(payload + length - start)));
+        std::memcpy(flipped.data() + payload + length, &crc, 4);
+      }
+      formats::SketchFileInfo info;
+      auto decoded = formats::decode_sketch(flipped, "forged.erg", &info);
+      if (decoded.has_value()) {
+        ++accepted;
+        EXPECT_TRUE(formats::encode_sketch(*decoded, info.options).has_value()) << trial;
+      } else {
+        ASSERT_EQ(decoded.status().code(), StatusCode::kBadInput) << trial;
+        EXPECT_EQ(decoded.status().message().find('\n'), std::string::npos);
+      }
+    }
+    EXPECT_LT(accepted, 3000u) << file;
+  }
 }
 
 // Found by erg_payload_fuzz (checksums then fixed up): a Draco header that
