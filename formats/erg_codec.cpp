@@ -1379,6 +1379,8 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   // Contours.
   Cursor c(payloads[1], payload_offsets[1]);
   const bool draco = (flags & kFlagDraco) != 0;
+  // A v2 range-coded stream may end in up to kTrimmedZeroBytes bytes it omits.
+  const std::size_t implicit_zero_bytes = version >= 2 && !draco ? kTrimmedZeroBytes : 0;
   // v2 interleaves the meta values with range-coded points (one coder).
   const bool merged_meta = version >= 2 && !draco;
   std::uint64_t contour_count = 0, total_points = 0, meta_length = 0;
@@ -1393,7 +1395,8 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   const std::string_view point_bytes = c.take(c.remaining());
   if (contour_count > kMaxItemsPerByte * ((merged_meta ? point_bytes : meta_bytes).size() + 1) ||
       contour_count * 3 > total_points ||
-      total_points > kMaxPointsPerByte * (point_bytes.size() + 1) || total_points > kMaxCount) {
+      total_points > kMaxPointsPerByte * (point_bytes.size() + 1 + implicit_zero_bytes) ||
+      total_points > kMaxCount) {
     return fail("absurd contour or point count", payload_offsets[1]);
   }
   std::vector<std::int32_t> draco_xy;
