@@ -19,9 +19,24 @@ std::size_t snap_to_grid(Sketch& sketch, int bits);
 //! 2^shift grid steps (same origin; a sub-grid of the codec's, which stores
 //! such contours in fewer bits): a level whose snapped contours would lose
 //! simplicity, orientation, separation or containment
-//! (level_stays_consistent) is snapped onto the fine grid instead. Returns
-//! the number of levels left on the fine grid.
+//! (level_stays_consistent) goes onto the coarsest finer sub-grid that
+//! keeps them, or the fine grid when none does. Returns the number of
+//! levels left on the fine grid.
 std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift);
+
+//! Rounds the sketch's bounding box outward to float32 values, which is how
+//! the container (version 2) stores it, and further to floats with a zero
+//! low mantissa byte (stored in three bytes) when that grows the box by at
+//! most 1e-4 of its diagonal: the grid is a function of the box, so it must
+//! be the stored box before anything is snapped onto the grid.
+void round_box_to_float(Sketch& sketch);
+
+//! Moves each node's representative onto the sub-grid of 2^shift grid steps
+//! along the x, y and z axes (the codec's representative grid), like the
+//! contour points, unless that would move it onto or across the level of one
+//! of its contours (a cap must stay on its side); such representatives go
+//! onto the fine grid. Returns how many stayed on the fine grid.
+std::size_t snap_representatives(Sketch& sketch, int bits, int shift);
 
 //! The coarsest shift s (0 <= s < bits) whose grid step, 2^s times the
 //! diagonal / (2^bits - 1), stays <= max_step.

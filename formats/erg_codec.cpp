@@ -24,6 +24,17 @@ constexpr char kTagHeader = 'H';
 constexpr char kTagContours = 'C';
 constexpr char kTagGraph = 'G';
 constexpr std::uint8_t kFlagDraco = 1;
+// Version 2: the box is stored as f64 (else f32) because one of its values is
+// not a float; the encoder rounds boxes outward to floats, so only sketches
+// read from version 1 files need it.
+constexpr std::uint8_t kFlagBoxF64 = 2;
+// Version 2: the box is stored as the top three bytes of f32 values (their
+// low mantissa byte is zero: the encoder rounds the box outward to such
+// values when that grows it by at most 1e-4 of its diagonal).
+constexpr std::uint8_t kFlagBoxF24 = 4;
+// Version 2 keeps the level mode and the direction code in the flags byte.
+constexpr int kLevelModeShift = 3;  // bits 3-4
+constexpr int kDirectionShift = 5;  // bits 5-7
 constexpr int kMinBits = 4;
 constexpr int kMaxBits = 24;
 constexpr int kLevelBits = 24;
@@ -32,6 +43,9 @@ constexpr int kLevelBits = 24;
 // bound are corrupt and are refused before anything is allocated.
 constexpr std::uint64_t kMaxPointsPerByte = 180;
 constexpr std::uint64_t kMaxItemsPerByte = 64;  // nodes, arcs, contours per byte
+// Version 2's implied arcs cost nothing of their own: each is bounded by a
+// node's contour entry instead, which costs at least one binary decision.
+constexpr std::uint64_t kMaxImpliedArcsPerByte = 400;
 constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 30;
 
 // ---------------------------------------------------------------------------
@@ -85,6 +99,23 @@ class Cursor {
     position_ += 8;
     return std::isfinite(*v);
   }
+  //! The top three bytes of an f32 (its low mantissa byte zero).
+  bool f24(double* v) {
+    if (remaining() < 3) return false;
+    std::uint32_t top = 0;
+    for (int k = 0; k < 3; ++k) {
+      top |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(data_[position_ + k])) << (8 * k);
+    }
+    position_ += 3;
+    *v = std::bit_cast<float>(top << 8);
+    return std::isfinite(*v);
+  }
+  bool f32(double* v) {
+    if (remaining() < 4) return false;
+    *v = load_le<float>(data_.data() + position_);
+    position_ += 4;
+    return std::isfinite(*v);
+  }
   std::string_view take(std::size_t n) {
     const std::string_view s = data_.substr(position_, n);
     position_ += n;
@@ -102,24 +133,16 @@ std::uint32_t crc_of(std::string_view bytes) {
       crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
 }
 
-void put_section(std::string& out, char tag, const std::string& payload) {
+//! A version 2 section: length, payload, CRC. (Version 1 led with a tag
+//! byte; the order is fixed, so the tag only repeated what the reader knew.)
+void put_section(std::string& out, const std::string& payload) {
   const std::size_t start = out.size();
-  out.push_back(tag);
   put_varint(out, payload.size());
   out += payload;
   append_le(out, crc_of(std::string_view(out).substr(start)));
 }
 
-const char* section_name(char tag) {
-  switch (tag) {
-    case kTagHeader:
-      return "header";
-    case kTagContours:
-      return "contours";
-    default:
-      return "graph";
-  }
-}
+constexpr const char* kSectionNames[3] = {"header", "contours", "graph"};
 
 // ---------------------------------------------------------------------------
 // Quantization grid, a pure function of the box, the direction and the bits,
@@ -177,6 +200,14 @@ Vec3 direction_of_code(std::uint8_t code) {
   return e;
 }
 
+//! The face count of a closed triangle mesh with the vertices and Euler
+//! characteristic of `stats` (3F = 2E, so F = 2 (V - chi)): v2 stores the
+//! face count as the difference from it, zero for every mesh ergc encodes.
+//! Modulo 2^64, so that any value round-trips.
+std::uint64_t closed_mesh_faces(const OriginalStats& stats) {
+  return 2 * (stats.vertices - static_cast<std::uint64_t>(stats.euler));
+}
+
 //! Quantized levels when they stay distinct on the grid, else empty.
 std::vector<std::int64_t> quantized_levels(const std::vector<double>& levels, const Grid& grid) {
   std::vector<std::int64_t> q;
@@ -201,24 +232,263 @@ struct QuantizedContour {
   std::vector<std::int32_t> xy;  // x0 y0 x1 y1 ...
 };
 
+//! How a contour's points are predicted from the ones before: version 1
+//! has the first two; version 2 adds turning the previous edge by the exterior
+//! angle of a regular polygon with the contour's point count, because the
+//! simplified contours are short, roughly convex loops (a few points each)
+//! whose edges turn by about that angle at every vertex.
+enum PointPredictor : int { kPreviousPoint = 0, kLinear = 1, kTurnLeft = 2, kTurnRight = 3 };
+constexpr int kPredictorsV2 = 4;
+
+//! The rotation by the exterior angle 2 pi / n of a regular n-gon as Q14
+//! cosine and sine. Integer arithmetic only (Cayley form with
+//! t = tan(pi / n) ~ pi / n + (pi / n)^3 / 3 in Q16), so that every platform
+//! predicts the same grid points.
+struct PolygonTurn {
+  std::int64_t cos_q14 = 1 << 14, sin_q14 = 0;
+  explicit PolygonTurn(std::size_t n) {
+    constexpr std::int64_t kPiQ16 = 205887;  // round(pi * 2^16)
+    const auto count = static_cast<std::int64_t>(std::max<std::size_t>(n, 3));
+    const std::int64_t a = (kPiQ16 + count / 2) / count;
+    const std::int64_t t = a + a * a / 65536 * a / (3 * 65536);
+    const std::int64_t t2 = t * t / 65536;
+    cos_q14 = ((65536 - t2) << 14) / (65536 + t2);
+    sin_q14 = ((2 * t) << 14) / (65536 + t2);
+  }
+};
+
+std::int64_t round_q14(std::int64_t v) { return (v >= 0 ? v + 8192 : v - 8192) / 16384; }
+
+//! The prediction of coordinate `axis` of point i >= 1 from points 0..i-1.
+std::int64_t predict(const std::int32_t* xy, std::size_t i, int axis, int predictor,
+                     const PolygonTurn& turn) {
+  const std::int64_t p = xy[2 * (i - 1) + axis];
+  if (predictor == kPreviousPoint || i < 2) return p;
+  const std::int64_t ex = xy[2 * (i - 1)] - xy[2 * (i - 2)];
+  const std::int64_t ey = xy[2 * (i - 1) + 1] - xy[2 * (i - 2) + 1];
+  if (predictor == kLinear) return p + (axis == 0 ? ex : ey);
+  const std::int64_t s = predictor == kTurnLeft ? turn.sin_q14 : -turn.sin_q14;
+  return p + round_q14(axis == 0 ? turn.cos_q14 * ex - s * ey : s * ex + turn.cos_q14 * ey);
+}
+
+//! v2 codes the residual of a point predicted along an edge in that edge's
+//! frame (along it, across it): a simplified contour's edges vary in length
+//! far more than in direction, so the across part stays small. The map is an
+//! exactly invertible integer rotation (quarter turns, then three lifting
+//! shears with Q16 factors), so both sides agree bit for bit; a zero edge is
+//! the identity.
+class EdgeFrame {
+ public:
+  EdgeFrame(std::int64_t tx, std::int64_t ty) {
+    if (tx == 0 && ty == 0) return;
+    // Quarter turns until the edge is within 45 degrees of +x.
+    while (!(tx > 0 && std::abs(ty) <= tx)) {
+      const std::int64_t x = tx;
+      tx = ty;
+      ty = -x;
+      ++quarter_turns_;
+    }
+    // Exact in binary64 (|t| < 2^26), and sqrt and / are correctly rounded,
+    // so these factors are the same on every IEEE-754 platform.
+    const double x = static_cast<double>(tx), y = static_cast<double>(ty);
+    const double length = std::sqrt(x * x + y * y);
+    tan_half_q16_ = static_cast<std::int64_t>(std::nearbyint(y / (length + x) * 65536.0));
+    sin_q16_ = static_cast<std::int64_t>(std::nearbyint(y / length * 65536.0));
+  }
+  //! (dx, dy) -> (along, across).
+  std::array<std::int64_t, 2> to_frame(std::array<std::int64_t, 2> d) const {
+    for (int k = 0; k < quarter_turns_; ++k) d = {d[1], -d[0]};
+    d[0] += shear(tan_half_q16_, d[1]);
+    d[1] -= shear(sin_q16_, d[0]);
+    d[0] += shear(tan_half_q16_, d[1]);
+    return d;
+  }
+  //! (along, across) -> (dx, dy), the inverse of to_frame.
+  std::array<std::int64_t, 2> from_frame(std::array<std::int64_t, 2> r) const {
+    r[0] -= shear(tan_half_q16_, r[1]);
+    r[1] += shear(sin_q16_, r[0]);
+    r[0] -= shear(tan_half_q16_, r[1]);
+    for (int k = 0; k < quarter_turns_; ++k) r = {-r[1], r[0]};
+    return r;
+  }
+
+ private:
+  static std::int64_t shear(std::int64_t factor_q16, std::int64_t v) {
+    const std::int64_t p = factor_q16 * v;
+    return (p >= 0 ? p + 32768 : p - 32768) / 65536;
+  }
+  int quarter_turns_ = 0;
+  std::int64_t tan_half_q16_ = 0, sin_q16_ = 0;
+};
+
+//! The prediction of point i >= 1 and the frame its residual is coded in.
+struct PointPrediction {
+  std::array<std::int64_t, 2> point;
+  EdgeFrame frame;
+};
+PointPrediction predict_point(const std::int32_t* xy, std::size_t i, int predictor,
+                              const PolygonTurn& turn) {
+  const std::array<std::int64_t, 2> point{predict(xy, i, 0, predictor, turn),
+                                          predict(xy, i, 1, predictor, turn)};
+  return {point, EdgeFrame(point[0] - xy[2 * (i - 1)], point[1] - xy[2 * (i - 1) + 1])};
+}
+
+//! About the bits a residual costs (the binarization's length and mantissa).
+int residual_cost(std::int64_t r) {
+  return 1 + 2 * std::bit_width(static_cast<std::uint64_t>(r < 0 ? -r : r));
+}
+
+//! A predicted grid value on the grid of 2^shift steps (rounded to nearest).
+std::int64_t shifted_prediction(std::int64_t predicted, int shift) {
+  return shift == 0 ? predicted : (predicted + (std::int64_t{1} << (shift - 1))) >> shift;
+}
+
+//! About the bits the residuals of `predictor` cost, to choose the cheapest.
 int predictor_cost(const std::vector<std::int32_t>& xy, int predictor) {
   int cost = 0;
   const std::size_t n = xy.size() / 2;
+  const PolygonTurn turn(n);
   for (std::size_t i = 1; i < n; ++i) {
-    for (int a = 0; a < 2; ++a) {
-      std::int64_t p = xy[2 * (i - 1) + a];
-      if (predictor == 1 && i >= 2) p = 2 * p - xy[2 * (i - 2) + a];
-      const std::int64_t r = xy[2 * i + a] - p;
-      cost += 1 + 2 * std::bit_width(static_cast<std::uint64_t>(r < 0 ? -r : r));
-    }
+    const PointPrediction predicted = predict_point(xy.data(), i, predictor, turn);
+    const auto r = predicted.frame.to_frame(
+        {xy[2 * i] - predicted.point[0], xy[2 * i + 1] - predicted.point[1]});
+    cost += residual_cost(r[0]) + residual_cost(r[1]);
   }
   return cost;
 }
 
-std::int64_t predict(const std::int32_t* xy, std::size_t i, int axis, int predictor) {
-  std::int64_t p = xy[2 * (i - 1) + axis];
-  if (predictor == 1 && i >= 2) p = 2 * p - xy[2 * (i - 2) + axis];
-  return p;
+// Version 2's reference prediction: a contour predicted from an earlier one
+// of about the same shape, walking that contour's vertices. A tube's
+// contours one level apart repeat most of each other's vertices (the mesh is
+// often a prism or a gently changing sweep there), which no predictor along
+// the loop itself can see.
+constexpr int kReferenceDisplaced = 1;  // add the latest point's displacement from its vertex
+constexpr int kReferenceBackward = 2;   // walk the reference against its orientation
+constexpr int kReferenceTangent = 4;    // residuals along and across the reference
+constexpr int kReferenceModes = 8;
+// The encoder compares a contour with at most this many earlier contours,
+// the ones whose bounding boxes are nearest to its own.
+constexpr std::size_t kReferenceCandidates = 8;
+// And tries advances of at most this many reference vertices per point.
+constexpr std::size_t kMaxTriedAdvance = 16;
+
+//! A walk along a reference contour (grid values `reference`, full grid)
+//! predicting the points of a contour with grid shift `shift`.
+struct ReferenceWalk {
+  const std::vector<std::int32_t>& reference;
+  int shift;
+  int mode;
+  std::size_t size() const { return reference.size() / 2; }
+  std::int64_t vertex(std::size_t j, int axis) const {
+    return shifted_prediction(reference[2 * j + axis], shift);
+  }
+  std::size_t advance(std::size_t j, std::size_t by) const {
+    const std::size_t m = size();
+    return (mode & kReferenceBackward) ? (j + m - by % m) % m : (j + by) % m;
+  }
+  //! The frame a residual from vertex j is coded in: in tangent mode the
+  //! reference's tangent there (the chord of its neighbours), as a point of a
+  //! smooth contour one level on tends to slide along it; else x and y, which
+  //! suit axis-aligned (CAD) contours better.
+  EdgeFrame tangent_frame(std::size_t j) const {
+    if (!(mode & kReferenceTangent)) return EdgeFrame(0, 0);
+    const std::size_t m = size(), next = (j + 1) % m, previous = (j + m - 1) % m;
+    return EdgeFrame(vertex(next, 0) - vertex(previous, 0), vertex(next, 1) - vertex(previous, 1));
+  }
+  //! The coded residual of point (x, y) predicted from vertex j plus `offset`.
+  std::array<std::int64_t, 2> residual(std::int64_t x, std::int64_t y, std::size_t j,
+                                       const std::array<std::int64_t, 2>& offset) const {
+    return tangent_frame(j).to_frame({x - vertex(j, 0) - offset[0], y - vertex(j, 1) - offset[1]});
+  }
+};
+
+//! The encoder's choice for one contour: which earlier contour (`back`
+//! contours before it; 0 = none), the walk's mode, its first vertex and the
+//! advance before each further point.
+struct ReferencePlan {
+  std::size_t back = 0;
+  int mode = 0;
+  std::size_t start = 0;
+  std::vector<std::size_t> advances;
+  int cost = 0;
+};
+
+//! The cheapest greedy walk of `walk` predicting the shifted points `w`.
+ReferencePlan plan_walk(const ReferenceWalk& walk, const std::vector<std::int32_t>& w) {
+  ReferencePlan plan;
+  plan.mode = walk.mode;
+  const std::size_t m = walk.size(), n = w.size() / 2;
+  int best = std::numeric_limits<int>::max();
+  for (std::size_t j = 0; j < m; ++j) {
+    const auto r = walk.residual(w[0], w[1], j, {0, 0});
+    const int cost =
+        residual_cost(static_cast<std::int64_t>(j)) + residual_cost(r[0]) + residual_cost(r[1]);
+    if (cost < best) {
+      best = cost;
+      plan.start = j;
+    }
+  }
+  plan.cost = best;
+  std::size_t j = plan.start;
+  std::array<std::int64_t, 2> displacement{w[0] - walk.vertex(j, 0), w[1] - walk.vertex(j, 1)};
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::array<std::int64_t, 2> offset =
+        (walk.mode & kReferenceDisplaced) ? displacement : std::array<std::int64_t, 2>{0, 0};
+    std::size_t best_advance = 0;
+    best = std::numeric_limits<int>::max();
+    for (std::size_t by = 0; by < std::min(m, kMaxTriedAdvance + 1); ++by) {
+      const std::size_t k = walk.advance(j, by);
+      const auto r = walk.residual(w[2 * i], w[2 * i + 1], k, offset);
+      const int cost = residual_cost(static_cast<std::int64_t>(by) - 1) + residual_cost(r[0]) +
+                       residual_cost(r[1]);
+      if (cost < best) {
+        best = cost;
+        best_advance = by;
+      }
+    }
+    plan.cost += best;
+    plan.advances.push_back(best_advance);
+    j = walk.advance(j, best_advance);
+    displacement = {w[2 * i] - walk.vertex(j, 0), w[2 * i + 1] - walk.vertex(j, 1)};
+  }
+  return plan;
+}
+
+//! The best reference plan for contour `k` among the earlier contours with
+//! the nearest bounding boxes (plan.back == 0 when none is given).
+ReferencePlan plan_reference(const std::vector<QuantizedContour>& contours, std::size_t k,
+                             const std::vector<std::int32_t>& w, int shift) {
+  const auto box_of = [](const std::vector<std::int32_t>& xy) {
+    std::array<std::int32_t, 4> box{xy[0], xy[1], xy[0], xy[1]};
+    for (std::size_t i = 0; i < xy.size(); i += 2) {
+      box = {std::min(box[0], xy[i]), std::min(box[1], xy[i + 1]), std::max(box[2], xy[i]),
+             std::max(box[3], xy[i + 1])};
+    }
+    return box;
+  };
+  const auto box = box_of(contours[k].xy);
+  std::vector<std::pair<std::int64_t, std::size_t>> nearest;  // (box distance, back)
+  for (std::size_t back = 1; back <= k; ++back) {
+    const auto other = box_of(contours[k - back].xy);
+    std::int64_t distance = 0;
+    for (int i = 0; i < 4; ++i) distance += std::abs(std::int64_t{box[i]} - other[i]);
+    nearest.push_back({distance, back});
+  }
+  const std::size_t kept = std::min(nearest.size(), kReferenceCandidates);
+  std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(kept),
+                    nearest.end());
+  ReferencePlan best;
+  best.cost = std::numeric_limits<int>::max();
+  for (std::size_t i = 0; i < kept; ++i) {
+    const std::size_t back = nearest[i].second;
+    for (int mode = 0; mode < kReferenceModes; ++mode) {
+      ReferencePlan plan = plan_walk({contours[k - back].xy, shift, mode}, w);
+      plan.back = back;
+      plan.cost += residual_cost(static_cast<std::int64_t>(back)) + 2;
+      if (plan.cost < best.cost) best = std::move(plan);
+    }
+  }
+  return best;
 }
 
 //! The largest s <= max_shift such that every grid value of the contour is a
@@ -240,7 +510,7 @@ int residual_bucket(const std::array<std::int64_t, 2>& last) {
 //! Levels mode 2: the quantized levels as (multiple, remainder) of their most
 //! common gap, range coded.
 struct LevelModels {
-  IntegerModel first, gap, multiple, remainder;
+  IntegerModel first, first_remainder, multiple, remainder;
 };
 
 std::int64_t common_gap(const std::vector<std::int64_t>& q) {
@@ -259,6 +529,14 @@ std::int64_t common_gap(const std::vector<std::int64_t>& q) {
     i = j;
   }
   return best;
+}
+
+//! v2's context of a representative's residuals: on which side of its
+//! contours the node lies (a maximum's representative is above them).
+int representative_bucket(const SketchNode& node) {
+  if (node.type == SketchNodeType::kMinimum || node.extremum == SketchExtremum::kMinimum) return 1;
+  if (node.type == SketchNodeType::kMaximum || node.extremum == SketchExtremum::kMaximum) return 2;
+  return 0;
 }
 
 //! The 3D grid point a node's representative is predicted from: the centroid
@@ -287,11 +565,15 @@ std::array<std::int64_t, 3> representative_prediction(const Sketch& sketch, cons
 // Models of the graph stream and the contour stream, shared by both sides.
 struct GraphModels {
   std::array<Probability, 8> type{};
-  std::array<Probability, 4> extremum{};
-  IntegerModel component, degree, index, rep[3], arc_lower, arc_upper, arc_degree, arc_index;
+  //! The extremum side's tree: v1 one for all nodes, v2 one per node type
+  //! (a minimum is always on the minimum side, a saddle on none).
+  std::array<std::array<Probability, 4>, 6> extremum{};
+  Probability implied_arcs = kProbabilityHalf;  // v2: the arcs follow from the nodes
+  IntegerModel component, degree, index, rep[3], rep_shift, arc_lower, arc_upper, arc_degree,
+      arc_index;
   GraphModels() {
     type.fill(kProbabilityHalf);
-    extremum.fill(kProbabilityHalf);
+    for (auto& tree : extremum) tree.fill(kProbabilityHalf);
   }
 };
 
@@ -312,7 +594,220 @@ unsigned decode_tree(RangeDecoder& rc, Probability* probs, int bits) {
 
 struct ContourModels {
   IntegerModel level, count, shift, first[2], residual[2];
-  Probability predictor = kProbabilityHalf;
+  // Version 2's reference prediction.
+  IntegerModel reference, start, advance;
+  std::array<Probability, kReferenceModes> reference_mode{};
+  //! Version 1 reads predictor[1] as one bit; version 2 a 2-bit tree.
+  std::array<Probability, kPredictorsV2> predictor{};
+  ContourModels() {
+    predictor.fill(kProbabilityHalf);
+    reference_mode.fill(kProbabilityHalf);
+  }
+};
+
+// ---------------------------------------------------------------------------
+// Version 2's implied arcs. Every boundary contour of a node lies on its
+// upper side (the higher of the node's two levels, or all of them for a
+// minimum) or its lower side, and starts or ends exactly one arc. So the
+// arcs follow from the nodes: walking the nodes in order and each node's
+// upper-side contours in order, a contour that another node has on its
+// lower side is an empty arc to that node; any other one starts an arc
+// through its intermediate sections up to a lower-side contour that no
+// other node shares, named by its rank among the unmatched ones above,
+// nearest first (the arcs of a sketch are in this order when the graph
+// builder made them). The file only holds the intermediates and the ranks.
+
+// The implied form is only used (and accepted) for at most this many arc
+// ends to choose from, so that finding them stays cheap (quadratic in this).
+constexpr std::size_t kMaxImpliedArcEnds = 1024;
+
+//! What the implied arcs need to know of a contour: its level and the mean
+//! of its grid values (integer, so that both sides rank alike).
+struct ContourPlace {
+  std::uint32_t level = 0;
+  std::int64_t x = 0, y = 0;
+};
+
+std::vector<ContourPlace> contour_places(const Sketch& s,
+                                         const std::vector<std::vector<std::int32_t>>& xy) {
+  std::vector<ContourPlace> places(s.contours.size());
+  for (std::size_t c = 0; c < places.size(); ++c) {
+    std::int64_t sx = 0, sy = 0;
+    for (std::size_t i = 0; i < xy[c].size(); i += 2) {
+      sx += xy[c][i];
+      sy += xy[c][i + 1];
+    }
+    const auto n = static_cast<std::int64_t>(std::max<std::size_t>(xy[c].size() / 2, 1));
+    places[c] = {s.contours[c].level, sx / n, sy / n};
+  }
+  return places;
+}
+
+//! The choices the file makes for one arc of the implied form, in stream
+//! order: the intermediate sections, then the rank of the upper end.
+class ImpliedArcChoices {
+ public:
+  virtual ~ImpliedArcChoices() = default;
+  virtual bool intermediates(std::size_t arc, std::vector<std::uint32_t>* contours) = 0;
+  //! `candidates` are sorted nearest first; sets the chosen position.
+  virtual bool rank(std::size_t arc, const std::vector<std::uint32_t>& candidates,
+                    std::size_t* position) = 0;
+};
+
+//! The arcs the nodes of `s` imply with the given choices; false when the
+//! nodes do not fit the scheme or a choice fails.
+bool implied_arcs(const Sketch& s, const std::vector<ContourPlace>& places,
+                  ImpliedArcChoices& choices, std::vector<SketchArc>* arcs) {
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> lower_of(s.contours.size(), kNone);  // node it starts up from
+  std::vector<std::uint32_t> upper_of(s.contours.size(), kNone);  // node it ends at
+  std::vector<std::vector<bool>> upward(s.nodes.size());
+  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+    const SketchNode& node = s.nodes[n];
+    if (node.contours.empty()) return false;
+    std::uint32_t lo = kNone, hi = 0;
+    for (std::uint32_t c : node.contours) {
+      lo = std::min(lo, places[c].level);
+      hi = std::max(hi, places[c].level);
+    }
+    const bool minimum_like =
+        node.type == SketchNodeType::kMinimum || node.extremum == SketchExtremum::kMinimum;
+    const bool maximum_like =
+        node.type == SketchNodeType::kMaximum || node.extremum == SketchExtremum::kMaximum;
+    if (lo == hi && minimum_like == maximum_like) return false;
+    for (std::uint32_t c : node.contours) {
+      const std::uint32_t level = places[c].level;
+      if (lo != hi && level != lo && level != hi) return false;
+      const bool up = lo == hi ? minimum_like : level == hi;
+      std::uint32_t& owner = up ? lower_of[c] : upper_of[c];
+      if (owner != kNone) return false;
+      owner = static_cast<std::uint32_t>(n);
+      upward[n].push_back(up);
+    }
+  }
+  std::vector<std::uint32_t> open_ends;  // lower-side contours no node starts from
+  for (std::size_t c = 0; c < s.contours.size(); ++c) {
+    if (upper_of[c] != kNone && lower_of[c] == kNone)
+      open_ends.push_back(static_cast<std::uint32_t>(c));
+  }
+  if (open_ends.size() > kMaxImpliedArcEnds) return false;
+  std::vector<bool> matched(s.contours.size(), false);
+  arcs->clear();
+  std::vector<std::uint32_t> candidates;
+  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+    for (std::size_t i = 0; i < s.nodes[n].contours.size(); ++i) {
+      if (!upward[n][i]) continue;
+      const std::uint32_t c = s.nodes[n].contours[i];
+      SketchArc arc;
+      arc.lower_node = static_cast<std::uint32_t>(n);
+      arc.contours = {c};
+      if (upper_of[c] != kNone) {
+        arc.upper_node = upper_of[c];
+        arcs->push_back(std::move(arc));
+        continue;
+      }
+      std::vector<std::uint32_t> middle;
+      if (!choices.intermediates(arcs->size(), &middle)) return false;
+      arc.contours.insert(arc.contours.end(), middle.begin(), middle.end());
+      const ContourPlace& from = places[arc.contours.back()];
+      std::vector<std::pair<std::int64_t, std::uint32_t>> keyed;
+      for (std::uint32_t e : open_ends) {
+        if (matched[e] || places[e].level <= from.level) continue;
+        keyed.push_back({std::abs(places[e].x - from.x) + std::abs(places[e].y - from.y), e});
+      }
+      std::sort(keyed.begin(), keyed.end());
+      candidates.clear();
+      for (const auto& [key, e] : keyed) candidates.push_back(e);
+      std::size_t position = 0;
+      if (!choices.rank(arcs->size(), candidates, &position) || position >= candidates.size()) {
+        return false;
+      }
+      const std::uint32_t end = candidates[position];
+      matched[end] = true;
+      arc.contours.push_back(end);
+      arc.upper_node = upper_of[end];
+      arcs->push_back(std::move(arc));
+    }
+  }
+  return true;
+}
+
+//! The encoder's side: the choices that reproduce the sketch's own arcs,
+//! recorded for the stream (an intermediate count, its contours, a rank).
+class RecordedArcChoices : public ImpliedArcChoices {
+ public:
+  explicit RecordedArcChoices(const std::vector<SketchArc>& expected) : expected_(expected) {}
+  bool intermediates(std::size_t arc, std::vector<std::uint32_t>* contours) override {
+    if (arc >= expected_.size() || expected_[arc].contours.size() < 2) return false;
+    const auto& all = expected_[arc].contours;
+    contours->assign(all.begin() + 1, all.end() - 1);
+    symbols_.push_back(contours->size());
+    symbols_.insert(symbols_.end(), contours->begin(), contours->end());
+    return true;
+  }
+  bool rank(std::size_t arc, const std::vector<std::uint32_t>& candidates,
+            std::size_t* position) override {
+    const auto it = std::find(candidates.begin(), candidates.end(), expected_[arc].contours.back());
+    if (it == candidates.end()) return false;
+    *position = static_cast<std::size_t>(it - candidates.begin());
+    symbols_.push_back(*position);
+    return true;
+  }
+  const std::vector<std::uint64_t>& symbols() const { return symbols_; }
+
+ private:
+  const std::vector<SketchArc>& expected_;
+  std::vector<std::uint64_t> symbols_;
+};
+
+bool same_arcs(const std::vector<SketchArc>& a, const std::vector<SketchArc>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k].lower_node != b[k].lower_node || a[k].upper_node != b[k].upper_node ||
+        a[k].contours != b[k].contours) {
+      return false;
+    }
+  }
+  return true;
+}
+
+//! The models of the implied arcs' stream, and the one index predictor.
+struct ImpliedArcModels {
+  IntegerModel count, index, rank;
+  std::int64_t previous_index = -1;
+};
+
+//! The reader's side: the choices as the stream holds them.
+class DecodedArcChoices : public ImpliedArcChoices {
+ public:
+  DecodedArcChoices(RangeDecoder& rc, ImpliedArcModels& m, std::size_t contours)
+      : rc_(rc), m_(m), contours_(contours) {}
+  bool intermediates(std::size_t, std::vector<std::uint32_t>* out) override {
+    std::uint64_t count = 0;
+    if (!m_.count.decode_unsigned(rc_, &count) || count > contours_) return false;
+    out->clear();
+    for (std::uint64_t i = 0; i < count; ++i) {
+      std::int64_t delta = 0;
+      if (!m_.index.decode(rc_, &delta)) return false;
+      const std::int64_t index = m_.previous_index + 1 + delta;
+      if (index < 0 || static_cast<std::uint64_t>(index) >= contours_) return false;
+      out->push_back(static_cast<std::uint32_t>(index));
+      m_.previous_index = index;
+    }
+    return true;
+  }
+  bool rank(std::size_t, const std::vector<std::uint32_t>& candidates,
+            std::size_t* position) override {
+    std::uint64_t value = 0;
+    if (!m_.rank.decode_unsigned(rc_, &value) || value >= candidates.size()) return false;
+    *position = static_cast<std::size_t>(value);
+    return true;
+  }
+
+ private:
+  RangeDecoder& rc_;
+  ImpliedArcModels& m_;
+  std::size_t contours_;
 };
 
 // ---------------------------------------------------------------------------
@@ -423,40 +918,60 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   std::string out(kErgMagic, 4);
   out.push_back(static_cast<char>(kErgVersion));
   std::vector<SectionSize> sizes;
-  const auto add = [&](char tag, const std::string& payload) {
+  const auto add = [&](const char* name, const std::string& payload) {
     const std::size_t before = out.size();
-    put_section(out, tag, payload);
-    sizes.push_back({section_name(tag), out.size() - before});
+    put_section(out, payload);
+    sizes.push_back({name, out.size() - before});
   };
 
   // Header.
   std::string header;
-  header.push_back(static_cast<char>(options.draco ? kFlagDraco : 0));
+  const BoundingBox& box = s.original.bounding_box;
+  const double box_values[6] = {box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z};
+  const bool box_is_float = std::all_of(std::begin(box_values), std::end(box_values), [](double v) {
+    return static_cast<double>(static_cast<float>(v)) == v;
+  });
+  const bool box_is_short =
+      box_is_float && std::all_of(std::begin(box_values), std::end(box_values), [](double v) {
+        return (std::bit_cast<std::uint32_t>(static_cast<float>(v)) & 0xffu) == 0;
+      });
+  const std::uint8_t dcode = direction_code(s.direction);
+  const std::uint8_t level_mode = s.levels.empty() ? 0 : !qlevels.empty() ? 2 : 1;
+  header.push_back(static_cast<char>((options.draco ? kFlagDraco : 0) |
+                                     (box_is_float ? 0 : kFlagBoxF64) |
+                                     (box_is_short ? kFlagBoxF24 : 0) |
+                                     (level_mode << kLevelModeShift) | (dcode << kDirectionShift)));
   header.push_back(static_cast<char>(options.bits));
   put_varint(header, s.original.vertices);
-  put_varint(header, s.original.faces);
   put_varint(header, zigzag(s.original.euler));
+  put_varint(header,
+             zigzag(static_cast<std::int64_t>(s.original.faces - closed_mesh_faces(s.original))));
   put_varint(header, s.original.genus_per_component.size());
   for (std::int32_t g : s.original.genus_per_component) put_varint(header, zigzag(g));
-  const BoundingBox& box = s.original.bounding_box;
-  for (double v : {box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z}) {
-    put_double(header, v);
+  for (double v : box_values) {
+    if (box_is_short) {
+      const std::uint32_t top = std::bit_cast<std::uint32_t>(static_cast<float>(v)) >> 8;
+      for (int k = 0; k < 3; ++k) header.push_back(static_cast<char>((top >> (8 * k)) & 0xffu));
+    } else if (box_is_float) {
+      append_le(header, static_cast<float>(v));
+    } else {
+      put_double(header, v);
+    }
   }
-  const std::uint8_t dcode = direction_code(s.direction);
-  header.push_back(static_cast<char>(dcode));
   if (dcode == 6) {
     for (double v : {s.direction.x, s.direction.y, s.direction.z}) put_double(header, v);
   }
   put_varint(header, s.levels.size());
-  if (s.levels.empty()) {
-    header.push_back(0);
-  } else if (!qlevels.empty()) {
-    header.push_back(2);
+  if (level_mode == 2) {
     const std::int64_t gap = common_gap(qlevels);
     put_varint(header, static_cast<std::uint64_t>(gap));
     LevelModels m;
     RangeEncoder rc;
-    m.first.encode_unsigned(rc, static_cast<std::uint64_t>(qlevels[0]));
+    // v2: the first level as a multiple of the gap past half a gap (slice
+    // levels sit half a spacing inside the range), so it costs a few bits.
+    const std::int64_t first_multiple = qlevels[0] / gap;  // the nearest to (q0 - gap/2) / gap
+    m.first.encode_unsigned(rc, static_cast<std::uint64_t>(first_multiple));
+    m.first_remainder.encode(rc, qlevels[0] - gap / 2 - first_multiple * gap);
     std::int64_t previous_multiple = 1;
     for (std::size_t i = 1; i < qlevels.size(); ++i) {
       const std::int64_t d = qlevels[i] - qlevels[i - 1];
@@ -467,11 +982,10 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
       previous_multiple = multiple;
     }
     header += rc.finish();
-  } else {
-    header.push_back(1);
+  } else if (level_mode == 1) {
     for (double h : s.levels) put_double(header, h);
   }
-  add(kTagHeader, header);
+  add("header", header);
 
   // Contours: levels and point counts, then the point stream.
   std::size_t total_points = 0;
@@ -482,11 +996,16 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   std::string meta_bytes, point_bytes;
   {
     ContourModels m;
-    RangeEncoder meta, points;
+    // The meta values go into the point stream (one coder, one flush) unless
+    // Draco holds the points.
+    RangeEncoder meta_rc, points;
+    RangeEncoder& meta = options.draco ? meta_rc : points;
     std::int64_t previous_level = 0, previous_count = 0, previous_shift = 0;
     std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
     std::vector<std::int32_t> all;
-    for (const QuantizedContour& c : quantized) {
+    std::int64_t previous_back = 0;
+    for (std::size_t k = 0; k < quantized.size(); ++k) {
+      const QuantizedContour& c = quantized[k];
       const std::int64_t count = static_cast<std::int64_t>(c.xy.size() / 2);
       m.level.encode(meta, static_cast<std::int64_t>(c.level) - previous_level);
       m.count.encode_unsigned(meta, static_cast<std::uint64_t>(count - 3),
@@ -503,23 +1022,66 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
         all.insert(all.end(), w.begin(), w.end());
         continue;
       }
-      const int predictor = predictor_cost(w, 1) < predictor_cost(w, 0) ? 1 : 0;
-      points.encode_bit(m.predictor, predictor);
+      int predictor = kPreviousPoint;
+      int best_cost = predictor_cost(w, predictor);
+      for (int candidate = 1; candidate < kPredictorsV2; ++candidate) {
+        const int cost = predictor_cost(w, candidate);
+        if (cost < best_cost) {
+          predictor = candidate;
+          best_cost = cost;
+        }
+      }
+      for (int a = 0; a < 2; ++a) best_cost += residual_cost(w[a] - (previous_first[a] >> shift));
+      const ReferencePlan plan = plan_reference(quantized, k, w, shift);
+      const bool referenced = plan.back > 0 && plan.cost < best_cost;
+      m.reference.encode_unsigned(points, referenced ? plan.back : 0,
+                                  IntegerModel::bucket_after(previous_back));
+      previous_back = referenced ? static_cast<std::int64_t>(plan.back) : 0;
       std::array<std::int64_t, 2> last_residual{0, 0};
+      if (referenced) {
+        const ReferenceWalk walk{quantized[k - plan.back].xy, shift, plan.mode};
+        encode_tree(points, m.reference_mode.data(), 3, static_cast<unsigned>(plan.mode));
+        m.start.encode_unsigned(points, plan.start);
+        std::size_t j = plan.start;
+        std::array<std::int64_t, 2> offset{0, 0};
+        std::int64_t previous_advance = 1;
+        for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i) {
+          if (i > 0) {
+            m.advance.encode_unsigned(points, plan.advances[i - 1],
+                                      IntegerModel::bucket_after(previous_advance));
+            previous_advance = static_cast<std::int64_t>(plan.advances[i - 1]);
+            j = walk.advance(j, plan.advances[i - 1]);
+          }
+          const auto r = walk.residual(w[2 * i], w[2 * i + 1], j, offset);
+          for (int a = 0; a < 2; ++a) {
+            m.residual[a].encode(points, r[a], residual_bucket(last_residual));
+            last_residual[a] = r[a];
+          }
+          if (plan.mode & kReferenceDisplaced) {
+            offset = {w[2 * i] - walk.vertex(j, 0), w[2 * i + 1] - walk.vertex(j, 1)};
+          }
+        }
+        for (int a = 0; a < 2; ++a) previous_first[a] = c.xy[a];
+        continue;
+      }
+      encode_tree(points, m.predictor.data(), 2, static_cast<unsigned>(predictor));
+      const PolygonTurn turn(static_cast<std::size_t>(count));
       for (int a = 0; a < 2; ++a) {
         m.first[a].encode(points, w[a] - (previous_first[a] >> shift));
         previous_first[a] = c.xy[a];
       }
       for (std::size_t i = 1; i < static_cast<std::size_t>(count); ++i) {
+        const PointPrediction predicted = predict_point(w.data(), i, predictor, turn);
+        const auto r = predicted.frame.to_frame(
+            {w[2 * i] - predicted.point[0], w[2 * i + 1] - predicted.point[1]});
         for (int a = 0; a < 2; ++a) {
-          const std::int64_t r = w[2 * i + a] - predict(w.data(), i, a, predictor);
-          m.residual[a].encode(points, r, residual_bucket(last_residual));
-          last_residual[a] = r;
+          m.residual[a].encode(points, r[a], residual_bucket(last_residual));
+          last_residual[a] = r[a];
         }
       }
     }
-    meta_bytes = meta.finish();
     if (options.draco) {
+      meta_bytes = meta_rc.finish();
       auto encoded = draco_encode_points(all);
       if (!encoded) return encoded.status();
       point_bytes = std::move(*encoded);
@@ -527,15 +1089,15 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
       point_bytes = points.finish();
     }
   }
-  put_varint(contours, meta_bytes.size());
-  contours += meta_bytes;
-  const std::size_t contour_framing = contours.size();
+  if (options.draco) {
+    put_varint(contours, meta_bytes.size());
+    contours += meta_bytes;
+  }
   contours += point_bytes;
-  add(kTagContours, contours);
+  add("contours", contours);
   // Report the point stream apart from the rest of the contour section.
   sizes.back().bytes -= point_bytes.size();
   sizes.push_back({options.draco ? "points (draco)" : "points", point_bytes.size()});
-  (void)contour_framing;
 
   // Graph.
   std::string graph;
@@ -544,10 +1106,11 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
   {
     GraphModels m;
     RangeEncoder rc;
-    std::int64_t next_new = 0, previous_component = 0;
+    std::int64_t next_new = 0, previous_component = 0, previous_rep_shift = 0;
     for (const SketchNode& n : s.nodes) {
       encode_tree(rc, m.type.data(), 3, static_cast<unsigned>(n.type));
-      encode_tree(rc, m.extremum.data(), 2, static_cast<unsigned>(n.extremum));
+      encode_tree(rc, m.extremum[static_cast<unsigned>(n.type)].data(), 2,
+                  static_cast<unsigned>(n.extremum));
       m.component.encode(rc, static_cast<std::int64_t>(n.component) - previous_component);
       previous_component = n.component;
       m.degree.encode_unsigned(rc, n.contours.size());
@@ -559,10 +1122,44 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
       const std::int64_t q[3] = {grid.quantize(n.representative.x, grid.box_min.x),
                                  grid.quantize(n.representative.y, grid.box_min.y),
                                  grid.quantize(n.representative.z, grid.box_min.z)};
-      for (int a = 0; a < 3; ++a) m.rep[a].encode(rc, q[a] - predicted[a]);
+      // Version 2: the representative's grid shift (the encoder moves it onto
+      // the contours' coarse grid), then the residuals on that grid.
+      const int shift =
+          common_shift({static_cast<std::int32_t>(q[0]), static_cast<std::int32_t>(q[1]),
+                        static_cast<std::int32_t>(q[2])},
+                       options.bits - 1);
+      m.rep_shift.encode_unsigned(rc, static_cast<std::uint64_t>(shift),
+                                  IntegerModel::bucket_after(previous_rep_shift));
+      previous_rep_shift = shift;
+      for (int a = 0; a < 3; ++a) {
+        m.rep[a].encode(rc, (q[a] >> shift) - shifted_prediction(predicted[a], shift),
+                        representative_bucket(n));
+      }
+    }
+    std::vector<std::vector<std::int32_t>> grid_xy;
+    for (const QuantizedContour& c : quantized) grid_xy.push_back(c.xy);
+    RecordedArcChoices recorded(s.arcs);
+    std::vector<SketchArc> implied;
+    const bool use_implied = implied_arcs(s, contour_places(s, grid_xy), recorded, &implied) &&
+                             same_arcs(implied, s.arcs);
+    rc.encode_bit(m.implied_arcs, use_implied ? 1 : 0);
+    if (use_implied) {
+      ImpliedArcModels am;
+      const std::vector<std::uint64_t>& symbols = recorded.symbols();
+      for (std::size_t p = 0; p < symbols.size();) {
+        const std::uint64_t count = symbols[p++];
+        am.count.encode_unsigned(rc, count);
+        for (std::uint64_t i = 0; i < count; ++i) {
+          const auto index = static_cast<std::int64_t>(symbols[p++]);
+          am.index.encode(rc, index - (am.previous_index + 1));
+          am.previous_index = index;
+        }
+        am.rank.encode_unsigned(rc, symbols[p++]);
+      }
     }
     std::int64_t previous_lower = 0;
-    for (const SketchArc& a : s.arcs) {
+    const std::vector<SketchArc> none;
+    for (const SketchArc& a : use_implied ? none : s.arcs) {
       m.arc_lower.encode(rc, static_cast<std::int64_t>(a.lower_node) - previous_lower);
       m.arc_upper.encode(rc, static_cast<std::int64_t>(a.upper_node) - a.lower_node);
       previous_lower = a.lower_node;
@@ -578,7 +1175,7 @@ Expected<std::string> encode_sketch(const Sketch& input, const CodecOptions& opt
     }
     graph += rc.finish();
   }
-  add(kTagGraph, graph);
+  add("graph", graph);
 
   if (info != nullptr) {
     info->version = kErgVersion;
@@ -616,22 +1213,22 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   std::string_view payloads[3];
   std::size_t payload_offsets[3] = {};
   std::vector<SectionSize> sizes;
-  const char tags[3] = {kTagHeader, kTagContours, kTagGraph};
+  const char v1_tags[3] = {kTagHeader, kTagContours, kTagGraph};
+  const std::size_t tag_bytes = version == 1 ? 1 : 0;
   for (int k = 0; k < 3; ++k) {
+    const std::string section = kSectionNames[k];
     const std::size_t start = position;
     if (position >= bytes.size()) {
-      return fail(std::string("truncated: missing the ") + section_name(tags[k]) + " section",
-                  position);
+      return fail("truncated: missing the " + section + " section", position);
     }
-    if (bytes[position] != tags[k]) {
-      return fail(std::string("expected the ") + section_name(tags[k]) + " section", position);
+    if (version == 1 && bytes[position] != v1_tags[k]) {
+      return fail("expected the " + section + " section", position);
     }
-    Cursor cursor(bytes.substr(position + 1), position + 1);
+    Cursor cursor(bytes.substr(position + tag_bytes), position + tag_bytes);
     std::uint64_t length = 0;
-    if (!cursor.varint(&length)) return fail("truncated or bad section length", position + 1);
-    if (length + 4 > cursor.remaining()) {
-      return fail(std::string("truncated ") + section_name(tags[k]) + " section", position);
-    }
+    if (!cursor.varint(&length))
+      return fail("truncated or bad section length", position + tag_bytes);
+    if (length + 4 > cursor.remaining()) return fail("truncated " + section + " section", position);
     const std::size_t payload_start = cursor.offset();
     const std::size_t end = payload_start + static_cast<std::size_t>(length);
     const std::uint32_t stored = load_le<std::uint32_t>(bytes.data() + end);
@@ -641,13 +1238,12 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
 #else
     if (false && stored != crc_of(bytes.substr(start, end - start))) {
 #endif
-      return fail(std::string("checksum mismatch in the ") + section_name(tags[k]) + " section",
-                  end);
+      return fail("checksum mismatch in the " + section + " section", end);
     }
     payloads[k] = bytes.substr(payload_start, static_cast<std::size_t>(length));
     payload_offsets[k] = payload_start;
     position = end + 4;
-    sizes.push_back({section_name(tags[k]), position - start});
+    sizes.push_back({section, position - start});
   }
   if (position != bytes.size()) return fail("trailing bytes after the last section", position);
 
@@ -656,15 +1252,22 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   Cursor h(payloads[0], payload_offsets[0]);
   std::uint8_t flags = 0, bits = 0;
   if (!h.u8(&flags) || !h.u8(&bits)) return fail("truncated header", h.offset());
-  if ((flags & ~kFlagDraco) != 0) return fail("unknown flags", payload_offsets[0]);
+  if (version == 1 ? (flags & ~kFlagDraco) != 0
+                   : (flags & kFlagBoxF64) != 0 && (flags & kFlagBoxF24) != 0) {
+    return fail("unknown flags", payload_offsets[0]);
+  }
   if (bits < kMinBits || bits > kMaxBits) {
     return fail("quantization bits out of range", payload_offsets[0] + 1);
   }
-  std::uint64_t value = 0;
-  if (!h.varint(&s.original.vertices) || !h.varint(&s.original.faces) || !h.varint(&value)) {
+  std::uint64_t value = 0, faces = 0;
+  if (!h.varint(&s.original.vertices) || !h.varint(version == 1 ? &faces : &value) ||
+      !h.varint(version == 1 ? &value : &faces)) {
     return fail("bad mesh statistics", h.offset());
   }
   s.original.euler = unzigzag(value);
+  s.original.faces =
+      version == 1 ? faces
+                   : closed_mesh_faces(s.original) + static_cast<std::uint64_t>(unzigzag(faces));
   std::uint64_t components = 0;
   if (!h.varint(&components) || components > h.remaining()) {
     return fail("bad component count", h.offset());
@@ -677,15 +1280,18 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   }
   BoundingBox& box = s.original.bounding_box;
   double* box_values[6] = {&box.min.x, &box.min.y, &box.min.z, &box.max.x, &box.max.y, &box.max.z};
+  const bool box_is_f64 = version == 1 || (flags & kFlagBoxF64) != 0;
+  const bool box_is_short = version >= 2 && (flags & kFlagBoxF24) != 0;
   for (double* v : box_values) {
-    if (!h.f64(v)) return fail("bad bounding box", h.offset());
+    const bool read = box_is_short ? h.f24(v) : box_is_f64 ? h.f64(v) : h.f32(v);
+    if (!read) return fail("bad bounding box", h.offset());
   }
   if (box.empty() || !(box.min.y <= box.max.y) || !(box.min.z <= box.max.z) ||
       !(box.diagonal() > 0) || !std::isfinite(box.diagonal())) {
     return fail("degenerate bounding box", h.offset());
   }
-  std::uint8_t dcode = 0;
-  if (!h.u8(&dcode) || dcode > 6) return fail("bad direction", h.offset());
+  std::uint8_t dcode = static_cast<std::uint8_t>(flags >> kDirectionShift);
+  if ((version == 1 && !h.u8(&dcode)) || dcode > 6) return fail("bad direction", h.offset());
   if (dcode == 6) {
     if (!h.f64(&s.direction.x) || !h.f64(&s.direction.y) || !h.f64(&s.direction.z) ||
         std::abs(norm(s.direction) - 1) > 1e-9) {
@@ -696,9 +1302,10 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   }
   const Grid grid(box, s.direction, bits);
   std::uint64_t level_count = 0;
-  std::uint8_t level_mode = 0;
+  std::uint8_t level_mode = (flags >> kLevelModeShift) & 3u;
   if (!h.varint(&level_count) || level_count > kMaxPointsPerByte * (h.remaining() + 1) ||
-      !h.u8(&level_mode) || level_mode > 2 || (level_mode != 2 && level_count > h.remaining())) {
+      (version == 1 && !h.u8(&level_mode)) || level_mode > 2 ||
+      (level_mode != 2 && level_count > h.remaining())) {
     return fail("bad level count", h.offset());
   }
   constexpr std::int64_t kTopLevel = std::int64_t{1} << kLevelBits;
@@ -710,7 +1317,8 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   const std::size_t level_stream_offset = h.offset();
   const std::string_view level_bytes = level_mode == 2 ? h.take(h.remaining()) : std::string_view();
   LevelModels level_models;
-  RangeDecoder level_rc(level_bytes);
+  const StreamEnd stream_end = version == 1 ? StreamEnd::kComplete : StreamEnd::kTrimmed;
+  RangeDecoder level_rc(level_bytes, stream_end);
   std::int64_t previous_q = -1, previous_multiple = 1;
   for (std::uint64_t i = 0; i < level_count; ++i) {
     double level = 0;
@@ -723,6 +1331,15 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
           return fail("bad level", at);
         }
         previous_q = static_cast<std::int64_t>(q0);
+        if (version >= 2) {
+          std::int64_t remainder = 0;
+          if (!level_models.first_remainder.decode(level_rc, &remainder)) {
+            return fail("bad level", at);
+          }
+          const auto half = static_cast<std::int64_t>(level_gap / 2);
+          previous_q = previous_q * static_cast<std::int64_t>(level_gap) + half + remainder;
+          if (previous_q < 0 || previous_q > kTopLevel) return fail("bad level", at);
+        }
       } else {
         std::uint64_t multiple = 0;
         std::int64_t remainder = 0;
@@ -761,8 +1378,14 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
 
   // Contours.
   Cursor c(payloads[1], payload_offsets[1]);
+  const bool draco = (flags & kFlagDraco) != 0;
+  // A v2 range-coded stream may end in up to kTrimmedZeroBytes bytes it omits.
+  const std::size_t implicit_zero_bytes = version >= 2 && !draco ? kTrimmedZeroBytes : 0;
+  // v2 interleaves the meta values with range-coded points (one coder).
+  const bool merged_meta = version >= 2 && !draco;
   std::uint64_t contour_count = 0, total_points = 0, meta_length = 0;
-  if (!c.varint(&contour_count) || !c.varint(&total_points) || !c.varint(&meta_length)) {
+  if (!c.varint(&contour_count) || !c.varint(&total_points) ||
+      (!merged_meta && !c.varint(&meta_length))) {
     return fail("truncated contour counts", c.offset());
   }
   if (meta_length > c.remaining()) return fail("bad contour stream length", c.offset());
@@ -770,13 +1393,15 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   const std::string_view meta_bytes = c.take(static_cast<std::size_t>(meta_length));
   const std::size_t points_offset = c.offset();
   const std::string_view point_bytes = c.take(c.remaining());
-  if (contour_count > kMaxItemsPerByte * (meta_bytes.size() + 1) ||
+  if (contour_count > kMaxItemsPerByte * ((merged_meta ? point_bytes : meta_bytes).size() + 1) ||
       contour_count * 3 > total_points ||
-      total_points > kMaxPointsPerByte * (point_bytes.size() + 1) || total_points > kMaxCount) {
+      total_points > kMaxPointsPerByte * (point_bytes.size() + 1 + implicit_zero_bytes) ||
+      total_points > kMaxCount) {
     return fail("absurd contour or point count", payload_offsets[1]);
   }
-  const bool draco = (flags & kFlagDraco) != 0;
   std::vector<std::int32_t> draco_xy;
+  // Every contour's full-grid values, for reference prediction and implied arcs.
+  std::vector<std::vector<std::int32_t>> decoded_xy;
   if (draco) {
     const std::string problem =
         draco_decode_points(point_bytes, static_cast<std::size_t>(total_points), &draco_xy);
@@ -784,26 +1409,29 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   }
   {
     ContourModels m;
-    RangeDecoder meta(meta_bytes), points(point_bytes);
+    RangeDecoder meta_rc(meta_bytes, stream_end), points(point_bytes, stream_end);
+    RangeDecoder& meta = merged_meta ? points : meta_rc;
+    const std::size_t meta_at = merged_meta ? points_offset : meta_offset;
     std::int64_t previous_level = 0, previous_count = 0, previous_shift = 0;
     std::array<std::int64_t, 2> previous_first{grid.max_q / 2, grid.max_q / 2};
     std::uint64_t points_left = total_points;
     std::size_t draco_index = 0;
     s.contours.reserve(static_cast<std::size_t>(contour_count));
     std::vector<std::int32_t> xy;
+    std::int64_t previous_back = 0;
     for (std::uint64_t k = 0; k < contour_count; ++k) {
       std::int64_t level_delta = 0;
       std::uint64_t extra = 0;
       if (!m.level.decode(meta, &level_delta) ||
           !m.count.decode_unsigned(meta, &extra, IntegerModel::bucket_after(previous_count))) {
-        return fail("truncated contour stream", meta_offset + meta.position());
+        return fail("truncated contour stream", meta_at + meta.position());
       }
       const std::int64_t level = previous_level + level_delta;
       if (level < 0 || static_cast<std::uint64_t>(level) >= s.levels.size()) {
-        return fail("contour level out of range", meta_offset + meta.position());
+        return fail("contour level out of range", meta_at + meta.position());
       }
       if (extra > points_left || extra + 3 > points_left) {
-        return fail("contour point count exceeds the total", meta_offset + meta.position());
+        return fail("contour point count exceeds the total", meta_at + meta.position());
       }
       previous_level = level;
       previous_count = static_cast<std::int64_t>(extra);
@@ -811,7 +1439,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
       if (!m.shift.decode_unsigned(meta, &shift_value,
                                    IntegerModel::bucket_after(previous_shift)) ||
           shift_value >= bits) {
-        return fail("bad contour grid shift", meta_offset + meta.position());
+        return fail("bad contour grid shift", meta_at + meta.position());
       }
       const int shift = static_cast<int>(shift_value);
       previous_shift = shift;
@@ -824,32 +1452,90 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
                     xy.begin());
         draco_index += count;
       } else {
-        const int predictor = points.decode_bit(m.predictor);
-        for (int a = 0; a < 2; ++a) {
-          std::int64_t r = 0;
-          if (!m.first[a].decode(points, &r)) {
-            return fail("truncated point stream", points_offset + points.position());
-          }
-          const std::int64_t v = (previous_first[a] >> shift) + r;
-          if (v < 0 || v > max_w) {
-            return fail("point off the grid", points_offset + points.position());
-          }
-          previous_first[a] = v << shift;
-          xy[a] = static_cast<std::int32_t>(v);
+        std::uint64_t back = 0;
+        if (version >= 2 && (!m.reference.decode_unsigned(
+                                 points, &back, IntegerModel::bucket_after(previous_back)) ||
+                             back > k)) {
+          return fail("bad reference contour", points_offset + points.position());
         }
-        std::array<std::int64_t, 2> last_residual{0, 0};
-        for (std::size_t i = 1; i < count; ++i) {
+        previous_back = static_cast<std::int64_t>(back);
+        if (back > 0) {
+          const int mode = static_cast<int>(decode_tree(points, m.reference_mode.data(), 3));
+          const ReferenceWalk walk{decoded_xy[static_cast<std::size_t>(k - back)], shift, mode};
+          std::uint64_t start = 0;
+          if (!m.start.decode_unsigned(points, &start) || start >= walk.size()) {
+            return fail("bad reference vertex", points_offset + points.position());
+          }
+          std::size_t j = static_cast<std::size_t>(start);
+          std::array<std::int64_t, 2> offset{0, 0}, last_residual{0, 0};
+          std::int64_t previous_advance = 1;
+          for (std::size_t i = 0; i < count; ++i) {
+            if (i > 0) {
+              std::uint64_t by = 0;
+              if (!m.advance.decode_unsigned(points, &by,
+                                             IntegerModel::bucket_after(previous_advance)) ||
+                  by >= walk.size()) {
+                return fail("bad reference advance", points_offset + points.position());
+              }
+              previous_advance = static_cast<std::int64_t>(by);
+              j = walk.advance(j, static_cast<std::size_t>(by));
+            }
+            std::array<std::int64_t, 2> r{0, 0};
+            for (int a = 0; a < 2; ++a) {
+              if (!m.residual[a].decode(points, &r[a], residual_bucket(last_residual))) {
+                return fail("truncated point stream", points_offset + points.position());
+              }
+              last_residual[a] = r[a];
+            }
+            const auto d = walk.tangent_frame(j).from_frame(r);
+            for (int a = 0; a < 2; ++a) {
+              const std::int64_t v = walk.vertex(j, a) + offset[a] + d[a];
+              if (v < 0 || v > max_w) {
+                return fail("point off the grid", points_offset + points.position());
+              }
+              xy[2 * i + a] = static_cast<std::int32_t>(v);
+            }
+            if (mode & kReferenceDisplaced) {
+              offset = {xy[2 * i] - walk.vertex(j, 0), xy[2 * i + 1] - walk.vertex(j, 1)};
+            }
+          }
+          for (int a = 0; a < 2; ++a) previous_first[a] = std::int64_t{xy[a]} << shift;
+        } else {
+          const int predictor = version == 1
+                                    ? points.decode_bit(m.predictor[1])
+                                    : static_cast<int>(decode_tree(points, m.predictor.data(), 2));
+          const PolygonTurn turn(count);
           for (int a = 0; a < 2; ++a) {
             std::int64_t r = 0;
-            if (!m.residual[a].decode(points, &r, residual_bucket(last_residual))) {
+            if (!m.first[a].decode(points, &r)) {
               return fail("truncated point stream", points_offset + points.position());
             }
-            last_residual[a] = r;
-            const std::int64_t v = predict(xy.data(), i, a, predictor) + r;
+            const std::int64_t v = (previous_first[a] >> shift) + r;
             if (v < 0 || v > max_w) {
               return fail("point off the grid", points_offset + points.position());
             }
-            xy[2 * i + a] = static_cast<std::int32_t>(v);
+            previous_first[a] = v << shift;
+            xy[a] = static_cast<std::int32_t>(v);
+          }
+          std::array<std::int64_t, 2> last_residual{0, 0};
+          for (std::size_t i = 1; i < count; ++i) {
+            std::array<std::int64_t, 2> r{0, 0};
+            for (int a = 0; a < 2; ++a) {
+              if (!m.residual[a].decode(points, &r[a], residual_bucket(last_residual))) {
+                return fail("truncated point stream", points_offset + points.position());
+              }
+              last_residual[a] = r[a];
+            }
+            // v1 codes residuals on the x and y axes; v2 in the edge's frame.
+            const PointPrediction predicted = predict_point(xy.data(), i, predictor, turn);
+            const auto d = version == 1 ? r : predicted.frame.from_frame(r);
+            for (int a = 0; a < 2; ++a) {
+              const std::int64_t v = predicted.point[a] + d[a];
+              if (v < 0 || v > max_w) {
+                return fail("point off the grid", points_offset + points.position());
+              }
+              xy[2 * i + a] = static_cast<std::int32_t>(v);
+            }
           }
         }
       }
@@ -866,8 +1552,9 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
                              grid.dequantize(xy[2 * i + 1], grid.v_min)};
       }
       s.contours.push_back(std::move(contour));
+      decoded_xy.push_back(xy);
     }
-    if (meta.overrun()) return fail("truncated contour stream", meta_offset + meta_bytes.size());
+    if (meta.overrun()) return fail("truncated contour stream", meta_at + meta.position());
     if (!draco && points.overrun())
       return fail("truncated point stream", points_offset + point_bytes.size());
     if (points_left != 0) return fail("point counts do not add up", meta_offset);
@@ -880,20 +1567,22 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   const std::size_t graph_offset = g.offset();
   const std::string_view graph_bytes = g.take(g.remaining());
   if (node_count > kMaxItemsPerByte * (graph_bytes.size() + 1) ||
-      arc_count > kMaxItemsPerByte * (graph_bytes.size() + 1)) {
+      arc_count >
+          (version == 1 ? kMaxItemsPerByte : kMaxImpliedArcsPerByte) * (graph_bytes.size() + 1)) {
     return fail("absurd node or arc count", payload_offsets[2]);
   }
   {
     GraphModels m;
-    RangeDecoder rc(graph_bytes);
+    RangeDecoder rc(graph_bytes, stream_end);
     const auto at = [&] { return graph_offset + rc.position(); };
-    std::int64_t next_new = 0, previous_component = 0;
+    std::int64_t next_new = 0, previous_component = 0, previous_rep_shift = 0;
     s.nodes.reserve(static_cast<std::size_t>(node_count));
     for (std::uint64_t k = 0; k < node_count; ++k) {
       SketchNode n;
       const unsigned type = decode_tree(rc, m.type.data(), 3);
-      const unsigned extremum = decode_tree(rc, m.extremum.data(), 2);
-      if (type > 5 || extremum > 2) return fail("bad node type", at());
+      if (type > 5) return fail("bad node type", at());
+      const unsigned extremum = decode_tree(rc, m.extremum[version == 1 ? 0 : type].data(), 2);
+      if (extremum > 2) return fail("bad node type", at());
       n.type = static_cast<SketchNodeType>(type);
       n.extremum = static_cast<SketchExtremum>(extremum);
       std::int64_t delta = 0;
@@ -920,20 +1609,42 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
         next_new = std::max(next_new, index + 1);
       }
       const auto predicted = representative_prediction(s, n, grid);
+      int shift = 0;
+      if (version >= 2) {
+        std::uint64_t shift_value = 0;
+        if (!m.rep_shift.decode_unsigned(rc, &shift_value,
+                                         IntegerModel::bucket_after(previous_rep_shift)) ||
+            shift_value >= bits) {
+          return fail("bad representative grid shift", at());
+        }
+        shift = static_cast<int>(shift_value);
+        previous_rep_shift = shift;
+      }
       std::int64_t q[3];
       for (int a = 0; a < 3; ++a) {
-        if (!m.rep[a].decode(rc, &delta)) return fail("truncated graph", at());
-        q[a] = predicted[a] + delta;
-        if (q[a] < 0 || q[a] > grid.max_q) return fail("representative off the grid", at());
+        if (!m.rep[a].decode(rc, &delta, version == 1 ? 0 : representative_bucket(n))) {
+          return fail("truncated graph", at());
+        }
+        const std::int64_t w = shifted_prediction(predicted[a], shift) + delta;
+        if (w < 0 || w > (grid.max_q >> shift)) return fail("representative off the grid", at());
+        q[a] = w << shift;
       }
       n.representative = {grid.dequantize(q[0], grid.box_min.x),
                           grid.dequantize(q[1], grid.box_min.y),
                           grid.dequantize(q[2], grid.box_min.z)};
       s.nodes.push_back(std::move(n));
     }
+    if (version >= 2 && rc.decode_bit(m.implied_arcs) == 1) {
+      ImpliedArcModels am;
+      DecodedArcChoices choices(rc, am, s.contours.size());
+      if (!implied_arcs(s, contour_places(s, decoded_xy), choices, &s.arcs) ||
+          s.arcs.size() != arc_count) {
+        return fail("bad implied arcs", at());
+      }
+    }
     std::int64_t previous_lower = 0;
     s.arcs.reserve(static_cast<std::size_t>(arc_count));
-    for (std::uint64_t k = 0; k < arc_count; ++k) {
+    for (std::uint64_t k = s.arcs.size(); k < arc_count; ++k) {
       SketchArc a;
       std::int64_t delta = 0, delta_upper = 0;
       if (!m.arc_lower.decode(rc, &delta) || !m.arc_upper.decode(rc, &delta_upper)) {

@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +15,7 @@
 
 #include "encoder/contour_simplification.h"
 #include "encoder/quantization.h"
+#include "encoder/reach_simplification.h"
 #include "encoder/section_selection.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
@@ -124,17 +127,28 @@ TEST(SectionSelection, ToleranceKeepsSectionsWhereTheShapeChanges) {
 
 TEST(ContourSimplification, KeepsOrientationSimplicityAndContainment) {
   Sketch s = nested_circles(400);
-  std::vector<double> areas;
-  for (const auto& c : s.contours) areas.push_back(signed_area(c));
-  const auto report = encoder::simplify_contours(s, 0.05);
+  std::vector<double> areas, perimeters;
+  for (const auto& c : s.contours) {
+    areas.push_back(signed_area(c));
+    double perimeter = 0;
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const auto& a = c.points[i];
+      const auto& b = c.points[(i + 1) % c.points.size()];
+      perimeter += std::hypot(b[0] - a[0], b[1] - a[1]);
+    }
+    perimeters.push_back(perimeter);
+  }
+  const double tolerance = 0.05;
+  const auto report = encoder::simplify_contours(s, tolerance);
   EXPECT_EQ(report.points_before, 1200u);
   EXPECT_LT(report.points_after, report.points_before / 4);
   std::vector<const SketchContour*> level;
   for (std::size_t k = 0; k < s.contours.size(); ++k) {
     EXPECT_GE(s.contours[k].points.size(), 3u);
     EXPECT_EQ(signed_area(s.contours[k]) > 0, areas[k] > 0);
+    // Every removed vertex is within the tolerance of the new boundary.
     EXPECT_NEAR(std::abs(signed_area(s.contours[k])), std::abs(areas[k]),
-                0.05 * std::abs(areas[k]));
+                tolerance * perimeters[k]);
     level.push_back(&s.contours[k]);
   }
   EXPECT_TRUE(level_is_simple(level));
@@ -149,6 +163,36 @@ TEST(ContourSimplification, KeepsOrientationSimplicityAndContainment) {
     level.push_back(&t.contours[k]);
   }
   EXPECT_TRUE(level_is_simple(level));
+}
+
+TEST(ReachSimplification, KeepsFewerEvenVerticesWithinTheTolerance) {
+  const Sketch circles = nested_circles(400);
+  const auto& circle = circles.contours[2].points;  // radius 1, slightly wobbly
+  const double tolerance = 0.01;
+  const auto reached = encoder::reach_simplify(circle, tolerance);
+  // Chords of a unit circle whose sagitta is the tolerance: 2 pi / 0.28, 22.
+  EXPECT_LE(reached.size(), 24u);
+  // A cyclic subsequence of the input from its earliest kept vertex...
+  std::size_t next = 0;
+  for (const auto& p : reached) {
+    const auto it = std::find(circle.begin() + static_cast<std::ptrdiff_t>(next), circle.end(), p);
+    ASSERT_NE(it, circle.end());
+    next = static_cast<std::size_t>(it - circle.begin()) + 1;
+  }
+  // ...within the tolerance of every input vertex.
+  for (const auto& p : circle) {
+    double nearest = HUGE_VAL;
+    for (std::size_t i = 0; i < reached.size(); ++i) {
+      const auto& a = reached[i];
+      const auto& b = reached[(i + 1) % reached.size()];
+      const double dx = b[0] - a[0], dy = b[1] - a[1];
+      const double t =
+          std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      nearest = std::min(nearest, std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy));
+    }
+    EXPECT_LE(nearest, tolerance + 1e-12);
+  }
+  EXPECT_EQ(encoder::reach_simplify(circle, tolerance), reached);  // deterministic
 }
 
 TEST(ContourSimplification, RemovedPointsStayWithinTheTolerance) {
@@ -192,7 +236,7 @@ TEST(Quantization, SnapsOntoTheCodecGridSoTheCodecLosesNothing) {
   }
 }
 
-TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
+TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOnAFinerSubGridIfNeeded) {
   const Sketch original = nested_circles(200);
   const double diagonal = original.original.bounding_box.diagonal();
   const double step = diagonal / 4095;
@@ -201,9 +245,10 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
   for (int shift : {2, 6}) {
     Sketch s = original;
     // At shift 6 the grid step (0.17) exceeds the 0.1 gap between the nested
-    // circles, so the level must stay on the fine grid.
+    // circles, so the level goes onto a finer sub-grid that keeps them apart
+    // (still coarser than the fine grid, so no level stays fine).
     const std::size_t fine = encoder::snap_to_coarse_grid(s, 12, shift);
-    EXPECT_EQ(fine, shift == 6 ? 1u : 0u);
+    EXPECT_EQ(fine, 0u);
     std::vector<const SketchContour*> level;
     for (const auto& c : s.contours) level.push_back(&c);
     EXPECT_TRUE(level_is_simple(level));
@@ -214,7 +259,6 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
     ASSERT_TRUE(bytes.has_value());
     auto back = formats::decode_sketch(*bytes, "q.erg");
     ASSERT_TRUE(back.has_value()) << back.status().message();
-    const int effective = fine ? 0 : shift;
     for (std::size_t k = 0; k < s.contours.size(); ++k) {
       ASSERT_EQ(back->contours[k].points.size(), s.contours[k].points.size());
       for (std::size_t i = 0; i < s.contours[k].points.size(); ++i) {
@@ -222,14 +266,80 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOrStaysFine) {
         EXPECT_NEAR(back->contours[k].points[i][1], s.contours[k].points[i][1], 1e-9);
       }
     }
-    if (effective > 0) {
-      // Fewer bytes than the same sketch on the fine grid.
-      Sketch fine_sketch = original;
-      encoder::snap_to_grid(fine_sketch, 12);
-      auto fine_bytes = formats::encode_sketch(fine_sketch, formats::CodecOptions{12, false});
-      ASSERT_TRUE(fine_bytes.has_value());
-      EXPECT_LT(bytes->size(), fine_bytes->size());
+    // Fewer bytes than the same sketch on the fine grid.
+    Sketch fine_sketch = original;
+    encoder::snap_to_grid(fine_sketch, 12);
+    auto fine_bytes = formats::encode_sketch(fine_sketch, formats::CodecOptions{12, false});
+    ASSERT_TRUE(fine_bytes.has_value());
+    EXPECT_LT(bytes->size(), fine_bytes->size());
+  }
+}
+
+TEST(Quantization, BoxIsRoundedOutwardToShortFloats) {
+  Sketch s;
+  s.original.bounding_box.extend({-0.1, 1.0 / 3, -1e-9});
+  s.original.bounding_box.extend({0.7, 2.0 / 3, 1});
+  const BoundingBox before = s.original.bounding_box;
+  encoder::round_box_to_float(s);
+  const BoundingBox& box = s.original.bounding_box;
+  const double allowed = 1e-4 * before.diagonal();
+  for (int a = 0; a < 3; ++a) {
+    const double lo[2] = {(&before.min.x)[a], (&box.min.x)[a]};
+    const double hi[2] = {(&before.max.x)[a], (&box.max.x)[a]};
+    EXPECT_LE(lo[1], lo[0]);
+    EXPECT_GE(hi[1], hi[0]);
+    EXPECT_NEAR(lo[1], lo[0], allowed);
+    EXPECT_NEAR(hi[1], hi[0], allowed);
+    // Floats whose low mantissa byte is zero: three bytes each in the file.
+    for (double v : {lo[1], hi[1]}) {
+      EXPECT_EQ(static_cast<double>(static_cast<float>(v)), v);
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(static_cast<float>(v)) & 0xffu, 0u) << v;
     }
+  }
+  EXPECT_EQ(box.max.z, 1.0);  // already short: unchanged
+
+  // Far from the origin, short floats would grow the box too much: floats.
+  Sketch far;
+  far.original.bounding_box.extend({1000.1, 0, 0});
+  far.original.bounding_box.extend({1000.3, 0.2, 0.2});
+  encoder::round_box_to_float(far);
+  EXPECT_NE(
+      std::bit_cast<std::uint32_t>(static_cast<float>(far.original.bounding_box.min.x)) & 0xffu,
+      0u);
+  EXPECT_NEAR(far.original.bounding_box.min.x, 1000.1, 1e-4);
+}
+
+TEST(Quantization, RepresentativesGoOntoTheCoarseGridButStayOnTheirSide) {
+  Sketch s = nested_circles(40);
+  s.levels = {0.0, 0.56};
+  s.contours[2].level = 1;
+  SketchNode max_node, min_node;
+  max_node.type = SketchNodeType::kMaximum;
+  max_node.contours = {2};
+  max_node.representative = {4.5, 0.01, 0.57};  // the coarse grid would put it at 0.547
+  min_node.type = SketchNodeType::kMinimum;
+  min_node.contours = {0};
+  min_node.representative = {0.03, 0.02, -0.4};
+  s.nodes = {max_node, min_node};
+  const int shift = 6;  // a coarse step of ~0.17, far more than 0.02
+  EXPECT_EQ(encoder::snap_representatives(s, 12, shift), 1u);
+  const double step = s.original.bounding_box.diagonal() / 4095;
+  const BoundingBox& box = s.original.bounding_box;
+  // The minimum went onto the coarse grid; the maximum stayed fine, above 0.56.
+  const Vec3& coarse = s.nodes[1].representative;
+  for (double offset : {coarse.x - box.min.x, coarse.y - box.min.y, coarse.z - box.min.z}) {
+    const double units = offset / (step * 64);
+    EXPECT_NEAR(units, std::nearbyint(units), 1e-9);
+  }
+  EXPECT_GT(s.nodes[0].representative.z, 0.56);
+  EXPECT_LT(norm(s.nodes[0].representative - max_node.representative), step);
+  // The codec stores both without further loss.
+  auto bytes = formats::encode_sketch(s, formats::CodecOptions{12, false});
+  ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
+  auto back = formats::decode_sketch(*bytes, "r.erg");
+  ASSERT_TRUE(back.has_value()) << back.status().message();
+  for (std::size_t n = 0; n < 2; ++n) {
+    EXPECT_LT(norm(back->nodes[n].representative - s.nodes[n].representative), 1e-9);
   }
 }
 
@@ -304,7 +414,7 @@ TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
   EXPECT_EQ(i["original"]["genus_per_component"], nlohmann::json::array({1}));
   EXPECT_EQ(i["nodes"]["total"], json["nodes"]["total"]);
   EXPECT_EQ(i["arcs"], json["arcs"]);
-  EXPECT_EQ(i["version"], 1);
+  EXPECT_EQ(i["version"], 2);
   EXPECT_EQ(run_ergc("info " + out).exit_code, 0);
 
   // --draco, --tolerance and --bits produce valid files too.
