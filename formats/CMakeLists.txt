@@ -5,6 +5,8 @@ add_library(ergc_formats
   atomic_file.cpp
   erg_codec.cpp
   erg_entropy.cpp
+  erg_implied_arcs.cpp
+  erg_point_prediction.cpp
   gltf_io.cpp
   graph_export.cpp
   graph_glb.cpp

@@ -3,33 +3,26 @@
 # coverage instrumentation sees them.
 set(ergc_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
-add_executable(erg_reader_fuzz
+set(ergc_fuzz_codec_sources
   erg_reader_fuzz.cpp
   ${PROJECT_SOURCE_DIR}/formats/erg_codec.cpp
   ${PROJECT_SOURCE_DIR}/formats/erg_entropy.cpp
+  ${PROJECT_SOURCE_DIR}/formats/erg_implied_arcs.cpp
+  ${PROJECT_SOURCE_DIR}/formats/erg_point_prediction.cpp
   ${PROJECT_SOURCE_DIR}/formats/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/formats/gzip_input.cpp
   ${PROJECT_SOURCE_DIR}/formats/huge_pages.cpp
 )
-target_compile_options(erg_reader_fuzz PRIVATE ${ergc_fuzz_flags})
-target_link_options(erg_reader_fuzz PRIVATE ${ergc_fuzz_flags})
-# Draco's point-stream TU is linked uninstrumented (Draco itself is not ours).
-target_link_libraries(erg_reader_fuzz PRIVATE ergc_options ergc_erg_draco ZLIB::ZLIB)
-
-# The same target with checksums ignored, so that mutations reach the section
-# parsers instead of stopping at the CRC check.
-add_executable(erg_payload_fuzz
-  erg_reader_fuzz.cpp
-  ${PROJECT_SOURCE_DIR}/formats/erg_codec.cpp
-  ${PROJECT_SOURCE_DIR}/formats/erg_entropy.cpp
-  ${PROJECT_SOURCE_DIR}/formats/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/formats/gzip_input.cpp
-  ${PROJECT_SOURCE_DIR}/formats/huge_pages.cpp
-)
+# erg_reader_fuzz: the reader as shipped. erg_payload_fuzz: checksums ignored,
+# so that mutations reach the section parsers instead of stopping at the CRC.
+foreach(target erg_reader_fuzz erg_payload_fuzz)
+  add_executable(${target} ${ergc_fuzz_codec_sources})
+  target_compile_options(${target} PRIVATE ${ergc_fuzz_flags})
+  target_link_options(${target} PRIVATE ${ergc_fuzz_flags})
+  # Draco's point-stream TU is linked uninstrumented (Draco itself is not ours).
+  target_link_libraries(${target} PRIVATE ergc_options ergc_erg_draco ZLIB::ZLIB)
+endforeach()
 target_compile_definitions(erg_payload_fuzz PRIVATE ERGC_FUZZ_SKIP_CRC)
-target_compile_options(erg_payload_fuzz PRIVATE ${ergc_fuzz_flags})
-target_link_options(erg_payload_fuzz PRIVATE ${ergc_fuzz_flags})
-target_link_libraries(erg_payload_fuzz PRIVATE ergc_options ergc_erg_draco ZLIB::ZLIB)
 
 # The mesh readers, instrumented once and shared by one target per format.
 add_library(ergc_fuzz_mesh_readers OBJECT
