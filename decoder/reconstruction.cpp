@@ -462,59 +462,196 @@ class Builder {
     for (std::size_t k = 0; k < order.size(); ++k) {
       (k < cut ? low : high).push_back(partners[order[k]]);
     }
-    const Point2 a = c[order[cut - 1]], b = c[order[cut]];
-    const Point2 origin = through && partners.size() == 2
-                              ? *through
-                              : Point2{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+    const std::vector<Point2> low_uv = group_points(low), high_uv = group_points(high);
+    // The bridge should cross where the surface pinches: at the saddle point
+    // when the sketch gives it, else halfway between the groups' nearest points.
+    const Point2 pinch = through && partners.size() == 2 ? *through : midway(low_uv, high_uv);
     const std::size_t n = vertices.size();
-    const auto side = [&](std::size_t i) {
-      const Point2& q = uv[i % n];
-      return (q[0] - origin[0]) * dir[0] + (q[1] - origin[1]) * dir[1] > 0;
-    };
-    // The crossings nearest the cut point, one each way.
-    std::size_t p = n, q = n;
-    double best_p = HUGE_VAL, best_q = HUGE_VAL;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (side(i) == side(i + 1)) continue;
-      const Point2& x = uv[(i + 1) % n];
-      const double d = std::hypot(x[0] - origin[0], x[1] - origin[1]);
-      if (side(i + 1) && d < best_p) best_p = d, p = (i + 1) % n;
-      if (!side(i + 1) && d < best_q) best_q = d, q = (i + 1) % n;
-    }
-    if (p == n || q == n || p == q) return false;
-    const Vec3 from = mesh_.positions[vertices[p]], to = mesh_.positions[vertices[q]];
-    const Vec3 mid = frame_.lift(origin[0], origin[1], dot(rep, frame_.d));
-    const double first = norm(mid - from), length = first + norm(to - mid);
     const double edge = std::max(loop_length(uv) / static_cast<double>(n), 1e-300);
-    const int count = std::clamp(static_cast<int>(std::lround(length / edge)) - 1, 1, 64);
+    const double height = dot(rep, frame_.d);
+    // Of the candidate cuts, the one whose halves and groups lie closest to
+    // each other (both ways, so neither group is left a sliver of the loop).
+    std::vector<std::pair<std::size_t, std::size_t>> cuts = cut_candidates(uv, low_uv, high_uv);
+    cuts.push_back(closest_approach(uv, pinch));
+    double best_cost = HUGE_VAL;
+    std::size_t p = 0, q = 0;
+    std::vector<Vec3> bridge_points;
+    bool swapped = false;
+    for (const auto& [i, j] : cuts) {
+      if (i == j) continue;
+      std::vector<Vec3> path = bridge_path(mesh_.positions[vertices[i]],
+                                           mesh_.positions[vertices[j]], pinch, height, edge);
+      std::vector<Point2> path_uv;
+      for (const Vec3& x : path) path_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+      const auto [u1, u2] = halves(uv, path_uv, i, j);
+      const double kept = nearest_sum(u1, low_uv) + nearest_sum(low_uv, u1) +
+                          nearest_sum(u2, high_uv) + nearest_sum(high_uv, u2);
+      const double exchanged = nearest_sum(u1, high_uv) + nearest_sum(high_uv, u1) +
+                               nearest_sum(u2, low_uv) + nearest_sum(low_uv, u2);
+      if (std::min(kept, exchanged) < best_cost) {
+        best_cost = std::min(kept, exchanged);
+        p = i, q = j, swapped = exchanged < kept, bridge_points = std::move(path);
+      }
+    }
+    if (p == q) return false;
+    if (swapped) std::swap(low, high);
     std::vector<VertexIndex> bridge;  // from p's end to q's end
     std::vector<Point2> bridge_uv;
-    for (int k = 1; k <= count; ++k) {
-      const double t = static_cast<double>(k) / (count + 1) * length;
-      const Vec3 x = t <= first
-                         ? from + (mid - from) * (first > 0 ? t / first : 0.0)
-                         : mid + (to - mid) * ((t - first) / std::max(length - first, 1e-300));
+    for (const Vec3& x : bridge_points) {
       bridge.push_back(add_vertex(x, true));
       bridge_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
     }
-    std::vector<VertexIndex> r1, r2;  // r2: the positive side, toward `high`
-    std::vector<Point2> u1, u2;
-    for (std::size_t i = p;; i = (i + 1) % n) {
-      r2.push_back(vertices[i]);
-      u2.push_back(uv[i]);
-      if (i == q) break;
-    }
-    r2.insert(r2.end(), bridge.rbegin(), bridge.rend());
-    u2.insert(u2.end(), bridge_uv.rbegin(), bridge_uv.rend());
-    for (std::size_t i = q;; i = (i + 1) % n) {
-      r1.push_back(vertices[i]);
-      u1.push_back(uv[i]);
-      if (i == p) break;
-    }
-    r1.insert(r1.end(), bridge.begin(), bridge.end());
-    u1.insert(u1.end(), bridge_uv.begin(), bridge_uv.end());
+    const auto [r1, r2] = halves(vertices, bridge, p, q);
+    const auto [u1, u2] = halves(uv, bridge_uv, p, q);
     return split(r1, u1, low, single_is_lower, nullptr, rep, tris) &&
            split(r2, u2, high, single_is_lower, nullptr, rep, tris);
+  }
+
+  // The points of a bridge from `from` to `to` (both excluded), about `edge`
+  // apart, rising to `height`: through `pinch` unless that is a detour, else
+  // straight across.
+  std::vector<Vec3> bridge_path(const Vec3& from, const Vec3& to, const Point2& pinch,
+                                double height, double edge) const {
+    const Point2 a{frame_.to_u(from), frame_.to_v(from)}, b{frame_.to_u(to), frame_.to_v(to)};
+    const double direct = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const double detour =
+        std::hypot(pinch[0] - a[0], pinch[1] - a[1]) + std::hypot(b[0] - pinch[0], b[1] - pinch[1]);
+    const Point2 via =
+        detour <= 1.5 * direct ? pinch : Point2{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+    const Vec3 mid = frame_.lift(via[0], via[1], height);
+    const double first = norm(mid - from), length = first + norm(to - mid);
+    const int count = std::clamp(static_cast<int>(std::lround(length / edge)) - 1, 1, 64);
+    std::vector<Vec3> path;
+    for (int k = 1; k <= count; ++k) {
+      const double t = static_cast<double>(k) / (count + 1) * length;
+      path.push_back(t <= first
+                         ? from + (mid - from) * (first > 0 ? t / first : 0.0)
+                         : mid + (to - mid) * ((t - first) / std::max(length - first, 1e-300)));
+    }
+    return path;
+  }
+
+  // The two loops a bridge (running from loop[p] to loop[q]) cuts `loop`
+  // into: q..p then the bridge, and p..q then the bridge backward. Both keep
+  // the loop's direction.
+  template <class T>
+  static std::pair<std::vector<T>, std::vector<T>> halves(const std::vector<T>& loop,
+                                                          const std::vector<T>& bridge,
+                                                          std::size_t p, std::size_t q) {
+    const std::size_t n = loop.size();
+    std::vector<T> first, second;
+    for (std::size_t i = q;; i = (i + 1) % n) {
+      first.push_back(loop[i]);
+      if (i == p) break;
+    }
+    first.insert(first.end(), bridge.begin(), bridge.end());
+    for (std::size_t i = p;; i = (i + 1) % n) {
+      second.push_back(loop[i]);
+      if (i == q) break;
+    }
+    second.insert(second.end(), bridge.rbegin(), bridge.rend());
+    return {std::move(first), std::move(second)};
+  }
+
+  // Cuts (p < q) of a loop into the run p..q and the rest such that one run
+  // lies near group a and the other near group b: the few best by the sum of
+  // the loop's distances to its run's group, no two with both ends close.
+  static std::vector<std::pair<std::size_t, std::size_t>> cut_candidates(
+      const std::vector<Point2>& loop, const std::vector<Point2>& a, const std::vector<Point2>& b) {
+    constexpr std::size_t kCandidates = 8;
+    const std::size_t n = loop.size();
+    std::vector<double> to_a(n + 1, 0), to_b(n + 1, 0);  // prefix sums of the distances
+    for (std::size_t i = 0; i < n; ++i) {
+      to_a[i + 1] = to_a[i] + nearest_distance(loop[i], a);
+      to_b[i + 1] = to_b[i] + nearest_distance(loop[i], b);
+    }
+    struct Cut {
+      double cost;
+      std::size_t p, q;
+    };
+    std::vector<Cut> best_per_start;
+    for (std::size_t i = 0; i < n; ++i) {
+      Cut best{HUGE_VAL, i, i};
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j + 1 == n) continue;
+        const double in_a = to_a[j + 1] - to_a[i], out_a = to_a[n] - to_a[j] + to_a[i + 1];
+        const double in_b = to_b[j + 1] - to_b[i], out_b = to_b[n] - to_b[j] + to_b[i + 1];
+        const double cost = std::min(in_a + out_b, in_b + out_a);
+        if (cost < best.cost) best = {cost, i, j};
+      }
+      if (best.p != best.q) best_per_start.push_back(best);
+    }
+    std::sort(best_per_start.begin(), best_per_start.end(),
+              [](const Cut& x, const Cut& y) { return x.cost < y.cost; });
+    const auto apart = [n](std::size_t x, std::size_t y) {
+      const std::size_t d = x > y ? x - y : y - x;
+      return std::min(d, n - d) > n / 16;
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> cuts;
+    for (const Cut& c : best_per_start) {
+      if (cuts.size() == kCandidates) break;
+      const bool distinct = std::all_of(cuts.begin(), cuts.end(), [&](const auto& k) {
+        return apart(c.p, k.first) || apart(c.q, k.second);
+      });
+      if (distinct) cuts.push_back({c.p, c.q});
+    }
+    return cuts;
+  }
+
+  static double nearest_distance(const Point2& x, const std::vector<Point2>& to) {
+    double nearest = HUGE_VAL;
+    for (const Point2& y : to) nearest = std::min(nearest, std::hypot(x[0] - y[0], x[1] - y[1]));
+    return nearest;
+  }
+
+  // The sum over `from` of each point's distance to the nearest of `to`.
+  static double nearest_sum(const std::vector<Point2>& from, const std::vector<Point2>& to) {
+    double sum = 0;
+    for (const Point2& x : from) sum += nearest_distance(x, to);
+    return sum;
+  }
+
+  std::vector<Point2> group_points(const std::vector<NodeLoop>& group) const {
+    std::vector<Point2> points;
+    for (const NodeLoop& l : group) {
+      points.insert(points.end(), rings_[l.contour].uv.begin(), rings_[l.contour].uv.end());
+    }
+    return points;
+  }
+
+  // The two vertices of a loop nearest `pinch` on opposite sides of it (a
+  // peanut's waist, a horseshoe's two tips): the shortest bridge through it
+  // that cuts the loop into two halves of at least two edges each.
+  static std::pair<std::size_t, std::size_t> closest_approach(const std::vector<Point2>& uv,
+                                                              const Point2& pinch) {
+    const std::size_t n = uv.size();
+    std::pair<std::size_t, std::size_t> best{0, 0};
+    double best_length = HUGE_VAL;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ix = uv[i][0] - pinch[0], iy = uv[i][1] - pinch[1];
+      const double di = std::hypot(ix, iy);
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j + 1 == n) continue;
+        const double jx = uv[j][0] - pinch[0], jy = uv[j][1] - pinch[1];
+        const double dj = std::hypot(jx, jy);
+        if (di + dj >= best_length || (ix * jx + iy * jy > 0 && di > 0 && dj > 0)) continue;
+        best_length = di + dj, best = {i, j};
+      }
+    }
+    return best;
+  }
+
+  // Halfway between the nearest points of two point sets.
+  static Point2 midway(const std::vector<Point2>& a, const std::vector<Point2>& b) {
+    Point2 best{0, 0};
+    double nearest = HUGE_VAL;
+    for (const Point2& x : a) {
+      for (const Point2& y : b) {
+        const double d = std::hypot(x[0] - y[0], x[1] - y[1]);
+        if (d < nearest) nearest = d, best = {0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1])};
+      }
+    }
+    return best;
   }
 
   static double mean_edge(const std::vector<std::vector<Point2>>& loops) {
