@@ -315,6 +315,15 @@ class Builder {
     }
     rollback(first_new);
     tris.clear();
+    for (const bool lower : {true, false}) {
+      if (merge_patch(node, loops, lower, tris) && acceptable(tris, loops, first_new)) {
+        commit(tris);
+        ++stats_.merged_patches;
+        return;
+      }
+      rollback(first_new);
+      tris.clear();
+    }
     if (loops.size() == 1) {
       fan_cap(node, loops[0], tris);
       ++stats_.fan_caps;
@@ -414,6 +423,71 @@ class Builder {
     const Point2 saddle{frame_.to_u(node.representative), frame_.to_v(node.representative)};
     return split(ring.vertices, ring.uv, partners, single_is_lower, &saddle, node.representative,
                  tris);
+  }
+
+  // A node with several loops on both sides (a macro-node, e.g. a small
+  // branch leaving and another joining a tube within one slab): the loops
+  // on one side are joined into one ring by slits (a path of new vertices
+  // walked there and back between the nearest points of two loops), which
+  // is then split for the loops on the other side as a saddle's single loop
+  // is. The slits become seams inside the patch.
+  bool merge_patch(const SketchNode& node, const std::vector<NodeLoop>& loops, bool merge_lower,
+                   std::vector<Triangle>& tris) {
+    std::vector<NodeLoop> merged, partners;
+    for (const NodeLoop& l : loops) (l.node_above == merge_lower ? merged : partners).push_back(l);
+    if (merged.size() < 2 || partners.empty()) return false;
+    std::vector<VertexIndex> ring = rings_[merged[0].contour].vertices;
+    std::vector<Point2> uv = rings_[merged[0].contour].uv;
+    std::vector<bool> joined(merged.size(), false);
+    joined[0] = true;
+    for (std::size_t round = 1; round < merged.size(); ++round) {
+      // The loop nearest the ring so far, and where they are nearest.
+      std::size_t next = 0, at_ring = 0, at_loop = 0;
+      double nearest = HUGE_VAL;
+      for (std::size_t k = 0; k < merged.size(); ++k) {
+        if (joined[k]) continue;
+        const std::vector<Point2>& other = rings_[merged[k].contour].uv;
+        for (std::size_t i = 0; i < uv.size(); ++i) {
+          for (std::size_t j = 0; j < other.size(); ++j) {
+            const double d = std::hypot(uv[i][0] - other[j][0], uv[i][1] - other[j][1]);
+            if (d < nearest) nearest = d, next = k, at_ring = i, at_loop = j;
+          }
+        }
+      }
+      joined[next] = true;
+      const Ring& loop = rings_[merged[next].contour];
+      const Vec3 from = mesh_.positions[ring[at_ring]],
+                 to = mesh_.positions[loop.vertices[at_loop]];
+      const Point2 middle{0.5 * (uv[at_ring][0] + loop.uv[at_loop][0]),
+                          0.5 * (uv[at_ring][1] + loop.uv[at_loop][1])};
+      const double edge =
+          std::max(loop_length(loop.uv) / static_cast<double>(loop.uv.size()), 1e-300);
+      std::vector<VertexIndex> slit;
+      std::vector<Point2> slit_uv;
+      for (const Vec3& x : bridge_path(from, to, middle, loop.height, edge)) {
+        slit.push_back(add_vertex(x, true));
+        slit_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+      }
+      // ring[0..at_ring], the slit, the loop once round from at_loop back to
+      // it, the slit backward, ring[at_ring..].
+      std::vector<VertexIndex> joined_ring(ring.begin(), ring.begin() + at_ring + 1);
+      std::vector<Point2> joined_uv(uv.begin(), uv.begin() + at_ring + 1);
+      joined_ring.insert(joined_ring.end(), slit.begin(), slit.end());
+      joined_uv.insert(joined_uv.end(), slit_uv.begin(), slit_uv.end());
+      const std::size_t n = loop.vertices.size();
+      for (std::size_t t = 0; t <= n; ++t) {
+        joined_ring.push_back(loop.vertices[(at_loop + t) % n]);
+        joined_uv.push_back(loop.uv[(at_loop + t) % n]);
+      }
+      joined_ring.insert(joined_ring.end(), slit.rbegin(), slit.rend());
+      joined_uv.insert(joined_uv.end(), slit_uv.rbegin(), slit_uv.rend());
+      joined_ring.insert(joined_ring.end(), ring.begin() + at_ring, ring.end());
+      joined_uv.insert(joined_uv.end(), uv.begin() + at_ring, uv.end());
+      ring = std::move(joined_ring);
+      uv = std::move(joined_uv);
+    }
+    const Point2 saddle{frame_.to_u(node.representative), frame_.to_v(node.representative)};
+    return split(ring, uv, partners, merge_lower, &saddle, node.representative, tris);
   }
 
   Point2 centroid(const NodeLoop& l) const {

@@ -28,8 +28,10 @@ struct DecodeStats {
   std::size_t tubes = 0;           //!< bands between consecutive sections of an arc
   std::size_t planar_patches = 0;  //!< constrained Delaunay patches (caps, annuli, branchings)
   std::size_t split_patches = 0;  //!< saddles whose single loop is cut by a bridge for two partners
-  std::size_t fan_caps = 0;       //!< fallback caps: a fan to the representative point
-  std::size_t hub_patches = 0;    //!< fallback: every loop joined by a short tube to a hub
+  std::size_t merged_patches =
+      0;                        //!< macro-nodes: the loops of one side joined by slits, then split
+  std::size_t fan_caps = 0;     //!< fallback caps: a fan to the representative point
+  std::size_t hub_patches = 0;  //!< fallback: every loop joined by a short tube to a hub
 };
 
 //! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a
