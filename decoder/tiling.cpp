@@ -36,12 +36,12 @@ void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> 
       // last row only in the last column (so no vertex pair recurs modulo m, n).
       if (i < m &&
           !(i + 1 == m && j == 0)) {  // triangle (a_i, a_i+1, b_j): new spanning edge a_i+1 - b_j
-        const double c = here + norm(pa(i + 1) - pb(j));
+        const double c = here + 0.5 * norm(cross(pa(i + 1) - pa(i), pb(j) - pa(i)));
         if (c < cost[(i + 1) * w + j]) cost[(i + 1) * w + j] = c, step[(i + 1) * w + j] = 1;
       }
       if (j < n && i > 0 &&
           !(j + 1 == n && i != m)) {  // triangle (a_i, b_j+1, b_j): new spanning edge a_i - b_j+1
-        const double c = here + norm(pa(i) - pb(j + 1));
+        const double c = here + 0.5 * norm(cross(pb(j + 1) - pa(i), pb(j) - pa(i)));
         if (c < cost[i * w + j + 1]) cost[i * w + j + 1] = c, step[i * w + j + 1] = 2;
       }
     }

@@ -19,7 +19,9 @@ namespace ergc::decoder {
 //! with it); then the optimal tiling for that pairing is found by dynamic
 //! programming over the m x n grid of the toroidal graph (Fuchs, Kedem and
 //! Uselton 1977, with the pairing of the first vertices fixed), minimizing the
-//! total length of the spanning edges. O(m n) time, m + n triangles; every
+//! total area of the triangles (their criterion; the total length of the
+//! spanning edges twists the band when one ring is a shrunken copy of the
+//! other close below it, e.g. near an apex). O(m n) time, m + n triangles; every
 //! spanning edge joins a distinct vertex pair, so the band is a manifold annulus.
 void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
                std::span<const VertexIndex> b, std::vector<Triangle>& out);
