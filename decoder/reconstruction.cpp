@@ -427,10 +427,9 @@ class Builder {
 
   // A node with several loops on both sides (a macro-node, e.g. a small
   // branch leaving and another joining a tube within one slab): the loops
-  // on one side are joined into one ring by slits (a path of new vertices
-  // walked there and back between the nearest points of two loops), which
-  // is then split for the loops on the other side as a saddle's single loop
-  // is. The slits become seams inside the patch.
+  // on one side are joined into one ring by corridors (a narrow strip
+  // between the nearest points of two loops), which is then split for the
+  // loops on the other side as a saddle's single loop is.
   bool merge_patch(const SketchNode& node, const std::vector<NodeLoop>& loops, bool merge_lower,
                    std::vector<Triangle>& tris) {
     std::vector<NodeLoop> merged, partners;
@@ -455,34 +454,54 @@ class Builder {
         }
       }
       joined[next] = true;
+      // The corridor replaces the ring's edge (i, i + 1) and the loop's edge
+      // (j - 1, j): two rails of new vertices, i to j and i + 1 to j - 1,
+      // with a ladder of triangles between them, so every vertex of the
+      // joined ring is distinct and its tiling stays manifold.
       const Ring& loop = rings_[merged[next].contour];
-      const Vec3 from = mesh_.positions[ring[at_ring]],
-                 to = mesh_.positions[loop.vertices[at_loop]];
-      const Point2 middle{0.5 * (uv[at_ring][0] + loop.uv[at_loop][0]),
-                          0.5 * (uv[at_ring][1] + loop.uv[at_loop][1])};
-      const double edge =
-          std::max(loop_length(loop.uv) / static_cast<double>(loop.uv.size()), 1e-300);
-      std::vector<VertexIndex> slit;
-      std::vector<Point2> slit_uv;
-      for (const Vec3& x : bridge_path(from, to, middle, loop.height, edge)) {
-        slit.push_back(add_vertex(x, true));
-        slit_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+      const std::size_t m = ring.size(), n = loop.vertices.size();
+      const std::size_t i = at_ring, i1 = (at_ring + 1) % m, j = at_loop,
+                        j0 = (at_loop + n - 1) % n;
+      const double edge = std::max(loop_length(loop.uv) / static_cast<double>(n), 1e-300);
+      const Vec3 ri = mesh_.positions[ring[i]], ri1 = mesh_.positions[ring[i1]];
+      const Vec3 lj = mesh_.positions[loop.vertices[j]], lj0 = mesh_.positions[loop.vertices[j0]];
+      const int count = std::clamp(static_cast<int>(std::lround(norm(lj - ri) / edge)) - 1, 1, 64);
+      std::vector<VertexIndex> rail, back;  // ring[i] -> loop[j]; ring[i + 1] -> loop[j - 1]
+      std::vector<Point2> rail_uv, back_uv;
+      for (int k = 1; k <= count; ++k) {
+        const double t = static_cast<double>(k) / (count + 1);
+        const Vec3 x = ri + (lj - ri) * t, y = ri1 + (lj0 - ri1) * t;
+        rail.push_back(add_vertex(x, true));
+        rail_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+        back.push_back(add_vertex(y, true));
+        back_uv.push_back({frame_.to_u(y), frame_.to_v(y)});
       }
-      // ring[0..at_ring], the slit, the loop once round from at_loop back to
-      // it, the slit backward, ring[at_ring..].
-      std::vector<VertexIndex> joined_ring(ring.begin(), ring.begin() + at_ring + 1);
-      std::vector<Point2> joined_uv(uv.begin(), uv.begin() + at_ring + 1);
-      joined_ring.insert(joined_ring.end(), slit.begin(), slit.end());
-      joined_uv.insert(joined_uv.end(), slit_uv.begin(), slit_uv.end());
-      const std::size_t n = loop.vertices.size();
-      for (std::size_t t = 0; t <= n; ++t) {
-        joined_ring.push_back(loop.vertices[(at_loop + t) % n]);
-        joined_uv.push_back(loop.uv[(at_loop + t) % n]);
+      std::vector<VertexIndex> left{ring[i]}, right{ring[i1]};
+      left.insert(left.end(), rail.begin(), rail.end());
+      left.push_back(loop.vertices[j]);
+      right.insert(right.end(), back.begin(), back.end());
+      right.push_back(loop.vertices[j0]);
+      for (std::size_t t = 0; t + 1 < left.size(); ++t) {
+        // Wound so the ring's edge runs forward when the node lies above it.
+        Triangle first{left[t], right[t], right[t + 1]}, second{left[t], right[t + 1], left[t + 1]};
+        if (!merge_lower) std::swap(first[1], first[2]), std::swap(second[1], second[2]);
+        tris.push_back(first);
+        tris.push_back(second);
       }
-      joined_ring.insert(joined_ring.end(), slit.rbegin(), slit.rend());
-      joined_uv.insert(joined_uv.end(), slit_uv.rbegin(), slit_uv.rend());
-      joined_ring.insert(joined_ring.end(), ring.begin() + at_ring, ring.end());
-      joined_uv.insert(joined_uv.end(), uv.begin() + at_ring, uv.end());
+      std::vector<VertexIndex> joined_ring;
+      std::vector<Point2> joined_uv;
+      for (std::size_t t = 0; t < m; ++t) {
+        joined_ring.push_back(ring[(i1 + t) % m]);
+        joined_uv.push_back(uv[(i1 + t) % m]);
+      }
+      joined_ring.insert(joined_ring.end(), rail.begin(), rail.end());
+      joined_uv.insert(joined_uv.end(), rail_uv.begin(), rail_uv.end());
+      for (std::size_t t = 0; t < n; ++t) {
+        joined_ring.push_back(loop.vertices[(j + t) % n]);
+        joined_uv.push_back(loop.uv[(j + t) % n]);
+      }
+      joined_ring.insert(joined_ring.end(), back.rbegin(), back.rend());
+      joined_uv.insert(joined_uv.end(), back_uv.rbegin(), back_uv.rend());
       ring = std::move(joined_ring);
       uv = std::move(joined_uv);
     }

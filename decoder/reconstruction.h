@@ -29,8 +29,8 @@ struct DecodeStats {
   std::size_t planar_patches = 0;  //!< constrained Delaunay patches (caps, annuli, branchings)
   std::size_t split_patches = 0;  //!< saddles whose single loop is cut by a bridge for two partners
   std::size_t merged_patches =
-      0;                        //!< macro-nodes: the loops of one side joined by slits, then split
-  std::size_t fan_caps = 0;     //!< fallback caps: a fan to the representative point
+      0;                     //!< macro-nodes: the loops of one side joined by corridors, then split
+  std::size_t fan_caps = 0;  //!< fallback caps: a fan to the representative point
   std::size_t hub_patches = 0;  //!< fallback: every loop joined by a short tube to a hub
 };
 
