@@ -38,6 +38,11 @@ std::uint64_t edge_key(VertexIndex a, VertexIndex b) {
 
 bool finite(double x) { return std::isfinite(x); }
 
+double squared_distance(const Point2& a, const Point2& b) {
+  const double dx = a[0] - b[0], dy = a[1] - b[1];
+  return dx * dx + dy * dy;
+}
+
 // ---------------------------------------------------------------- structure
 
 Status check_structure(const Sketch& s, std::vector<std::vector<NodeLoop>>& node_loops) {
@@ -448,7 +453,7 @@ class Builder {
         const std::vector<Point2>& other = rings_[merged[k].contour].uv;
         for (std::size_t i = 0; i < uv.size(); ++i) {
           for (std::size_t j = 0; j < other.size(); ++j) {
-            const double d = std::hypot(uv[i][0] - other[j][0], uv[i][1] - other[j][1]);
+            const double d = squared_distance(uv[i], other[j]);
             if (d < nearest) nearest = d, next = k, at_ring = i, at_loop = j;
           }
         }
@@ -693,8 +698,8 @@ class Builder {
 
   static double nearest_distance(const Point2& x, const std::vector<Point2>& to) {
     double nearest = HUGE_VAL;
-    for (const Point2& y : to) nearest = std::min(nearest, std::hypot(x[0] - y[0], x[1] - y[1]));
-    return nearest;
+    for (const Point2& y : to) nearest = std::min(nearest, squared_distance(x, y));
+    return std::sqrt(nearest);
   }
 
   // The sum over `from` of each point's distance to the nearest of `to`.
@@ -718,15 +723,15 @@ class Builder {
   static std::pair<std::size_t, std::size_t> closest_approach(const std::vector<Point2>& uv,
                                                               const Point2& pinch) {
     const std::size_t n = uv.size();
+    std::vector<double> distance(n);
+    for (std::size_t i = 0; i < n; ++i) distance[i] = std::sqrt(squared_distance(uv[i], pinch));
     std::pair<std::size_t, std::size_t> best{0, 0};
     double best_length = HUGE_VAL;
     for (std::size_t i = 0; i < n; ++i) {
-      const double ix = uv[i][0] - pinch[0], iy = uv[i][1] - pinch[1];
-      const double di = std::hypot(ix, iy);
+      const double ix = uv[i][0] - pinch[0], iy = uv[i][1] - pinch[1], di = distance[i];
       for (std::size_t j = i + 2; j < n; ++j) {
         if (i == 0 && j + 1 == n) continue;
-        const double jx = uv[j][0] - pinch[0], jy = uv[j][1] - pinch[1];
-        const double dj = std::hypot(jx, jy);
+        const double jx = uv[j][0] - pinch[0], jy = uv[j][1] - pinch[1], dj = distance[j];
         if (di + dj >= best_length || (ix * jx + iy * jy > 0 && di > 0 && dj > 0)) continue;
         best_length = di + dj, best = {i, j};
       }
@@ -740,7 +745,7 @@ class Builder {
     double nearest = HUGE_VAL;
     for (const Point2& x : a) {
       for (const Point2& y : b) {
-        const double d = std::hypot(x[0] - y[0], x[1] - y[1]);
+        const double d = squared_distance(x, y);
         if (d < nearest) nearest = d, best = {0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1])};
       }
     }
