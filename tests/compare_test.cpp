@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "compare/mesh_distance.h"
@@ -17,7 +18,8 @@
 namespace ergc {
 namespace {
 
-Mesh decoded(const Mesh& mesh, Vec3 direction, int slices, int sections) {
+Mesh decoded(const Mesh& mesh, Vec3 direction, int slices, int sections,
+             decoder::DecodeStats* stats = nullptr) {
   auto prepared = erg::prepare_mesh(mesh);
   EXPECT_TRUE(prepared.has_value());
   erg::ErgOptions options;
@@ -25,9 +27,17 @@ Mesh decoded(const Mesh& mesh, Vec3 direction, int slices, int sections) {
   options.slices = slices;
   auto graph = erg::build_erg(*prepared, options);
   EXPECT_TRUE(graph.has_value());
-  auto out = decoder::decode_surface(encoder::build_sketch(*graph, prepared->topology, {sections}));
+  auto out = decoder::decode_surface(encoder::build_sketch(*graph, prepared->topology, {sections}),
+                                     {}, stats);
   EXPECT_TRUE(out.has_value()) << out.status().message();
   return out ? *out : Mesh{};
+}
+
+// A torus tilted a little from lying flat: its lowest and highest sections
+// are horseshoes that close around the hole at a saddle.
+Mesh nearly_flat_torus() {
+  const Vec3 axis = Vec3{0.2, 0, 1} * (1.0 / std::sqrt(1.04));
+  return test::make_torus(1.0, 0.35, 64, 32, axis);
 }
 
 TEST(Compare, IdenticalMeshesAreAtDistanceZero) {
@@ -66,6 +76,7 @@ TEST(Compare, MoreSectionsGiveASmallerDistanceOnAnalyticShapes) {
   const Shape shapes[] = {{"sphere", test::make_sphere()},
                           {"torus standing", test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0})},
                           {"torus lying", test::make_torus()},
+                          {"torus tilted", nearly_flat_torus()},
                           {"plate", test::make_plate_with_holes(3)}};
   for (const Shape& shape : shapes) {
     SCOPED_TRACE(shape.name);
@@ -85,6 +96,40 @@ TEST(Compare, MoreSectionsGiveASmallerDistanceOnAnalyticShapes) {
         compare::mesh_distance(shape.mesh, decoded(shape.mesh, {0, 0, 1}, 32, 1000), 20000);
     EXPECT_LE(all->hausdorff, none->hausdorff * 1.0001);
   }
+}
+
+// Each saddle's horseshoe is cut at its tips, the outer arc tiled to the
+// outer loop and the inner arc to the hole. (A bridge straight across the
+// section through the saddle point was 16% away and self-intersecting.)
+TEST(Compare, HorseshoeSaddlesAreCutAtTheirTips) {
+  const Mesh torus = nearly_flat_torus();
+  const double diagonal = torus.bounding_box().diagonal();
+  for (int slices : {32, 128}) {
+    SCOPED_TRACE(slices);
+    decoder::DecodeStats stats;
+    const Mesh out = decoded(torus, {0, 0, 1}, slices, 1000, &stats);
+    EXPECT_EQ(stats.split_patches, 2u);
+    EXPECT_EQ(stats.hub_patches, 0u);
+    const auto d = compare::mesh_distance(torus, out, 20000);
+    ASSERT_TRUE(d.has_value());
+    EXPECT_LT(d->hausdorff / diagonal, 0.01);
+    EXPECT_EQ(compare::self_intersects(out), std::optional<bool>(false));
+  }
+}
+
+// Bull along z has macro-nodes with loops on both sides (3 + 3 among them):
+// their loops are joined by corridors and split, no hub patch is needed,
+// and the surface stays close (the hubs were 6% away).
+TEST(Compare, MacroNodesAreJoinedByCorridorsNotHubs) {
+  auto mesh = formats::read_mesh(test::shared_mesh("good/bull.off"));
+  if (!mesh) GTEST_SKIP() << mesh.status().message();
+  decoder::DecodeStats stats;
+  const Mesh out = decoded(*mesh, {0, 0, 1}, 128, 1000, &stats);
+  EXPECT_GE(stats.merged_patches, 3u);
+  EXPECT_EQ(stats.hub_patches, 0u);
+  const auto d = compare::mesh_distance(*mesh, out, 20000);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), 0.02);
 }
 
 // The README's table: run with --gtest_also_run_disabled_tests.
