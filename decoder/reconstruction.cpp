@@ -160,6 +160,23 @@ std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing
     }
     while (p.size() > 1 && p.back() == p.front()) p.pop_back();
   }
+  // Long edges (a coarse original) are split so the tiling can pair points
+  // that face each other; a band between two long edges folds at corners.
+  const double longest = std::max(4 * spacing, 4 * length / std::max(max_points, 8));
+  if (p.size() >= 3 && length > 0) {
+    std::vector<Point2> out;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Point2& a = p[i];
+      const Point2& b = p[(i + 1) % p.size()];
+      const int pieces =
+          static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / longest));
+      for (int k = 0; k < std::max(pieces, 1); ++k) {
+        const double t = static_cast<double>(k) / std::max(pieces, 1);
+        out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+      }
+    }
+    p = std::move(out);
+  }
   if (p.size() < 3) {
     // A contour collapsed by quantization: a tiny triangle around it.
     Point2 c{0, 0};

@@ -15,7 +15,8 @@ namespace ergc::decoder {
 
 struct DecodeOptions {
   //! Contours are resampled by arc length to this spacing when they hold more
-  //! points than it needs; 0 means the original bounding box diagonal / 500.
+  //! points than it needs, and their edges longer than four spacings are
+  //! split; 0 means the original bounding box diagonal / 500.
   double ring_spacing = 0;
   //! Upper bound on the points of one decoded contour.
   int max_ring_points = 512;
