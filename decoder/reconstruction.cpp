@@ -17,6 +17,9 @@ namespace ergc::decoder {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+//! Up to this many partners of a split loop, every way of grouping them in
+//! two is tried; beyond, only the grouping along their centroids' axis.
+constexpr std::size_t kMaxGroupedPartners = 4;
 
 //! A decoded contour: its vertices in the output and their plane coordinates.
 struct Ring {
@@ -550,62 +553,55 @@ class Builder {
       }
       return true;
     }
-    // Order the partners along the axis of their two farthest centroids and
-    // cut at the widest gap.
-    std::vector<Point2> c;
-    for (const NodeLoop& l : partners) c.push_back(centroid(l));
-    Point2 dir{1, 0};
-    double widest = -1;
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      for (std::size_t j = i + 1; j < c.size(); ++j) {
-        const double d = std::hypot(c[j][0] - c[i][0], c[j][1] - c[i][1]);
-        if (d > widest) widest = d, dir = {c[j][0] - c[i][0], c[j][1] - c[i][1]};
-      }
+    // Which partners go to which half: every grouping when there are few,
+    // else the partners ordered along the axis of their two farthest
+    // centroids, cut at the widest gap.
+    const std::size_t k = partners.size();
+    std::vector<std::uint32_t> groupings;  // bit i set: partner i is in `high`
+    if (k <= kMaxGroupedPartners) {
+      for (std::uint32_t mask = 1; mask < (1u << (k - 1)); ++mask) groupings.push_back(mask);
+      if (k == 2) groupings = {1};
+    } else {
+      groupings.push_back(axis_grouping(partners));
     }
-    const auto along = [&](const Point2& q) { return q[0] * dir[0] + q[1] * dir[1]; };
-    std::vector<std::size_t> order(partners.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t x, std::size_t y) { return along(c[x]) < along(c[y]); });
-    std::size_t cut = 1;
-    double gap = -1;
-    for (std::size_t k = 1; k < order.size(); ++k) {
-      const double g = along(c[order[k]]) - along(c[order[k - 1]]);
-      if (g > gap) gap = g, cut = k;
-    }
-    std::vector<NodeLoop> low, high;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      (k < cut ? low : high).push_back(partners[order[k]]);
-    }
-    const std::vector<Point2> low_uv = group_points(low), high_uv = group_points(high);
-    // The bridge should cross where the surface pinches: at the saddle point
-    // when the sketch gives it, else halfway between the groups' nearest points.
-    const Point2 pinch = through && partners.size() == 2 ? *through : midway(low_uv, high_uv);
     const std::size_t n = vertices.size();
     const double edge = std::max(loop_length(uv) / static_cast<double>(n), 1e-300);
     const double height = dot(rep, frame_.d);
     // Of the candidate cuts, the one whose halves and groups lie closest to
     // each other (both ways, so neither group is left a sliver of the loop).
-    std::vector<std::pair<std::size_t, std::size_t>> cuts = cut_candidates(uv, low_uv, high_uv);
-    cuts.push_back(closest_approach(uv, pinch));
     double best_cost = HUGE_VAL;
     std::size_t p = 0, q = 0;
     std::vector<Vec3> bridge_points;
     bool swapped = false;
-    for (const auto& [i, j] : cuts) {
-      if (i == j) continue;
-      std::vector<Vec3> path = bridge_path(mesh_.positions[vertices[i]],
-                                           mesh_.positions[vertices[j]], pinch, height, edge);
-      std::vector<Point2> path_uv;
-      for (const Vec3& x : path) path_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
-      const auto [u1, u2] = halves(uv, path_uv, i, j);
-      const double kept = nearest_sum(u1, low_uv) + nearest_sum(low_uv, u1) +
-                          nearest_sum(u2, high_uv) + nearest_sum(high_uv, u2);
-      const double exchanged = nearest_sum(u1, high_uv) + nearest_sum(high_uv, u1) +
-                               nearest_sum(u2, low_uv) + nearest_sum(low_uv, u2);
-      if (std::min(kept, exchanged) < best_cost) {
-        best_cost = std::min(kept, exchanged);
-        p = i, q = j, swapped = exchanged < kept, bridge_points = std::move(path);
+    std::vector<NodeLoop> low, high;
+    for (const std::uint32_t mask : groupings) {
+      std::vector<NodeLoop> group_low, group_high;
+      for (std::size_t i = 0; i < k; ++i)
+        (mask >> i & 1 ? group_high : group_low).push_back(partners[i]);
+      const std::vector<Point2> low_uv = group_points(group_low),
+                                high_uv = group_points(group_high);
+      // The bridge should cross where the surface pinches: at the saddle
+      // point when the sketch gives it, else halfway between the groups'
+      // nearest points.
+      const Point2 pinch = through && k == 2 ? *through : midway(low_uv, high_uv);
+      std::vector<std::pair<std::size_t, std::size_t>> cuts = cut_candidates(uv, low_uv, high_uv);
+      cuts.push_back(closest_approach(uv, pinch));
+      for (const auto& [i, j] : cuts) {
+        if (i == j) continue;
+        std::vector<Vec3> path = bridge_path(mesh_.positions[vertices[i]],
+                                             mesh_.positions[vertices[j]], pinch, height, edge);
+        std::vector<Point2> path_uv;
+        for (const Vec3& x : path) path_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+        const auto [u1, u2] = halves(uv, path_uv, i, j);
+        const double kept = nearest_sum(u1, low_uv) + nearest_sum(low_uv, u1) +
+                            nearest_sum(u2, high_uv) + nearest_sum(high_uv, u2);
+        const double exchanged = nearest_sum(u1, high_uv) + nearest_sum(high_uv, u1) +
+                                 nearest_sum(u2, low_uv) + nearest_sum(low_uv, u2);
+        if (std::min(kept, exchanged) < best_cost) {
+          best_cost = std::min(kept, exchanged);
+          p = i, q = j, swapped = exchanged < kept, bridge_points = std::move(path);
+          low = group_low, high = group_high;
+        }
       }
     }
     if (p == q) return false;
@@ -724,6 +720,35 @@ class Builder {
     double sum = 0;
     for (const Point2& x : from) sum += nearest_distance(x, to);
     return sum;
+  }
+
+  // The partners ordered along the axis of their two farthest centroids and
+  // cut at the widest gap: bit i set when partner i is past the gap.
+  std::uint32_t axis_grouping(const std::vector<NodeLoop>& partners) const {
+    std::vector<Point2> c;
+    for (const NodeLoop& l : partners) c.push_back(centroid(l));
+    Point2 dir{1, 0};
+    double widest = -1;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      for (std::size_t j = i + 1; j < c.size(); ++j) {
+        const double d = std::hypot(c[j][0] - c[i][0], c[j][1] - c[i][1]);
+        if (d > widest) widest = d, dir = {c[j][0] - c[i][0], c[j][1] - c[i][1]};
+      }
+    }
+    const auto along = [&](const Point2& q) { return q[0] * dir[0] + q[1] * dir[1]; };
+    std::vector<std::size_t> order(partners.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t x, std::size_t y) { return along(c[x]) < along(c[y]); });
+    std::size_t cut = 1;
+    double gap = -1;
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      const double g = along(c[order[k]]) - along(c[order[k - 1]]);
+      if (g > gap) gap = g, cut = k;
+    }
+    std::uint32_t mask = 0;
+    for (std::size_t k = cut; k < order.size(); ++k) mask |= 1u << order[k];
+    return mask;
   }
 
   std::vector<Point2> group_points(const std::vector<NodeLoop>& group) const {
