@@ -17,6 +17,9 @@ namespace ergc::decoder {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+//! Up to this many partners of a split loop, every way of grouping them in
+//! two is tried; beyond, only the grouping along their centroids' axis.
+constexpr std::size_t kMaxGroupedPartners = 4;
 
 //! A decoded contour: its vertices in the output and their plane coordinates.
 struct Ring {
@@ -37,6 +40,11 @@ std::uint64_t edge_key(VertexIndex a, VertexIndex b) {
 }
 
 bool finite(double x) { return std::isfinite(x); }
+
+double squared_distance(const Point2& a, const Point2& b) {
+  const double dx = a[0] - b[0], dy = a[1] - b[1];
+  return dx * dx + dy * dy;
+}
 
 // ---------------------------------------------------------------- structure
 
@@ -154,6 +162,23 @@ std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing
       if (p.empty() || q != p.back()) p.push_back(q);
     }
     while (p.size() > 1 && p.back() == p.front()) p.pop_back();
+  }
+  // Long edges (a coarse original) are split so the tiling can pair points
+  // that face each other; a band between two long edges folds at corners.
+  const double longest = std::max(4 * spacing, 4 * length / std::max(max_points, 8));
+  if (p.size() >= 3 && length > 0) {
+    std::vector<Point2> out;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Point2& a = p[i];
+      const Point2& b = p[(i + 1) % p.size()];
+      const int pieces =
+          static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / longest));
+      for (int k = 0; k < std::max(pieces, 1); ++k) {
+        const double t = static_cast<double>(k) / std::max(pieces, 1);
+        out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+      }
+    }
+    p = std::move(out);
   }
   if (p.size() < 3) {
     // A contour collapsed by quantization: a tiny triangle around it.
@@ -315,6 +340,15 @@ class Builder {
     }
     rollback(first_new);
     tris.clear();
+    for (const bool lower : {true, false}) {
+      if (merge_patch(node, loops, lower, tris) && acceptable(tris, loops, first_new)) {
+        commit(tris);
+        ++stats_.merged_patches;
+        return;
+      }
+      rollback(first_new);
+      tris.clear();
+    }
     if (loops.size() == 1) {
       fan_cap(node, loops[0], tris);
       ++stats_.fan_caps;
@@ -416,6 +450,90 @@ class Builder {
                  tris);
   }
 
+  // A node with several loops on both sides (a macro-node, e.g. a small
+  // branch leaving and another joining a tube within one slab): the loops
+  // on one side are joined into one ring by corridors (a narrow strip
+  // between the nearest points of two loops), which is then split for the
+  // loops on the other side as a saddle's single loop is.
+  bool merge_patch(const SketchNode& node, const std::vector<NodeLoop>& loops, bool merge_lower,
+                   std::vector<Triangle>& tris) {
+    std::vector<NodeLoop> merged, partners;
+    for (const NodeLoop& l : loops) (l.node_above == merge_lower ? merged : partners).push_back(l);
+    if (merged.size() < 2 || partners.empty()) return false;
+    std::vector<VertexIndex> ring = rings_[merged[0].contour].vertices;
+    std::vector<Point2> uv = rings_[merged[0].contour].uv;
+    std::vector<bool> joined(merged.size(), false);
+    joined[0] = true;
+    for (std::size_t round = 1; round < merged.size(); ++round) {
+      // The loop nearest the ring so far, and where they are nearest.
+      std::size_t next = 0, at_ring = 0, at_loop = 0;
+      double nearest = HUGE_VAL;
+      for (std::size_t k = 0; k < merged.size(); ++k) {
+        if (joined[k]) continue;
+        const std::vector<Point2>& other = rings_[merged[k].contour].uv;
+        for (std::size_t i = 0; i < uv.size(); ++i) {
+          for (std::size_t j = 0; j < other.size(); ++j) {
+            const double d = squared_distance(uv[i], other[j]);
+            if (d < nearest) nearest = d, next = k, at_ring = i, at_loop = j;
+          }
+        }
+      }
+      joined[next] = true;
+      // The corridor replaces the ring's edge (i, i + 1) and the loop's edge
+      // (j - 1, j): two rails of new vertices, i to j and i + 1 to j - 1,
+      // with a ladder of triangles between them, so every vertex of the
+      // joined ring is distinct and its tiling stays manifold.
+      const Ring& loop = rings_[merged[next].contour];
+      const std::size_t m = ring.size(), n = loop.vertices.size();
+      const std::size_t i = at_ring, i1 = (at_ring + 1) % m, j = at_loop,
+                        j0 = (at_loop + n - 1) % n;
+      const double edge = std::max(loop_length(loop.uv) / static_cast<double>(n), 1e-300);
+      const Vec3 ri = mesh_.positions[ring[i]], ri1 = mesh_.positions[ring[i1]];
+      const Vec3 lj = mesh_.positions[loop.vertices[j]], lj0 = mesh_.positions[loop.vertices[j0]];
+      const int count = std::clamp(static_cast<int>(std::lround(norm(lj - ri) / edge)) - 1, 1, 64);
+      std::vector<VertexIndex> rail, back;  // ring[i] -> loop[j]; ring[i + 1] -> loop[j - 1]
+      std::vector<Point2> rail_uv, back_uv;
+      for (int k = 1; k <= count; ++k) {
+        const double t = static_cast<double>(k) / (count + 1);
+        const Vec3 x = ri + (lj - ri) * t, y = ri1 + (lj0 - ri1) * t;
+        rail.push_back(add_vertex(x, true));
+        rail_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+        back.push_back(add_vertex(y, true));
+        back_uv.push_back({frame_.to_u(y), frame_.to_v(y)});
+      }
+      std::vector<VertexIndex> left{ring[i]}, right{ring[i1]};
+      left.insert(left.end(), rail.begin(), rail.end());
+      left.push_back(loop.vertices[j]);
+      right.insert(right.end(), back.begin(), back.end());
+      right.push_back(loop.vertices[j0]);
+      for (std::size_t t = 0; t + 1 < left.size(); ++t) {
+        // Wound so the ring's edge runs forward when the node lies above it.
+        Triangle first{left[t], right[t], right[t + 1]}, second{left[t], right[t + 1], left[t + 1]};
+        if (!merge_lower) std::swap(first[1], first[2]), std::swap(second[1], second[2]);
+        tris.push_back(first);
+        tris.push_back(second);
+      }
+      std::vector<VertexIndex> joined_ring;
+      std::vector<Point2> joined_uv;
+      for (std::size_t t = 0; t < m; ++t) {
+        joined_ring.push_back(ring[(i1 + t) % m]);
+        joined_uv.push_back(uv[(i1 + t) % m]);
+      }
+      joined_ring.insert(joined_ring.end(), rail.begin(), rail.end());
+      joined_uv.insert(joined_uv.end(), rail_uv.begin(), rail_uv.end());
+      for (std::size_t t = 0; t < n; ++t) {
+        joined_ring.push_back(loop.vertices[(j + t) % n]);
+        joined_uv.push_back(loop.uv[(j + t) % n]);
+      }
+      joined_ring.insert(joined_ring.end(), back.rbegin(), back.rend());
+      joined_uv.insert(joined_uv.end(), back_uv.rbegin(), back_uv.rend());
+      ring = std::move(joined_ring);
+      uv = std::move(joined_uv);
+    }
+    const Point2 saddle{frame_.to_u(node.representative), frame_.to_v(node.representative)};
+    return split(ring, uv, partners, merge_lower, &saddle, node.representative, tris);
+  }
+
   Point2 centroid(const NodeLoop& l) const {
     Point2 c{0, 0};
     for (const Point2& q : rings_[l.contour].uv) c[0] += q[0], c[1] += q[1];
@@ -435,8 +553,178 @@ class Builder {
       }
       return true;
     }
-    // Order the partners along the axis of their two farthest centroids and
-    // cut at the widest gap.
+    // Which partners go to which half: every grouping when there are few,
+    // else the partners ordered along the axis of their two farthest
+    // centroids, cut at the widest gap.
+    const std::size_t k = partners.size();
+    std::vector<std::uint32_t> groupings;  // bit i set: partner i is in `high`
+    if (k <= kMaxGroupedPartners) {
+      for (std::uint32_t mask = 1; mask < (1u << (k - 1)); ++mask) groupings.push_back(mask);
+      if (k == 2) groupings = {1};
+    } else {
+      groupings.push_back(axis_grouping(partners));
+    }
+    const std::size_t n = vertices.size();
+    const double edge = std::max(loop_length(uv) / static_cast<double>(n), 1e-300);
+    const double height = dot(rep, frame_.d);
+    // Of the candidate cuts, the one whose halves and groups lie closest to
+    // each other (both ways, so neither group is left a sliver of the loop).
+    double best_cost = HUGE_VAL;
+    std::size_t p = 0, q = 0;
+    std::vector<Vec3> bridge_points;
+    bool swapped = false;
+    std::vector<NodeLoop> low, high;
+    for (const std::uint32_t mask : groupings) {
+      std::vector<NodeLoop> group_low, group_high;
+      for (std::size_t i = 0; i < k; ++i)
+        (mask >> i & 1 ? group_high : group_low).push_back(partners[i]);
+      const std::vector<Point2> low_uv = group_points(group_low),
+                                high_uv = group_points(group_high);
+      // The bridge should cross where the surface pinches: at the saddle
+      // point when the sketch gives it, else halfway between the groups'
+      // nearest points.
+      const Point2 pinch = through && k == 2 ? *through : midway(low_uv, high_uv);
+      std::vector<std::pair<std::size_t, std::size_t>> cuts = cut_candidates(uv, low_uv, high_uv);
+      cuts.push_back(closest_approach(uv, pinch));
+      for (const auto& [i, j] : cuts) {
+        if (i == j) continue;
+        std::vector<Vec3> path = bridge_path(mesh_.positions[vertices[i]],
+                                             mesh_.positions[vertices[j]], pinch, height, edge);
+        std::vector<Point2> path_uv;
+        for (const Vec3& x : path) path_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+        const auto [u1, u2] = halves(uv, path_uv, i, j);
+        const double kept = nearest_sum(u1, low_uv) + nearest_sum(low_uv, u1) +
+                            nearest_sum(u2, high_uv) + nearest_sum(high_uv, u2);
+        const double exchanged = nearest_sum(u1, high_uv) + nearest_sum(high_uv, u1) +
+                                 nearest_sum(u2, low_uv) + nearest_sum(low_uv, u2);
+        if (std::min(kept, exchanged) < best_cost) {
+          best_cost = std::min(kept, exchanged);
+          p = i, q = j, swapped = exchanged < kept, bridge_points = std::move(path);
+          low = group_low, high = group_high;
+        }
+      }
+    }
+    if (p == q) return false;
+    if (swapped) std::swap(low, high);
+    std::vector<VertexIndex> bridge;  // from p's end to q's end
+    std::vector<Point2> bridge_uv;
+    for (const Vec3& x : bridge_points) {
+      bridge.push_back(add_vertex(x, true));
+      bridge_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+    }
+    const auto [r1, r2] = halves(vertices, bridge, p, q);
+    const auto [u1, u2] = halves(uv, bridge_uv, p, q);
+    return split(r1, u1, low, single_is_lower, nullptr, rep, tris) &&
+           split(r2, u2, high, single_is_lower, nullptr, rep, tris);
+  }
+
+  // The points of a bridge from `from` to `to` (both excluded), about `edge`
+  // apart, rising to `height`: through `pinch` unless that is a detour, else
+  // straight across.
+  std::vector<Vec3> bridge_path(const Vec3& from, const Vec3& to, const Point2& pinch,
+                                double height, double edge) const {
+    const Point2 a{frame_.to_u(from), frame_.to_v(from)}, b{frame_.to_u(to), frame_.to_v(to)};
+    const double direct = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const double detour =
+        std::hypot(pinch[0] - a[0], pinch[1] - a[1]) + std::hypot(b[0] - pinch[0], b[1] - pinch[1]);
+    const Point2 via =
+        detour <= 1.5 * direct ? pinch : Point2{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+    const Vec3 mid = frame_.lift(via[0], via[1], height);
+    const double first = norm(mid - from), length = first + norm(to - mid);
+    const int count = std::clamp(static_cast<int>(std::lround(length / edge)) - 1, 1, 64);
+    std::vector<Vec3> path;
+    for (int k = 1; k <= count; ++k) {
+      const double t = static_cast<double>(k) / (count + 1) * length;
+      path.push_back(t <= first
+                         ? from + (mid - from) * (first > 0 ? t / first : 0.0)
+                         : mid + (to - mid) * ((t - first) / std::max(length - first, 1e-300)));
+    }
+    return path;
+  }
+
+  // The two loops a bridge (running from loop[p] to loop[q]) cuts `loop`
+  // into: q..p then the bridge, and p..q then the bridge backward. Both keep
+  // the loop's direction.
+  template <class T>
+  static std::pair<std::vector<T>, std::vector<T>> halves(const std::vector<T>& loop,
+                                                          const std::vector<T>& bridge,
+                                                          std::size_t p, std::size_t q) {
+    const std::size_t n = loop.size();
+    std::vector<T> first, second;
+    for (std::size_t i = q;; i = (i + 1) % n) {
+      first.push_back(loop[i]);
+      if (i == p) break;
+    }
+    first.insert(first.end(), bridge.begin(), bridge.end());
+    for (std::size_t i = p;; i = (i + 1) % n) {
+      second.push_back(loop[i]);
+      if (i == q) break;
+    }
+    second.insert(second.end(), bridge.rbegin(), bridge.rend());
+    return {std::move(first), std::move(second)};
+  }
+
+  // Cuts (p < q) of a loop into the run p..q and the rest such that one run
+  // lies near group a and the other near group b: the few best by the sum of
+  // the loop's distances to its run's group, no two with both ends close.
+  static std::vector<std::pair<std::size_t, std::size_t>> cut_candidates(
+      const std::vector<Point2>& loop, const std::vector<Point2>& a, const std::vector<Point2>& b) {
+    constexpr std::size_t kCandidates = 8;
+    const std::size_t n = loop.size();
+    std::vector<double> to_a(n + 1, 0), to_b(n + 1, 0);  // prefix sums of the distances
+    for (std::size_t i = 0; i < n; ++i) {
+      to_a[i + 1] = to_a[i] + nearest_distance(loop[i], a);
+      to_b[i + 1] = to_b[i] + nearest_distance(loop[i], b);
+    }
+    struct Cut {
+      double cost;
+      std::size_t p, q;
+    };
+    std::vector<Cut> best_per_start;
+    for (std::size_t i = 0; i < n; ++i) {
+      Cut best{HUGE_VAL, i, i};
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j + 1 == n) continue;
+        const double in_a = to_a[j + 1] - to_a[i], out_a = to_a[n] - to_a[j] + to_a[i + 1];
+        const double in_b = to_b[j + 1] - to_b[i], out_b = to_b[n] - to_b[j] + to_b[i + 1];
+        const double cost = std::min(in_a + out_b, in_b + out_a);
+        if (cost < best.cost) best = {cost, i, j};
+      }
+      if (best.p != best.q) best_per_start.push_back(best);
+    }
+    std::sort(best_per_start.begin(), best_per_start.end(),
+              [](const Cut& x, const Cut& y) { return x.cost < y.cost; });
+    const auto apart = [n](std::size_t x, std::size_t y) {
+      const std::size_t d = x > y ? x - y : y - x;
+      return std::min(d, n - d) > n / 16;
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> cuts;
+    for (const Cut& c : best_per_start) {
+      if (cuts.size() == kCandidates) break;
+      const bool distinct = std::all_of(cuts.begin(), cuts.end(), [&](const auto& k) {
+        return apart(c.p, k.first) || apart(c.q, k.second);
+      });
+      if (distinct) cuts.push_back({c.p, c.q});
+    }
+    return cuts;
+  }
+
+  static double nearest_distance(const Point2& x, const std::vector<Point2>& to) {
+    double nearest = HUGE_VAL;
+    for (const Point2& y : to) nearest = std::min(nearest, squared_distance(x, y));
+    return std::sqrt(nearest);
+  }
+
+  // The sum over `from` of each point's distance to the nearest of `to`.
+  static double nearest_sum(const std::vector<Point2>& from, const std::vector<Point2>& to) {
+    double sum = 0;
+    for (const Point2& x : from) sum += nearest_distance(x, to);
+    return sum;
+  }
+
+  // The partners ordered along the axis of their two farthest centroids and
+  // cut at the widest gap: bit i set when partner i is past the gap.
+  std::uint32_t axis_grouping(const std::vector<NodeLoop>& partners) const {
     std::vector<Point2> c;
     for (const NodeLoop& l : partners) c.push_back(centroid(l));
     Point2 dir{1, 0};
@@ -458,63 +746,52 @@ class Builder {
       const double g = along(c[order[k]]) - along(c[order[k - 1]]);
       if (g > gap) gap = g, cut = k;
     }
-    std::vector<NodeLoop> low, high;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      (k < cut ? low : high).push_back(partners[order[k]]);
+    std::uint32_t mask = 0;
+    for (std::size_t k = cut; k < order.size(); ++k) mask |= 1u << order[k];
+    return mask;
+  }
+
+  std::vector<Point2> group_points(const std::vector<NodeLoop>& group) const {
+    std::vector<Point2> points;
+    for (const NodeLoop& l : group) {
+      points.insert(points.end(), rings_[l.contour].uv.begin(), rings_[l.contour].uv.end());
     }
-    const Point2 a = c[order[cut - 1]], b = c[order[cut]];
-    const Point2 origin = through && partners.size() == 2
-                              ? *through
-                              : Point2{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
-    const std::size_t n = vertices.size();
-    const auto side = [&](std::size_t i) {
-      const Point2& q = uv[i % n];
-      return (q[0] - origin[0]) * dir[0] + (q[1] - origin[1]) * dir[1] > 0;
-    };
-    // The crossings nearest the cut point, one each way.
-    std::size_t p = n, q = n;
-    double best_p = HUGE_VAL, best_q = HUGE_VAL;
+    return points;
+  }
+
+  // The two vertices of a loop nearest `pinch` on opposite sides of it (a
+  // peanut's waist, a horseshoe's two tips): the shortest bridge through it
+  // that cuts the loop into two halves of at least two edges each.
+  static std::pair<std::size_t, std::size_t> closest_approach(const std::vector<Point2>& uv,
+                                                              const Point2& pinch) {
+    const std::size_t n = uv.size();
+    std::vector<double> distance(n);
+    for (std::size_t i = 0; i < n; ++i) distance[i] = std::sqrt(squared_distance(uv[i], pinch));
+    std::pair<std::size_t, std::size_t> best{0, 0};
+    double best_length = HUGE_VAL;
     for (std::size_t i = 0; i < n; ++i) {
-      if (side(i) == side(i + 1)) continue;
-      const Point2& x = uv[(i + 1) % n];
-      const double d = std::hypot(x[0] - origin[0], x[1] - origin[1]);
-      if (side(i + 1) && d < best_p) best_p = d, p = (i + 1) % n;
-      if (!side(i + 1) && d < best_q) best_q = d, q = (i + 1) % n;
+      const double ix = uv[i][0] - pinch[0], iy = uv[i][1] - pinch[1], di = distance[i];
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j + 1 == n) continue;
+        const double jx = uv[j][0] - pinch[0], jy = uv[j][1] - pinch[1], dj = distance[j];
+        if (di + dj >= best_length || (ix * jx + iy * jy > 0 && di > 0 && dj > 0)) continue;
+        best_length = di + dj, best = {i, j};
+      }
     }
-    if (p == n || q == n || p == q) return false;
-    const Vec3 from = mesh_.positions[vertices[p]], to = mesh_.positions[vertices[q]];
-    const Vec3 mid = frame_.lift(origin[0], origin[1], dot(rep, frame_.d));
-    const double first = norm(mid - from), length = first + norm(to - mid);
-    const double edge = std::max(loop_length(uv) / static_cast<double>(n), 1e-300);
-    const int count = std::clamp(static_cast<int>(std::lround(length / edge)) - 1, 1, 64);
-    std::vector<VertexIndex> bridge;  // from p's end to q's end
-    std::vector<Point2> bridge_uv;
-    for (int k = 1; k <= count; ++k) {
-      const double t = static_cast<double>(k) / (count + 1) * length;
-      const Vec3 x = t <= first
-                         ? from + (mid - from) * (first > 0 ? t / first : 0.0)
-                         : mid + (to - mid) * ((t - first) / std::max(length - first, 1e-300));
-      bridge.push_back(add_vertex(x, true));
-      bridge_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
+    return best;
+  }
+
+  // Halfway between the nearest points of two point sets.
+  static Point2 midway(const std::vector<Point2>& a, const std::vector<Point2>& b) {
+    Point2 best{0, 0};
+    double nearest = HUGE_VAL;
+    for (const Point2& x : a) {
+      for (const Point2& y : b) {
+        const double d = squared_distance(x, y);
+        if (d < nearest) nearest = d, best = {0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1])};
+      }
     }
-    std::vector<VertexIndex> r1, r2;  // r2: the positive side, toward `high`
-    std::vector<Point2> u1, u2;
-    for (std::size_t i = p;; i = (i + 1) % n) {
-      r2.push_back(vertices[i]);
-      u2.push_back(uv[i]);
-      if (i == q) break;
-    }
-    r2.insert(r2.end(), bridge.rbegin(), bridge.rend());
-    u2.insert(u2.end(), bridge_uv.rbegin(), bridge_uv.rend());
-    for (std::size_t i = q;; i = (i + 1) % n) {
-      r1.push_back(vertices[i]);
-      u1.push_back(uv[i]);
-      if (i == p) break;
-    }
-    r1.insert(r1.end(), bridge.begin(), bridge.end());
-    u1.insert(u1.end(), bridge_uv.begin(), bridge_uv.end());
-    return split(r1, u1, low, single_is_lower, nullptr, rep, tris) &&
-           split(r2, u2, high, single_is_lower, nullptr, rep, tris);
+    return best;
   }
 
   static double mean_edge(const std::vector<std::vector<Point2>>& loops) {

@@ -15,7 +15,8 @@ namespace ergc::decoder {
 
 struct DecodeOptions {
   //! Contours are resampled by arc length to this spacing when they hold more
-  //! points than it needs; 0 means the original bounding box diagonal / 500.
+  //! points than it needs, and their edges longer than four spacings are
+  //! split; 0 means the original bounding box diagonal / 500.
   double ring_spacing = 0;
   //! Upper bound on the points of one decoded contour.
   int max_ring_points = 512;
@@ -28,8 +29,10 @@ struct DecodeStats {
   std::size_t tubes = 0;           //!< bands between consecutive sections of an arc
   std::size_t planar_patches = 0;  //!< constrained Delaunay patches (caps, annuli, branchings)
   std::size_t split_patches = 0;  //!< saddles whose single loop is cut by a bridge for two partners
-  std::size_t fan_caps = 0;       //!< fallback caps: a fan to the representative point
-  std::size_t hub_patches = 0;    //!< fallback: every loop joined by a short tube to a hub
+  std::size_t merged_patches =
+      0;                     //!< macro-nodes: the loops of one side joined by corridors, then split
+  std::size_t fan_caps = 0;  //!< fallback caps: a fan to the representative point
+  std::size_t hub_patches = 0;  //!< fallback: every loop joined by a short tube to a hub
 };
 
 //! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a
