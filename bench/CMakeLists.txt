@@ -10,3 +10,7 @@ set_target_properties(ergc_sketch_size PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 add_executable(ergc_loop_subdivide loop_subdivide.cpp)
 target_link_libraries(ergc_loop_subdivide PRIVATE ergc::formats OpenMeshCore)
 set_target_properties(ergc_loop_subdivide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(ergc_decode_fidelity decode_fidelity.cpp)
+target_link_libraries(ergc_decode_fidelity PRIVATE ergc::encoder ergc::decoder ergc::compare
+                      ergc::formats)
+set_target_properties(ergc_decode_fidelity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -2,9 +2,8 @@
 // and the decoder's fidelity measured with them.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <vector>
 
 #include "compare/mesh_distance.h"
 #include "core/topology.h"
@@ -13,7 +12,6 @@
 #include "erg/reeb_graph.h"
 #include "formats/mesh_io.h"
 #include "tests/helpers.h"
-#include "tests/manifest.h"
 
 namespace ergc {
 namespace {
@@ -148,41 +146,6 @@ TEST(Compare, MacroNodesAreJoinedByCorridorsNotHubs) {
   const auto d = compare::mesh_distance(*mesh, out, 20000);
   ASSERT_TRUE(d.has_value());
   EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), 0.02);
-}
-
-// The README's table: run with --gtest_also_run_disabled_tests.
-TEST(Compare, DISABLED_CorpusTable) {
-  std::printf("| mesh | triangles | 32 | 32+sections | 128 | 128+sections | decode s (128+s) |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
-  for (const test::ManifestRow& row : test::manifest_rows({"good", "valid"})) {
-    auto mesh = formats::read_mesh(test::shared_mesh(row.file));
-    if (!mesh) continue;
-    auto prepared = erg::prepare_mesh(*mesh);
-    if (!prepared) continue;
-    std::printf("| %s | %zu |", row.file.c_str(), mesh->triangles.size());
-    double seconds = 0;
-    for (int slices : {32, 128}) {
-      erg::ErgOptions options;
-      options.slices = slices;
-      auto graph = erg::build_erg(*prepared, options);
-      for (int sections : {0, 1000}) {
-        const Sketch sketch = encoder::build_sketch(*graph, prepared->topology, {sections});
-        const auto start = std::chrono::steady_clock::now();
-        auto out = decoder::decode_surface(sketch);
-        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (!out) {
-          std::printf(" FAIL |");
-          continue;
-        }
-        const auto d = compare::mesh_distance(*mesh, *out, 20000);
-        const auto si = compare::self_intersects(*out);
-        std::printf(" %.2f%%%s |", 100 * d->hausdorff / prepared->topology.bounding_box.diagonal(),
-                    si && *si ? " SI" : "");
-      }
-    }
-    std::printf(" %.3f |\n", seconds);
-    std::fflush(stdout);
-  }
 }
 
 }  // namespace

@@ -1,0 +1,122 @@
+// Decode fidelity through the whole product path: for each mesh, encode at
+// default settings (12 bits, simplification to half a level spacing) into
+// .erg bytes, read them back, decode, and measure the decoded surface against
+// the original: sketch bytes, symmetric Hausdorff distance relative to the
+// bounding-box diagonal, and whether the decoded surface self-intersects
+// (CGAL), at 32 and 128 slices, without intermediate sections and with a
+// section at every level (--sections 1000). Prints one Markdown table row per
+// mesh; "orig SI" says whether the original itself self-intersects (a decoded
+// surface cannot be expected to avoid what the original does). Used by
+// bench/decode_fidelity.sh for the README table. With --exact the sketch is
+// the graph's contours as they are (encoder::build_sketch: no simplification,
+// no quantization, no container), which measures the decoder alone.
+//
+//   ergc_decode_fidelity [--exact] [--samples N] MESH...
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "compare/mesh_distance.h"
+#include "decoder/reconstruction.h"
+#include "encoder/sketch_encoder.h"
+#include "erg/reeb_graph.h"
+#include "formats/erg_codec.h"
+#include "formats/mesh_io.h"
+
+namespace {
+
+struct Cell {
+  std::size_t bytes = 0;
+  double hausdorff_rel = 0;
+  bool self_intersects = false;
+  double decode_seconds = 0;
+  bool ok = false;
+};
+
+Cell measure(const ergc::Mesh& mesh, const ergc::erg::PreparedMesh& prepared, int slices,
+             int sections, std::size_t samples, bool exact) {
+  using namespace ergc;
+  Cell cell;
+  erg::ErgOptions erg_options;
+  erg_options.slices = slices;
+  auto graph = erg::build_erg(prepared, erg_options);
+  if (!graph) return cell;
+  encoder::EncodeOptions options;
+  options.sections.sections_per_arc = sections;
+  const Sketch sketch = exact ? encoder::build_sketch(*graph, prepared.topology, options.sections)
+                              : encoder::encode_graph(*graph, prepared.topology, options);
+  auto bytes = formats::encode_sketch(sketch, {});
+  if (!bytes) return cell;
+  auto stored = exact ? Expected<Sketch>(sketch) : formats::decode_sketch(*bytes, "bench.erg");
+  if (!stored) return cell;
+  const auto start = std::chrono::steady_clock::now();
+  auto decoded = decoder::decode_surface(*stored);
+  cell.decode_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!decoded) return cell;
+  const auto distance = compare::mesh_distance(mesh, *decoded, samples);
+  if (!distance) return cell;
+  cell.bytes = bytes->size();
+  cell.hausdorff_rel = distance->hausdorff / prepared.topology.bounding_box.diagonal();
+  cell.self_intersects = compare::self_intersects(*decoded).value_or(true);
+  cell.ok = true;
+  return cell;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ergc;
+  std::size_t samples = 20000;
+  bool exact = false;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--exact")) {
+      exact = true;
+    } else if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) {
+      samples = static_cast<std::size_t>(std::atol(argv[++i]));
+    } else {
+      files.emplace_back(argv[i]);
+    }
+  }
+  std::printf(
+      "| mesh | triangles | orig SI | 32: B, H | 32+sections: B, H | 128: B, H | 128+sections: "
+      "B, H | decode s (128+s) |\n");
+  std::printf("|---|---:|---|---|---|---|---|---:|\n");
+  int failures = 0;
+  for (const std::string& file : files) {
+    auto mesh = formats::read_mesh(file);
+    if (!mesh) {
+      std::fprintf(stderr, "%s\n", mesh.status().message().c_str());
+      ++failures;
+      continue;
+    }
+    auto prepared = erg::prepare_mesh(*mesh);
+    if (!prepared) continue;  // not closed: not in the table
+    const std::size_t slash = file.rfind('/', file.rfind('/') - 1);
+    const std::string name = slash == std::string::npos ? file : file.substr(slash + 1);
+    const bool original_si = compare::self_intersects(*mesh).value_or(false);
+    std::printf("| %s | %zu | %s |", name.c_str(), mesh->triangles.size(),
+                original_si ? "yes" : "no");
+    double seconds = 0;
+    for (int slices : {32, 128}) {
+      for (int sections : {0, 1000}) {
+        const Cell cell = measure(*mesh, *prepared, slices, sections, samples, exact);
+        if (!cell.ok) {
+          std::printf(" FAIL |");
+          ++failures;
+          continue;
+        }
+        std::printf(" %zu, %.2f%%%s |", cell.bytes, 100 * cell.hausdorff_rel,
+                    cell.self_intersects ? " SI" : "");
+        seconds = cell.decode_seconds;
+      }
+    }
+    std::printf(" %.3f |\n", seconds);
+    std::fflush(stdout);
+  }
+  return failures == 0 ? 0 : 1;
+}
