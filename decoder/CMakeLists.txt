@@ -1,6 +1,7 @@
-# Sketch -> surface. CGAL (2D constrained Delaunay triangulation) is used
-# privately, in planar_patch.cpp only.
+# Sketch -> surface. CGAL is used privately: the 2D constrained Delaunay
+# triangulation in planar_patch.cpp, triangle intersection in patch_crossing.cpp.
 add_library(ergc_decoder
+  patch_crossing.cpp
   planar_patch.cpp
   reconstruction.cpp
   smoothing.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/plane_frame.h"
+#include "decoder/patch_crossing.h"
 #include "decoder/planar_patch.h"
 #include "decoder/smoothing.h"
 #include "decoder/tiling.h"
@@ -323,32 +324,64 @@ class Builder {
     hub_.resize(vertex_count);
   }
 
-  void build_node(const SketchNode& node, const std::vector<NodeLoop>& loops) {
+  // The committed triangles that use a vertex of the node's loops: the bands
+  // a patch of this node is glued to, which it must not pass through.
+  std::vector<Triangle> triangles_around(const std::vector<NodeLoop>& loops) const {
+    std::unordered_set<VertexIndex> loop_vertices;
+    for (const NodeLoop& l : loops)
+      loop_vertices.insert(rings_[l.contour].vertices.begin(), rings_[l.contour].vertices.end());
+    std::vector<Triangle> around;
+    for (const Triangle& t : mesh_.triangles) {
+      if (loop_vertices.count(t[0]) || loop_vertices.count(t[1]) || loop_vertices.count(t[2]))
+        around.push_back(t);
+    }
+    return around;
+  }
+
+  // Tries the planar, split and merged patches in that order and commits the
+  // first acceptable one; with `around`, only one that does not cross those
+  // triangles.
+  bool commit_first_patch(const SketchNode& node, const std::vector<NodeLoop>& loops,
+                          const std::vector<Triangle>* around) {
     const VertexIndex first_new = static_cast<VertexIndex>(mesh_.positions.size());
     std::vector<Triangle> tris;
-    if (planar_patch(node, loops, tris) && acceptable(tris, loops, first_new)) {
+    const auto fits = [&] {
+      return acceptable(tris, loops, first_new) &&
+             !(around && patch_crosses(mesh_.positions, tris, *around));
+    };
+    if (planar_patch(node, loops, tris) && fits()) {
       commit(tris);
       ++stats_.planar_patches;
-      return;
+      return true;
     }
     rollback(first_new);
     tris.clear();
-    if (split_patch(node, loops, tris) && acceptable(tris, loops, first_new)) {
+    if (split_patch(node, loops, tris) && fits()) {
       commit(tris);
       ++stats_.split_patches;
-      return;
+      return true;
     }
     rollback(first_new);
     tris.clear();
     for (const bool lower : {true, false}) {
-      if (merge_patch(node, loops, lower, tris) && acceptable(tris, loops, first_new)) {
+      if (merge_patch(node, loops, lower, tris) && fits()) {
         commit(tris);
         ++stats_.merged_patches;
-        return;
+        return true;
       }
       rollback(first_new);
       tris.clear();
     }
+    return false;
+  }
+
+  void build_node(const SketchNode& node, const std::vector<NodeLoop>& loops) {
+    // A patch that cuts its own bands makes the surface self-intersect; a later
+    // kind that does not is preferred, and failing that the first acceptable.
+    const std::vector<Triangle> around = triangles_around(loops);
+    if (commit_first_patch(node, loops, &around) || commit_first_patch(node, loops, nullptr))
+      return;
+    std::vector<Triangle> tris;
     if (loops.size() == 1) {
       fan_cap(node, loops[0], tris);
       ++stats_.fan_caps;

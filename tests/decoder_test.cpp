@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/topology.h"
+#include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
 #include "encoder/sketch_builder.h"
 #include "erg/reeb_graph.h"
@@ -143,6 +144,21 @@ TEST(Decoder, CollapsedContoursStillGiveAClosedSurface) {
     for (auto& p : c.points) p = c.points.front();  // quantized to one point
   }
   expect_genus(decode_and_check(s), {1});
+}
+
+TEST(PatchCrossing, PiercingTrianglesCrossAndNeighboursDoNot) {
+  // A unit triangle in z = 0, one that pierces it, one beside it sharing an
+  // edge, and one above it.
+  const std::vector<Vec3> positions{{0, 0, 0},     {1, 0, 0},     {0, 1, 0}, {0.2, 0.2, -1},
+                                    {0.2, 0.2, 1}, {0.8, 0.8, 0}, {1, 1, 0}, {0, 0, 1},
+                                    {1, 0, 1},     {0, 1, 1}};
+  const std::vector<Triangle> flat{{0, 1, 2}}, piercing{{3, 4, 5}}, beside{{1, 6, 2}},
+      above{{7, 8, 9}};
+  EXPECT_TRUE(decoder::patch_crosses(positions, flat, piercing));
+  EXPECT_FALSE(decoder::patch_crosses(positions, flat, beside));
+  EXPECT_FALSE(decoder::patch_crosses(positions, flat, above));
+  // Within the patch itself, too.
+  EXPECT_TRUE(decoder::patch_crosses(positions, std::vector<Triangle>{{0, 1, 2}, {3, 4, 5}}, {}));
 }
 
 class DecodeCorpus : public testing::TestWithParam<test::ManifestRow> {};
