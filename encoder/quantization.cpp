@@ -5,44 +5,82 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <vector>
 
 #include "core/plane_frame.h"
 #include "encoder/contour_simplification.h"
 
 namespace ergc::encoder {
+namespace {
 
-std::size_t snap_to_grid(Sketch& sketch, int bits) {
-  const BoundingBox& box = sketch.original.bounding_box;
-  if (box.empty() || bits < 1 || bits > 30) return 0;
-  const PlaneFrame frame = PlaneFrame::from_direction(sketch.direction);
-  const double max_q = static_cast<double>((std::int64_t{1} << bits) - 1);
-  const double step = box.diagonal() / max_q;
-  if (!(step > 0)) return 0;
+//! The codec's grid of `bits` bits for `sketch` (docs/FORMAT.md): step
+//! diagonal / (2^bits - 1); contour points from the smallest plane
+//! coordinates of the box's corners, representatives from the box's minimum.
+struct Grid {
+  double step = 0;
+  std::int64_t max_q = 0;
   double u_min = HUGE_VAL, v_min = HUGE_VAL;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 p{(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
-                 (corner & 4) ? box.max.z : box.min.z};
-    u_min = std::min(u_min, frame.to_u(p));
-    v_min = std::min(v_min, frame.to_v(p));
+
+  //! `value` on the sub-grid of 2^s steps from `origin`, computed as the
+  //! codec dequantizes grid values (k * 2^s steps).
+  double snap(double value, double origin, int s) const {
+    const double scale = std::ldexp(1.0, s);
+    const double k = std::clamp(std::nearbyint((value - origin) / (step * scale)), 0.0,
+                                static_cast<double>(max_q >> s));
+    return origin + k * scale * step;
   }
-  const auto snap = [&](double value, double origin) {
-    const double q = std::clamp(std::nearbyint((value - origin) / step), 0.0, max_q);
-    return origin + q * step;
-  };
-  std::size_t removed = 0;
-  for (SketchContour& contour : sketch.contours) {
+  //! A contour's points on the sub-grid of 2^s steps, repeats dropped (cyclically).
+  std::vector<std::array<double, 2>> snap_loop(const std::vector<std::array<double, 2>>& points,
+                                               int s) const {
     std::vector<std::array<double, 2>> out;
-    out.reserve(contour.points.size());
-    for (const auto& p : contour.points) {
-      const std::array<double, 2> q{snap(p[0], u_min), snap(p[1], v_min)};
+    out.reserve(points.size());
+    for (const auto& p : points) {
+      const std::array<double, 2> q{snap(p[0], u_min, s), snap(p[1], v_min, s)};
       if (!out.empty() && out.back() == q) continue;
       out.push_back(q);
     }
     while (out.size() > 1 && out.back() == out.front()) out.pop_back();
-    if (out.size() < 3) continue;  // a contour smaller than the grid: leave it, the codec snaps it
-    removed += contour.points.size() - out.size();
-    contour.points = std::move(out);
+    return out;
   }
+};
+
+//! The grid, or none for an empty box, a degenerate step or bits outside 1..30.
+std::optional<Grid> grid_of(const Sketch& sketch, int bits) {
+  const BoundingBox& box = sketch.original.bounding_box;
+  if (box.empty() || bits < 1 || bits > 30) return std::nullopt;
+  Grid grid;
+  grid.max_q = (std::int64_t{1} << bits) - 1;
+  grid.step = box.diagonal() / static_cast<double>(grid.max_q);
+  if (!(grid.step > 0)) return std::nullopt;
+  const PlaneFrame frame = PlaneFrame::from_direction(sketch.direction);
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p{(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+                 (corner & 4) ? box.max.z : box.min.z};
+    grid.u_min = std::min(grid.u_min, frame.to_u(p));
+    grid.v_min = std::min(grid.v_min, frame.to_v(p));
+  }
+  return grid;
+}
+
+//! Moves `contour` onto the fine grid unless it would keep fewer than 3
+//! points (a contour smaller than the grid: left for the codec to snap).
+//! Returns the number of points removed.
+std::size_t snap_contour(SketchContour& contour, const Grid& grid) {
+  std::vector<std::array<double, 2>> out = grid.snap_loop(contour.points, 0);
+  if (out.size() < 3) return 0;
+  const std::size_t removed = contour.points.size() - out.size();
+  contour.points = std::move(out);
+  return removed;
+}
+
+}  // namespace
+
+std::size_t snap_to_grid(Sketch& sketch, int bits) {
+  const std::optional<Grid> grid = grid_of(sketch, bits);
+  if (!grid) return 0;
+  std::size_t removed = 0;
+  for (SketchContour& contour : sketch.contours) removed += snap_contour(contour, *grid);
   return removed;
 }
 
@@ -85,18 +123,12 @@ void round_box_to_float(Sketch& sketch) {
 }
 
 std::size_t snap_representatives(Sketch& sketch, int bits, int shift) {
-  const BoundingBox& box = sketch.original.bounding_box;
-  if (box.empty() || bits < 1 || bits > 30 || shift < 0 || shift >= bits) return 0;
-  const std::int64_t max_q = (std::int64_t{1} << bits) - 1;
-  const double step = box.diagonal() / static_cast<double>(max_q);
-  const auto snap = [&](double value, double origin, int s) {
-    const double k = std::clamp(std::nearbyint((value - origin) / (step * std::ldexp(1.0, s))), 0.0,
-                                static_cast<double>(max_q >> s));
-    // k * 2^s grid steps, computed as the codec dequantizes grid values.
-    return origin + k * std::ldexp(1.0, s) * step;
-  };
+  const std::optional<Grid> grid = grid_of(sketch, bits);
+  if (!grid || shift < 0 || shift >= bits) return 0;
+  const Vec3& origin = sketch.original.bounding_box.min;
   const auto snapped = [&](const Vec3& p, int s) {
-    return Vec3{snap(p.x, box.min.x, s), snap(p.y, box.min.y, s), snap(p.z, box.min.z, s)};
+    return Vec3{grid->snap(p.x, origin.x, s), grid->snap(p.y, origin.y, s),
+                grid->snap(p.z, origin.z, s)};
   };
   std::size_t fine = 0;
   for (SketchNode& node : sketch.nodes) {
@@ -115,10 +147,9 @@ std::size_t snap_representatives(Sketch& sketch, int bits, int shift) {
 }
 
 int coarse_shift_for(const Sketch& sketch, int bits, double max_step) {
-  const BoundingBox& box = sketch.original.bounding_box;
-  if (box.empty() || bits < 1 || bits > 30) return 0;
-  const double step = box.diagonal() / static_cast<double>((std::int64_t{1} << bits) - 1);
-  if (!(step > 0) || !(max_step > 0)) return 0;
+  const std::optional<Grid> grid = grid_of(sketch, bits);
+  if (!grid || !(max_step > 0)) return 0;
+  const double step = grid->step;
   int shift = 0;
   while (shift + 1 < bits && step * static_cast<double>(std::int64_t{1} << (shift + 1)) <= max_step)
     ++shift;
@@ -126,28 +157,11 @@ int coarse_shift_for(const Sketch& sketch, int bits, double max_step) {
 }
 
 std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
-  const BoundingBox& box = sketch.original.bounding_box;
-  if (shift <= 0 || box.empty() || bits < 1 || bits > 30 || shift >= bits) {
+  const std::optional<Grid> grid = grid_of(sketch, bits);
+  if (!grid || shift <= 0 || shift >= bits) {
     snap_to_grid(sketch, bits);
     return 0;
   }
-  const PlaneFrame frame = PlaneFrame::from_direction(sketch.direction);
-  const std::int64_t max_q = (std::int64_t{1} << bits) - 1;
-  const double step = box.diagonal() / static_cast<double>(max_q);
-  double u_min = HUGE_VAL, v_min = HUGE_VAL;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 p{(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
-                 (corner & 4) ? box.max.z : box.min.z};
-    u_min = std::min(u_min, frame.to_u(p));
-    v_min = std::min(v_min, frame.to_v(p));
-  }
-  const auto snap = [&](double value, double origin, int s) {
-    const double scale = static_cast<double>(std::int64_t{1} << s);
-    const double k = std::clamp(std::nearbyint((value - origin) / (step * scale)), 0.0,
-                                static_cast<double>(max_q >> s));
-    // k * 2^s grid steps, computed as the codec dequantizes grid values.
-    return origin + k * scale * step;
-  };
   std::map<std::uint32_t, std::vector<std::size_t>> by_level;
   for (std::size_t i = 0; i < sketch.contours.size(); ++i) {
     by_level[sketch.contours[i].level].push_back(i);
@@ -161,16 +175,7 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
     bool snapped = false;
     for (int s = shift; s >= 1 && !snapped; --s) {
       std::vector<std::vector<std::array<double, 2>>> after;
-      for (std::size_t i : indices) {
-        std::vector<std::array<double, 2>> out;
-        for (const auto& p : sketch.contours[i].points) {
-          const std::array<double, 2> q{snap(p[0], u_min, s), snap(p[1], v_min, s)};
-          if (!out.empty() && out.back() == q) continue;
-          out.push_back(q);
-        }
-        while (out.size() > 1 && out.back() == out.front()) out.pop_back();
-        after.push_back(std::move(out));
-      }
+      for (std::size_t i : indices) after.push_back(grid->snap_loop(sketch.contours[i].points, s));
       if (level_stays_consistent(before, after)) {
         for (std::size_t k = 0; k < indices.size(); ++k) {
           sketch.contours[indices[k]].points = std::move(after[k]);
@@ -180,14 +185,7 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
     }
     if (!snapped) {
       ++fine_levels;
-      Sketch one;
-      one.original = sketch.original;
-      one.direction = sketch.direction;
-      for (std::size_t i : indices) one.contours.push_back(sketch.contours[i]);
-      snap_to_grid(one, bits);
-      for (std::size_t k = 0; k < indices.size(); ++k) {
-        sketch.contours[indices[k]].points = std::move(one.contours[k].points);
-      }
+      for (std::size_t i : indices) snap_contour(sketch.contours[i], *grid);
     }
   }
   return fine_levels;
