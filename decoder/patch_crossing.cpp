@@ -11,23 +11,15 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-struct Box {
-  Vec3 lo, hi;
-};
-
-Box box_of(const std::vector<Vec3>& positions, const Triangle& t) {
-  Box b{positions[t[0]], positions[t[0]]};
-  for (int i = 1; i < 3; ++i) {
-    const Vec3& p = positions[t[i]];
-    b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y), std::min(b.lo.z, p.z)};
-    b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y), std::max(b.hi.z, p.z)};
-  }
+BoundingBox box_of(const std::vector<Vec3>& positions, const Triangle& t) {
+  BoundingBox b;
+  for (const VertexIndex v : t) b.extend(positions[v]);
   return b;
 }
 
-bool overlap(const Box& a, const Box& b) {
-  return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y &&
-         a.lo.z <= b.hi.z && b.lo.z <= a.hi.z;
+bool overlap(const BoundingBox& a, const BoundingBox& b) {
+  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y &&
+         a.min.z <= b.max.z && b.min.z <= a.max.z;
 }
 
 bool share_vertex(const Triangle& a, const Triangle& b) {
@@ -50,7 +42,7 @@ bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle>
                    std::span<const Triangle> around) {
   struct Entry {
     Triangle triangle;
-    Box box;
+    BoundingBox box;
     bool in_patch;
   };
   std::vector<Entry> entries;
@@ -58,10 +50,10 @@ bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle>
   for (const Triangle& t : around) entries.push_back({t, box_of(positions, t), false});
   // Sweep along x: only boxes whose x ranges overlap are compared.
   std::sort(entries.begin(), entries.end(),
-            [](const Entry& a, const Entry& b) { return a.box.lo.x < b.box.lo.x; });
+            [](const Entry& a, const Entry& b) { return a.box.min.x < b.box.min.x; });
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Entry& e = entries[i];
-    for (std::size_t k = i + 1; k < entries.size() && entries[k].box.lo.x <= e.box.hi.x; ++k) {
+    for (std::size_t k = i + 1; k < entries.size() && entries[k].box.min.x <= e.box.max.x; ++k) {
       const Entry& f = entries[k];
       if (!(e.in_patch || f.in_patch) || !overlap(e.box, f.box) ||
           share_vertex(e.triangle, f.triangle))
