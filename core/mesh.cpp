@@ -9,6 +9,11 @@ void BoundingBox::extend(const Vec3& p) {
   max = {std::max(max.x, p.x), std::max(max.y, p.y), std::max(max.z, p.z)};
 }
 
+bool BoundingBox::overlaps(const BoundingBox& o) const {
+  return min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y && o.min.y <= max.y &&
+         min.z <= o.max.z && o.min.z <= max.z;
+}
+
 BoundingBox Mesh::bounding_box() const {
   BoundingBox box;
   for (const Vec3& p : positions) box.extend(p);

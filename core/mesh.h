@@ -38,6 +38,8 @@ struct BoundingBox {
   bool empty() const { return min.x > max.x; }
   double diagonal() const { return empty() ? 0.0 : norm(max - min); }
   void extend(const Vec3& p);
+  //! Whether the two boxes share a point (closed boxes; never when one is empty).
+  bool overlaps(const BoundingBox& other) const;
 };
 
 //! A triangle mesh: positions indexed by the triangles' corners.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -21,6 +23,17 @@ constexpr double kPi = 3.14159265358979323846;
 //! Up to this many partners of a split loop, every way of grouping them in
 //! two is tried; beyond, only the grouping along their centroids' axis.
 constexpr std::size_t kMaxGroupedPartners = 4;
+//! How many of a split's ranked first cuts are tried before falling back to
+//! a patch that crosses the surface around it.
+constexpr std::size_t kCutChoices = 8;
+//! ... of which only those whose cost is within this factor of the best.
+constexpr double kCutSlack = 1.5;
+//! Other tilings tried for one band, or for all bands of one node patch
+//! together: where crossings cannot be avoided (an original that crosses
+//! itself), trying every one for every candidate would dominate decoding.
+constexpr std::size_t kRetileBudget = 24;
+//! Rounds of putting back smoothed vertices whose triangles came to cross.
+constexpr int kUndoRounds = 8;
 
 //! A decoded contour: its vertices in the output and their plane coordinates.
 struct Ring {
@@ -222,8 +235,7 @@ class Builder {
     for (const SketchArc& arc : sketch_.arcs) {
       for (std::size_t k = 0; k + 1 < arc.contours.size(); ++k) {
         const std::size_t first = mesh_.triangles.size();
-        tile_band(mesh_.positions, rings_[arc.contours[k]].vertices,
-                  rings_[arc.contours[k + 1]].vertices, mesh_.triangles);
+        build_band(rings_[arc.contours[k]], rings_[arc.contours[k + 1]]);
         record_edges(first);
         ++stats_.tubes;
       }
@@ -232,18 +244,128 @@ class Builder {
       build_node(sketch_.nodes[n], node_loops[n]);
     if (options_.smoothing_iterations > 0) {
       // Hub vertices start far from where they belong: relax them first.
+      const std::vector<Vec3> unsmoothed = mesh_.positions;
       smooth_free_vertices(mesh_, hub_, 4 * options_.smoothing_iterations, 0.5);
       smooth_free_vertices(mesh_, movable_, options_.smoothing_iterations, 0.5, -0.53);
+      undo_crossing_moves(unsmoothed);
     }
     return std::move(mesh_);
   }
 
  private:
+  // Smoothing moves free vertices after every patch was checked, and can
+  // push one through a neighbour: the vertices of a moved triangle that now
+  // crosses, and did not before, go back where they were built, until none
+  // does. (Smoothing also undoes some crossings; those moves are kept.)
+  void undo_crossing_moves(const std::vector<Vec3>& unsmoothed) {
+    const std::size_t n = mesh_.triangles.size();
+    std::vector<bool> may_move(n, false), crossed_before(n, false);
+    for (std::size_t t = 0; t < n; ++t) {
+      for (const VertexIndex v : mesh_.triangles[t])
+        if (movable_[v] || hub_[v]) may_move[t] = true;
+    }
+    for (const std::size_t t : crossing_triangles(unsmoothed, mesh_.triangles, may_move))
+      crossed_before[t] = true;
+    for (int round = 0; round < kUndoRounds; ++round) {
+      std::vector<bool> moved(n, false);
+      for (std::size_t t = 0; t < n; ++t) {
+        for (const VertexIndex v : mesh_.triangles[t])
+          if (mesh_.positions[v] != unsmoothed[v]) moved[t] = true;
+      }
+      std::size_t undone = 0;
+      for (const std::size_t t : crossing_triangles(mesh_.positions, mesh_.triangles, moved)) {
+        if (crossed_before[t]) continue;
+        for (const VertexIndex v : mesh_.triangles[t]) {
+          if (mesh_.positions[v] != unsmoothed[v]) mesh_.positions[v] = unsmoothed[v], ++undone;
+        }
+      }
+      stats_.unsmoothed_vertices += undone;
+      if (undone == 0) break;
+    }
+  }
+
   VertexIndex add_vertex(const Vec3& p, bool movable, bool hub = false) {
     mesh_.positions.push_back(p);
     movable_.push_back(movable ? 1 : 0);
     hub_.push_back(hub ? 1 : 0);
     return static_cast<VertexIndex>(mesh_.positions.size() - 1);
+  }
+
+  // The band between two consecutive sections of an arc.
+  void build_band(const Ring& lower, const Ring& upper) {
+    retile_budget_ = kRetileBudget;
+    std::vector<Triangle> band;
+    tile_untangled(lower.vertices, upper.vertices, {}, band);
+    add_piece(band);
+  }
+
+  // Appends the band tile_band builds between rings a and b to `out`: the
+  // default tiling unless it crosses itself, `out` or the surface built so
+  // far near it, then the first of the other criteria and alignments that
+  // does not (and the default when none avoids it).
+  void tile_untangled(const std::vector<VertexIndex>& a, const std::vector<VertexIndex>& b,
+                      std::span<const Triangle> also_around, std::vector<Triangle>& out) {
+    std::vector<Triangle> band;
+    tile_band(mesh_.positions, a, b, band);
+    std::vector<Triangle> around = triangles_near(box_of(band));
+    around.insert(around.end(), also_around.begin(), also_around.end());
+    if (patch_crosses(mesh_.positions, band, around)) {
+      if (auto other = untangled_band(a, b, around)) {
+        band = std::move(*other);
+        ++stats_.retiled_bands;
+      }
+    }
+    out.insert(out.end(), band.begin(), band.end());
+  }
+
+  std::optional<std::vector<Triangle>> untangled_band(const std::vector<VertexIndex>& a,
+                                                      const std::vector<VertexIndex>& b,
+                                                      const std::vector<Triangle>& around) {
+    const std::size_t m = a.size();
+    for (const BandCriterion criterion :
+         {BandCriterion::kArea, BandCriterion::kParameter, BandCriterion::kLength}) {
+      // The alignment starts at a's first vertex, or a quarter, a half or
+      // three quarters of the way round.
+      for (std::size_t quarter = 0; quarter < 4; ++quarter) {
+        if (criterion == BandCriterion::kArea && quarter == 0) continue;  // the default
+        if (retile_budget_ == 0) return std::nullopt;
+        --retile_budget_;
+        std::vector<VertexIndex> rotated = a;
+        std::rotate(rotated.begin(), rotated.begin() + static_cast<std::ptrdiff_t>(quarter * m / 4),
+                    rotated.end());
+        std::vector<Triangle> band;
+        tile_band(mesh_.positions, rotated, b, band, criterion);
+        if (!patch_crosses(mesh_.positions, band, around)) return band;
+      }
+    }
+    return std::nullopt;
+  }
+
+  BoundingBox box_of(std::span<const Triangle> tris) const {
+    BoundingBox box;
+    for (const Triangle& t : tris)
+      for (const VertexIndex v : t) box.extend(mesh_.positions[v]);
+    return box;
+  }
+
+  // Appends committed triangles and remembers their box, for triangles_near.
+  void add_piece(std::span<const Triangle> tris) {
+    pieces_.push_back({mesh_.triangles.size(), tris.size(), box_of(tris)});
+    mesh_.triangles.insert(mesh_.triangles.end(), tris.begin(), tris.end());
+  }
+
+  // The committed triangles whose boxes meet `box`: the surface a new piece
+  // there could pass through. Pieces are skipped by their boxes first.
+  std::vector<Triangle> triangles_near(const BoundingBox& box) const {
+    std::vector<Triangle> near;
+    for (const Piece& piece : pieces_) {
+      if (!piece.box.overlaps(box)) continue;
+      for (std::size_t t = piece.first; t < piece.first + piece.count; ++t) {
+        if (box_of(std::span<const Triangle>(&mesh_.triangles[t], 1)).overlaps(box))
+          near.push_back(mesh_.triangles[t]);
+      }
+    }
+    return near;
   }
 
   void record_edges(std::size_t first) {
@@ -314,7 +436,7 @@ class Builder {
 
   void commit(std::vector<Triangle>& tris) {
     const std::size_t first = mesh_.triangles.size();
-    mesh_.triangles.insert(mesh_.triangles.end(), tris.begin(), tris.end());
+    add_piece(tris);
     record_edges(first);
   }
 
@@ -324,18 +446,18 @@ class Builder {
     hub_.resize(vertex_count);
   }
 
-  // The committed triangles that use a vertex of the node's loops: the bands
-  // a patch of this node is glued to, which it must not pass through.
-  std::vector<Triangle> triangles_around(const std::vector<NodeLoop>& loops) const {
-    std::unordered_set<VertexIndex> loop_vertices;
+  // Where a patch of this node can reach: its loops and its representative
+  // point, and as far again around them as a tenth of their extent (bridges
+  // and lifted interiors stay inside; smoothing moves them little).
+  BoundingBox node_reach(const SketchNode& node, const std::vector<NodeLoop>& loops) const {
+    BoundingBox box;
+    box.extend(node.representative);
     for (const NodeLoop& l : loops)
-      loop_vertices.insert(rings_[l.contour].vertices.begin(), rings_[l.contour].vertices.end());
-    std::vector<Triangle> around;
-    for (const Triangle& t : mesh_.triangles) {
-      if (loop_vertices.count(t[0]) || loop_vertices.count(t[1]) || loop_vertices.count(t[2]))
-        around.push_back(t);
-    }
-    return around;
+      for (const VertexIndex v : rings_[l.contour].vertices) box.extend(mesh_.positions[v]);
+    const Vec3 margin = (box.max - box.min) * 0.1;
+    box.extend(box.min - margin);
+    box.extend(box.max + margin);
+    return box;
   }
 
   // Tries the planar, split and merged patches in that order and commits the
@@ -345,6 +467,8 @@ class Builder {
                           const std::vector<Triangle>* around) {
     const VertexIndex first_new = static_cast<VertexIndex>(mesh_.positions.size());
     std::vector<Triangle> tris;
+    // Without `around` any patch will do: its bands are tiled the default way.
+    untangle_ = around != nullptr;
     const auto fits = [&] {
       return acceptable(tris, loops, first_new) &&
              !(around && patch_crosses(mesh_.positions, tris, *around));
@@ -356,29 +480,41 @@ class Builder {
     }
     rollback(first_new);
     tris.clear();
-    if (split_patch(node, loops, tris) && fits()) {
-      commit(tris);
-      ++stats_.split_patches;
-      return true;
-    }
-    rollback(first_new);
-    tris.clear();
-    for (const bool lower : {true, false}) {
-      if (merge_patch(node, loops, lower, tris) && fits()) {
+    // The cuts in order of rank: without `around` only the best (any cut
+    // gives the right topology; the others are there to avoid crossings).
+    const std::size_t choices = around ? kCutChoices : 1;
+    for (std::size_t choice = 0; choice < choices; ++choice) {
+      const bool built = split_patch(node, loops, choice, tris);
+      if (built && fits()) {
         commit(tris);
-        ++stats_.merged_patches;
+        ++stats_.split_patches;
         return true;
       }
       rollback(first_new);
       tris.clear();
+      if (!built) break;
+    }
+    for (const bool lower : {true, false}) {
+      for (std::size_t choice = 0; choice < choices; ++choice) {
+        const bool built = merge_patch(node, loops, lower, choice, tris);
+        if (built && fits()) {
+          commit(tris);
+          ++stats_.merged_patches;
+          return true;
+        }
+        rollback(first_new);
+        tris.clear();
+        if (!built) break;
+      }
     }
     return false;
   }
 
   void build_node(const SketchNode& node, const std::vector<NodeLoop>& loops) {
+    retile_budget_ = kRetileBudget;
     // A patch that cuts its own bands makes the surface self-intersect; a later
     // kind that does not is preferred, and failing that the first acceptable.
-    const std::vector<Triangle> around = triangles_around(loops);
+    const std::vector<Triangle> around = triangles_near(node_reach(node, loops));
     if (commit_first_patch(node, loops, &around) || commit_first_patch(node, loops, nullptr))
       return;
     std::vector<Triangle> tris;
@@ -461,7 +597,7 @@ class Builder {
   // same way until each half has one partner, to which it is tiled (the
   // branching of DESIGN "Reconstruction": pairs of pants whose seams are the
   // bridges). The first bridge passes through the saddle point.
-  bool split_patch(const SketchNode& node, const std::vector<NodeLoop>& loops,
+  bool split_patch(const SketchNode& node, const std::vector<NodeLoop>& loops, std::size_t choice,
                    std::vector<Triangle>& tris) {
     if (loops.size() < 3) return false;
     std::size_t above = 0;
@@ -480,7 +616,7 @@ class Builder {
     const Ring& ring = rings_[single->contour];
     const Point2 saddle{frame_.to_u(node.representative), frame_.to_v(node.representative)};
     return split(ring.vertices, ring.uv, partners, single_is_lower, &saddle, node.representative,
-                 tris);
+                 choice, tris);
   }
 
   // A node with several loops on both sides (a macro-node, e.g. a small
@@ -489,7 +625,7 @@ class Builder {
   // between the nearest points of two loops), which is then split for the
   // loops on the other side as a saddle's single loop is.
   bool merge_patch(const SketchNode& node, const std::vector<NodeLoop>& loops, bool merge_lower,
-                   std::vector<Triangle>& tris) {
+                   std::size_t choice, std::vector<Triangle>& tris) {
     std::vector<NodeLoop> merged, partners;
     for (const NodeLoop& l : loops) (l.node_above == merge_lower ? merged : partners).push_back(l);
     if (merged.size() < 2 || partners.empty()) return false;
@@ -564,7 +700,7 @@ class Builder {
       uv = std::move(joined_uv);
     }
     const Point2 saddle{frame_.to_u(node.representative), frame_.to_v(node.representative)};
-    return split(ring, uv, partners, merge_lower, &saddle, node.representative, tris);
+    return split(ring, uv, partners, merge_lower, &saddle, node.representative, choice, tris);
   }
 
   Point2 centroid(const NodeLoop& l) const {
@@ -574,15 +710,21 @@ class Builder {
     return {c[0] / n, c[1] / n};
   }
 
+  // `choice` ranks the first cut: 0 takes the best, k the k-th best, and
+  // false is returned when there are not that many.
   bool split(const std::vector<VertexIndex>& vertices, const std::vector<Point2>& uv,
              std::vector<NodeLoop> partners, bool single_is_lower, const Point2* through,
-             const Vec3& rep, std::vector<Triangle>& tris) {
+             const Vec3& rep, std::size_t choice, std::vector<Triangle>& tris) {
     if (partners.size() == 1) {
+      if (choice > 0) return false;
       const auto& other = rings_[partners[0].contour].vertices;
-      if (single_is_lower) {
-        tile_band(mesh_.positions, vertices, other, tris);
+      const std::vector<VertexIndex>& lower = single_is_lower ? vertices : other;
+      const std::vector<VertexIndex>& upper = single_is_lower ? other : vertices;
+      if (untangle_) {
+        const std::vector<Triangle> so_far = tris;
+        tile_untangled(lower, upper, so_far, tris);
       } else {
-        tile_band(mesh_.positions, other, vertices, tris);
+        tile_band(mesh_.positions, lower, upper, tris);
       }
       return true;
     }
@@ -600,13 +742,15 @@ class Builder {
     const std::size_t n = vertices.size();
     const double edge = std::max(loop_length(uv) / static_cast<double>(n), 1e-300);
     const double height = dot(rep, frame_.d);
-    // Of the candidate cuts, the one whose halves and groups lie closest to
+    // The candidate cuts ranked by how close their halves and groups lie to
     // each other (both ways, so neither group is left a sliver of the loop).
-    double best_cost = HUGE_VAL;
-    std::size_t p = 0, q = 0;
-    std::vector<Vec3> bridge_points;
-    bool swapped = false;
-    std::vector<NodeLoop> low, high;
+    struct Cut {
+      double cost;
+      std::size_t p, q;
+      std::vector<Vec3> bridge;
+      std::vector<NodeLoop> low, high;  // the partners of the halves q..p and p..q
+    };
+    std::vector<Cut> ranked;
     for (const std::uint32_t mask : groupings) {
       std::vector<NodeLoop> group_low, group_high;
       for (std::size_t i = 0; i < k; ++i)
@@ -630,25 +774,30 @@ class Builder {
                             nearest_sum(u2, high_uv) + nearest_sum(high_uv, u2);
         const double exchanged = nearest_sum(u1, high_uv) + nearest_sum(high_uv, u1) +
                                  nearest_sum(u2, low_uv) + nearest_sum(low_uv, u2);
-        if (std::min(kept, exchanged) < best_cost) {
-          best_cost = std::min(kept, exchanged);
-          p = i, q = j, swapped = exchanged < kept, bridge_points = std::move(path);
-          low = group_low, high = group_high;
+        if (kept <= exchanged) {
+          ranked.push_back({kept, i, j, std::move(path), group_low, group_high});
+        } else {
+          ranked.push_back({exchanged, i, j, std::move(path), group_high, group_low});
         }
       }
     }
-    if (p == q) return false;
-    if (swapped) std::swap(low, high);
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const Cut& x, const Cut& y) { return x.cost < y.cost; });
+    // A worse cut is worth trying only while it fits nearly as well: past
+    // that, avoiding a crossing costs more shape than it saves.
+    if (choice >= ranked.size() || ranked[choice].cost > kCutSlack * ranked[0].cost) return false;
+    const Cut& cut = ranked[choice];
+    const std::size_t p = cut.p, q = cut.q;
     std::vector<VertexIndex> bridge;  // from p's end to q's end
     std::vector<Point2> bridge_uv;
-    for (const Vec3& x : bridge_points) {
+    for (const Vec3& x : cut.bridge) {
       bridge.push_back(add_vertex(x, true));
       bridge_uv.push_back({frame_.to_u(x), frame_.to_v(x)});
     }
     const auto [r1, r2] = halves(vertices, bridge, p, q);
     const auto [u1, u2] = halves(uv, bridge_uv, p, q);
-    return split(r1, u1, low, single_is_lower, nullptr, rep, tris) &&
-           split(r2, u2, high, single_is_lower, nullptr, rep, tris);
+    return split(r1, u1, cut.low, single_is_lower, nullptr, rep, 0, tris) &&
+           split(r2, u2, cut.high, single_is_lower, nullptr, rep, 0, tris);
   }
 
   // The points of a bridge from `from` to `to` (both excluded), about `edge`
@@ -926,6 +1075,14 @@ class Builder {
   std::vector<std::uint8_t> movable_, hub_;
   std::vector<Ring> rings_;
   std::unordered_set<std::uint64_t> edges_;
+  //! Committed triangle ranges and their boxes (bands, node patches).
+  struct Piece {
+    std::size_t first = 0, count = 0;
+    BoundingBox box;
+  };
+  std::vector<Piece> pieces_;
+  bool untangle_ = true;           //!< whether split patches tile their bands crossing-aware
+  std::size_t retile_budget_ = 0;  //!< other tilings the current band or node may still try
   VertexIndex first_grid_ = 0;
 };
 

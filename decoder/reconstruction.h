@@ -27,12 +27,14 @@ struct DecodeOptions {
 //! How the node patches were built, for reports and tests.
 struct DecodeStats {
   std::size_t tubes = 0;           //!< bands between consecutive sections of an arc
+  std::size_t retiled_bands = 0;   //!< of those, tiled otherwise because the default crossed
   std::size_t planar_patches = 0;  //!< constrained Delaunay patches (caps, annuli, branchings)
   std::size_t split_patches = 0;  //!< saddles whose single loop is cut by a bridge for two partners
   std::size_t merged_patches =
       0;                     //!< macro-nodes: the loops of one side joined by corridors, then split
   std::size_t fan_caps = 0;  //!< fallback caps: a fan to the representative point
-  std::size_t hub_patches = 0;  //!< fallback: every loop joined by a short tube to a hub
+  std::size_t hub_patches = 0;          //!< fallback: every loop joined by a short tube to a hub
+  std::size_t unsmoothed_vertices = 0;  //!< put back after smoothing made their triangles cross
 };
 
 //! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a
@@ -51,6 +53,14 @@ struct DecodeStats {
 //! manifold and consistently oriented by construction, with Euler
 //! characteristic sum(2 - b) over the nodes. Then the free vertices are
 //! smoothed with the contours held (decoder/smoothing.h).
+//!
+//! Self-intersections are avoided where the sketch allows: a band whose
+//! default tiling crosses itself or the surface built near it is tiled by
+//! another criterion or alignment (decoder/tiling.h), a node takes the first
+//! patch kind and ranked cut that crosses nothing around it, and a smoothed
+//! vertex whose triangles come to cross goes back where it was built. The
+//! test is CGAL's (decoder/patch_crossing.h), so what it accepts `ergc
+//! compare` does not report.
 //!
 //! The surface is oriented as the contours are: outward when the original was.
 //! Fails with kBadInput when the sketch's structure is inconsistent (an index

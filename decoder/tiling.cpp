@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace ergc::decoder {
 
 void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
-               std::span<const VertexIndex> b, std::vector<Triangle>& out) {
+               std::span<const VertexIndex> b, std::vector<Triangle>& out,
+               BandCriterion criterion) {
   const std::size_t m = a.size(), n = b.size();
   assert(m >= 3 && n >= 3);
   std::size_t shift = 0;
@@ -25,12 +28,28 @@ void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> 
   // Area decides; a little of the spanning edge's length breaks its ties
   // (on a straight wall every fan of one edge to the ring above has the same
   // area, and the longest fans would win as often as the ladder).
-  double perimeter = 0;
-  for (std::size_t i = 0; i < m; ++i) perimeter += norm(pa(i + 1) - pa(i));
-  for (std::size_t j = 0; j < n; ++j) perimeter += norm(pb(j + 1) - pb(j));
-  const double tie_weight = 0.05 * perimeter / static_cast<double>(m + n);
+  double perimeter_a = 0, perimeter_b = 0;
+  std::vector<double> at_a(m + 1, 0), at_b(n + 1, 0);  // arc length from the aligned start
+  for (std::size_t i = 0; i < m; ++i) at_a[i + 1] = perimeter_a += norm(pa(i + 1) - pa(i));
+  for (std::size_t j = 0; j < n; ++j) at_b[j + 1] = perimeter_b += norm(pb(j + 1) - pb(j));
+  const double tie_weight = 0.05 * (perimeter_a + perimeter_b) / static_cast<double>(m + n);
   const auto area = [](const Vec3& x, const Vec3& y, const Vec3& z) {
     return 0.5 * norm(cross(y - x, z - x));
+  };
+  // The cost of the triangle that adds the spanning edge a_i - b_j, its
+  // other corner `third`.
+  const auto triangle_cost = [&](std::size_t i, std::size_t j, const Vec3& third) {
+    const Vec3 x = pa(i), y = pb(j);
+    switch (criterion) {
+      case BandCriterion::kLength:
+        return norm(x - y);
+      case BandCriterion::kParameter:
+        return std::abs(at_a[i] / std::max(perimeter_a, 1e-300) -
+                        at_b[j] / std::max(perimeter_b, 1e-300));
+      case BandCriterion::kArea:
+        break;
+    }
+    return area(x, third, y) + tie_weight * norm(x - y);
   };
 
   // cost[i][j]: cheapest path from (0, 0) to (i, j); step[i][j] = 1 when the
@@ -47,14 +66,12 @@ void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> 
       // last row only in the last column (so no vertex pair recurs modulo m, n).
       if (i < m &&
           !(i + 1 == m && j == 0)) {  // triangle (a_i, a_i+1, b_j): new spanning edge a_i+1 - b_j
-        const double c =
-            here + area(pa(i), pa(i + 1), pb(j)) + tie_weight * norm(pa(i + 1) - pb(j));
+        const double c = here + triangle_cost(i + 1, j, pa(i));
         if (c < cost[(i + 1) * w + j]) cost[(i + 1) * w + j] = c, step[(i + 1) * w + j] = 1;
       }
       if (j < n && i > 0 &&
           !(j + 1 == n && i != m)) {  // triangle (a_i, b_j+1, b_j): new spanning edge a_i - b_j+1
-        const double c =
-            here + area(pa(i), pb(j + 1), pb(j)) + tie_weight * norm(pa(i) - pb(j + 1));
+        const double c = here + triangle_cost(i, j + 1, pb(j));
         if (c < cost[i * w + j + 1]) cost[i * w + j + 1] = c, step[i * w + j + 1] = 2;
       }
     }

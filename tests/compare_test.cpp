@@ -9,7 +9,9 @@
 #include "core/topology.h"
 #include "decoder/reconstruction.h"
 #include "encoder/sketch_builder.h"
+#include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
+#include "formats/erg_codec.h"
 #include "formats/mesh_io.h"
 #include "tests/helpers.h"
 
@@ -146,6 +148,36 @@ TEST(Compare, MacroNodesAreJoinedByCorridorsNotHubs) {
   const auto d = compare::mesh_distance(*mesh, out, 20000);
   ASSERT_TRUE(d.has_value());
   EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), 0.02);
+}
+
+// Through the product path (default encoding, the container's bytes) at 128
+// slices with every section: spot's spiky contours folded the default tiling
+// of one band back over itself, and armadillo had such a band and a saddle
+// whose best cut crossed its own bands. Other tilings and cuts avoid both.
+TEST(Compare, FoldingBandsAreRetiledSoTheSurfaceDoesNotCrossItself) {
+  for (const char* name : {"good/spot.obj", "good/armadillo.off"}) {
+    SCOPED_TRACE(name);
+    auto mesh = formats::read_mesh(test::shared_mesh(name));
+    if (!mesh) GTEST_SKIP() << mesh.status().message();
+    auto prepared = erg::prepare_mesh(*mesh);
+    ASSERT_TRUE(prepared.has_value());
+    erg::ErgOptions options;
+    options.slices = 128;
+    auto graph = erg::build_erg(*prepared, options);
+    ASSERT_TRUE(graph.has_value());
+    encoder::EncodeOptions encode;
+    encode.sections.sections_per_arc = 1000;
+    auto bytes =
+        formats::encode_sketch(encoder::encode_graph(*graph, prepared->topology, encode), {});
+    ASSERT_TRUE(bytes.has_value());
+    auto sketch = formats::decode_sketch(*bytes, name);
+    ASSERT_TRUE(sketch.has_value());
+    decoder::DecodeStats stats;
+    auto out = decoder::decode_surface(*sketch, {}, &stats);
+    ASSERT_TRUE(out.has_value()) << out.status().message();
+    EXPECT_GE(stats.retiled_bands, 1u);
+    EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "core/topology.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
+#include "decoder/tiling.h"
 #include "encoder/sketch_builder.h"
 #include "erg/reeb_graph.h"
 #include "formats/erg_codec.h"
@@ -159,6 +161,55 @@ TEST(PatchCrossing, PiercingTrianglesCrossAndNeighboursDoNot) {
   EXPECT_FALSE(decoder::patch_crosses(positions, flat, above));
   // Within the patch itself, too.
   EXPECT_TRUE(decoder::patch_crosses(positions, std::vector<Triangle>{{0, 1, 2}, {3, 4, 5}}, {}));
+}
+
+TEST(PatchCrossing, FoldsAtASharedVertexOrEdgeCrossAsCgalSays) {
+  // A unit triangle in z = 0; one sharing its corner 0 whose far edge
+  // pierces it; one sharing corner 0 that rises away; one sharing edge 0-1
+  // folded flat onto it, and one sharing that edge on the other side.
+  const std::vector<Vec3> positions{{0, 0, 0},       {1, 0, 0},     {0, 1, 0},
+                                    {0.3, 0.3, -1},  {0.3, 0.3, 1}, {-0.5, -0.2, 1},
+                                    {-0.2, -0.5, 1}, {0.4, 0.2, 0}, {0.4, -0.5, 0}};
+  const std::vector<Triangle> flat{{0, 1, 2}};
+  EXPECT_TRUE(decoder::patch_crosses(positions, flat, std::vector<Triangle>{{0, 3, 4}}));
+  EXPECT_FALSE(decoder::patch_crosses(positions, flat, std::vector<Triangle>{{0, 5, 6}}));
+  EXPECT_TRUE(decoder::patch_crosses(positions, flat, std::vector<Triangle>{{1, 0, 7}}));
+  EXPECT_FALSE(decoder::patch_crosses(positions, flat, std::vector<Triangle>{{1, 0, 8}}));
+  // crossing_triangles names both of a crossing pair, and only pairs with a subject.
+  const std::vector<Triangle> soup{{0, 1, 2}, {0, 3, 4}, {0, 5, 6}};
+  EXPECT_EQ(decoder::crossing_triangles(positions, soup, {true, true, true}),
+            (std::vector<std::size_t>{0, 1}));
+  EXPECT_TRUE(decoder::crossing_triangles(positions, soup, {false, false, true}).empty());
+}
+
+TEST(Tiling, EveryCriterionGivesAManifoldAnnulus) {
+  // A square ring of 4 below a rotated octagon of 8: each criterion must use
+  // every ring edge exactly once and give m + n triangles.
+  std::vector<Vec3> positions;
+  std::vector<VertexIndex> a, b;
+  for (int i = 0; i < 4; ++i) {
+    const double t = 2 * 3.14159265358979 * i / 4;
+    a.push_back(static_cast<VertexIndex>(positions.size()));
+    positions.push_back({std::cos(t), std::sin(t), 0});
+  }
+  for (int i = 0; i < 8; ++i) {
+    const double t = 2 * 3.14159265358979 * (i + 0.3) / 8;
+    b.push_back(static_cast<VertexIndex>(positions.size()));
+    positions.push_back({0.7 * std::cos(t), 0.7 * std::sin(t), 1});
+  }
+  for (const auto criterion : {decoder::BandCriterion::kArea, decoder::BandCriterion::kLength,
+                               decoder::BandCriterion::kParameter}) {
+    std::vector<Triangle> band;
+    decoder::tile_band(positions, a, b, band, criterion);
+    ASSERT_EQ(band.size(), a.size() + b.size());
+    Mesh m{positions, band};
+    const TopologyReport r = measure_topology(m);
+    EXPECT_TRUE(r.manifold);
+    EXPECT_TRUE(r.consistently_oriented);
+    EXPECT_EQ(r.boundary_loops, 2u);
+    EXPECT_EQ(r.boundary_edges, a.size() + b.size());
+    EXPECT_FALSE(decoder::patch_crosses(positions, band, {}));
+  }
 }
 
 class DecodeCorpus : public testing::TestWithParam<test::ManifestRow> {};
