@@ -483,29 +483,27 @@ class Builder {
     // The cuts in order of rank: without `around` only the best (any cut
     // gives the right topology; the others are there to avoid crossings).
     const std::size_t choices = around ? kCutChoices : 1;
-    for (std::size_t choice = 0; choice < choices; ++choice) {
-      const bool built = split_patch(node, loops, choice, tris);
-      if (built && fits()) {
-        commit(tris);
-        ++stats_.split_patches;
-        return true;
-      }
-      rollback(first_new);
-      tris.clear();
-      if (!built) break;
-    }
-    for (const bool lower : {true, false}) {
+    const auto first_ranked = [&](const auto& build, std::size_t& counter) {
       for (std::size_t choice = 0; choice < choices; ++choice) {
-        const bool built = merge_patch(node, loops, lower, choice, tris);
+        const bool built = build(choice);
         if (built && fits()) {
           commit(tris);
-          ++stats_.merged_patches;
+          ++counter;
           return true;
         }
         rollback(first_new);
         tris.clear();
         if (!built) break;
       }
+      return false;
+    };
+    if (first_ranked([&](std::size_t c) { return split_patch(node, loops, c, tris); },
+                     stats_.split_patches))
+      return true;
+    for (const bool lower : {true, false}) {
+      if (first_ranked([&](std::size_t c) { return merge_patch(node, loops, lower, c, tris); },
+                       stats_.merged_patches))
+        return true;
     }
     return false;
   }
