@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -32,6 +34,8 @@ constexpr double kCutSlack = 1.5;
 //! together: where crossings cannot be avoided (an original that crosses
 //! itself), trying every one for every candidate would dominate decoding.
 constexpr std::size_t kRetileBudget = 24;
+//! How far a point that touches another contour's moves, in its shorter edges.
+constexpr double kTouchSeparation = 0.01;
 //! Rounds of putting back smoothed vertices whose triangles came to cross.
 constexpr int kUndoRounds = 8;
 
@@ -145,7 +149,26 @@ double loop_length(const std::vector<Point2>& p) {
   return length;
 }
 
-// The contour's points without repeats, resampled by arc length when it
+// Removes the tips of zero-width spikes, where the loop runs out and back
+// along the same segment (a thin contour quantized flat): the vertex and
+// the repeat after it. Such a spike bounds no area and gives any surface
+// through it two triangles folded onto each other.
+void remove_spikes(std::vector<Point2>& p) {
+  for (bool changed = true; changed && p.size() >= 3;) {
+    changed = false;
+    for (std::size_t i = 0; i < p.size() && p.size() >= 3; ++i) {
+      const std::size_t before = (i + p.size() - 1) % p.size(), after = (i + 1) % p.size();
+      if (p[before] != p[after]) continue;
+      // Erase the later index first so the earlier one stays valid.
+      const std::size_t first = std::min(i, after), second = std::max(i, after);
+      p.erase(p.begin() + static_cast<std::ptrdiff_t>(second));
+      p.erase(p.begin() + static_cast<std::ptrdiff_t>(first));
+      changed = true;
+    }
+  }
+}
+
+// The contour's points without repeats and spikes, resampled by arc length when it
 // holds more than its length needs, and never fewer than three distinct points.
 std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing, int max_points) {
   std::vector<Point2> p;
@@ -153,6 +176,7 @@ std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing
     if (p.empty() || q != p.back()) p.push_back(q);
   }
   while (p.size() > 1 && p.back() == p.front()) p.pop_back();
+  remove_spikes(p);
   const double length = loop_length(p);
   std::size_t wanted = static_cast<std::size_t>(std::ceil(length / std::max(spacing, 1e-300)));
   wanted = std::clamp<std::size_t>(wanted, 8, static_cast<std::size_t>(std::max(max_points, 8)));
@@ -209,6 +233,50 @@ std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing
   return p;
 }
 
+// Quantization can put points of two contours of one level (or two passes
+// of one contour) on the same grid point, and the surfaces on either side
+// would then touch there. Each such point moves a hair (a hundredth of its
+// shorter edge, far below the grid step the contour was stored with) away
+// from the others' sides, toward its own: from the middle of the other
+// points' neighbours to the middle of its own.
+void separate_touching_points(std::vector<Ring>& rings) {
+  std::map<std::tuple<double, double, double>, std::vector<std::pair<std::size_t, std::size_t>>> at;
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    for (std::size_t i = 0; i < rings[r].uv.size(); ++i)
+      at[{rings[r].height, rings[r].uv[i][0], rings[r].uv[i][1]}].push_back({r, i});
+  }
+  const auto neighbour_middle = [&](std::size_t r, std::size_t i) {
+    const std::vector<Point2>& uv = rings[r].uv;
+    const Point2& a = uv[(i + uv.size() - 1) % uv.size()];
+    const Point2& b = uv[(i + 1) % uv.size()];
+    return Point2{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+  };
+  for (const auto& [key, points] : at) {
+    if (points.size() < 2) continue;
+    std::vector<Point2> middles;
+    for (const auto& [r, i] : points) middles.push_back(neighbour_middle(r, i));
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const auto [r, i] = points[k];
+      Point2 others{0, 0};
+      for (std::size_t o = 0; o < points.size(); ++o) {
+        if (o == k) continue;
+        others[0] += middles[o][0] / static_cast<double>(points.size() - 1);
+        others[1] += middles[o][1] / static_cast<double>(points.size() - 1);
+      }
+      const double dx = middles[k][0] - others[0], dy = middles[k][1] - others[1];
+      const double length = std::hypot(dx, dy);
+      std::vector<Point2>& uv = rings[r].uv;
+      const Point2 p = uv[i];
+      const double shorter =
+          std::sqrt(std::min(squared_distance(p, uv[(i + 1) % uv.size()]),
+                             squared_distance(p, uv[(i + uv.size() - 1) % uv.size()])));
+      if (!(length > 0) || !(shorter > 0)) continue;
+      const double step = kTouchSeparation * shorter / length;
+      uv[i] = {p[0] + dx * step, p[1] + dy * step};
+    }
+  }
+}
+
 // ------------------------------------------------------------------ patches
 
 class Builder {
@@ -228,9 +296,12 @@ class Builder {
       Ring ring;
       ring.height = sketch_.levels[c.level];
       ring.uv = ring_points(c.points, spacing, options_.max_ring_points);
+      rings_.push_back(std::move(ring));
+    }
+    separate_touching_points(rings_);
+    for (Ring& ring : rings_) {
       for (const Point2& p : ring.uv)
         ring.vertices.push_back(add_vertex(frame_.lift(p[0], p[1], ring.height), false));
-      rings_.push_back(std::move(ring));
     }
     for (const SketchArc& arc : sketch_.arcs) {
       for (std::size_t k = 0; k + 1 < arc.contours.size(); ++k) {

@@ -2,7 +2,9 @@
 // and the decoder's fidelity measured with them.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "compare/mesh_distance.h"
@@ -150,12 +152,37 @@ TEST(Compare, MacroNodesAreJoinedByCorridorsNotHubs) {
   EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), 0.02);
 }
 
+// A contour that runs out to a point and back along the same segment (a thin
+// contour quantized flat) bounds no area there: the decoder drops the spike,
+// so the surface neither folds onto itself nor loses its genus.
+TEST(Compare, ZeroWidthSpikesInAContourAreDropped) {
+  auto prepared = erg::prepare_mesh(test::make_torus());
+  ASSERT_TRUE(prepared.has_value());
+  erg::ErgOptions options;
+  options.slices = 16;
+  auto graph = erg::build_erg(*prepared, options);
+  ASSERT_TRUE(graph.has_value());
+  Sketch sketch = encoder::build_sketch(*graph, prepared->topology, {1000});
+  for (SketchContour& c : sketch.contours) {
+    const std::array<double, 2> p = c.points[0], q = c.points[1];
+    const std::array<double, 2> tip{p[0] + 3 * (p[0] - q[0]), p[1] + 3 * (p[1] - q[1])};
+    c.points.insert(c.points.begin() + 1, {tip, p});
+  }
+  auto out = decoder::decode_surface(sketch);
+  ASSERT_TRUE(out.has_value()) << out.status().message();
+  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+}
+
 // Through the product path (default encoding, the container's bytes) at 128
-// slices with every section: spot's spiky contours folded the default tiling
-// of one band back over itself, and armadillo had such a band and a saddle
-// whose best cut crossed its own bands. Other tilings and cuts avoid both.
-TEST(Compare, FoldingBandsAreRetiledSoTheSurfaceDoesNotCrossItself) {
-  for (const char* name : {"good/spot.obj", "good/armadillo.off"}) {
+// slices with every section, these decoded surfaces crossed themselves:
+// spot's spiky contours folded the default tiling of one band over itself
+// (retiled now); armadillo had such a band and a saddle whose best cut
+// crossed its own bands (another cut now); homer has two contours of one
+// level quantized onto a common point (moved apart now); knot2 has a thin
+// contour quantized to a zero-width spike (removed now).
+TEST(Compare, ProductPathDecodesTheseWithoutSelfIntersection) {
+  for (const char* name :
+       {"good/spot.obj", "good/armadillo.off", "good/homer.obj", "valid/knot2.off"}) {
     SCOPED_TRACE(name);
     auto mesh = formats::read_mesh(test::shared_mesh(name));
     if (!mesh) GTEST_SKIP() << mesh.status().message();
@@ -175,7 +202,7 @@ TEST(Compare, FoldingBandsAreRetiledSoTheSurfaceDoesNotCrossItself) {
     decoder::DecodeStats stats;
     auto out = decoder::decode_surface(*sketch, {}, &stats);
     ASSERT_TRUE(out.has_value()) << out.status().message();
-    EXPECT_GE(stats.retiled_bands, 1u);
+    if (std::string(name) == "good/spot.obj") EXPECT_GE(stats.retiled_bands, 1u);
     EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
   }
 }
