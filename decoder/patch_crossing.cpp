@@ -22,6 +22,11 @@ K::Point_3 point(const std::vector<Vec3>& positions, VertexIndex v) {
   return {positions[v].x, positions[v].y, positions[v].z};
 }
 
+bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
+  return t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+         CGAL::collinear(point(positions, t[0]), point(positions, t[1]), point(positions, t[2]));
+}
+
 // Whether two triangles meet anywhere but in what they share, by the rules
 // of CGAL's Polygon_mesh_processing::self_intersections (so a patch accepted
 // here is not reported there): with a shared edge, only when they are
@@ -78,6 +83,10 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
     (subject[i] ? subjects : others).emplace_back(lo, hi, i);
   }
   struct Stop {};
+  // CGAL reports a degenerate face as crossing itself; so does this.
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    if (subject[i] && is_degenerate(positions, triangles[i]) && found(i, i)) return true;
+  }
   const auto check = [&](const Box& a, const Box& b) {
     if (triangles_cross(positions, triangles[a.info()], triangles[b.info()]) &&
         found(a.info(), b.info()))

@@ -15,12 +15,12 @@ namespace ergc::decoder {
 //! or one of `around` (both vertex index triples into `positions`), by the
 //! rules of CGAL's self-intersection test: triangles sharing an edge cross
 //! only when they fold flat onto each other, triangles sharing a vertex when
-//! the edge opposite it in one meets the other. Degenerate triangles are
-//! ignored. A sweep over bounding boxes; quadratic only when they all overlap.
+//! the edge opposite it in one meets the other, and a degenerate triangle of
+//! `patch` crosses itself. CGAL's box intersection finds the candidate pairs.
 bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle> patch,
                    std::span<const Triangle> around);
 
-//! The indices of the triangles that cross another one (by the same rules),
+//! The indices of the triangles that cross another one or are degenerate (by the same rules),
 //! testing only pairs with at least one triangle whose `subject` entry is
 //! true (one entry per triangle), in increasing order.
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,

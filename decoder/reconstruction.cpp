@@ -33,7 +33,7 @@ constexpr double kCutSlack = 1.5;
 //! Other tilings tried for one band, or for all bands of one node patch
 //! together: where crossings cannot be avoided (an original that crosses
 //! itself), trying every one for every candidate would dominate decoding.
-constexpr std::size_t kRetileBudget = 24;
+constexpr std::size_t kRetileBudget = 96;
 //! How far a point that touches another contour's moves, in its shorter edges.
 constexpr double kTouchSeparation = 0.01;
 //! Rounds of putting back smoothed vertices whose triangles came to cross.
