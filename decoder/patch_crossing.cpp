@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace ergc::decoder {
 namespace {
@@ -22,25 +23,96 @@ K::Point_3 point(const std::vector<Vec3>& positions, VertexIndex v) {
   return {positions[v].x, positions[v].y, positions[v].z};
 }
 
+// Bounds on the rounding of the double expressions below, relative to the
+// product of the lengths they multiply: far above their true error (a few
+// units of 1e-16), so a decision they make is one exact arithmetic makes.
+constexpr double kRounding = 1e-12;
+
 bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
-  return t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
-         CGAL::collinear(point(positions, t[0]), point(positions, t[1]), point(positions, t[2]));
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+  const Vec3 e1 = positions[t[1]] - positions[t[0]], e2 = positions[t[2]] - positions[t[0]];
+  if (norm(cross(e1, e2)) > kRounding * norm(e1) * norm(e2)) return false;
+  return CGAL::collinear(point(positions, t[0]), point(positions, t[1]), point(positions, t[2]));
 }
 
-// Whether two triangles meet anywhere but in what they share, by the rules
-// of CGAL's Polygon_mesh_processing::self_intersections (so a patch accepted
-// here is not reported there): with a shared edge, only when they are
-// coplanar and fold onto each other; with a shared vertex, when the edge
-// opposite it in either one meets the other; else when they intersect at all.
+// Whether doubles prove that the corners of `b` outside `a` all lie strictly
+// on one side of a's plane: then b meets that plane at most where it shares
+// corners with a, and the two cannot cross.
+bool strictly_beside(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
+  const Vec3 a0 = positions[a[0]], e1 = positions[a[1]] - a0, e2 = positions[a[2]] - a0;
+  const Vec3 normal = cross(e1, e2);
+  const double scale = kRounding * norm(e1) * norm(e2);
+  int side = 0;
+  for (const VertexIndex v : b) {
+    if (v == a[0] || v == a[1] || v == a[2]) continue;
+    const Vec3 d = positions[v] - a0;
+    const double s = dot(normal, d), bound = scale * norm(d);
+    const int here = s > bound ? 1 : s < -bound ? -1 : 0;
+    if (here == 0 || (side != 0 && here != side)) return false;
+    side = here;
+  }
+  return side != 0;
+}
+
+// Whether doubles prove that two triangles sharing only corner a[ia] ==
+// b[ib] have disjoint angles there, seen along a's normal: then nothing but
+// that corner is common to them (each lies in its angle's wedge). Both
+// angles are below a half turn, so each is disjoint from the other exactly
+// when it starts after the other ends, turning the same way.
+bool angles_apart(const std::vector<Vec3>& positions, const Triangle& a, int ia, const Triangle& b,
+                  int ib) {
+  const Vec3 v = positions[a[ia]];
+  const Vec3 u1 = positions[a[(ia + 1) % 3]] - v, u2 = positions[a[(ia + 2) % 3]] - v;
+  Vec3 w1 = positions[b[(ib + 1) % 3]] - v, w2 = positions[b[(ib + 2) % 3]] - v;
+  const Vec3 normal = cross(u1, u2);
+  const double scale = kRounding * norm(u1) * norm(u2);
+  const auto turn = [&](const Vec3& x, const Vec3& y) { return dot(normal, cross(x, y)); };
+  const double own = turn(w1, w2), own_bound = scale * norm(w1) * norm(w2);
+  if (std::abs(own) <= own_bound) return false;
+  if (own < 0) std::swap(w1, w2);
+  return turn(u2, w1) > scale * norm(u2) * norm(w1) && turn(w2, u1) > scale * norm(w2) * norm(u1);
+}
+
+// Whether doubles prove, seen along a's normal, that an edge of one
+// triangle has the whole other triangle strictly on its outer side: then
+// their projections, and so the triangles, are disjoint. This settles the
+// coplanar pairs of flat faces, for which exact arithmetic is slow.
+bool edge_separates(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
+  const Vec3 normal = cross(positions[a[1]] - positions[a[0]], positions[a[2]] - positions[a[0]]);
+  const double size = norm(normal);
+  const auto outside = [&](const Triangle& t, const Triangle& other) {
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 p = positions[t[i]], along = positions[t[(i + 1) % 3]] - p;
+      const Vec3 to_r = positions[t[(i + 2) % 3]] - p;
+      const double inner = dot(normal, cross(along, to_r));
+      if (std::abs(inner) <= kRounding * size * norm(along) * norm(to_r)) continue;
+      bool all = true;
+      for (const VertexIndex v : other) {
+        const Vec3 to_x = positions[v] - p;
+        const double here = dot(normal, cross(along, to_x));
+        const double bound = kRounding * size * norm(along) * norm(to_x);
+        if (!(inner > 0 ? here < -bound : here > bound)) all = false;
+      }
+      if (all) return true;
+    }
+    return false;
+  };
+  return outside(a, b) || outside(b, a);
+}
+
+// Whether two non-degenerate triangles meet anywhere but in what they
+// share, by the rules of CGAL's Polygon_mesh_processing::self_intersections
+// (so a patch accepted here is not reported there): with a shared edge, only
+// when they are coplanar and fold onto each other; with a shared vertex, when
+// the edge opposite it in either one meets the other; else when they
+// intersect at all. Doubles decide first where they can (see kRounding).
 bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
   int shared = 0, ia = 0, ib = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (a[i] == b[j]) ++shared, ia = i, ib = j;
-  const K::Triangle_3 ta(point(positions, a[0]), point(positions, a[1]), point(positions, a[2]));
-  const K::Triangle_3 tb(point(positions, b[0]), point(positions, b[1]), point(positions, b[2]));
-  if (ta.is_degenerate() || tb.is_degenerate()) return false;
   if (shared == 3) return false;  // the same triangle twice: not a crossing
+  if (strictly_beside(positions, a, b) || strictly_beside(positions, b, a)) return false;
   if (shared == 2) {
     std::array<VertexIndex, 2> edge{};
     VertexIndex apex_a = 0, apex_b = 0;
@@ -54,18 +126,27 @@ bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, cons
     }
     for (const VertexIndex v : b)
       if (std::find(a.begin(), a.end(), v) == a.end()) apex_b = v;
+    // Apexes clearly on opposite sides of the edge: a flat fold is ruled out.
+    const Vec3 s0 = positions[edge[0]], along = positions[edge[1]] - s0;
+    const Vec3 to_a = positions[apex_a] - s0, to_b = positions[apex_b] - s0;
+    const double turn = dot(cross(along, to_a), cross(along, to_b));
+    if (turn < -kRounding * dot(along, along) * norm(to_a) * norm(to_b)) return false;
     const K::Point_3 ps = point(positions, edge[0]), pt = point(positions, edge[1]),
                      pa = point(positions, apex_a), pb = point(positions, apex_b);
     return CGAL::coplanar(ps, pt, pa, pb) &&
            CGAL::coplanar_orientation(ps, pt, pa, pb) == CGAL::POSITIVE;
   }
+  const K::Triangle_3 ta(point(positions, a[0]), point(positions, a[1]), point(positions, a[2]));
+  const K::Triangle_3 tb(point(positions, b[0]), point(positions, b[1]), point(positions, b[2]));
   if (shared == 1) {
+    if (angles_apart(positions, a, ia, b, ib)) return false;
     const K::Segment_3 opposite_a(point(positions, a[(ia + 1) % 3]),
                                   point(positions, a[(ia + 2) % 3]));
     const K::Segment_3 opposite_b(point(positions, b[(ib + 1) % 3]),
                                   point(positions, b[(ib + 2) % 3]));
     return CGAL::do_intersect(ta, opposite_b) || CGAL::do_intersect(tb, opposite_a);
   }
+  if (edge_separates(positions, a, b)) return false;
   return CGAL::do_intersect(ta, tb);
 }
 
@@ -83,12 +164,16 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
     (subject[i] ? subjects : others).emplace_back(lo, hi, i);
   }
   struct Stop {};
-  // CGAL reports a degenerate face as crossing itself; so does this.
+  // CGAL reports a degenerate face as crossing itself; so does this. Pairs
+  // with a degenerate triangle are not tested further (CGAL cannot).
+  std::vector<bool> degenerate(triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i) {
-    if (subject[i] && is_degenerate(positions, triangles[i]) && found(i, i)) return true;
+    degenerate[i] = is_degenerate(positions, triangles[i]);
+    if (subject[i] && degenerate[i] && found(i, i)) return true;
   }
   const auto check = [&](const Box& a, const Box& b) {
-    if (triangles_cross(positions, triangles[a.info()], triangles[b.info()]) &&
+    if (!degenerate[a.info()] && !degenerate[b.info()] &&
+        triangles_cross(positions, triangles[a.info()], triangles[b.info()]) &&
         found(a.info(), b.info()))
       throw Stop{};
   };

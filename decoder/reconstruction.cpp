@@ -1,6 +1,7 @@
 #include "decoder/reconstruction.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -30,9 +31,10 @@ constexpr std::size_t kMaxGroupedPartners = 4;
 constexpr std::size_t kCutChoices = 8;
 //! ... of which only those whose cost is within this factor of the best.
 constexpr double kCutSlack = 1.5;
-//! Other tilings tried for one band, or for all bands of one node patch
-//! together: where crossings cannot be avoided (an original that crosses
-//! itself), trying every one for every candidate would dominate decoding.
+//! Other tilings tried for one band, or for all bands of all candidate
+//! patches of one node together: where crossings cannot be avoided (an
+//! original that crosses itself), trying every one for every candidate
+//! would dominate decoding. (32 left fixed_top crossing at 128 slices.)
 constexpr std::size_t kRetileBudget = 96;
 //! How far a point that touches another contour's moves, in its shorter edges.
 constexpr double kTouchSeparation = 0.01;
@@ -517,9 +519,9 @@ class Builder {
     hub_.resize(vertex_count);
   }
 
-  // Where a patch of this node can reach: its loops and its representative
-  // point, and as far again around them as a tenth of their extent (bridges
-  // and lifted interiors stay inside; smoothing moves them little).
+  // Where a patch of this node can reach: the box of its loops and its
+  // representative point, grown by a tenth of its size on every side
+  // (bridges and lifted interiors stay inside; smoothing moves them little).
   BoundingBox node_reach(const SketchNode& node, const std::vector<NodeLoop>& loops) const {
     BoundingBox box;
     box.extend(node.representative);
@@ -779,24 +781,20 @@ class Builder {
     return {c[0] / n, c[1] / n};
   }
 
-  // `choice` ranks the first cut: 0 takes the best, k the k-th best, and
-  // false is returned when there are not that many.
-  bool split(const std::vector<VertexIndex>& vertices, const std::vector<Point2>& uv,
-             std::vector<NodeLoop> partners, bool single_is_lower, const Point2* through,
-             const Vec3& rep, std::size_t choice, std::vector<Triangle>& tris) {
-    if (partners.size() == 1) {
-      if (choice > 0) return false;
-      const auto& other = rings_[partners[0].contour].vertices;
-      const std::vector<VertexIndex>& lower = single_is_lower ? vertices : other;
-      const std::vector<VertexIndex>& upper = single_is_lower ? other : vertices;
-      if (untangle_) {
-        const std::vector<Triangle> so_far = tris;
-        tile_untangled(lower, upper, so_far, tris);
-      } else {
-        tile_band(mesh_.positions, lower, upper, tris);
-      }
-      return true;
-    }
+  //! A way to cut a loop in two for a split: the bridge from vertex p to q,
+  //! and the partners of the halves q..p and p..q.
+  struct RankedCut {
+    double cost;
+    std::size_t p, q;
+    std::vector<Vec3> bridge;
+    std::vector<NodeLoop> low, high;
+  };
+
+  // The candidate cuts of a loop for `partners`, best first.
+  std::vector<RankedCut> rank_cuts(const std::vector<VertexIndex>& vertices,
+                                   const std::vector<Point2>& uv,
+                                   const std::vector<NodeLoop>& partners, const Point2* through,
+                                   const Vec3& rep) const {
     // Which partners go to which half: every grouping when there are few,
     // else the partners ordered along the axis of their two farthest
     // centroids, cut at the widest gap.
@@ -813,13 +811,7 @@ class Builder {
     const double height = dot(rep, frame_.d);
     // The candidate cuts ranked by how close their halves and groups lie to
     // each other (both ways, so neither group is left a sliver of the loop).
-    struct Cut {
-      double cost;
-      std::size_t p, q;
-      std::vector<Vec3> bridge;
-      std::vector<NodeLoop> low, high;  // the partners of the halves q..p and p..q
-    };
-    std::vector<Cut> ranked;
+    std::vector<RankedCut> ranked;
     for (const std::uint32_t mask : groupings) {
       std::vector<NodeLoop> group_low, group_high;
       for (std::size_t i = 0; i < k; ++i)
@@ -851,11 +843,48 @@ class Builder {
       }
     }
     std::stable_sort(ranked.begin(), ranked.end(),
-                     [](const Cut& x, const Cut& y) { return x.cost < y.cost; });
+                     [](const RankedCut& x, const RankedCut& y) { return x.cost < y.cost; });
+    return ranked;
+  }
+
+  // `choice` ranks the first cut: 0 takes the best, k the k-th best, and
+  // false is returned when there are not that many.
+  bool split(const std::vector<VertexIndex>& vertices, const std::vector<Point2>& uv,
+             std::vector<NodeLoop> partners, bool single_is_lower, const Point2* through,
+             const Vec3& rep, std::size_t choice, std::vector<Triangle>& tris) {
+    if (partners.size() == 1) {
+      if (choice > 0) return false;
+      const auto& other = rings_[partners[0].contour].vertices;
+      const std::vector<VertexIndex>& lower = single_is_lower ? vertices : other;
+      const std::vector<VertexIndex>& upper = single_is_lower ? other : vertices;
+      if (untangle_) {
+        const std::vector<Triangle> so_far = tris;
+        tile_untangled(lower, upper, so_far, tris);
+      } else {
+        tile_band(mesh_.positions, lower, upper, tris);
+      }
+      return true;
+    }
+    // The first cut of a node's patch is ranked once for all its choices.
+    std::vector<RankedCut> local;
+    const std::vector<RankedCut>* ranked = &local;
+    if (through != nullptr) {
+      // Two saddles can split the same loop, for different partners.
+      std::vector<std::size_t> key{vertices.size(), vertices.front(), vertices.back()};
+      for (const NodeLoop& l : partners) key.push_back(l.contour);
+      if (key != top_cuts_key_) {
+        top_cuts_ = rank_cuts(vertices, uv, partners, through, rep);
+        top_cuts_key_ = key;
+      }
+      ranked = &top_cuts_;
+    } else {
+      local = rank_cuts(vertices, uv, partners, through, rep);
+    }
     // A worse cut is worth trying only while it fits nearly as well: past
     // that, avoiding a crossing costs more shape than it saves.
-    if (choice >= ranked.size() || ranked[choice].cost > kCutSlack * ranked[0].cost) return false;
-    const Cut& cut = ranked[choice];
+    if (choice >= ranked->size() || (*ranked)[choice].cost > kCutSlack * ranked->front().cost)
+      return false;
+    const RankedCut& cut = (*ranked)[choice];
     const std::size_t p = cut.p, q = cut.q;
     std::vector<VertexIndex> bridge;  // from p's end to q's end
     std::vector<Point2> bridge_uv;
@@ -1150,6 +1179,9 @@ class Builder {
     BoundingBox box;
   };
   std::vector<Piece> pieces_;
+  //! The ranked first cuts of the node patch being built, and what they cut.
+  std::vector<RankedCut> top_cuts_;
+  std::vector<std::size_t> top_cuts_key_;
   bool untangle_ = true;           //!< whether split patches tile their bands crossing-aware
   std::size_t retile_budget_ = 0;  //!< other tilings the current band or node may still try
   VertexIndex first_grid_ = 0;

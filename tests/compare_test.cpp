@@ -202,7 +202,9 @@ TEST(Compare, ProductPathDecodesTheseWithoutSelfIntersection) {
     decoder::DecodeStats stats;
     auto out = decoder::decode_surface(*sketch, {}, &stats);
     ASSERT_TRUE(out.has_value()) << out.status().message();
-    if (std::string(name) == "good/spot.obj") EXPECT_GE(stats.retiled_bands, 1u);
+    if (std::string(name) == "good/spot.obj") {
+      EXPECT_GE(stats.retiled_bands, 1u);
+    }
     EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
   }
 }
