@@ -10,4 +10,9 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERGC_SANITIZE=O
 cmake --build "$build" -j "$(nproc)" --target ergc ergc_tests
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+# The three slowest corpus decodes (box, counter, fertility_loop3: 1-2 min
+# each under ASan, 230 s together on 2 cores) run in the Release suite only,
+# which keeps the CI run under its 30 minutes; every other case runs here.
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" \
+  -E 'DecodeCorpus\..*/(valid_box_STL|valid_counter_unitsmm_STL|good_fertility_loop3_ply) '
+
