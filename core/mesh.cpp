@@ -14,6 +14,13 @@ bool BoundingBox::overlaps(const BoundingBox& o) const {
          min.z <= o.max.z && o.min.z <= max.z;
 }
 
+BoundingBox bounding_box(const std::vector<Vec3>& positions, std::span<const Triangle> triangles) {
+  BoundingBox box;
+  for (const Triangle& t : triangles)
+    for (const VertexIndex v : t) box.extend(positions[v]);
+  return box;
+}
+
 BoundingBox Mesh::bounding_box() const {
   BoundingBox box;
   for (const Vec3& p : positions) box.extend(p);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace ergc {
@@ -53,5 +54,8 @@ struct Mesh {
   std::size_t triangle_count() const { return triangles.size(); }
   BoundingBox bounding_box() const;
 };
+
+//! The box of the corners of `triangles` (vertex indices into `positions`).
+BoundingBox bounding_box(const std::vector<Vec3>& positions, std::span<const Triangle> triangles);
 
 }  // namespace ergc

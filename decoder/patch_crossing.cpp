@@ -13,12 +13,6 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-BoundingBox box_of(const std::vector<Vec3>& positions, const Triangle& t) {
-  BoundingBox b;
-  for (const VertexIndex v : t) b.extend(positions[v]);
-  return b;
-}
-
 K::Point_3 point(const std::vector<Vec3>& positions, VertexIndex v) {
   return {positions[v].x, positions[v].y, positions[v].z};
 }
@@ -159,7 +153,7 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
   std::vector<Box> subjects, others;
   for (std::size_t i = 0; i < triangles.size(); ++i) {
-    const BoundingBox b = box_of(positions, triangles[i]);
+    const BoundingBox b = bounding_box(positions, triangles.subspan(i, 1));
     double lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
     (subject[i] ? subjects : others).emplace_back(lo, hi, i);
   }

@@ -20,9 +20,9 @@ namespace ergc::decoder {
 bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle> patch,
                    std::span<const Triangle> around);
 
-//! The indices of the triangles that cross another one or are degenerate (by the same rules),
-//! testing only pairs with at least one triangle whose `subject` entry is
-//! true (one entry per triangle), in increasing order.
+//! The indices of the triangles that cross another one or are degenerate
+//! (by the same rules), testing only pairs with at least one triangle whose
+//! `subject` entry is true (one entry per triangle), in increasing order.
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
                                             const std::vector<bool>& subject);

@@ -380,7 +380,7 @@ class Builder {
                       std::span<const Triangle> also_around, std::vector<Triangle>& out) {
     std::vector<Triangle> band;
     tile_band(mesh_.positions, a, b, band);
-    std::vector<Triangle> around = triangles_near(box_of(band));
+    std::vector<Triangle> around = triangles_near(bounding_box(mesh_.positions, band));
     around.insert(around.end(), also_around.begin(), also_around.end());
     if (patch_crosses(mesh_.positions, band, around)) {
       if (auto other = untangled_band(a, b, around)) {
@@ -414,16 +414,9 @@ class Builder {
     return std::nullopt;
   }
 
-  BoundingBox box_of(std::span<const Triangle> tris) const {
-    BoundingBox box;
-    for (const Triangle& t : tris)
-      for (const VertexIndex v : t) box.extend(mesh_.positions[v]);
-    return box;
-  }
-
   // Appends committed triangles and remembers their box, for triangles_near.
   void add_piece(std::span<const Triangle> tris) {
-    pieces_.push_back({mesh_.triangles.size(), tris.size(), box_of(tris)});
+    pieces_.push_back({mesh_.triangles.size(), tris.size(), bounding_box(mesh_.positions, tris)});
     mesh_.triangles.insert(mesh_.triangles.end(), tris.begin(), tris.end());
   }
 
@@ -431,11 +424,11 @@ class Builder {
   // there could pass through. Pieces are skipped by their boxes first.
   std::vector<Triangle> triangles_near(const BoundingBox& box) const {
     std::vector<Triangle> near;
+    const std::span<const Triangle> all(mesh_.triangles);
     for (const Piece& piece : pieces_) {
       if (!piece.box.overlaps(box)) continue;
       for (std::size_t t = piece.first; t < piece.first + piece.count; ++t) {
-        if (box_of(std::span<const Triangle>(&mesh_.triangles[t], 1)).overlaps(box))
-          near.push_back(mesh_.triangles[t]);
+        if (bounding_box(mesh_.positions, all.subspan(t, 1)).overlaps(box)) near.push_back(all[t]);
       }
     }
     return near;

@@ -9,6 +9,15 @@
 
 namespace ergc::decoder {
 
+//! The criterion the dynamic program minimises. Area is the default; the
+//! others give different tilings for the decoder to fall back on when the
+//! default one folds through itself or a neighbour.
+enum class BandCriterion {
+  kArea,       //!< total triangle area, spanning-edge length breaking ties
+  kLength,     //!< total length of the spanning edges
+  kParameter,  //!< mismatch of the two rings' arc-length parameters along each spanning edge
+};
+
 //! Appends to `out` the triangles of a band joining ring `a` to ring `b`
 //! (vertex indices into `positions`, each ring at least 3 distinct vertices,
 //! both running in the same rotational sense). The band lies on the left of
@@ -21,17 +30,9 @@ namespace ergc::decoder {
 //! Uselton 1977, with the pairing of the first vertices fixed), minimizing the
 //! total area of the triangles (their criterion; the total length of the
 //! spanning edges twists the band when one ring is a shrunken copy of the
-//! other close below it, e.g. near an apex), or `criterion`. O(m n) time, m + n triangles; every
-//! spanning edge joins a distinct vertex pair, so the band is a manifold annulus.
-//! The criterion the dynamic program minimises. Area is the default; the
-//! others give different tilings for the decoder to fall back on when the
-//! default one folds through itself or a neighbour.
-enum class BandCriterion {
-  kArea,       //!< total triangle area, spanning-edge length breaking ties
-  kLength,     //!< total length of the spanning edges
-  kParameter,  //!< mismatch of the two rings' arc-length parameters along each spanning edge
-};
-
+//! other close below it, e.g. near an apex), or `criterion`. O(m n) time,
+//! m + n triangles; every spanning edge joins a distinct vertex pair, so the
+//! band is a manifold annulus.
 void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
                std::span<const VertexIndex> b, std::vector<Triangle>& out,
                BandCriterion criterion = BandCriterion::kArea);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,17 +21,33 @@
 namespace ergc {
 namespace {
 
-Mesh decoded(const Mesh& mesh, Vec3 direction, int slices, int sections,
-             decoder::DecodeStats* stats = nullptr) {
+// A mesh prepared for the ERG, and its graph.
+struct Graphed {
+  erg::PreparedMesh prepared;
+  erg::ReebGraph graph;
+};
+
+// The graph of `mesh` along `direction` at `slices` levels; empty (with a
+// test failure saying why) when the mesh cannot be prepared or sliced.
+std::optional<Graphed> graph_of(const Mesh& mesh, Vec3 direction, int slices) {
   auto prepared = erg::prepare_mesh(mesh);
-  EXPECT_TRUE(prepared.has_value());
+  EXPECT_TRUE(prepared.has_value()) << prepared.status().message();
+  if (!prepared) return std::nullopt;
   erg::ErgOptions options;
   options.direction = direction;
   options.slices = slices;
   auto graph = erg::build_erg(*prepared, options);
-  EXPECT_TRUE(graph.has_value());
-  auto out = decoder::decode_surface(encoder::build_sketch(*graph, prepared->topology, {sections}),
-                                     {}, stats);
+  EXPECT_TRUE(graph.has_value()) << graph.status().message();
+  if (!graph) return std::nullopt;
+  return Graphed{std::move(*prepared), std::move(*graph)};
+}
+
+Mesh decoded(const Mesh& mesh, Vec3 direction, int slices, int sections,
+             decoder::DecodeStats* stats = nullptr) {
+  const auto g = graph_of(mesh, direction, slices);
+  if (!g) return Mesh{};
+  auto out = decoder::decode_surface(
+      encoder::build_sketch(g->graph, g->prepared.topology, {sections}), {}, stats);
   EXPECT_TRUE(out.has_value()) << out.status().message();
   return out ? *out : Mesh{};
 }
@@ -156,13 +173,9 @@ TEST(Compare, MacroNodesAreJoinedByCorridorsNotHubs) {
 // contour quantized flat) bounds no area there: the decoder drops the spike,
 // so the surface neither folds onto itself nor loses its genus.
 TEST(Compare, ZeroWidthSpikesInAContourAreDropped) {
-  auto prepared = erg::prepare_mesh(test::make_torus());
-  ASSERT_TRUE(prepared.has_value());
-  erg::ErgOptions options;
-  options.slices = 16;
-  auto graph = erg::build_erg(*prepared, options);
-  ASSERT_TRUE(graph.has_value());
-  Sketch sketch = encoder::build_sketch(*graph, prepared->topology, {1000});
+  const auto g = graph_of(test::make_torus(), {0, 0, 1}, 16);
+  ASSERT_TRUE(g.has_value());
+  Sketch sketch = encoder::build_sketch(g->graph, g->prepared.topology, {1000});
   for (SketchContour& c : sketch.contours) {
     const std::array<double, 2> p = c.points[0], q = c.points[1];
     const std::array<double, 2> tip{p[0] + 3 * (p[0] - q[0]), p[1] + 3 * (p[1] - q[1])};
@@ -186,16 +199,12 @@ TEST(Compare, ProductPathDecodesTheseWithoutSelfIntersection) {
     SCOPED_TRACE(name);
     auto mesh = formats::read_mesh(test::shared_mesh(name));
     if (!mesh) GTEST_SKIP() << mesh.status().message();
-    auto prepared = erg::prepare_mesh(*mesh);
-    ASSERT_TRUE(prepared.has_value());
-    erg::ErgOptions options;
-    options.slices = 128;
-    auto graph = erg::build_erg(*prepared, options);
-    ASSERT_TRUE(graph.has_value());
+    const auto g = graph_of(*mesh, {0, 0, 1}, 128);
+    ASSERT_TRUE(g.has_value());
     encoder::EncodeOptions encode;
     encode.sections.sections_per_arc = 1000;
     auto bytes =
-        formats::encode_sketch(encoder::encode_graph(*graph, prepared->topology, encode), {});
+        formats::encode_sketch(encoder::encode_graph(g->graph, g->prepared.topology, encode), {});
     ASSERT_TRUE(bytes.has_value());
     auto sketch = formats::decode_sketch(*bytes, name);
     ASSERT_TRUE(sketch.has_value());
