@@ -22,7 +22,8 @@ target_link_libraries(ergc_tests PRIVATE ergc::core ergc::erg ergc::formats GTes
 target_compile_definitions(ergc_tests PRIVATE
   ERGC_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
   ERGC_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-  ERGC_BINARY="$<TARGET_FILE:ergc>")
+  ERGC_BINARY="$<TARGET_FILE:ergc>"
+  $<$<BOOL:${ERGC_SANITIZE}>:ERGC_SANITIZED_BUILD>)
 add_dependencies(ergc_tests ergc)
 target_link_libraries(ergc_tests PRIVATE ergc::encoder ZLIB::ZLIB)
 target_link_libraries(ergc_tests PRIVATE ergc::decoder ergc::encoder ergc::compare)

@@ -220,8 +220,16 @@ TEST_P(DecodeCorpus, EveryDirectionAndDensityKeepsTheGenus) {
   ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
   auto prepared = erg::prepare_mesh(std::move(*mesh));
   ASSERT_TRUE(prepared.has_value()) << prepared.status().message();
-  for (Vec3 direction : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
-    for (int slices : {8, 32, 128}) {
+  const std::array<Vec3, 3> directions = {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  const std::array<int, 3> densities = {8, 32, 128};
+  for (std::size_t d = 0; d < directions.size(); ++d) {
+    for (std::size_t s = 0; s < densities.size(); ++s) {
+      // Under the sanitizers only the diagonal (x at 8, y at 32, z at 128):
+      // every direction and every density still meets every mesh's memory
+      // paths, at a third of the cost; the Release suite runs all nine.
+      if (test::kSanitizedBuild && s != d) continue;
+      const Vec3 direction = directions[d];
+      const int slices = densities[s];
       SCOPED_TRACE(testing::Message() << "direction " << direction.x << "," << direction.y << ","
                                       << direction.z << " slices " << slices);
       erg::ErgOptions options;

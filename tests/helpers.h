@@ -8,6 +8,15 @@
 
 namespace ergc::test {
 
+//! True in the ASan + UBSan build (ERGC_SANITIZE=ON), where code runs about
+//! eight times slower: the widest corpus sweeps then cover each of their axes
+//! rather than their full grid, and the Release suite keeps the full grid.
+#ifdef ERGC_SANITIZED_BUILD
+inline constexpr bool kSanitizedBuild = true;
+#else
+inline constexpr bool kSanitizedBuild = false;
+#endif
+
 //! A UV sphere: `rings` latitude bands, `segments` longitudes, poles as single
 //! vertices. Closed, genus 0, outward oriented.
 Mesh make_sphere(double radius = 1.0, int rings = 24, int segments = 48, Vec3 center = {});
