@@ -15,15 +15,31 @@ targets=(erg_reader_fuzz erg_payload_fuzz)
 for f in "${formats[@]}"; do targets+=("mesh_${f}_fuzz"); done
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERGC_FUZZ=ON \
   -DERGC_BUILD_TESTS=OFF -DERGC_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j2 --target "${targets[@]}"
-for target in "${targets[@]}"; do
-  corpus="$build/corpus_$target"
-  mkdir -p "$corpus"
-  case "$target" in
-    erg_*) cp tests/data/*.erg "$corpus/" ;;
-    *) ext=${target#mesh_}; ext=${ext%_fuzz}; cp tests/data/seeds/*."$ext" "$corpus/" ;;
-  esac
-  echo "== $target for ${seconds}s"
-  "$build/fuzz/$target" -max_total_time="$seconds" -max_len=8192 -rss_limit_mb=2048 \
-    -malloc_limit_mb=512 -timeout=5 -print_final_stats=1 "$corpus" 2>&1 | tail -8
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
+# One target per core at a time, each logging to its own file; the run fails
+# when any target found something.
+jobs=$(nproc)
+failed=0
+for ((i = 0; i < ${#targets[@]}; i += jobs)); do
+  pids=()
+  batch=("${targets[@]:i:jobs}")
+  for target in "${batch[@]}"; do
+    corpus="$build/corpus_$target"
+    mkdir -p "$corpus"
+    case "$target" in
+      erg_*) cp tests/data/*.erg "$corpus/" ;;
+      *) ext=${target#mesh_}; ext=${ext%_fuzz}; cp tests/data/seeds/*."$ext" "$corpus/" ;;
+    esac
+    "$build/fuzz/$target" -max_total_time="$seconds" -max_len=8192 -rss_limit_mb=2048 \
+      -malloc_limit_mb=512 -timeout=5 -print_final_stats=1 "$corpus" >"$build/$target.log" 2>&1 &
+    pids+=($!)
+  done
+  for j in "${!batch[@]}"; do
+    status=0
+    wait "${pids[j]}" || status=$?
+    echo "== ${batch[j]} for ${seconds}s: exit $status"
+    tail -8 "$build/${batch[j]}.log"
+    if ((status != 0)); then failed=1; fi
+  done
 done
+exit "$failed"

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -105,35 +106,46 @@ TEST(Compare, SelfIntersectionIsFound) {
   EXPECT_EQ(compare::self_intersects(two), std::optional<bool>(true));
 }
 
-TEST(Compare, MoreSectionsGiveASmallerDistanceOnAnalyticShapes) {
-  struct Shape {
-    const char* name;
-    Mesh mesh;
-  };
-  const Shape shapes[] = {{"sphere", test::make_sphere()},
-                          {"torus standing", test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0})},
-                          {"torus lying", test::make_torus()},
-                          {"torus tilted", nearly_flat_torus()},
-                          {"plate", test::make_plate_with_holes(3)}};
-  for (const Shape& shape : shapes) {
-    SCOPED_TRACE(shape.name);
-    const double diagonal = shape.mesh.bounding_box().diagonal();
-    double coarse = 0, fine = 0;
-    for (int slices : {8, 128}) {
-      const Mesh out = decoded(shape.mesh, {0, 0, 1}, slices, 1000);
-      const auto d = compare::mesh_distance(shape.mesh, out, 20000);
-      ASSERT_TRUE(d.has_value());
-      (slices == 8 ? coarse : fine) = d->hausdorff;
-    }
-    EXPECT_LT(fine, coarse);
-    EXPECT_LT(fine / diagonal, 0.02);
-    const auto none =
-        compare::mesh_distance(shape.mesh, decoded(shape.mesh, {0, 0, 1}, 32, 0), 20000);
-    const auto all =
-        compare::mesh_distance(shape.mesh, decoded(shape.mesh, {0, 0, 1}, 32, 1000), 20000);
-    EXPECT_LE(all->hausdorff, none->hausdorff * 1.0001);
+// One analytic shape per case, so that the five run in parallel and a failure
+// names its shape.
+struct AnalyticShape {
+  const char* name;
+  Mesh (*make)();
+};
+
+const AnalyticShape kAnalyticShapes[] = {{"sphere", [] { return test::make_sphere(); }},
+                                         {"torus_standing",
+                                          [] {
+                                            return test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0});
+                                          }},
+                                         {"torus_lying", [] { return test::make_torus(); }},
+                                         {"torus_tilted", nearly_flat_torus},
+                                         {"plate", [] { return test::make_plate_with_holes(3); }}};
+
+void PrintTo(const AnalyticShape& shape, std::ostream* out) { *out << shape.name; }
+
+class MoreSections : public testing::TestWithParam<AnalyticShape> {};
+
+TEST_P(MoreSections, GiveASmallerDistance) {
+  const Mesh shape = GetParam().make();
+  const double diagonal = shape.bounding_box().diagonal();
+  double coarse = 0, fine = 0;
+  for (int slices : {8, 128}) {
+    const Mesh out = decoded(shape, {0, 0, 1}, slices, 1000);
+    const auto d = compare::mesh_distance(shape, out, 20000);
+    ASSERT_TRUE(d.has_value());
+    (slices == 8 ? coarse : fine) = d->hausdorff;
   }
+  EXPECT_LT(fine, coarse);
+  EXPECT_LT(fine / diagonal, 0.02);
+  const auto none = compare::mesh_distance(shape, decoded(shape, {0, 0, 1}, 32, 0), 20000);
+  const auto all = compare::mesh_distance(shape, decoded(shape, {0, 0, 1}, 32, 1000), 20000);
+  ASSERT_TRUE(none.has_value() && all.has_value());
+  EXPECT_LE(all->hausdorff, none->hausdorff * 1.0001);
 }
+
+INSTANTIATE_TEST_SUITE_P(AnalyticShapes, MoreSections, testing::ValuesIn(kAnalyticShapes),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 // Each saddle's horseshoe is cut at its tips, the outer arc tiled to the
 // outer loop and the inner arc to the hole. (A bridge straight across the
