@@ -12,7 +12,9 @@
 #pragma GCC diagnostic ignored "-Wunused-function"
 #pragma GCC diagnostic ignored "-Wunused-variable"
 #pragma GCC diagnostic ignored "-Wpedantic"
+#ifndef __clang__  // a GCC-only warning (clang builds the sanitized suite)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <tiny_gltf.h>
 #pragma GCC diagnostic pop
 

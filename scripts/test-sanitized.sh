@@ -5,10 +5,11 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ERGC_ASAN_BUILD_DIR:-$root/build-asan}
-# -g1 keeps the line tables sanitizer reports need and drops the variable
-# records: CGAL's instantiations make full -g objects 2-3x larger and slower
-# to build and link.
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# Built by clang, whose sanitizer builds of the CGAL translation units take
+# half of GCC's time (repair/mesh_repair.cpp: 70 s against 139 s), and the
+# code is built by a second compiler; -g1 keeps the line
+# tables sanitizer reports need and drops the variable records.
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DERGC_SANITIZE=ON \
   -DERGC_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)" --target ergc ergc_tests
