@@ -163,7 +163,10 @@ TEST_F(Batch, OutputsDoNotDependOnTheNumberOfJobs) {
 TEST_F(Batch, SigtermLeavesOnlyCompleteOutputs) {
   for (int i = 0; i < 80; ++i) {
     const Mesh mesh = i % 2 ? test::make_sphere(1.0, 40, 80) : test::make_torus(1.0, 0.35, 80, 40);
-    ASSERT_TRUE(formats::write_mesh(mesh, in("m" + std::to_string(i) + ".off")).is_ok());
+    // Appended, not "m" + ...: GCC 12 misreports that as overlapping (-Wrestrict).
+    std::string name = "m";
+    name += std::to_string(i) + ".off";
+    ASSERT_TRUE(formats::write_mesh(mesh, in(name)).is_ok());
   }
   const std::string input = in(""), output = path("out");
   const pid_t child = ::fork();
