@@ -11,6 +11,7 @@
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "core/plane_frame.h"
@@ -31,6 +32,10 @@ constexpr std::size_t kMaxGroupedPartners = 4;
 constexpr std::size_t kCutChoices = 8;
 //! ... of which only those whose cost is within this factor of the best.
 constexpr double kCutSlack = 1.5;
+//! How many, at any cost, for a node whose patch still crossed the surface
+//! after a first pass (the checks before blending are stricter than the
+//! result, so the wider search is kept for the nodes that need it).
+constexpr std::size_t kWideCutChoices = 24;
 //! Other tilings tried for one band, or for all bands of all candidate
 //! patches of one node together: where crossings cannot be avoided (an
 //! original that crosses itself), trying every one for every candidate
@@ -283,11 +288,41 @@ void separate_touching_points(std::vector<Ring>& rings) {
 
 class Builder {
  public:
-  Builder(const Sketch& sketch, const DecodeOptions& options, DecodeStats& stats)
+  //! `wide_nodes`: the nodes whose split cuts are searched at any cost.
+  Builder(const Sketch& sketch, const DecodeOptions& options, DecodeStats& stats,
+          std::unordered_set<std::size_t> wide_nodes = {})
       : sketch_(sketch),
         options_(options),
         stats_(stats),
-        frame_(PlaneFrame::from_direction(sketch.direction)) {}
+        frame_(PlaneFrame::from_direction(sketch.direction)),
+        wide_nodes_(std::move(wide_nodes)) {}
+
+  //! The nodes whose every candidate patch within kCutSlack crossed the
+  //! surface near them, while a worse cut would not have.
+  const std::unordered_set<std::size_t>& widenable_nodes() const { return widenable_nodes_; }
+
+  //! Of `of`, the nodes whose patches in the built surface `mesh` cross a
+  //! triangle, and how many triangles cross theirs or are theirs and cross.
+  std::pair<std::unordered_set<std::size_t>, std::size_t> crossing_in(
+      const Mesh& mesh, const std::unordered_set<std::size_t>& of) const {
+    std::unordered_set<std::size_t> nodes;
+    if (of.empty()) return {nodes, 0};
+    std::vector<bool> subject(mesh.triangles.size(), false);
+    for (const Piece& piece : pieces_) {
+      if (!of.count(piece.node)) continue;
+      std::fill_n(subject.begin() + static_cast<std::ptrdiff_t>(piece.first), piece.count, true);
+    }
+    const std::vector<std::size_t> crossing =
+        crossing_triangles(mesh.positions, mesh.triangles, subject);
+    for (const Piece& piece : pieces_) {
+      if (!of.count(piece.node)) continue;
+      const auto in_piece = [&](std::size_t t) {
+        return t >= piece.first && t < piece.first + piece.count;
+      };
+      if (std::any_of(crossing.begin(), crossing.end(), in_piece)) nodes.insert(piece.node);
+    }
+    return {nodes, crossing.size()};
+  }
 
   Mesh build(const std::vector<std::vector<NodeLoop>>& node_loops) {
     double spacing = options_.ring_spacing;
@@ -313,8 +348,12 @@ class Builder {
         ++stats_.tubes;
       }
     }
-    for (std::size_t n = 0; n < sketch_.nodes.size(); ++n)
+    for (std::size_t n = 0; n < sketch_.nodes.size(); ++n) {
+      node_ = n;
+      wide_ = wide_nodes_.count(n) > 0;
       build_node(sketch_.nodes[n], node_loops[n]);
+    }
+    node_ = kNoNode;
     if (options_.smoothing_iterations > 0) {
       // Hub vertices start far from where they belong: relax them first.
       const std::vector<Vec3> unsmoothed = mesh_.positions;
@@ -416,7 +455,8 @@ class Builder {
 
   // Appends committed triangles and remembers their box, for triangles_near.
   void add_piece(std::span<const Triangle> tris) {
-    pieces_.push_back({mesh_.triangles.size(), tris.size(), bounding_box(mesh_.positions, tris)});
+    pieces_.push_back(
+        {mesh_.triangles.size(), tris.size(), bounding_box(mesh_.positions, tris), node_});
     mesh_.triangles.insert(mesh_.triangles.end(), tris.begin(), tris.end());
   }
 
@@ -539,7 +579,7 @@ class Builder {
       return acceptable(tris, loops, first_new) &&
              !(around && patch_crosses(mesh_.positions, tris, *around));
     };
-    if (planar_patch(node, loops, tris) && fits()) {
+    if (!probing_ && planar_patch(node, loops, tris) && fits()) {
       commit(tris);
       ++stats_.planar_patches;
       return true;
@@ -548,17 +588,22 @@ class Builder {
     tris.clear();
     // The cuts in order of rank: without `around` only the best (any cut
     // gives the right topology; the others are there to avoid crossings).
-    const std::size_t choices = around ? kCutChoices : 1;
+    const std::size_t choices = !around ? 1 : wide_ ? kWideCutChoices : kCutChoices;
     const auto first_ranked = [&](const auto& build, std::size_t& counter) {
       for (std::size_t choice = 0; choice < choices; ++choice) {
         const bool built = build(choice);
         if (built && fits()) {
+          if (probing_) {
+            rollback(first_new);
+            return true;
+          }
           commit(tris);
           ++counter;
           return true;
         }
         rollback(first_new);
         tris.clear();
+        if (!built && std::exchange(tried_, false)) continue;
         if (!built) break;
       }
       return false;
@@ -579,8 +624,16 @@ class Builder {
     // A patch that cuts its own bands makes the surface self-intersect; a later
     // kind that does not is preferred, and failing that the first acceptable.
     const std::vector<Triangle> around = triangles_near(node_reach(node, loops));
-    if (commit_first_patch(node, loops, &around) || commit_first_patch(node, loops, nullptr))
-      return;
+    if (commit_first_patch(node, loops, &around)) return;
+    if (wide_nodes_.empty()) {
+      // The first pass: whether a cut at any cost clears, which alone makes
+      // a second pass worth it.
+      wide_ = probing_ = true;
+      retile_budget_ = kRetileBudget;
+      if (commit_first_patch(node, loops, &around)) widenable_nodes_.insert(node_);
+      wide_ = probing_ = false;
+    }
+    if (commit_first_patch(node, loops, nullptr)) return;
     std::vector<Triangle> tris;
     if (loops.size() == 1) {
       fan_cap(node, loops[0], tris);
@@ -875,8 +928,14 @@ class Builder {
     }
     // A worse cut is worth trying only while it fits nearly as well: past
     // that, avoiding a crossing costs more shape than it saves.
-    if (choice >= ranked->size() || (*ranked)[choice].cost > kCutSlack * ranked->front().cost)
+    const double slack = wide_ ? HUGE_VAL : kCutSlack;
+    if (choice >= ranked->size() || (*ranked)[choice].cost > slack * ranked->front().cost)
       return false;
+    if (probing_ && choice < kCutChoices &&
+        (*ranked)[choice].cost <= kCutSlack * ranked->front().cost) {
+      tried_ = true;  // built and rejected before the probe
+      return false;
+    }
     const RankedCut& cut = (*ranked)[choice];
     const std::size_t p = cut.p, q = cut.q;
     std::vector<VertexIndex> bridge;  // from p's end to q's end
@@ -1166,10 +1225,12 @@ class Builder {
   std::vector<std::uint8_t> movable_, hub_;
   std::vector<Ring> rings_;
   std::unordered_set<std::uint64_t> edges_;
+  static constexpr std::size_t kNoNode = static_cast<std::size_t>(-1);
   //! Committed triangle ranges and their boxes (bands, node patches).
   struct Piece {
     std::size_t first = 0, count = 0;
     BoundingBox box;
+    std::size_t node = kNoNode;  //!< the node whose patch it is; kNoNode for an arc's band
   };
   std::vector<Piece> pieces_;
   //! The ranked first cuts of the node patch being built, and what they cut.
@@ -1178,6 +1239,12 @@ class Builder {
   bool untangle_ = true;           //!< whether split patches tile their bands crossing-aware
   std::size_t retile_budget_ = 0;  //!< other tilings the current band or node may still try
   VertexIndex first_grid_ = 0;
+  std::unordered_set<std::size_t> wide_nodes_;
+  std::unordered_set<std::size_t> widenable_nodes_;
+  bool probing_ = false;        //!< whether patches that fit are only found, not committed
+  bool tried_ = false;          //!< set when the probe skips a cut the node has tried
+  std::size_t node_ = kNoNode;  //!< the node being built
+  bool wide_ = false;           //!< whether its cuts are searched at any cost
 };
 
 }  // namespace
@@ -1186,9 +1253,27 @@ Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& op
                                    DecodeStats* stats) {
   std::vector<std::vector<NodeLoop>> node_loops;
   ERGC_RETURN_IF_ERROR(check_structure(sketch, node_loops));
-  DecodeStats local;
-  Builder builder(sketch, options, stats ? *stats : local);
-  return builder.build(node_loops);
+  DecodeStats first_stats;
+  Builder first(sketch, options, first_stats);
+  Mesh mesh = first.build(node_loops);
+  // A patch is built from a cut within kCutSlack even when all of them cross
+  // the surface near it, since blending undoes many such crossings and a
+  // worse cut costs shape. Where one still crosses after blending and a worse
+  // cut would not have, the surface is built again with every ranked cut
+  // open to those nodes, and kept when fewer triangles cross theirs.
+  const auto [nodes, crossing] = first.crossing_in(mesh, first.widenable_nodes());
+  if (!nodes.empty()) {
+    DecodeStats second_stats;
+    Builder second(sketch, options, second_stats, nodes);
+    Mesh other = second.build(node_loops);
+    if (second.crossing_in(other, nodes).second < crossing) {
+      mesh = std::move(other);
+      first_stats = second_stats;
+      first_stats.widened_nodes = nodes.size();
+    }
+  }
+  if (stats) *stats = first_stats;
+  return mesh;
 }
 
 namespace {

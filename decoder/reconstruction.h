@@ -35,6 +35,7 @@ struct DecodeStats {
   std::size_t fan_caps = 0;  //!< fallback caps: a fan to the representative point
   std::size_t hub_patches = 0;          //!< fallback: every loop joined by a short tube to a hub
   std::size_t unsmoothed_vertices = 0;  //!< put back after smoothing made their triangles cross
+  std::size_t widened_nodes = 0;  //!< patches rebuilt from all their cuts because they crossed
 };
 
 //! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a

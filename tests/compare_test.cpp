@@ -205,28 +205,60 @@ TEST(Compare, ZeroWidthSpikesInAContourAreDropped) {
 // crossed its own bands (another cut now); homer has two contours of one
 // level quantized onto a common point (moved apart now); knot2 has a thin
 // contour quantized to a zero-width spike (removed now).
+// What `ergc encode` then `ergc decode` give: simplified, quantized contours
+// through the container's bytes.
+std::optional<Mesh> product_decoded(const Mesh& mesh, int slices, int sections,
+                                    decoder::DecodeStats& stats) {
+  const auto g = graph_of(mesh, {0, 0, 1}, slices);
+  if (!g) return std::nullopt;
+  encoder::EncodeOptions encode;
+  encode.sections.sections_per_arc = sections;
+  auto bytes =
+      formats::encode_sketch(encoder::encode_graph(g->graph, g->prepared.topology, encode), {});
+  EXPECT_TRUE(bytes.has_value());
+  if (!bytes) return std::nullopt;
+  auto sketch = formats::decode_sketch(*bytes, "test.erg");
+  EXPECT_TRUE(sketch.has_value());
+  if (!sketch) return std::nullopt;
+  auto out = decoder::decode_surface(*sketch, {}, &stats);
+  EXPECT_TRUE(out.has_value()) << out.status().message();
+  if (!out) return std::nullopt;
+  return std::move(*out);
+}
+
 TEST(Compare, ProductPathDecodesTheseWithoutSelfIntersection) {
   for (const char* name :
        {"good/spot.obj", "good/armadillo.off", "good/homer.obj", "valid/knot2.off"}) {
     SCOPED_TRACE(name);
     auto mesh = formats::read_mesh(test::shared_mesh(name));
     if (!mesh) GTEST_SKIP() << mesh.status().message();
-    const auto g = graph_of(*mesh, {0, 0, 1}, 128);
-    ASSERT_TRUE(g.has_value());
-    encoder::EncodeOptions encode;
-    encode.sections.sections_per_arc = 1000;
-    auto bytes =
-        formats::encode_sketch(encoder::encode_graph(g->graph, g->prepared.topology, encode), {});
-    ASSERT_TRUE(bytes.has_value());
-    auto sketch = formats::decode_sketch(*bytes, name);
-    ASSERT_TRUE(sketch.has_value());
     decoder::DecodeStats stats;
-    auto out = decoder::decode_surface(*sketch, {}, &stats);
-    ASSERT_TRUE(out.has_value()) << out.status().message();
+    const auto out = product_decoded(*mesh, 128, 1000, stats);
+    ASSERT_TRUE(out.has_value());
     if (std::string(name) == "good/spot.obj") {
       EXPECT_GE(stats.retiled_bands, 1u);
     }
     EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+  }
+}
+
+// The tray's bottom at 32 levels has a saddle whose every cut within
+// kCutSlack crosses the surface near it, and the one it falls back to still
+// crosses after blending: the second pass takes a cut about three times as
+// costly that does not, and the shape stays as close.
+TEST(Compare, ACrossingPatchIsRebuiltFromAWorseCut) {
+  auto mesh = formats::read_mesh(test::shared_mesh("good/1002_tray_bottom.STL"));
+  if (!mesh) GTEST_SKIP() << mesh.status().message();
+  for (const int sections : {0, 1000}) {
+    SCOPED_TRACE(sections);
+    decoder::DecodeStats stats;
+    const auto out = product_decoded(*mesh, 32, sections, stats);
+    ASSERT_TRUE(out.has_value());
+    EXPECT_EQ(stats.widened_nodes, 1u);
+    EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+    const auto d = compare::mesh_distance(*mesh, *out, 20000);
+    ASSERT_TRUE(d.has_value());
+    EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), 0.02);
   }
 }
 
