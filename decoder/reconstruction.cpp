@@ -32,8 +32,9 @@ constexpr std::size_t kMaxGroupedPartners = 4;
 constexpr std::size_t kCutChoices = 8;
 //! ... of which only those whose cost is within this factor of the best.
 constexpr double kCutSlack = 1.5;
-//! How many, at any cost, for a node whose patch still crossed the surface
-//! after a first pass (the checks before blending are stricter than the
+//! How many, at any cost, when every cut within kCutSlack crossed: probed in
+//! the first pass, built in the second for the nodes whose patch still
+//! crossed after blending (the checks before blending are stricter than the
 //! result, so the wider search is kept for the nodes that need it).
 constexpr std::size_t kWideCutChoices = 24;
 //! Other tilings tried for one band, or for all bands of all candidate
@@ -1253,8 +1254,8 @@ Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& op
                                    DecodeStats* stats) {
   std::vector<std::vector<NodeLoop>> node_loops;
   ERGC_RETURN_IF_ERROR(check_structure(sketch, node_loops));
-  DecodeStats first_stats;
-  Builder first(sketch, options, first_stats);
+  DecodeStats kept_stats;
+  Builder first(sketch, options, kept_stats);
   Mesh mesh = first.build(node_loops);
   // A patch is built from a cut within kCutSlack even when all of them cross
   // the surface near it, since blending undoes many such crossings and a
@@ -1268,11 +1269,11 @@ Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& op
     Mesh other = second.build(node_loops);
     if (second.crossing_in(other, nodes).second < crossing) {
       mesh = std::move(other);
-      first_stats = second_stats;
-      first_stats.widened_nodes = nodes.size();
+      kept_stats = second_stats;
+      kept_stats.widened_nodes = nodes.size();
     }
   }
-  if (stats) *stats = first_stats;
+  if (stats) *stats = kept_stats;
   return mesh;
 }
 

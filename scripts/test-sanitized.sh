@@ -6,9 +6,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ERGC_ASAN_BUILD_DIR:-$root/build-asan}
 # Built by clang, whose sanitizer builds of the CGAL translation units take
-# half of GCC's time (repair/mesh_repair.cpp: 70 s against 139 s), and the
-# code is built by a second compiler; -g1 keeps the line
-# tables sanitizer reports need and drops the variable records.
+# half of GCC's time (repair/mesh_repair.cpp: 70 s against 139 s), which
+# also proves the code on a second compiler; -g1 keeps the line tables
+# sanitizer reports need and drops the variable records.
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DERGC_SANITIZE=ON \
   -DERGC_BUILD_BENCH=OFF >/dev/null

@@ -198,13 +198,6 @@ TEST(Compare, ZeroWidthSpikesInAContourAreDropped) {
   EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
 }
 
-// Through the product path (default encoding, the container's bytes) at 128
-// slices with every section, these decoded surfaces crossed themselves:
-// spot's spiky contours folded the default tiling of one band over itself
-// (retiled now); armadillo had such a band and a saddle whose best cut
-// crossed its own bands (another cut now); homer has two contours of one
-// level quantized onto a common point (moved apart now); knot2 has a thin
-// contour quantized to a zero-width spike (removed now).
 // What `ergc encode` then `ergc decode` give: simplified, quantized contours
 // through the container's bytes.
 std::optional<Mesh> product_decoded(const Mesh& mesh, int slices, int sections,
@@ -226,6 +219,13 @@ std::optional<Mesh> product_decoded(const Mesh& mesh, int slices, int sections,
   return std::move(*out);
 }
 
+// Through the product path (default encoding, the container's bytes) at 128
+// slices with every section, these decoded surfaces crossed themselves:
+// spot's spiky contours folded the default tiling of one band over itself
+// (retiled now); armadillo had such a band and a saddle whose best cut
+// crossed its own bands (another cut now); homer has two contours of one
+// level quantized onto a common point (moved apart now); knot2 has a thin
+// contour quantized to a zero-width spike (removed now).
 TEST(Compare, ProductPathDecodesTheseWithoutSelfIntersection) {
   for (const char* name :
        {"good/spot.obj", "good/armadillo.off", "good/homer.obj", "valid/knot2.off"}) {
