@@ -6,6 +6,7 @@ add_library(ergc_decoder
   reconstruction.cpp
   smoothing.cpp
   tiling.cpp
+  untangle.cpp
 )
 add_library(ergc::decoder ALIAS ergc_decoder)
 target_link_libraries(ergc_decoder PUBLIC ergc::core PRIVATE CGAL::CGAL)

@@ -11,7 +11,6 @@
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
-#include <utility>
 #include <vector>
 
 #include "core/plane_frame.h"
@@ -19,6 +18,7 @@
 #include "decoder/planar_patch.h"
 #include "decoder/smoothing.h"
 #include "decoder/tiling.h"
+#include "decoder/untangle.h"
 
 namespace ergc::decoder {
 namespace {
@@ -32,11 +32,6 @@ constexpr std::size_t kMaxGroupedPartners = 4;
 constexpr std::size_t kCutChoices = 8;
 //! ... of which only those whose cost is within this factor of the best.
 constexpr double kCutSlack = 1.5;
-//! How many, at any cost, when every cut within kCutSlack crossed: probed in
-//! the first pass, built in the second for the nodes whose patch still
-//! crossed after blending (the checks before blending are stricter than the
-//! result, so the wider search is kept for the nodes that need it).
-constexpr std::size_t kWideCutChoices = 24;
 //! Other tilings tried for one band, or for all bands of all candidate
 //! patches of one node together: where crossings cannot be avoided (an
 //! original that crosses itself), trying every one for every candidate
@@ -46,6 +41,8 @@ constexpr std::size_t kRetileBudget = 96;
 constexpr double kTouchSeparation = 0.01;
 //! Rounds of putting back smoothed vertices whose triangles came to cross.
 constexpr int kUndoRounds = 8;
+//! Edits untangle_crossings may try on a decoded surface.
+constexpr std::size_t kUntangleBudget = 4000;
 
 //! A decoded contour: its vertices in the output and their plane coordinates.
 struct Ring {
@@ -66,6 +63,11 @@ std::uint64_t edge_key(VertexIndex a, VertexIndex b) {
 }
 
 bool finite(double x) { return std::isfinite(x); }
+
+bool contains(const BoundingBox& outer, const BoundingBox& inner) {
+  return outer.min.x <= inner.min.x && outer.min.y <= inner.min.y && outer.min.z <= inner.min.z &&
+         inner.max.x <= outer.max.x && inner.max.y <= outer.max.y && inner.max.z <= outer.max.z;
+}
 
 double squared_distance(const Point2& a, const Point2& b) {
   const double dx = a[0] - b[0], dy = a[1] - b[1];
@@ -289,41 +291,11 @@ void separate_touching_points(std::vector<Ring>& rings) {
 
 class Builder {
  public:
-  //! `wide_nodes`: the nodes whose split cuts are searched at any cost.
-  Builder(const Sketch& sketch, const DecodeOptions& options, DecodeStats& stats,
-          std::unordered_set<std::size_t> wide_nodes = {})
+  Builder(const Sketch& sketch, const DecodeOptions& options, DecodeStats& stats)
       : sketch_(sketch),
         options_(options),
         stats_(stats),
-        frame_(PlaneFrame::from_direction(sketch.direction)),
-        wide_nodes_(std::move(wide_nodes)) {}
-
-  //! The nodes whose every candidate patch within kCutSlack crossed the
-  //! surface near them, while a worse cut would not have.
-  const std::unordered_set<std::size_t>& widenable_nodes() const { return widenable_nodes_; }
-
-  //! Of `of`, the nodes whose patches in the built surface `mesh` cross a
-  //! triangle, and how many triangles cross theirs or are theirs and cross.
-  std::pair<std::unordered_set<std::size_t>, std::size_t> crossing_in(
-      const Mesh& mesh, const std::unordered_set<std::size_t>& of) const {
-    std::unordered_set<std::size_t> nodes;
-    if (of.empty()) return {nodes, 0};
-    std::vector<bool> subject(mesh.triangles.size(), false);
-    for (const Piece& piece : pieces_) {
-      if (!of.count(piece.node)) continue;
-      std::fill_n(subject.begin() + static_cast<std::ptrdiff_t>(piece.first), piece.count, true);
-    }
-    const std::vector<std::size_t> crossing =
-        crossing_triangles(mesh.positions, mesh.triangles, subject);
-    for (const Piece& piece : pieces_) {
-      if (!of.count(piece.node)) continue;
-      const auto in_piece = [&](std::size_t t) {
-        return t >= piece.first && t < piece.first + piece.count;
-      };
-      if (std::any_of(crossing.begin(), crossing.end(), in_piece)) nodes.insert(piece.node);
-    }
-    return {nodes, crossing.size()};
-  }
+        frame_(PlaneFrame::from_direction(sketch.direction)) {}
 
   Mesh build(const std::vector<std::vector<NodeLoop>>& node_loops) {
     double spacing = options_.ring_spacing;
@@ -349,23 +321,45 @@ class Builder {
         ++stats_.tubes;
       }
     }
-    for (std::size_t n = 0; n < sketch_.nodes.size(); ++n) {
-      node_ = n;
-      wide_ = wide_nodes_.count(n) > 0;
+    for (std::size_t n = 0; n < sketch_.nodes.size(); ++n)
       build_node(sketch_.nodes[n], node_loops[n]);
-    }
-    node_ = kNoNode;
+    const std::vector<Vec3> unsmoothed = mesh_.positions;
     if (options_.smoothing_iterations > 0) {
       // Hub vertices start far from where they belong: relax them first.
-      const std::vector<Vec3> unsmoothed = mesh_.positions;
       smooth_free_vertices(mesh_, hub_, 4 * options_.smoothing_iterations, 0.5);
       smooth_free_vertices(mesh_, movable_, options_.smoothing_iterations, 0.5, -0.53);
       undo_crossing_moves(unsmoothed);
     }
+    untangle(unsmoothed);
     return std::move(mesh_);
   }
 
  private:
+  // The crossings left go to untangle_crossings, with the contours held. Two
+  // triangles can cross only if one of them moved in smoothing or belongs
+  // to a piece committed unchecked: a checked piece crossed nothing built
+  // near it before, nor anything checked after it.
+  void untangle(const std::vector<Vec3>& unsmoothed) {
+    std::vector<bool> may_cross(mesh_.triangles.size(), false);
+    for (const Piece& piece : pieces_) {
+      if (piece.checked) continue;
+      std::fill_n(may_cross.begin() + static_cast<std::ptrdiff_t>(piece.first), piece.count, true);
+    }
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+      for (const VertexIndex v : mesh_.triangles[t])
+        if (mesh_.positions[v] != unsmoothed[v]) may_cross[t] = true;
+    }
+    std::unordered_set<std::uint64_t> contour_edges;
+    for (const Ring& ring : rings_) {
+      for (std::size_t i = 0; i < ring.vertices.size(); ++i)
+        contour_edges.insert(
+            edge_key(ring.vertices[i], ring.vertices[(i + 1) % ring.vertices.size()]));
+    }
+    const UntangleStats untangled =
+        untangle_crossings(mesh_, movable_, contour_edges, may_cross, kUntangleBudget);
+    stats_.untangle_edits += untangled.flips + untangled.splits + untangled.moves;
+  }
+
   // Smoothing moves free vertices after every patch was checked, and can
   // push one through a neighbour: the vertices of a moved triangle that now
   // crosses, and did not before, go back where they were built, until none
@@ -408,27 +402,31 @@ class Builder {
   void build_band(const Ring& lower, const Ring& upper) {
     retile_budget_ = kRetileBudget;
     std::vector<Triangle> band;
-    tile_untangled(lower.vertices, upper.vertices, {}, band);
-    add_piece(band);
+    const bool clean = tile_untangled(lower.vertices, upper.vertices, {}, band);
+    add_piece(band, clean);
   }
 
   // Appends the band tile_band builds between rings a and b to `out`: the
   // default tiling unless it crosses itself, `out` or the surface built so
   // far near it, then the first of the other criteria and alignments that
-  // does not (and the default when none avoids it).
-  void tile_untangled(const std::vector<VertexIndex>& a, const std::vector<VertexIndex>& b,
+  // does not (and the default when none avoids it). True when the band
+  // appended crosses none of those.
+  bool tile_untangled(const std::vector<VertexIndex>& a, const std::vector<VertexIndex>& b,
                       std::span<const Triangle> also_around, std::vector<Triangle>& out) {
     std::vector<Triangle> band;
     tile_band(mesh_.positions, a, b, band);
     std::vector<Triangle> around = triangles_near(bounding_box(mesh_.positions, band));
     around.insert(around.end(), also_around.begin(), also_around.end());
-    if (patch_crosses(mesh_.positions, band, around)) {
+    bool clean = !patch_crosses(mesh_.positions, band, around);
+    if (!clean) {
       if (auto other = untangled_band(a, b, around)) {
         band = std::move(*other);
         ++stats_.retiled_bands;
+        clean = true;
       }
     }
     out.insert(out.end(), band.begin(), band.end());
+    return clean;
   }
 
   std::optional<std::vector<Triangle>> untangled_band(const std::vector<VertexIndex>& a,
@@ -455,9 +453,10 @@ class Builder {
   }
 
   // Appends committed triangles and remembers their box, for triangles_near.
-  void add_piece(std::span<const Triangle> tris) {
+  // `checked`: they were found to cross nothing built near them.
+  void add_piece(std::span<const Triangle> tris, bool checked = false) {
     pieces_.push_back(
-        {mesh_.triangles.size(), tris.size(), bounding_box(mesh_.positions, tris), node_});
+        {mesh_.triangles.size(), tris.size(), bounding_box(mesh_.positions, tris), checked});
     mesh_.triangles.insert(mesh_.triangles.end(), tris.begin(), tris.end());
   }
 
@@ -580,7 +579,7 @@ class Builder {
       return acceptable(tris, loops, first_new) &&
              !(around && patch_crosses(mesh_.positions, tris, *around));
     };
-    if (!probing_ && planar_patch(node, loops, tris) && fits()) {
+    if (planar_patch(node, loops, tris) && fits()) {
       commit(tris);
       ++stats_.planar_patches;
       return true;
@@ -589,22 +588,17 @@ class Builder {
     tris.clear();
     // The cuts in order of rank: without `around` only the best (any cut
     // gives the right topology; the others are there to avoid crossings).
-    const std::size_t choices = !around ? 1 : wide_ ? kWideCutChoices : kCutChoices;
+    const std::size_t choices = around ? kCutChoices : 1;
     const auto first_ranked = [&](const auto& build, std::size_t& counter) {
       for (std::size_t choice = 0; choice < choices; ++choice) {
         const bool built = build(choice);
         if (built && fits()) {
-          if (probing_) {
-            rollback(first_new);
-            return true;
-          }
           commit(tris);
           ++counter;
           return true;
         }
         rollback(first_new);
         tris.clear();
-        if (!built && std::exchange(tried_, false)) continue;
         if (!built) break;
       }
       return false;
@@ -624,15 +618,14 @@ class Builder {
     retile_budget_ = kRetileBudget;
     // A patch that cuts its own bands makes the surface self-intersect; a later
     // kind that does not is preferred, and failing that the first acceptable.
-    const std::vector<Triangle> around = triangles_near(node_reach(node, loops));
-    if (commit_first_patch(node, loops, &around)) return;
-    if (wide_nodes_.empty()) {
-      // The first pass: whether a cut at any cost clears, which alone makes
-      // a second pass worth it.
-      wide_ = probing_ = true;
-      retile_budget_ = kRetileBudget;
-      if (commit_first_patch(node, loops, &around)) widenable_nodes_.insert(node_);
-      wide_ = probing_ = false;
+    const BoundingBox reach = node_reach(node, loops);
+    const std::vector<Triangle> around = triangles_near(reach);
+    if (commit_first_patch(node, loops, &around)) {
+      // It crosses nothing it can reach; it was tested against everything
+      // built there only if it stays inside.
+      Piece& patch = pieces_.back();
+      patch.checked = contains(reach, patch.box);
+      return;
     }
     if (commit_first_patch(node, loops, nullptr)) return;
     std::vector<Triangle> tris;
@@ -929,14 +922,8 @@ class Builder {
     }
     // A worse cut is worth trying only while it fits nearly as well: past
     // that, avoiding a crossing costs more shape than it saves.
-    const double slack = wide_ ? HUGE_VAL : kCutSlack;
-    if (choice >= ranked->size() || (*ranked)[choice].cost > slack * ranked->front().cost)
+    if (choice >= ranked->size() || (*ranked)[choice].cost > kCutSlack * ranked->front().cost)
       return false;
-    if (probing_ && choice < kCutChoices &&
-        (*ranked)[choice].cost <= kCutSlack * ranked->front().cost) {
-      tried_ = true;  // built and rejected before the probe
-      return false;
-    }
     const RankedCut& cut = (*ranked)[choice];
     const std::size_t p = cut.p, q = cut.q;
     std::vector<VertexIndex> bridge;  // from p's end to q's end
@@ -1226,12 +1213,11 @@ class Builder {
   std::vector<std::uint8_t> movable_, hub_;
   std::vector<Ring> rings_;
   std::unordered_set<std::uint64_t> edges_;
-  static constexpr std::size_t kNoNode = static_cast<std::size_t>(-1);
   //! Committed triangle ranges and their boxes (bands, node patches).
   struct Piece {
     std::size_t first = 0, count = 0;
     BoundingBox box;
-    std::size_t node = kNoNode;  //!< the node whose patch it is; kNoNode for an arc's band
+    bool checked = false;  //!< found to cross nothing that was built near it
   };
   std::vector<Piece> pieces_;
   //! The ranked first cuts of the node patch being built, and what they cut.
@@ -1240,12 +1226,6 @@ class Builder {
   bool untangle_ = true;           //!< whether split patches tile their bands crossing-aware
   std::size_t retile_budget_ = 0;  //!< other tilings the current band or node may still try
   VertexIndex first_grid_ = 0;
-  std::unordered_set<std::size_t> wide_nodes_;
-  std::unordered_set<std::size_t> widenable_nodes_;
-  bool probing_ = false;        //!< whether patches that fit are only found, not committed
-  bool tried_ = false;          //!< set when the probe skips a cut the node has tried
-  std::size_t node_ = kNoNode;  //!< the node being built
-  bool wide_ = false;           //!< whether its cuts are searched at any cost
 };
 
 }  // namespace
@@ -1254,27 +1234,9 @@ Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& op
                                    DecodeStats* stats) {
   std::vector<std::vector<NodeLoop>> node_loops;
   ERGC_RETURN_IF_ERROR(check_structure(sketch, node_loops));
-  DecodeStats kept_stats;
-  Builder first(sketch, options, kept_stats);
-  Mesh mesh = first.build(node_loops);
-  // A patch is built from a cut within kCutSlack even when all of them cross
-  // the surface near it, since blending undoes many such crossings and a
-  // worse cut costs shape. Where one still crosses after blending and a worse
-  // cut would not have, the surface is built again with every ranked cut
-  // open to those nodes, and kept when fewer triangles cross theirs.
-  const auto [nodes, crossing] = first.crossing_in(mesh, first.widenable_nodes());
-  if (!nodes.empty()) {
-    DecodeStats second_stats;
-    Builder second(sketch, options, second_stats, nodes);
-    Mesh other = second.build(node_loops);
-    if (second.crossing_in(other, nodes).second < crossing) {
-      mesh = std::move(other);
-      kept_stats = second_stats;
-      kept_stats.widened_nodes = nodes.size();
-    }
-  }
-  if (stats) *stats = kept_stats;
-  return mesh;
+  DecodeStats local;
+  Builder builder(sketch, options, stats ? *stats : local);
+  return builder.build(node_loops);
 }
 
 namespace {

@@ -35,7 +35,7 @@ struct DecodeStats {
   std::size_t fan_caps = 0;  //!< fallback caps: a fan to the representative point
   std::size_t hub_patches = 0;          //!< fallback: every loop joined by a short tube to a hub
   std::size_t unsmoothed_vertices = 0;  //!< put back after smoothing made their triangles cross
-  std::size_t widened_nodes = 0;  //!< patches rebuilt from all their cuts because they crossed
+  std::size_t untangle_edits = 0;       //!< flips, splits and moves that took out crossings left
 };
 
 //! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a
@@ -58,10 +58,12 @@ struct DecodeStats {
 //! Self-intersections are avoided where the sketch allows: a band whose
 //! default tiling crosses itself or the surface built near it is tiled by
 //! another criterion or alignment (decoder/tiling.h), a node takes the first
-//! patch kind and ranked cut that crosses nothing around it, and a smoothed
-//! vertex whose triangles come to cross goes back where it was built. The
-//! test is CGAL's (decoder/patch_crossing.h), so what it accepts `ergc
-//! compare` does not report.
+//! patch kind and ranked cut that crosses nothing around it, a smoothed
+//! vertex whose triangles come to cross goes back where it was built, and
+//! what still crosses is flipped, split or moved apart where that can be
+//! done with the contours held (decoder/untangle.h). The test is CGAL's
+//! (decoder/patch_crossing.h), so what it accepts `ergc compare` does not
+//! report.
 //!
 //! The surface is oriented as the contours are: outward when the original was.
 //! Fails with kBadInput when the sketch's structure is inconsistent (an index

@@ -242,25 +242,44 @@ TEST(Compare, ProductPathDecodesTheseWithoutSelfIntersection) {
   }
 }
 
-// The tray's bottom at 32 levels has a saddle whose every cut within
-// kCutSlack crosses the surface near it, and the one it falls back to still
-// crosses after blending: the second pass takes a cut about three times as
-// costly that does not, and the shape stays as close.
-TEST(Compare, ACrossingPatchIsRebuiltFromAWorseCut) {
-  auto mesh = formats::read_mesh(test::shared_mesh("good/1002_tray_bottom.STL"));
-  if (!mesh) GTEST_SKIP() << mesh.status().message();
-  for (const int sections : {0, 1000}) {
-    SCOPED_TRACE(sections);
-    decoder::DecodeStats stats;
-    const auto out = product_decoded(*mesh, 32, sections, stats);
-    ASSERT_TRUE(out.has_value());
-    EXPECT_EQ(stats.widened_nodes, 1u);
-    EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
-    const auto d = compare::mesh_distance(*mesh, *out, 20000);
-    ASSERT_TRUE(d.has_value());
-    EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), 0.02);
-  }
+// Product-path cases whose node patches crossed themselves with every cut
+// and retiling the decoder tries, and which smoothing did not undo: mostly
+// triangles with only contour corners (a split loop's halves tiled to
+// partners at the next level, a macro-node's corridors), which the
+// untangling step flips or splits apart. Each must come out clean and as
+// close as before (its README row).
+struct UntangledCase {
+  const char* mesh;
+  int slices, sections;
+  double max_hausdorff_rel;
+};
+void PrintTo(const UntangledCase& c, std::ostream* out) {
+  *out << c.mesh << " at " << c.slices << (c.sections ? " with sections" : "");
 }
+
+class UntangledAfterBlending : public testing::TestWithParam<UntangledCase> {};
+
+TEST_P(UntangledAfterBlending, DecodesWithoutSelfIntersection) {
+  const UntangledCase& c = GetParam();
+  auto mesh = formats::read_mesh(test::shared_mesh(c.mesh));
+  if (!mesh) GTEST_SKIP() << mesh.status().message();
+  decoder::DecodeStats stats;
+  const auto out = product_decoded(*mesh, c.slices, c.sections, stats);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_GE(stats.untangle_edits, 1u);
+  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+  const auto d = compare::mesh_distance(*mesh, *out, 20000);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), c.max_hausdorff_rel);
+}
+
+constexpr UntangledCase kUntangledCases[] = {
+    {"good/1002_tray_bottom.STL", 32, 0, 0.02}, {"good/1002_tray_bottom.STL", 32, 1000, 0.02},
+    {"good/fixed_top.ply", 32, 0, 0.06},        {"good/fertility.off", 32, 1000, 0.02},
+    {"good/nefertiti.obj", 128, 1000, 0.02},    {"good/elephant.obj", 128, 1000, 0.02},
+    {"good/ADIS16480.STL", 128, 1000, 0.02},
+};
+INSTANTIATE_TEST_SUITE_P(ProductPath, UntangledAfterBlending, testing::ValuesIn(kUntangledCases));
 
 }  // namespace
 }  // namespace ergc

@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <unordered_set>
 
 #include "core/topology.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
 #include "decoder/tiling.h"
+#include "decoder/untangle.h"
 #include "encoder/sketch_builder.h"
 #include "erg/reeb_graph.h"
 #include "formats/erg_codec.h"
@@ -180,6 +182,132 @@ TEST(PatchCrossing, FoldsAtASharedVertexOrEdgeCrossAsCgalSays) {
   EXPECT_EQ(decoder::crossing_triangles(positions, soup, {true, true, true}),
             (std::vector<std::size_t>{0, 1}));
   EXPECT_TRUE(decoder::crossing_triangles(positions, soup, {false, false, true}).empty());
+}
+
+// The untangling step on shapes built to cross: each must come out closed,
+// manifold, consistently oriented, of the same Euler characteristic, and
+// free of crossings.
+void expect_same_topology_and_no_crossing(const Mesh& before, const Mesh& after) {
+  const TopologyReport a = measure_topology(before), b = measure_topology(after);
+  EXPECT_TRUE(b.closed && b.manifold && b.consistently_oriented) << b.defects();
+  EXPECT_EQ(b.euler, a.euler);
+  EXPECT_EQ(b.genus, a.genus);
+  EXPECT_TRUE(decoder::crossing_triangles(after.positions, after.triangles,
+                                          std::vector<bool>(after.triangles.size(), true))
+                  .empty());
+}
+
+std::size_t crossing_count(const Mesh& mesh) {
+  return decoder::crossing_triangles(mesh.positions, mesh.triangles,
+                                     std::vector<bool>(mesh.triangles.size(), true))
+      .size();
+}
+
+// A 4 x 4 x 1 box whose top quad over [1,2]^2 has its diagonal from (1,1) to
+// (2,2) in a valley (its other corners raised to 1.5), and a spike from the
+// bottom vertex (1,1,0) up to (1.5,1.5,1.25), under the valley but below
+// the ridge the other diagonal makes.
+Mesh box_with_a_spike_under_a_valley() {
+  Mesh mesh = test::make_box({0, 0, 0}, {4, 4, 1}, 4);
+  for (Vec3& p : mesh.positions) {
+    const bool top = p.z == 1, bottom = p.z == 0;
+    if (top && ((p.x == 2 && p.y == 1) || (p.x == 1 && p.y == 2))) p.z = 1.5;
+    if (bottom && p.x == 1 && p.y == 1) p = {1.5, 1.5, 1.25};
+  }
+  return mesh;
+}
+
+std::vector<bool> everywhere(const Mesh& mesh) {
+  return std::vector<bool>(mesh.triangles.size(), true);
+}
+
+std::uint64_t key_of(VertexIndex a, VertexIndex b) {
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+TEST(Untangle, AFlipTakesAValleyOffASpike) {
+  Mesh mesh = box_with_a_spike_under_a_valley();
+  const Mesh before = mesh;
+  ASSERT_GT(crossing_count(mesh), 0u);
+  // Only the top face may change, so the one edit that works is the flip.
+  const Mesh box = test::make_box({0, 0, 0}, {4, 4, 1}, 4);
+  std::unordered_set<std::uint64_t> held;
+  VertexIndex c = 0, d = 0;
+  for (const Triangle& t : mesh.triangles) {
+    for (int i = 0; i < 3; ++i) {
+      const VertexIndex a = t[i], b = t[(i + 1) % 3];
+      if (box.positions[a].z != 1 || box.positions[b].z != 1) held.insert(key_of(a, b));
+    }
+  }
+  for (VertexIndex v = 0; v < mesh.positions.size(); ++v) {
+    if (mesh.positions[v] == Vec3{2, 1, 1.5}) c = v;
+    if (mesh.positions[v] == Vec3{1, 2, 1.5}) d = v;
+  }
+  std::vector<std::uint8_t> movable(mesh.positions.size(), 0);
+  const decoder::UntangleStats stats =
+      decoder::untangle_crossings(mesh, movable, held, everywhere(mesh), 100);
+  EXPECT_EQ(stats.flips, 1u);
+  EXPECT_EQ(stats.splits + stats.moves, 0u);
+  EXPECT_GT(stats.crossing_before, 0u);
+  EXPECT_EQ(stats.crossing_after, 0u);
+  const auto has_edge = [&](VertexIndex a, VertexIndex b) {
+    return std::any_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const Triangle& t) {
+      return std::count(t.begin(), t.end(), a) + std::count(t.begin(), t.end(), b) == 2;
+    });
+  };
+  EXPECT_TRUE(has_edge(c, d));  // the ridge diagonal
+  EXPECT_EQ(mesh.positions, before.positions);
+  expect_same_topology_and_no_crossing(before, mesh);
+}
+
+TEST(Untangle, HeldEdgesFixedVerticesAndVouchedTrianglesAreLeftAlone) {
+  Mesh mesh = box_with_a_spike_under_a_valley();
+  const Mesh before = mesh;
+  std::unordered_set<std::uint64_t> held;
+  for (const Triangle& t : mesh.triangles) {
+    for (int i = 0; i < 3; ++i) held.insert(key_of(t[i], t[(i + 1) % 3]));
+  }
+  std::vector<std::uint8_t> movable(mesh.positions.size(), 0);
+  const decoder::UntangleStats stats =
+      decoder::untangle_crossings(mesh, movable, held, everywhere(mesh), 100);
+  EXPECT_EQ(stats.flips + stats.splits + stats.moves, 0u);
+  EXPECT_EQ(stats.crossing_after, stats.crossing_before);
+  EXPECT_EQ(mesh.triangles, before.triangles);
+  EXPECT_EQ(mesh.positions, before.positions);
+  // Nor is a crossing searched among triangles the caller vouches for.
+  const decoder::UntangleStats vouched = decoder::untangle_crossings(
+      mesh, movable, {}, std::vector<bool>(mesh.triangles.size(), false), 100);
+  EXPECT_EQ(vouched.crossing_before, 0u);
+  EXPECT_EQ(mesh.triangles, before.triangles);
+}
+
+TEST(Untangle, AVertexPulledThroughTheShapeIsMovedBack) {
+  Mesh mesh = test::make_sphere(1.0, 12, 24);
+  const Mesh before = mesh;
+  const VertexIndex v = 100;  // on the sphere, away from the poles
+  const Vec3 home = mesh.positions[v];
+  mesh.positions[v] = home * -1.5;  // out through the far side
+  ASSERT_GT(crossing_count(mesh), 0u);
+  std::vector<std::uint8_t> movable(mesh.positions.size(), 0);
+  movable[v] = 1;
+  const decoder::UntangleStats stats =
+      decoder::untangle_crossings(mesh, movable, {}, everywhere(mesh), 100);
+  EXPECT_GE(stats.moves, 1u);
+  EXPECT_EQ(stats.crossing_after, 0u);
+  EXPECT_LT(norm(mesh.positions[v] - home), 0.2);
+  expect_same_topology_and_no_crossing(before, mesh);
+}
+
+TEST(Untangle, ACleanSurfaceIsNotTouched) {
+  Mesh mesh = test::make_torus();
+  const Mesh before = mesh;
+  std::vector<std::uint8_t> movable(mesh.positions.size(), 1);
+  const decoder::UntangleStats stats =
+      decoder::untangle_crossings(mesh, movable, {}, everywhere(mesh), 100);
+  EXPECT_EQ(stats.crossing_before, 0u);
+  EXPECT_EQ(stats.flips + stats.splits + stats.moves, 0u);
+  EXPECT_EQ(mesh.triangles, before.triangles);
+  EXPECT_EQ(mesh.positions, before.positions);
 }
 
 TEST(Tiling, EveryCriterionGivesAManifoldAnnulus) {

@@ -1,0 +1,42 @@
+// The last step of blending (DESIGN "Reconstruction"): local edits that take
+// out the crossings no patch choice and no smoothing avoided. A patch whose
+// triangles have only contour corners cannot be smoothed apart; flipping or
+// splitting the edges between those corners can, without touching a contour
+// or the topology.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace ergc::decoder {
+
+struct UntangleStats {
+  std::size_t flips = 0;   //!< edges turned to the other diagonal of their quad
+  std::size_t splits = 0;  //!< edges split at a new free vertex
+  std::size_t moves = 0;   //!< free vertices moved to (toward) their neighbours' mean
+  std::size_t crossing_before = 0, crossing_after = 0;  //!< crossing triangles in the mesh
+};
+
+//! Removes crossings of the closed, consistently oriented `mesh` (the rules
+//! of decoder/patch_crossing.h) by edits that keep it closed, manifold and
+//! oriented, with the same Euler characteristic: moving a vertex whose
+//! `movable` entry is non-zero to (or halfway to) its neighbours' mean,
+//! flipping an edge, splitting one at a new vertex. Each edit is kept only
+//! when fewer triangles near it cross afterwards (the halves of a split
+//! triangle counting half); a flip also only when it does not turn the
+//! surface over. Edges whose key (min << 32 | max) is in `held` are never
+//! flipped or split, so contours stay edges. Split vertices are appended to
+//! `mesh` and `movable` (as movable). Only pairs with a triangle whose
+//! `may_cross` entry is true (one per triangle) are searched at first: the
+//! caller knows that the others do not cross. Of the rounds of edits, the
+//! mesh after the one that leaves the fewest triangles crossing is kept (the
+//! mesh as it came when none lowers that). At most `budget` edits are tried.
+UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
+                                 const std::unordered_set<std::uint64_t>& held,
+                                 const std::vector<bool>& may_cross, std::size_t budget);
+
+}  // namespace ergc::decoder
