@@ -187,6 +187,49 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
 
 }  // namespace
 
+bool loops_cross(std::span<const std::vector<std::array<double, 2>>> loops) {
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+  struct Segment {
+    std::size_t loop, index;
+  };
+  std::vector<Segment> segments;
+  std::vector<Box> boxes;
+  const auto end = [&](const Segment& s, std::size_t k) {
+    const std::vector<std::array<double, 2>>& loop = loops[s.loop];
+    const auto& p = loop[(s.index + k) % loop.size()];
+    return K::Point_2(p[0], p[1]);
+  };
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const std::size_t n = loops[l].size();
+    if (n < 2) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = loops[l][i];
+      const auto& b = loops[l][(i + 1) % n];
+      double lo[2] = {std::min(a[0], b[0]), std::min(a[1], b[1])};
+      double hi[2] = {std::max(a[0], b[0]), std::max(a[1], b[1])};
+      boxes.emplace_back(lo, hi, segments.size());
+      segments.push_back({l, i});
+    }
+  }
+  struct Found {};
+  const auto check = [&](const Box& x, const Box& y) {
+    const Segment &s = segments[x.info()], &t = segments[y.info()];
+    if (s.loop == t.loop) {
+      const std::size_t n = loops[s.loop].size();
+      if ((s.index + 1) % n == t.index || (t.index + 1) % n == s.index) return;
+    }
+    if (CGAL::do_intersect(K::Segment_2(end(s, 0), end(s, 1)), K::Segment_2(end(t, 0), end(t, 1))))
+      throw Found{};
+  };
+  try {
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check, std::ptrdiff_t(10),
+                                  CGAL::Box_intersection_d::CLOSED);
+  } catch (const Found&) {
+    return true;
+  }
+  return false;
+}
+
 bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle> patch,
                    std::span<const Triangle> around) {
   std::vector<Triangle> all(patch.begin(), patch.end());

@@ -4,6 +4,7 @@
 // leave its own loops even though its connectivity is sound.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -26,5 +27,12 @@ bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle>
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
                                             const std::vector<bool>& subject);
+
+//! Whether two of the closed polylines `loops` (in one plane) meet, or one
+//! meets itself anywhere but where consecutive segments share a corner.
+//! Then no surface through them all is free of self-intersections. CGAL's
+//! box intersection finds the candidate segment pairs, its exact predicates
+//! decide.
+bool loops_cross(std::span<const std::vector<std::array<double, 2>>> loops);
 
 }  // namespace ergc::decoder

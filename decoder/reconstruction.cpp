@@ -32,6 +32,13 @@ constexpr std::size_t kMaxGroupedPartners = 4;
 constexpr std::size_t kCutChoices = 8;
 //! ... of which only those whose cost is within this factor of the best.
 constexpr double kCutSlack = 1.5;
+//! How many ranked cuts, at any cost, are smoothed on their own for a node
+//! whose every patch crossed the surface around it ...
+constexpr std::size_t kFallbackChoices = 16;
+//! ... how many of those that cross least are then untangled ...
+constexpr std::size_t kFallbackUntangled = 3;
+//! ... with how many edits.
+constexpr std::size_t kFallbackUntangleBudget = 400;
 //! Other tilings tried for one band, or for all bands of all candidate
 //! patches of one node together: where crossings cannot be avoided (an
 //! original that crosses itself), trying every one for every candidate
@@ -309,9 +316,13 @@ class Builder {
       rings_.push_back(std::move(ring));
     }
     separate_touching_points(rings_);
+    count_crossing_levels();
     for (Ring& ring : rings_) {
       for (const Point2& p : ring.uv)
         ring.vertices.push_back(add_vertex(frame_.lift(p[0], p[1], ring.height), false));
+      for (std::size_t i = 0; i < ring.vertices.size(); ++i)
+        contour_edges_.insert(
+            edge_key(ring.vertices[i], ring.vertices[(i + 1) % ring.vertices.size()]));
     }
     for (const SketchArc& arc : sketch_.arcs) {
       for (std::size_t k = 0; k + 1 < arc.contours.size(); ++k) {
@@ -349,14 +360,8 @@ class Builder {
       for (const VertexIndex v : mesh_.triangles[t])
         if (mesh_.positions[v] != unsmoothed[v]) may_cross[t] = true;
     }
-    std::unordered_set<std::uint64_t> contour_edges;
-    for (const Ring& ring : rings_) {
-      for (std::size_t i = 0; i < ring.vertices.size(); ++i)
-        contour_edges.insert(
-            edge_key(ring.vertices[i], ring.vertices[(i + 1) % ring.vertices.size()]));
-    }
     const UntangleStats untangled =
-        untangle_crossings(mesh_, movable_, contour_edges, may_cross, kUntangleBudget);
+        untangle_crossings(mesh_, movable_, contour_edges_, may_cross, kUntangleBudget);
     stats_.untangle_edits += untangled.flips + untangled.splits + untangled.moves;
   }
 
@@ -614,6 +619,127 @@ class Builder {
     return false;
   }
 
+  // Contours of one level that cross (the original crosses itself there)
+  // make every surface through them cross itself, so where the sketch has
+  // them no search for a patch that crosses nothing is worth its time.
+  void count_crossing_levels() {
+    std::map<std::uint32_t, std::vector<std::vector<Point2>>> by_level;
+    for (std::size_t c = 0; c < rings_.size(); ++c)
+      by_level[sketch_.contours[c].level].push_back(rings_[c].uv);
+    for (const auto& [level, loops] : by_level) stats_.crossing_levels += loops_cross(loops);
+  }
+
+  // For a node whose every patch crossed the surface around it before
+  // blending, which undoes many such crossings, and untangling more. The
+  // candidates (the planar patch, and the first kFallbackChoices ranked cuts
+  // at any cost of the split and of the merges from either side) are each
+  // smoothed with `around` alone; the best-ranked, then the
+  // kFallbackUntangled others that cross least then, are also untangled,
+  // in that order, and the first that crosses nothing is committed. When
+  // none does, nothing is: the best-ranked patch keeps the shape.
+  bool commit_clean_after_blending(const SketchNode& node, const std::vector<NodeLoop>& loops,
+                                   const std::vector<Triangle>& around) {
+    const VertexIndex first_new = static_cast<VertexIndex>(mesh_.positions.size());
+    std::vector<Triangle> tris;
+    enum class Kind { kPlanar, kSplit, kMergeLower, kMergeUpper };
+    const auto build = [&](Kind kind, std::size_t choice) {
+      tris.clear();
+      switch (kind) {
+        case Kind::kPlanar:
+          return choice == 0 && planar_patch(node, loops, tris);
+        case Kind::kSplit:
+          return split_patch(node, loops, choice, tris);
+        default:
+          return merge_patch(node, loops, kind == Kind::kMergeLower, choice, tris);
+      }
+    };
+    struct Candidate {
+      Kind kind = Kind::kPlanar;
+      std::size_t choice = 0, crossing = 0;
+    };
+    std::vector<Candidate> candidates;
+    untangle_ = false;
+    cut_slack_ = HUGE_VAL;
+    for (const Kind kind : {Kind::kPlanar, Kind::kSplit, Kind::kMergeLower, Kind::kMergeUpper}) {
+      for (std::size_t choice = 0; choice < kFallbackChoices; ++choice) {
+        const bool built = build(kind, choice);
+        if (built && acceptable(tris, loops, first_new))
+          candidates.push_back({kind, choice, crossing_after_blending(tris, first_new, around, 0)});
+        rollback(first_new);
+        if (!built) break;
+      }
+    }
+    // The best-ranked first, for its shape, then those that cross least.
+    if (candidates.size() > 1) {
+      std::stable_sort(
+          candidates.begin() + 1, candidates.end(),
+          [](const Candidate& a, const Candidate& b) { return a.crossing < b.crossing; });
+    }
+    candidates.resize(std::min(candidates.size(), 1 + kFallbackUntangled));
+    bool found = false;
+    for (const Candidate& c : candidates) {
+      build(c.kind, c.choice);
+      if (crossing_after_blending(tris, first_new, around, kFallbackUntangleBudget) == 0) {
+        commit(tris);
+        ++(c.kind == Kind::kPlanar  ? stats_.planar_patches
+           : c.kind == Kind::kSplit ? stats_.split_patches
+                                    : stats_.merged_patches);
+        ++stats_.blended_choices;
+        found = true;
+        break;
+      }
+      rollback(first_new);
+    }
+    cut_slack_ = kCutSlack;
+    return found;
+  }
+
+  // How many triangles cross once the candidate patch `tris` (its own
+  // vertices from first_new on) and `around` alone are smoothed as build()
+  // smooths, and then untangled with `budget` edits. Its free vertices have
+  // no neighbours outside it, so only the surface around moves differently
+  // in the end.
+  std::size_t crossing_after_blending(const std::vector<Triangle>& tris, VertexIndex first_new,
+                                      const std::vector<Triangle>& around, std::size_t budget) {
+    Mesh local;
+    std::vector<std::uint8_t> movable, hub;
+    std::unordered_map<VertexIndex, VertexIndex> local_of;
+    std::vector<VertexIndex> global_of;
+    const auto add = [&](const Triangle& t) {
+      Triangle mapped{};
+      for (int i = 0; i < 3; ++i) {
+        auto [it, inserted] =
+            local_of.try_emplace(t[i], static_cast<VertexIndex>(global_of.size()));
+        if (inserted) {
+          global_of.push_back(t[i]);
+          local.positions.push_back(mesh_.positions[t[i]]);
+          const bool own = t[i] >= first_new;
+          movable.push_back(own ? movable_[t[i]] : 0);
+          hub.push_back(own ? hub_[t[i]] : 0);
+        }
+        mapped[i] = it->second;
+      }
+      local.triangles.push_back(mapped);
+    };
+    for (const Triangle& t : tris) add(t);
+    for (const Triangle& t : around) add(t);
+    if (options_.smoothing_iterations > 0) {
+      smooth_free_vertices(local, hub, 4 * options_.smoothing_iterations, 0.5);
+      smooth_free_vertices(local, movable, options_.smoothing_iterations, 0.5, -0.53);
+    }
+    std::vector<bool> own(local.triangles.size(), false);
+    std::fill_n(own.begin(), static_cast<std::ptrdiff_t>(tris.size()), true);
+    if (budget == 0) return crossing_triangles(local.positions, local.triangles, own).size();
+    std::unordered_set<std::uint64_t> held;
+    for (const Triangle& t : local.triangles) {
+      for (int i = 0; i < 3; ++i) {
+        const VertexIndex a = t[i], b = t[(i + 1) % 3];
+        if (contour_edges_.count(edge_key(global_of[a], global_of[b]))) held.insert(edge_key(a, b));
+      }
+    }
+    return untangle_crossings(local, movable, held, own, budget).crossing_after;
+  }
+
   void build_node(const SketchNode& node, const std::vector<NodeLoop>& loops) {
     retile_budget_ = kRetileBudget;
     // A patch that cuts its own bands makes the surface self-intersect; a later
@@ -627,7 +753,9 @@ class Builder {
       patch.checked = contains(reach, patch.box);
       return;
     }
-    if (commit_first_patch(node, loops, nullptr)) return;
+    if ((stats_.crossing_levels == 0 && commit_clean_after_blending(node, loops, around)) ||
+        commit_first_patch(node, loops, nullptr))
+      return;
     std::vector<Triangle> tris;
     if (loops.size() == 1) {
       fan_cap(node, loops[0], tris);
@@ -921,8 +1049,9 @@ class Builder {
       local = rank_cuts(vertices, uv, partners, through, rep);
     }
     // A worse cut is worth trying only while it fits nearly as well: past
-    // that, avoiding a crossing costs more shape than it saves.
-    if (choice >= ranked->size() || (*ranked)[choice].cost > kCutSlack * ranked->front().cost)
+    // that, avoiding a crossing costs more shape than it saves (unless no
+    // cut within it would be clean once blended: commit_clean_after_blending).
+    if (choice >= ranked->size() || (*ranked)[choice].cost > cut_slack_ * ranked->front().cost)
       return false;
     const RankedCut& cut = (*ranked)[choice];
     const std::size_t p = cut.p, q = cut.q;
@@ -1223,7 +1352,9 @@ class Builder {
   //! The ranked first cuts of the node patch being built, and what they cut.
   std::vector<RankedCut> top_cuts_;
   std::vector<std::size_t> top_cuts_key_;
-  bool untangle_ = true;           //!< whether split patches tile their bands crossing-aware
+  bool untangle_ = true;          //!< whether split patches tile their bands crossing-aware
+  double cut_slack_ = kCutSlack;  //!< how much costlier than the best a first cut may be
+  std::unordered_set<std::uint64_t> contour_edges_;  //!< the rings' edges, held in untangling
   std::size_t retile_budget_ = 0;  //!< other tilings the current band or node may still try
   VertexIndex first_grid_ = 0;
 };

@@ -36,6 +36,8 @@ struct DecodeStats {
   std::size_t hub_patches = 0;          //!< fallback: every loop joined by a short tube to a hub
   std::size_t unsmoothed_vertices = 0;  //!< put back after smoothing made their triangles cross
   std::size_t untangle_edits = 0;       //!< flips, splits and moves that took out crossings left
+  std::size_t blended_choices = 0;  //!< patches chosen because they crossed nothing once blended
+  std::size_t crossing_levels = 0;  //!< levels whose contours cross: no clean surface exists
 };
 
 //! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a

@@ -273,6 +273,46 @@ TEST_P(UntangledAfterBlending, DecodesWithoutSelfIntersection) {
   EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), c.max_hausdorff_rel);
 }
 
+// Every patch of one node crossed the surface around it as built, and the
+// best-ranked one still crossed once blended; another ranked cut at any
+// cost, smoothed on its own, crosses nothing.
+class ChosenOnceBlended : public testing::TestWithParam<UntangledCase> {};
+
+TEST_P(ChosenOnceBlended, DecodesWithoutSelfIntersection) {
+  const UntangledCase& c = GetParam();
+  auto mesh = formats::read_mesh(test::shared_mesh(c.mesh));
+  if (!mesh) GTEST_SKIP() << mesh.status().message();
+  decoder::DecodeStats stats;
+  const auto out = product_decoded(*mesh, c.slices, c.sections, stats);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_GE(stats.blended_choices, 1u);
+  EXPECT_EQ(stats.crossing_levels, 0u);
+  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+  const auto d = compare::mesh_distance(*mesh, *out, 20000);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), c.max_hausdorff_rel);
+}
+
+constexpr UntangledCase kChosenCases[] = {
+    {"good/bull.off", 128, 1000, 0.02},
+    {"valid/3torus.off", 32, 0, 0.14},
+    {"valid/3torus.off", 32, 1000, 0.03},
+};
+INSTANTIATE_TEST_SUITE_P(ProductPath, ChosenOnceBlended, testing::ValuesIn(kChosenCases));
+
+// The box's inner walls cross its outer ones: contours of one level cross,
+// so no surface through them is clean and no patch is searched for one.
+TEST(Compare, CrossingContoursAreCountedAndNotSearched) {
+  auto mesh = formats::read_mesh(test::shared_mesh("valid/box.STL"));
+  if (!mesh) GTEST_SKIP() << mesh.status().message();
+  decoder::DecodeStats stats;
+  const auto out = product_decoded(*mesh, 32, 0, stats);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_GE(stats.crossing_levels, 1u);
+  EXPECT_EQ(stats.blended_choices, 0u);
+  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(true));
+}
+
 constexpr UntangledCase kUntangledCases[] = {
     {"good/1002_tray_bottom.STL", 32, 0, 0.02}, {"good/1002_tray_bottom.STL", 32, 1000, 0.02},
     {"good/fixed_top.ply", 32, 0, 0.06},        {"good/fertility.off", 32, 1000, 0.02},

@@ -310,6 +310,18 @@ TEST(Untangle, ACleanSurfaceIsNotTouched) {
   EXPECT_EQ(mesh.positions, before.positions);
 }
 
+TEST(PatchCrossing, LoopsCrossWhenTwoMeetOrOneMeetsItself) {
+  using Loop = std::vector<std::array<double, 2>>;
+  const Loop square{{0, 0}, {2, 0}, {2, 2}, {0, 2}}, inner{{0.5, 0.5}, {1, 0.5}, {1, 1}},
+      overlapping{{1, 1}, {3, 1}, {3, 3}, {1, 3}}, apart{{5, 5}, {6, 5}, {6, 6}},
+      figure_eight{{0, 0}, {2, 2}, {2, 0}, {0, 2}}, touching{{2, 0}, {3, 0}, {3, 1}};
+  EXPECT_FALSE(decoder::loops_cross(std::vector<Loop>{square, inner, apart}));
+  EXPECT_TRUE(decoder::loops_cross(std::vector<Loop>{square, overlapping}));
+  EXPECT_TRUE(decoder::loops_cross(std::vector<Loop>{figure_eight}));
+  EXPECT_TRUE(decoder::loops_cross(std::vector<Loop>{square, touching}));
+  EXPECT_FALSE(decoder::loops_cross(std::vector<Loop>{square}));
+}
+
 TEST(Tiling, EveryCriterionGivesAManifoldAnnulus) {
   // A square ring of 4 below a rotated octagon of 8: each criterion must use
   // every ring edge exactly once and give m + n triangles.
