@@ -653,6 +653,15 @@ class Builder {
           return merge_patch(node, loops, kind == Kind::kMergeLower, choice, tris);
       }
     };
+    const auto commit_candidate = [&](Kind kind) {
+      commit(tris);
+      ++(kind == Kind::kPlanar  ? stats_.planar_patches
+         : kind == Kind::kSplit ? stats_.split_patches
+                                : stats_.merged_patches);
+      ++stats_.blended_choices;
+      cut_slack_ = kCutSlack;
+      return true;
+    };
     struct Candidate {
       Kind kind = Kind::kPlanar;
       std::size_t choice = 0, crossing = 0;
@@ -663,35 +672,32 @@ class Builder {
     for (const Kind kind : {Kind::kPlanar, Kind::kSplit, Kind::kMergeLower, Kind::kMergeUpper}) {
       for (std::size_t choice = 0; choice < kFallbackChoices; ++choice) {
         const bool built = build(kind, choice);
-        if (built && acceptable(tris, loops, first_new))
-          candidates.push_back({kind, choice, crossing_after_blending(tris, first_new, around, 0)});
+        if (built && acceptable(tris, loops, first_new)) {
+          // The best-ranked is untangled at once; after it, one already
+          // clean once smoothed is the first that would be committed.
+          const bool first = candidates.empty();
+          const Blended blended =
+              blend_alone(tris, first_new, around, first ? kFallbackUntangleBudget : 0);
+          if (blended.untangled == 0) return commit_candidate(kind);
+          if (!first) candidates.push_back({kind, choice, blended.smoothed});
+        }
         rollback(first_new);
         if (!built) break;
       }
     }
-    // The best-ranked first, for its shape, then those that cross least.
-    if (candidates.size() > 1) {
-      std::stable_sort(
-          candidates.begin() + 1, candidates.end(),
-          [](const Candidate& a, const Candidate& b) { return a.crossing < b.crossing; });
-    }
-    candidates.resize(std::min(candidates.size(), 1 + kFallbackUntangled));
-    bool found = false;
+    // The others that cross least once smoothed, untangled in that order.
+    std::stable_sort(
+        candidates.begin(), candidates.end(),
+        [](const Candidate& a, const Candidate& b) { return a.crossing < b.crossing; });
+    candidates.resize(std::min(candidates.size(), kFallbackUntangled));
     for (const Candidate& c : candidates) {
       build(c.kind, c.choice);
-      if (crossing_after_blending(tris, first_new, around, kFallbackUntangleBudget) == 0) {
-        commit(tris);
-        ++(c.kind == Kind::kPlanar  ? stats_.planar_patches
-           : c.kind == Kind::kSplit ? stats_.split_patches
-                                    : stats_.merged_patches);
-        ++stats_.blended_choices;
-        found = true;
-        break;
-      }
+      if (blend_alone(tris, first_new, around, kFallbackUntangleBudget).untangled == 0)
+        return commit_candidate(c.kind);
       rollback(first_new);
     }
     cut_slack_ = kCutSlack;
-    return found;
+    return false;
   }
 
   // How many triangles cross once the candidate patch `tris` (its own
@@ -699,8 +705,11 @@ class Builder {
   // smooths, and then untangled with `budget` edits. Its free vertices have
   // no neighbours outside it, so only the surface around moves differently
   // in the end.
-  std::size_t crossing_after_blending(const std::vector<Triangle>& tris, VertexIndex first_new,
-                                      const std::vector<Triangle>& around, std::size_t budget) {
+  struct Blended {
+    std::size_t smoothed = 0, untangled = 0;
+  };
+  Blended blend_alone(const std::vector<Triangle>& tris, VertexIndex first_new,
+                      const std::vector<Triangle>& around, std::size_t budget) {
     Mesh local;
     std::vector<std::uint8_t> movable, hub;
     std::unordered_map<VertexIndex, VertexIndex> local_of;
@@ -729,7 +738,10 @@ class Builder {
     }
     std::vector<bool> own(local.triangles.size(), false);
     std::fill_n(own.begin(), static_cast<std::ptrdiff_t>(tris.size()), true);
-    if (budget == 0) return crossing_triangles(local.positions, local.triangles, own).size();
+    if (budget == 0) {
+      const std::size_t crossing = crossing_triangles(local.positions, local.triangles, own).size();
+      return {crossing, crossing};
+    }
     std::unordered_set<std::uint64_t> held;
     for (const Triangle& t : local.triangles) {
       for (int i = 0; i < 3; ++i) {
@@ -737,7 +749,8 @@ class Builder {
         if (contour_edges_.count(edge_key(global_of[a], global_of[b]))) held.insert(edge_key(a, b));
       }
     }
-    return untangle_crossings(local, movable, held, own, budget).crossing_after;
+    const UntangleStats untangled = untangle_crossings(local, movable, held, own, budget);
+    return {untangled.crossing_before, untangled.crossing_after};
   }
 
   void build_node(const SketchNode& node, const std::vector<NodeLoop>& loops) {

@@ -60,12 +60,13 @@ struct DecodeStats {
 //! Self-intersections are avoided where the sketch allows: a band whose
 //! default tiling crosses itself or the surface built near it is tiled by
 //! another criterion or alignment (decoder/tiling.h), a node takes the first
-//! patch kind and ranked cut that crosses nothing around it, a smoothed
-//! vertex whose triangles come to cross goes back where it was built, and
-//! what still crosses is flipped, split or moved apart where that can be
-//! done with the contours held (decoder/untangle.h). The test is CGAL's
-//! (decoder/patch_crossing.h), so what it accepts `ergc compare` does not
-//! report.
+//! patch kind and ranked cut that crosses nothing around it, else one that
+//! crosses nothing once smoothed and untangled on its own (unless contours
+//! of one level cross, when none can), a smoothed vertex whose triangles
+//! come to cross goes back where it was built, and what still crosses is
+//! flipped, split or moved apart where that can be done with the contours
+//! held (decoder/untangle.h). The test is CGAL's (decoder/patch_crossing.h),
+//! so what it accepts `ergc compare` does not report.
 //!
 //! The surface is oriented as the contours are: outward when the original was.
 //! Fails with kBadInput when the sketch's structure is inconsistent (an index
