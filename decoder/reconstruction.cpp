@@ -64,11 +64,6 @@ struct NodeLoop {
   bool node_above = false;
 };
 
-std::uint64_t edge_key(VertexIndex a, VertexIndex b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-
 bool finite(double x) { return std::isfinite(x); }
 
 bool contains(const BoundingBox& outer, const BoundingBox& inner) {

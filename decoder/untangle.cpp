@@ -13,11 +13,6 @@ constexpr int kRounds = 8;
 // How far off its edge, in edge lengths, a split vertex is tried.
 constexpr double kSplitReach = 0.25;
 
-std::uint64_t edge_key(VertexIndex a, VertexIndex b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-
 bool has(const Triangle& t, VertexIndex v) { return t[0] == v || t[1] == v || t[2] == v; }
 
 Vec3 unit(const Vec3& v) {

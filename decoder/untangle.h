@@ -8,11 +8,18 @@
 #include <cstddef>
 #include <cstdint>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "core/mesh.h"
 
 namespace ergc::decoder {
+
+//! The key of the undirected edge a-b, as `held` below holds them.
+inline std::uint64_t edge_key(VertexIndex a, VertexIndex b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
 
 struct UntangleStats {
   std::size_t flips = 0;   //!< edges turned to the other diagonal of their quad
@@ -28,7 +35,7 @@ struct UntangleStats {
 //! flipping an edge, splitting one at a new vertex. Each edit is kept only
 //! when fewer triangles near it cross afterwards (the halves of a split
 //! triangle counting half); a flip also only when it does not turn the
-//! surface over. Edges whose key (min << 32 | max) is in `held` are never
+//! surface over. Edges whose edge_key is in `held` are never
 //! flipped or split, so contours stay edges. Split vertices are appended to
 //! `mesh` and `movable` (as movable). Only pairs with a triangle whose
 //! `may_cross` entry is true (one per triangle) are searched at first: the

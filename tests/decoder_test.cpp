@@ -221,10 +221,6 @@ std::vector<bool> everywhere(const Mesh& mesh) {
   return std::vector<bool>(mesh.triangles.size(), true);
 }
 
-std::uint64_t key_of(VertexIndex a, VertexIndex b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-}
-
 TEST(Untangle, AFlipTakesAValleyOffASpike) {
   Mesh mesh = box_with_a_spike_under_a_valley();
   const Mesh before = mesh;
@@ -236,7 +232,7 @@ TEST(Untangle, AFlipTakesAValleyOffASpike) {
   for (const Triangle& t : mesh.triangles) {
     for (int i = 0; i < 3; ++i) {
       const VertexIndex a = t[i], b = t[(i + 1) % 3];
-      if (box.positions[a].z != 1 || box.positions[b].z != 1) held.insert(key_of(a, b));
+      if (box.positions[a].z != 1 || box.positions[b].z != 1) held.insert(decoder::edge_key(a, b));
     }
   }
   for (VertexIndex v = 0; v < mesh.positions.size(); ++v) {
@@ -265,7 +261,7 @@ TEST(Untangle, HeldEdgesFixedVerticesAndVouchedTrianglesAreLeftAlone) {
   const Mesh before = mesh;
   std::unordered_set<std::uint64_t> held;
   for (const Triangle& t : mesh.triangles) {
-    for (int i = 0; i < 3; ++i) held.insert(key_of(t[i], t[(i + 1) % 3]));
+    for (int i = 0; i < 3; ++i) held.insert(decoder::edge_key(t[i], t[(i + 1) % 3]));
   }
   std::vector<std::uint8_t> movable(mesh.positions.size(), 0);
   const decoder::UntangleStats stats =
