@@ -66,6 +66,15 @@ struct NodeLoop {
 
 bool finite(double x) { return std::isfinite(x); }
 
+// Blending's smoothing: the hub vertices first, since they start far from
+// where they belong, then every free vertex by Taubin's lambda|mu.
+void smooth_blend(Mesh& mesh, const std::vector<std::uint8_t>& hub,
+                  const std::vector<std::uint8_t>& movable, int iterations) {
+  if (iterations <= 0) return;
+  smooth_free_vertices(mesh, hub, 4 * iterations, 0.5);
+  smooth_free_vertices(mesh, movable, iterations, 0.5, -0.53);
+}
+
 bool contains(const BoundingBox& outer, const BoundingBox& inner) {
   return outer.min.x <= inner.min.x && outer.min.y <= inner.min.y && outer.min.z <= inner.min.z &&
          inner.max.x <= outer.max.x && inner.max.y <= outer.max.y && inner.max.z <= outer.max.z;
@@ -331,9 +340,7 @@ class Builder {
       build_node(sketch_.nodes[n], node_loops[n]);
     const std::vector<Vec3> unsmoothed = mesh_.positions;
     if (options_.smoothing_iterations > 0) {
-      // Hub vertices start far from where they belong: relax them first.
-      smooth_free_vertices(mesh_, hub_, 4 * options_.smoothing_iterations, 0.5);
-      smooth_free_vertices(mesh_, movable_, options_.smoothing_iterations, 0.5, -0.53);
+      smooth_blend(mesh_, hub_, movable_, options_.smoothing_iterations);
       undo_crossing_moves(unsmoothed);
     }
     untangle(unsmoothed);
@@ -696,8 +703,8 @@ class Builder {
   }
 
   // How many triangles cross once the candidate patch `tris` (its own
-  // vertices from first_new on) and `around` alone are smoothed as build()
-  // smooths, and then untangled with `budget` edits. Its free vertices have
+  // vertices from first_new on) and `around` alone are smoothed as the whole
+  // surface is (smooth_blend), and then untangled with `budget` edits. Its free vertices have
   // no neighbours outside it, so only the surface around moves differently
   // in the end.
   struct Blended {
@@ -727,10 +734,7 @@ class Builder {
     };
     for (const Triangle& t : tris) add(t);
     for (const Triangle& t : around) add(t);
-    if (options_.smoothing_iterations > 0) {
-      smooth_free_vertices(local, hub, 4 * options_.smoothing_iterations, 0.5);
-      smooth_free_vertices(local, movable, options_.smoothing_iterations, 0.5, -0.53);
-    }
+    smooth_blend(local, hub, movable, options_.smoothing_iterations);
     std::vector<bool> own(local.triangles.size(), false);
     std::fill_n(own.begin(), static_cast<std::ptrdiff_t>(tris.size()), true);
     if (budget == 0) {
