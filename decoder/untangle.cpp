@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 
 #include "decoder/patch_crossing.h"
 
@@ -150,31 +151,42 @@ class Untangler {
     return false;
   }
 
-  // The triangle across edge i of t (its corners i, i+1), its apex, and
-  // whether the edge is an ordinary manifold edge that may be edited.
-  bool across(std::size_t t, int i, std::size_t& other, VertexIndex& apex) const {
+  // The two triangles of edge i of t: t = (a, b, c) with that edge a-b,
+  // and t2 = (b, a, d) across it, as they are now.
+  struct Quad {
+    std::size_t t2 = 0;
+    VertexIndex a = 0, b = 0, c = 0, d = 0;
+    Triangle old1{}, old2{};
+  };
+
+  // The quad of edge i of t, when the budget allows an edit and the edge is
+  // an ordinary manifold edge that may be edited.
+  std::optional<Quad> quad(std::size_t t, int i) const {
+    if (budget_ == 0) return std::nullopt;
     const Triangle& tri = mesh_.triangles[t];
-    const VertexIndex a = tri[i], b = tri[(i + 1) % 3];
-    if (held_.count(edge_key(a, b))) return false;
+    Quad q;
+    q.a = tri[i], q.b = tri[(i + 1) % 3], q.c = tri[(i + 2) % 3];
+    if (held_.count(edge_key(q.a, q.b))) return std::nullopt;
     int found = 0;
     for (const std::size_t s : local_) {
       if (s == t) continue;
       const Triangle& o = mesh_.triangles[s];
-      if (!has(o, a) || !has(o, b)) continue;
+      if (!has(o, q.a) || !has(o, q.b)) continue;
       ++found;
-      other = s;
+      q.t2 = s;
       for (const VertexIndex v : o)
-        if (v != a && v != b) apex = v;
+        if (v != q.a && v != q.b) q.d = v;
     }
-    return found == 1;
+    if (found != 1) return std::nullopt;
+    q.old1 = tri;
+    q.old2 = mesh_.triangles[q.t2];
+    return q;
   }
 
   bool try_flip(std::size_t t, int i) {
-    std::size_t t2 = 0;
-    VertexIndex d = 0;
-    if (budget_ == 0 || !across(t, i, t2, d)) return false;
-    const Triangle old1 = mesh_.triangles[t], old2 = mesh_.triangles[t2];
-    const VertexIndex a = old1[i], b = old1[(i + 1) % 3], c = old1[(i + 2) % 3];
+    const std::optional<Quad> q = quad(t, i);
+    if (!q) return false;
+    const auto [t2, a, b, c, d, old1, old2] = *q;
     if (c == d) return false;
     for (const std::size_t s : local_)
       if (has(mesh_.triangles[s], c) && has(mesh_.triangles[s], d)) return false;
@@ -226,11 +238,9 @@ class Untangler {
   }
 
   bool try_split(std::size_t t, int i) {
-    std::size_t t2 = 0;
-    VertexIndex d = 0;
-    if (budget_ == 0 || !across(t, i, t2, d)) return false;
-    const Triangle old1 = mesh_.triangles[t], old2 = mesh_.triangles[t2];
-    const VertexIndex a = old1[i], b = old1[(i + 1) % 3], c = old1[(i + 2) % 3];
+    const std::optional<Quad> q = quad(t, i);
+    if (!q) return false;
+    const auto [t2, a, b, c, d, old1, old2] = *q;
     const std::vector<Vec3>& p = mesh_.positions;
     const Vec3 mid = (p[a] + p[b]) * 0.5, apexes = (p[c] + p[d]) * 0.5;
     const Vec3 up = unit(unit(normal(old1)) + unit(normal(old2)));
