@@ -257,20 +257,25 @@ void PrintTo(const UntangledCase& c, std::ostream* out) {
   *out << c.mesh << " at " << c.slices << (c.sections ? " with sections" : "");
 }
 
+// Decodes `mesh` as case `c` through the product path, into `stats`, and
+// expects the surface not to self-intersect and to stay within c's bound.
+void expect_clean_and_close(const Mesh& mesh, const UntangledCase& c, decoder::DecodeStats& stats) {
+  const auto out = product_decoded(mesh, c.slices, c.sections, stats);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+  const auto d = compare::mesh_distance(mesh, *out, 20000);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_LT(d->hausdorff / mesh.bounding_box().diagonal(), c.max_hausdorff_rel);
+}
+
 class UntangledAfterBlending : public testing::TestWithParam<UntangledCase> {};
 
 TEST_P(UntangledAfterBlending, DecodesWithoutSelfIntersection) {
-  const UntangledCase& c = GetParam();
-  auto mesh = formats::read_mesh(test::shared_mesh(c.mesh));
+  auto mesh = formats::read_mesh(test::shared_mesh(GetParam().mesh));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
   decoder::DecodeStats stats;
-  const auto out = product_decoded(*mesh, c.slices, c.sections, stats);
-  ASSERT_TRUE(out.has_value());
+  expect_clean_and_close(*mesh, GetParam(), stats);
   EXPECT_GE(stats.untangle_edits, 1u);
-  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
-  const auto d = compare::mesh_distance(*mesh, *out, 20000);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), c.max_hausdorff_rel);
 }
 
 // Every patch of one node crossed the surface around it as built, and the
@@ -279,18 +284,12 @@ TEST_P(UntangledAfterBlending, DecodesWithoutSelfIntersection) {
 class ChosenOnceBlended : public testing::TestWithParam<UntangledCase> {};
 
 TEST_P(ChosenOnceBlended, DecodesWithoutSelfIntersection) {
-  const UntangledCase& c = GetParam();
-  auto mesh = formats::read_mesh(test::shared_mesh(c.mesh));
+  auto mesh = formats::read_mesh(test::shared_mesh(GetParam().mesh));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
   decoder::DecodeStats stats;
-  const auto out = product_decoded(*mesh, c.slices, c.sections, stats);
-  ASSERT_TRUE(out.has_value());
+  expect_clean_and_close(*mesh, GetParam(), stats);
   EXPECT_GE(stats.blended_choices, 1u);
   EXPECT_EQ(stats.crossing_levels, 0u);
-  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
-  const auto d = compare::mesh_distance(*mesh, *out, 20000);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), c.max_hausdorff_rel);
 }
 
 constexpr UntangledCase kChosenCases[] = {

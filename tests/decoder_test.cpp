@@ -184,6 +184,14 @@ TEST(PatchCrossing, FoldsAtASharedVertexOrEdgeCrossAsCgalSays) {
   EXPECT_TRUE(decoder::crossing_triangles(positions, soup, {false, false, true}).empty());
 }
 
+std::vector<bool> everywhere(const Mesh& mesh) {
+  return std::vector<bool>(mesh.triangles.size(), true);
+}
+
+std::size_t crossing_count(const Mesh& mesh) {
+  return decoder::crossing_triangles(mesh.positions, mesh.triangles, everywhere(mesh)).size();
+}
+
 // The untangling step on shapes built to cross: each must come out closed,
 // manifold, consistently oriented, of the same Euler characteristic, and
 // free of crossings.
@@ -192,15 +200,7 @@ void expect_same_topology_and_no_crossing(const Mesh& before, const Mesh& after)
   EXPECT_TRUE(b.closed && b.manifold && b.consistently_oriented) << b.defects();
   EXPECT_EQ(b.euler, a.euler);
   EXPECT_EQ(b.genus, a.genus);
-  EXPECT_TRUE(decoder::crossing_triangles(after.positions, after.triangles,
-                                          std::vector<bool>(after.triangles.size(), true))
-                  .empty());
-}
-
-std::size_t crossing_count(const Mesh& mesh) {
-  return decoder::crossing_triangles(mesh.positions, mesh.triangles,
-                                     std::vector<bool>(mesh.triangles.size(), true))
-      .size();
+  EXPECT_EQ(crossing_count(after), 0u);
 }
 
 // A 4 x 4 x 1 box whose top quad over [1,2]^2 has its diagonal from (1,1) to
@@ -215,10 +215,6 @@ Mesh box_with_a_spike_under_a_valley() {
     if (bottom && p.x == 1 && p.y == 1) p = {1.5, 1.5, 1.25};
   }
   return mesh;
-}
-
-std::vector<bool> everywhere(const Mesh& mesh) {
-  return std::vector<bool>(mesh.triangles.size(), true);
 }
 
 TEST(Untangle, AFlipTakesAValleyOffASpike) {
