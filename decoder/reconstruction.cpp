@@ -1311,9 +1311,12 @@ class Builder {
       cycles.push_back({grid(x + 1, 1), grid(x, 1), grid(x, 2), grid(x + 1, 2)});
     }
     // The longest loop takes the outer boundary, the others the holes. Each
-    // hub cycle is laid on its loop (every few vertices, a tenth of the way to
-    // the representative point) so the joining tubes are short; only the
-    // grid's interior moves when smoothed.
+    // hub cycle is laid on its loop (evenly by arc length, a tenth of the way
+    // to the representative point) so the joining tubes are short; only the
+    // grid's interior moves when smoothed. By arc length, not by snapping to
+    // every few loop vertices: a loop with fewer vertices than its cycle
+    // would put two cycle vertices on one point, and their tube triangles
+    // would cross.
     std::vector<std::size_t> order(loops.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     const auto longest =
@@ -1326,12 +1329,13 @@ class Builder {
       const NodeLoop& loop = loops[order[c]];
       const Ring& ring = rings_[loop.contour];
       std::vector<VertexIndex> cycle = cycles[c];
-      const std::size_t count = cycle.size(), n = ring.vertices.size();
+      const std::size_t count = cycle.size();
       for (std::size_t t = 0; t < count; ++t) {
         // Along the loop when the node is above it, against it otherwise, so
         // the band below runs the way both rings are laid.
-        const std::size_t i = loop.node_above ? t * n / count : ((count - t) % count) * n / count;
-        const Vec3 on_loop = mesh_.positions[ring.vertices[i % n]];
+        const std::size_t step = loop.node_above ? t : (count - t) % count;
+        const Vec3 on_loop =
+            point_along(ring.vertices, static_cast<double>(step) / static_cast<double>(count));
         mesh_.positions[cycle[t]] = on_loop + (center - on_loop) * 0.1;
         movable_[cycle[t]] = 0;
         hub_[cycle[t]] = 0;
@@ -1343,6 +1347,24 @@ class Builder {
         tile_band(mesh_.positions, cycle, ring.vertices, tris);
       }
     }
+  }
+
+  // The point `fraction` (in [0, 1)) of the way round the closed polyline
+  // through `loop`'s vertices, by length, from its first vertex.
+  Vec3 point_along(const std::vector<VertexIndex>& loop, double fraction) const {
+    const std::size_t n = loop.size();
+    double length = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      length += norm(mesh_.positions[loop[(i + 1) % n]] - mesh_.positions[loop[i]]);
+    double left = fraction * length;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& a = mesh_.positions[loop[i]];
+      const Vec3& b = mesh_.positions[loop[(i + 1) % n]];
+      const double edge = norm(b - a);
+      if (left < edge) return a + (b - a) * (left / edge);
+      left -= edge;
+    }
+    return mesh_.positions[loop.front()];
   }
 
   const Sketch& sketch_;

@@ -192,6 +192,36 @@ std::size_t crossing_count(const Mesh& mesh) {
   return decoder::crossing_triangles(mesh.positions, mesh.triangles, everywhere(mesh)).size();
 }
 
+// The top of an arch: two legs end in loops of one level that no plane
+// region joins, so the node takes the hub fallback. Its outer cycle has 12
+// vertices and each loop 4 (the spacing keeps the squares as they are): laid
+// on the loop by vertex index, three cycle vertices fell on each loop
+// point, and the tube to the hub folded onto itself (bull.off at 32 slices).
+TEST(Decoder, AHubOnALoopOfFewerPointsThanItsCycleCrossesNothing) {
+  Sketch s;
+  s.original.genus_per_component = {0};
+  s.original.bounding_box = {{-1.5, -0.5, 0}, {1.5, 0.5, 2}};
+  s.levels = {0, 1};
+  const auto square = [](double x) {
+    return std::vector<std::array<double, 2>>{
+        {x - 0.25, -0.25}, {x + 0.25, -0.25}, {x + 0.25, 0.25}, {x - 0.25, 0.25}};
+  };
+  s.contours = {{1, square(-1)}, {1, square(1)}};
+  s.nodes = {{SketchNodeType::kMinimum, SketchExtremum::kMinimum, {0}, {-1, 0, 0}, 0},
+             {SketchNodeType::kMinimum, SketchExtremum::kMinimum, {1}, {1, 0, 0}, 0},
+             {SketchNodeType::kHandleLike, SketchExtremum::kNone, {0, 1}, {0, 0, 2}, 0}};
+  s.arcs = {{0, 2, {0}}, {1, 2, {1}}};
+  decoder::DecodeOptions options;
+  options.ring_spacing = 1;
+  decoder::DecodeStats stats;
+  decoder::TopologyCheck check;
+  auto mesh = decoder::decode_surface(s, options, &stats, &check);
+  ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
+  expect_genus(check, {0});
+  EXPECT_EQ(stats.hub_patches, 1u);
+  EXPECT_EQ(crossing_count(*mesh), 0u);
+}
+
 // The untangling step on shapes built to cross: each must come out closed,
 // manifold, consistently oriented, of the same Euler characteristic, and
 // free of crossings.
