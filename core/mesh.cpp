@@ -14,6 +14,15 @@ bool BoundingBox::overlaps(const BoundingBox& o) const {
          min.z <= o.max.z && o.min.z <= max.z;
 }
 
+bool BoundingBox::contains(const Vec3& p) const {
+  return min.x <= p.x && p.x <= max.x && min.y <= p.y && p.y <= max.y && min.z <= p.z &&
+         p.z <= max.z;
+}
+
+bool BoundingBox::contains(const BoundingBox& inner) const {
+  return inner.empty() || (contains(inner.min) && contains(inner.max));
+}
+
 BoundingBox bounding_box(const std::vector<Vec3>& positions, std::span<const Triangle> triangles) {
   BoundingBox box;
   for (const Triangle& t : triangles)

@@ -41,6 +41,10 @@ struct BoundingBox {
   void extend(const Vec3& p);
   //! Whether the two boxes share a point (closed boxes; never when one is empty).
   bool overlaps(const BoundingBox& other) const;
+  //! Whether `p` lies in the closed box.
+  bool contains(const Vec3& p) const;
+  //! Whether `inner` lies in the closed box (an empty one lies in any).
+  bool contains(const BoundingBox& inner) const;
 };
 
 //! A triangle mesh: positions indexed by the triangles' corners.

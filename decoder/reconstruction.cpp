@@ -75,11 +75,6 @@ void smooth_blend(Mesh& mesh, const std::vector<std::uint8_t>& hub,
   smooth_free_vertices(mesh, movable, iterations, 0.5, -0.53);
 }
 
-bool contains(const BoundingBox& outer, const BoundingBox& inner) {
-  return outer.min.x <= inner.min.x && outer.min.y <= inner.min.y && outer.min.z <= inner.min.z &&
-         inner.max.x <= outer.max.x && inner.max.y <= outer.max.y && inner.max.z <= outer.max.z;
-}
-
 double squared_distance(const Point2& a, const Point2& b) {
   const double dx = a[0] - b[0], dy = a[1] - b[1];
   return dx * dx + dy * dy;
@@ -762,7 +757,7 @@ class Builder {
       // It crosses nothing it can reach; it was tested against everything
       // built there only if it stays inside.
       Piece& patch = pieces_.back();
-      patch.checked = contains(reach, patch.box);
+      patch.checked = reach.contains(patch.box);
       return;
     }
     if ((stats_.crossing_levels == 0 && commit_clean_after_blending(node, loops, around)) ||

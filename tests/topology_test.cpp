@@ -187,5 +187,22 @@ TEST(Orientation, MoebiusBandIsRefused) {
   EXPECT_EQ(fix.status().code(), StatusCode::kTopology);
 }
 
+// Closed boxes: a shared face or corner counts; an empty box meets nothing
+// and lies in any box.
+TEST(BoundingBox, OverlapsAndContainsAreClosed) {
+  const BoundingBox unit{{0, 0, 0}, {1, 1, 1}}, face{{1, 0, 0}, {2, 1, 1}},
+      inner{{0, 0.5, 0}, {1, 1, 0.5}}, apart{{1.5, 0, 0}, {2, 1, 1}}, empty;
+  EXPECT_TRUE(unit.overlaps(face));
+  EXPECT_FALSE(unit.overlaps(apart));
+  EXPECT_FALSE(unit.overlaps(empty));
+  EXPECT_TRUE(unit.contains(inner));
+  EXPECT_TRUE(unit.contains(unit));
+  EXPECT_FALSE(unit.contains(face));
+  EXPECT_FALSE(inner.contains(unit));
+  EXPECT_TRUE(unit.contains(empty));
+  EXPECT_TRUE(unit.contains(Vec3{1, 1, 1}));
+  EXPECT_FALSE(unit.contains(Vec3{1, 1, 1.000001}));
+}
+
 }  // namespace
 }  // namespace ergc
