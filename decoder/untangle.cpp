@@ -11,7 +11,8 @@ namespace {
 
 // Rounds of finding the crossing triangles and trying edits on each.
 constexpr int kRounds = 8;
-// How far off its edge, in edge lengths, a split vertex is tried.
+// How far off its edge a split vertex is tried, in lengths of the shortest
+// side of the edge's quad.
 constexpr double kSplitReach = 0.25;
 
 bool has(const Triangle& t, VertexIndex v) { return t[0] == v || t[1] == v || t[2] == v; }
@@ -30,45 +31,126 @@ class Untangler {
 
   UntangleStats run() {
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) boxes_.push_back(box(t));
-    std::vector<std::size_t> crossing = all_crossing();
-    stats_.crossing_before = crossing.size();
+    const std::vector<std::size_t> crossing = all_crossing();
+    stats_.crossing_before = stats_.crossing_after = crossing.size();
     if (crossing.empty()) return stats_;
-    // Every kept edit lowers the crossing near it, but a split counts its
-    // halves as one triangle, so a round can leave more triangles crossing
-    // in the whole mesh, to be untangled by the next. A round that leaves
-    // more than the fewest so far ends the rounds (the original crosses
-    // itself there), and the mesh after the round with the fewest is kept.
-    Mesh best = mesh_;
-    std::size_t best_vertices = movable_.size(), best_count = crossing.size();
-    UntangleStats best_stats = stats_;
-    for (int round = 0; round < kRounds && !crossing.empty() && budget_ > 0; ++round) {
-      bool edited = false;
-      for (const std::size_t t : crossing) {
-        if (budget_ == 0) break;
-        if (repair(t)) edited = true;
-      }
-      if (!edited) break;
-      crossing = all_crossing();
-      if (crossing.size() > best_count) break;
-      if (crossing.size() < best_count) {
-        best = mesh_;
-        best_vertices = movable_.size();
-        best_count = crossing.size();
-        best_stats = stats_;
-      }
+    // Each tangle on its own, smallest first: one that cannot be undone
+    // (the original crosses itself there) then neither takes back the
+    // edits that undid another nor spends the budget before it.
+    for (const BoundingBox& tangle : tangles(crossing)) {
+      if (budget_ == 0) break;
+      untangle(tangle);
     }
-    if (best_count < crossing.size()) {
-      mesh_ = std::move(best);
-      movable_.resize(best_vertices);
-      stats_ = best_stats;
-    }
-    stats_.crossing_after = best_count;
+    stats_.crossing_after = all_crossing().size();
     return stats_;
   }
 
  private:
   std::vector<std::size_t> all_crossing() const {
     return crossing_triangles(mesh_.positions, mesh_.triangles, may_cross_);
+  }
+
+  // The boxes of the groups of crossing triangles whose boxes meet (every
+  // crossing pair is in one group), fewest triangles first.
+  std::vector<BoundingBox> tangles(const std::vector<std::size_t>& crossing) const {
+    const std::size_t n = crossing.size();
+    std::vector<std::size_t> parent(n);
+    for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+    const auto root = [&](std::size_t i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (boxes_[crossing[i]].overlaps(boxes_[crossing[j]])) parent[root(i)] = root(j);
+    }
+    std::vector<std::size_t> size(n, 0);
+    std::vector<BoundingBox> box(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t r = root(i);
+      ++size[r];
+      box[r].extend(boxes_[crossing[i]].min);
+      box[r].extend(boxes_[crossing[i]].max);
+    }
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < n; ++i)
+      if (size[i] > 0) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return size[a] < size[b]; });
+    std::vector<BoundingBox> out;
+    for (const std::size_t r : order) out.push_back(box[r]);
+    return out;
+  }
+
+  // The triangles that cross in `tangle` (pairs with a triangle that may
+  // cross), and how many cross near it: within half its size around.
+  struct Crossing {
+    std::vector<std::size_t> inside;
+    std::size_t near = 0;
+  };
+  Crossing crossing_in(const BoundingBox& tangle) const {
+    const Vec3 margin = (tangle.max - tangle.min) * 0.5;
+    BoundingBox near = tangle;
+    near.extend(tangle.min - margin);
+    near.extend(tangle.max + margin);
+    std::vector<std::size_t> index;
+    std::vector<Triangle> tris;
+    std::vector<bool> subject;
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+      if (!boxes_[t].overlaps(near)) continue;
+      index.push_back(t);
+      tris.push_back(mesh_.triangles[t]);
+      subject.push_back(may_cross_[t]);
+    }
+    Crossing out;
+    for (const std::size_t k : crossing_triangles(mesh_.positions, tris, subject)) {
+      ++out.near;
+      if (boxes_[index[k]].overlaps(tangle)) out.inside.push_back(index[k]);
+    }
+    return out;
+  }
+
+  // Rounds of edits on the triangles crossing in `tangle`, kept only when
+  // they take out all of its crossings and make none near it: edits that
+  // merely lessen one that cannot be undone (the original crosses itself
+  // there) would bend the shape for nothing. Every kept edit lowers the
+  // crossing near it, but a split counts its halves as one triangle, so a
+  // round can leave more triangles crossing, to be untangled by the next;
+  // one that leaves more than the fewest so far ends the rounds.
+  void untangle(const BoundingBox& tangle) {
+    const Crossing before = crossing_in(tangle);
+    const Snapshot built = snapshot();
+    Crossing now = before;
+    std::size_t fewest = now.inside.size();
+    for (int round = 0; round < kRounds && !now.inside.empty() && budget_ > 0; ++round) {
+      bool edited = false;
+      for (const std::size_t t : now.inside) {
+        if (budget_ == 0) break;
+        if (repair(t)) edited = true;
+      }
+      if (!edited) break;
+      now = crossing_in(tangle);
+      if (now.inside.size() > fewest) break;
+      fewest = now.inside.size();
+    }
+    if (!now.inside.empty() || now.near + before.inside.size() > before.near) restore(built);
+  }
+
+  // What a tangle's rounds change, to go back to the surface as built.
+  struct Snapshot {
+    Mesh mesh;
+    std::size_t vertices = 0;
+    std::vector<BoundingBox> boxes;
+    std::vector<bool> may_cross;
+    UntangleStats stats;
+  };
+  Snapshot snapshot() const { return {mesh_, movable_.size(), boxes_, may_cross_, stats_}; }
+  void restore(const Snapshot& s) {
+    mesh_ = s.mesh;
+    movable_.resize(s.vertices);
+    boxes_ = s.boxes;
+    may_cross_ = s.may_cross;
+    stats_ = s.stats;
   }
 
   // Kept edits make their triangles ones that may cross.
@@ -244,7 +326,11 @@ class Untangler {
     const std::vector<Vec3>& p = mesh_.positions;
     const Vec3 mid = (p[a] + p[b]) * 0.5, apexes = (p[c] + p[d]) * 0.5;
     const Vec3 up = unit(unit(normal(old1)) + unit(normal(old2)));
-    const double reach = kSplitReach * norm(p[b] - p[a]);
+    // Off the edge by a quarter of the quad's shortest side: a long edge
+    // of a flat cap would otherwise raise a tent far outside the shape.
+    const double reach =
+        kSplitReach * std::min({norm(p[b] - p[a]), norm(p[c] - p[a]), norm(p[c] - p[b]),
+                                norm(p[d] - p[a]), norm(p[d] - p[b])});
     const std::array<Vec3, 4> places{mid + up * reach, mid - up * reach, mid + (apexes - mid) * 0.5,
                                      mid};
     const double before = measure({t, t2}, 1.0);

@@ -39,9 +39,12 @@ struct UntangleStats {
 //! flipped or split, so contours stay edges. Split vertices are appended to
 //! `mesh` and `movable` (as movable). Only pairs with a triangle whose
 //! `may_cross` entry is true (one per triangle) are searched at first: the
-//! caller knows that the others do not cross. Of the rounds of edits, the
-//! mesh after the one that leaves the fewest triangles crossing is kept (the
-//! mesh as it came when none lowers that). At most `budget` edits are tried.
+//! caller knows that the others do not cross. The crossing triangles are
+//! grouped into tangles (their boxes meeting), which are untangled one by
+//! one, fewest triangles first, in rounds of edits; a tangle's edits are
+//! kept only when they take out all of its crossings and leave no new one
+//! near it, else it stays as it came (the original crossed itself there,
+//! say). At most `budget` edits are tried.
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
                                  const std::unordered_set<std::uint64_t>& held,
                                  const std::vector<bool>& may_cross, std::size_t budget);

@@ -320,6 +320,45 @@ TEST(Untangle, AVertexPulledThroughTheShapeIsMovedBack) {
   expect_same_topology_and_no_crossing(before, mesh);
 }
 
+// Two tangles: a vertex pulled through its sphere, which a move undoes, and
+// two spheres through each other (as where the original crosses itself),
+// which no local edit undoes. The first is untangled; the second is left
+// exactly as built, however many of its edits lessened it for a while.
+TEST(Untangle, EachTangleIsUndoneWhollyOrLeftAsBuilt) {
+  Mesh mesh = test::make_sphere(1.0, 12, 24);
+  const VertexIndex v = 100;
+  const Vec3 home = mesh.positions[v];
+  mesh.positions[v] = home * -1.5;
+  const std::size_t first_apart = mesh.positions.size(),
+                    first_apart_triangle = mesh.triangles.size();
+  for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{5.5, 0.3, 0.2}}) {
+    const Mesh sphere = test::make_sphere(1.0, 12, 24, center);
+    const auto offset = static_cast<VertexIndex>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), sphere.positions.begin(), sphere.positions.end());
+    for (const Triangle& t : sphere.triangles)
+      mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  }
+  const Mesh before = mesh;
+  std::vector<bool> apart_only(mesh.triangles.size(), false);
+  std::fill(apart_only.begin() + static_cast<std::ptrdiff_t>(first_apart_triangle),
+            apart_only.end(), true);
+  const std::size_t unavoidable =
+      decoder::crossing_triangles(mesh.positions, mesh.triangles, apart_only).size();
+  ASSERT_GT(unavoidable, 0u);
+  std::vector<std::uint8_t> movable(mesh.positions.size(), 0);
+  movable[v] = 1;
+  const decoder::UntangleStats stats =
+      decoder::untangle_crossings(mesh, movable, {}, everywhere(mesh), 4000);
+  EXPECT_GE(stats.moves, 1u);
+  EXPECT_LT(norm(mesh.positions[v] - home), 0.2);
+  EXPECT_EQ(stats.crossing_after, unavoidable);
+  ASSERT_EQ(mesh.positions.size(), before.positions.size());
+  EXPECT_TRUE(std::equal(mesh.positions.begin() + static_cast<std::ptrdiff_t>(first_apart),
+                         mesh.positions.end(),
+                         before.positions.begin() + static_cast<std::ptrdiff_t>(first_apart)));
+  EXPECT_EQ(mesh.triangles, before.triangles);
+}
+
 TEST(Untangle, ACleanSurfaceIsNotTouched) {
   Mesh mesh = test::make_torus();
   const Mesh before = mesh;
