@@ -187,7 +187,8 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
 
 }  // namespace
 
-bool loops_cross(std::span<const std::vector<std::array<double, 2>>> loops) {
+std::vector<std::array<double, 2>> loop_crossings(
+    std::span<const std::vector<std::array<double, 2>>> loops) {
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
   struct Segment {
     std::size_t loop, index;
@@ -211,7 +212,7 @@ bool loops_cross(std::span<const std::vector<std::array<double, 2>>> loops) {
       segments.push_back({l, i});
     }
   }
-  struct Found {};
+  std::vector<bool> crosses(segments.size(), false);
   const auto check = [&](const Box& x, const Box& y) {
     const Segment &s = segments[x.info()], &t = segments[y.info()];
     if (s.loop == t.loop) {
@@ -219,15 +220,17 @@ bool loops_cross(std::span<const std::vector<std::array<double, 2>>> loops) {
       if ((s.index + 1) % n == t.index || (t.index + 1) % n == s.index) return;
     }
     if (CGAL::do_intersect(K::Segment_2(end(s, 0), end(s, 1)), K::Segment_2(end(t, 0), end(t, 1))))
-      throw Found{};
+      crosses[x.info()] = crosses[y.info()] = true;
   };
-  try {
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check, std::ptrdiff_t(10),
-                                  CGAL::Box_intersection_d::CLOSED);
-  } catch (const Found&) {
-    return true;
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check, std::ptrdiff_t(10),
+                                CGAL::Box_intersection_d::CLOSED);
+  std::vector<std::array<double, 2>> middles;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    if (!crosses[i]) continue;
+    const K::Point_2 a = end(segments[i], 0), b = end(segments[i], 1);
+    middles.push_back({0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y())});
   }
-  return false;
+  return middles;
 }
 
 bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle> patch,

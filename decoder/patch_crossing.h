@@ -28,11 +28,13 @@ std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
                                             const std::vector<bool>& subject);
 
-//! Whether two of the closed polylines `loops` (in one plane) meet, or one
-//! meets itself anywhere but where consecutive segments share a corner.
-//! Then no surface through them all is free of self-intersections. CGAL's
-//! box intersection finds the candidate segment pairs, its exact predicates
-//! decide.
-bool loops_cross(std::span<const std::vector<std::array<double, 2>>> loops);
+//! Where two of the closed polylines `loops` (in one plane) meet, or one
+//! meets itself anywhere but where consecutive segments share a corner: the
+//! middle of every segment that meets another, in loop order (empty when
+//! none does). No surface through those loops is free of self-intersections
+//! there. CGAL's box intersection finds the candidate segment pairs, its
+//! exact predicates decide.
+std::vector<std::array<double, 2>> loop_crossings(
+    std::span<const std::vector<std::array<double, 2>>> loops);
 
 }  // namespace ergc::decoder

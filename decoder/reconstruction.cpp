@@ -315,7 +315,7 @@ class Builder {
       rings_.push_back(std::move(ring));
     }
     separate_touching_points(rings_);
-    count_crossing_levels();
+    find_contour_crossings();
     for (Ring& ring : rings_) {
       for (const Point2& p : ring.uv)
         ring.vertices.push_back(add_vertex(frame_.lift(p[0], p[1], ring.height), false));
@@ -617,13 +617,23 @@ class Builder {
   }
 
   // Contours of one level that cross (the original crosses itself there)
-  // make every surface through them cross itself, so where the sketch has
-  // them no search for a patch that crosses nothing is worth its time.
-  void count_crossing_levels() {
+  // make every surface through them cross itself, so near where they do no
+  // search for a patch that crosses nothing is worth its time.
+  void find_contour_crossings() {
     std::map<std::uint32_t, std::vector<std::vector<Point2>>> by_level;
     for (std::size_t c = 0; c < rings_.size(); ++c)
       by_level[sketch_.contours[c].level].push_back(rings_[c].uv);
-    for (const auto& [level, loops] : by_level) stats_.crossing_levels += loops_cross(loops);
+    for (const auto& [level, loops] : by_level) {
+      const std::vector<Point2> at = loop_crossings(loops);
+      for (const Point2& p : at)
+        contour_crossings_.push_back(frame_.lift(p[0], p[1], sketch_.levels[level]));
+      stats_.crossing_levels += at.empty() ? 0 : 1;
+    }
+  }
+
+  bool near_contour_crossing(const BoundingBox& box) const {
+    return std::any_of(contour_crossings_.begin(), contour_crossings_.end(),
+                       [&](const Vec3& p) { return box.contains(p); });
   }
 
   // For a node whose every patch crossed the surface around it before
@@ -760,7 +770,9 @@ class Builder {
       patch.checked = reach.contains(patch.box);
       return;
     }
-    if ((stats_.crossing_levels == 0 && commit_clean_after_blending(node, loops, around)) ||
+    const bool hopeless = near_contour_crossing(reach);
+    stats_.unsearched_nodes += hopeless ? 1 : 0;
+    if ((!hopeless && commit_clean_after_blending(node, loops, around)) ||
         commit_first_patch(node, loops, nullptr))
       return;
     std::vector<Triangle> tris;
@@ -1384,6 +1396,7 @@ class Builder {
   bool untangle_ = true;          //!< whether split patches tile their bands crossing-aware
   double cut_slack_ = kCutSlack;  //!< how much costlier than the best a first cut may be
   std::unordered_set<std::uint64_t> contour_edges_;  //!< the rings' edges, held in untangling
+  std::vector<Vec3> contour_crossings_;              //!< where contours of one level cross, lifted
   std::size_t retile_budget_ = 0;  //!< other tilings the current band or node may still try
   VertexIndex first_grid_ = 0;
 };

@@ -36,8 +36,10 @@ struct DecodeStats {
   std::size_t hub_patches = 0;          //!< fallback: every loop joined by a short tube to a hub
   std::size_t unsmoothed_vertices = 0;  //!< put back after smoothing made their triangles cross
   std::size_t untangle_edits = 0;       //!< flips, splits and moves that took out crossings left
-  std::size_t blended_choices = 0;  //!< patches chosen because they crossed nothing once blended
-  std::size_t crossing_levels = 0;  //!< levels whose contours cross: no clean surface exists
+  std::size_t blended_choices = 0;   //!< patches chosen because they crossed nothing once blended
+  std::size_t crossing_levels = 0;   //!< levels whose contours cross: no clean surface exists
+  std::size_t unsearched_nodes = 0;  //!< nodes all of whose patches crossed, with contours
+                                     //!< crossing near them: no clean patch was searched for
 };
 
 //! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a
@@ -62,8 +64,8 @@ struct DecodeStats {
 //! another criterion or alignment (decoder/tiling.h), a node takes the first
 //! patch kind and ranked cut that crosses nothing around it, else one that
 //! crosses nothing once smoothed and untangled on its own (unless contours
-//! of one level cross, when none can), a smoothed vertex whose triangles
-//! come to cross goes back where it was built, and what still crosses is
+//! of one level cross near it, when none can), a smoothed vertex whose
+//! triangles come to cross goes back where it was built, and what still crosses is
 //! flipped, split or moved apart where that can be done with the contours
 //! held (decoder/untangle.h). The test is CGAL's (decoder/patch_crossing.h),
 //! so what it accepts `ergc compare` does not report.

@@ -2,6 +2,7 @@
 // and the decoder's fidelity measured with them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "compare/mesh_distance.h"
 #include "core/topology.h"
+#include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
 #include "encoder/sketch_builder.h"
 #include "encoder/sketch_encoder.h"
@@ -300,16 +302,50 @@ constexpr UntangledCase kChosenCases[] = {
 INSTANTIATE_TEST_SUITE_P(ProductPath, ChosenOnceBlended, testing::ValuesIn(kChosenCases));
 
 // The box's inner walls cross its outer ones: contours of one level cross,
-// so no surface through them is clean and no patch is searched for one.
-TEST(Compare, CrossingContoursAreCountedAndNotSearched) {
+// so no surface through them is clean and no patch is searched for one
+// near them.
+TEST(Compare, CrossingContoursAreCountedAndNotSearchedNearby) {
   auto mesh = formats::read_mesh(test::shared_mesh("valid/box.STL"));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
   decoder::DecodeStats stats;
   const auto out = product_decoded(*mesh, 32, 0, stats);
   ASSERT_TRUE(out.has_value());
   EXPECT_GE(stats.crossing_levels, 1u);
-  EXPECT_EQ(stats.blended_choices, 0u);
+  EXPECT_GE(stats.unsearched_nodes, 1u);
   EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(true));
+}
+
+// bull.off crosses itself in one place (4 triangles), and its contours
+// cross at that level; a node elsewhere whose every patch crossed is still
+// searched for one clean once blended (when any crossing level stopped
+// every search, 39 triangles crossed at the other end of the bull). What
+// crosses is where the original does: every crossing triangle's centroid
+// within 2 % of the diagonal of one of the original's.
+TEST(Compare, OnlyWhereTheOriginalCrossesItselfDoesTheDecodedSurface) {
+  auto mesh = formats::read_mesh(test::shared_mesh("good/bull.off"));
+  if (!mesh) GTEST_SKIP() << mesh.status().message();
+  decoder::DecodeStats stats;
+  const Mesh out = decoded(*mesh, {0, 0, 1}, 128, 1000, &stats);
+  EXPECT_GE(stats.crossing_levels, 1u);
+  EXPECT_GE(stats.blended_choices, 1u);
+  const auto centroids = [](const Mesh& m) {
+    std::vector<Vec3> c;
+    for (const std::size_t t : decoder::crossing_triangles(
+             m.positions, m.triangles, std::vector<bool>(m.triangles.size(), true))) {
+      const Triangle& tri = m.triangles[t];
+      c.push_back((m.positions[tri[0]] + m.positions[tri[1]] + m.positions[tri[2]]) * (1.0 / 3));
+    }
+    return c;
+  };
+  const std::vector<Vec3> original = centroids(*mesh), crossing = centroids(out);
+  ASSERT_EQ(original.size(), 4u);
+  ASSERT_FALSE(crossing.empty());
+  const double diagonal = mesh->bounding_box().diagonal();
+  for (const Vec3& p : crossing) {
+    double nearest = HUGE_VAL;
+    for (const Vec3& q : original) nearest = std::min(nearest, norm(p - q));
+    EXPECT_LT(nearest, 0.02 * diagonal) << p.x << " " << p.y << " " << p.z;
+  }
 }
 
 constexpr UntangledCase kUntangledCases[] = {

@@ -371,16 +371,19 @@ TEST(Untangle, ACleanSurfaceIsNotTouched) {
   EXPECT_EQ(mesh.positions, before.positions);
 }
 
-TEST(PatchCrossing, LoopsCrossWhenTwoMeetOrOneMeetsItself) {
+TEST(PatchCrossing, LoopCrossingsAreWhereTwoMeetOrOneMeetsItself) {
   using Loop = std::vector<std::array<double, 2>>;
   const Loop square{{0, 0}, {2, 0}, {2, 2}, {0, 2}}, inner{{0.5, 0.5}, {1, 0.5}, {1, 1}},
       overlapping{{1, 1}, {3, 1}, {3, 3}, {1, 3}}, apart{{5, 5}, {6, 5}, {6, 6}},
       figure_eight{{0, 0}, {2, 2}, {2, 0}, {0, 2}}, touching{{2, 0}, {3, 0}, {3, 1}};
-  EXPECT_FALSE(decoder::loops_cross(std::vector<Loop>{square, inner, apart}));
-  EXPECT_TRUE(decoder::loops_cross(std::vector<Loop>{square, overlapping}));
-  EXPECT_TRUE(decoder::loops_cross(std::vector<Loop>{figure_eight}));
-  EXPECT_TRUE(decoder::loops_cross(std::vector<Loop>{square, touching}));
-  EXPECT_FALSE(decoder::loops_cross(std::vector<Loop>{square}));
+  EXPECT_TRUE(decoder::loop_crossings(std::vector<Loop>{square, inner, apart}).empty());
+  EXPECT_TRUE(decoder::loop_crossings(std::vector<Loop>{square}).empty());
+  // The square's right and top sides meet the other's bottom and left.
+  EXPECT_EQ(decoder::loop_crossings(std::vector<Loop>{square, overlapping}),
+            (Loop{{2, 1}, {1, 2}, {2, 1}, {1, 2}}));
+  EXPECT_EQ(decoder::loop_crossings(std::vector<Loop>{figure_eight}), (Loop{{1, 1}, {1, 1}}));
+  // A shared corner: both sides at it, on each loop.
+  EXPECT_EQ(decoder::loop_crossings(std::vector<Loop>{square, touching}).size(), 4u);
 }
 
 TEST(Tiling, EveryCriterionGivesAManifoldAnnulus) {
