@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/plane_frame.h"
+#include "decoder/loop_cuts.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/planar_patch.h"
 #include "decoder/smoothing.h"
@@ -73,11 +74,6 @@ void smooth_blend(Mesh& mesh, const std::vector<std::uint8_t>& hub,
   if (iterations <= 0) return;
   smooth_free_vertices(mesh, hub, 4 * iterations, 0.5);
   smooth_free_vertices(mesh, movable, iterations, 0.5, -0.53);
-}
-
-double squared_distance(const Point2& a, const Point2& b) {
-  const double dx = a[0] - b[0], dy = a[1] - b[1];
-  return dx * dx + dy * dy;
 }
 
 // ---------------------------------------------------------------- structure
@@ -991,7 +987,9 @@ class Builder {
       for (std::uint32_t mask = 1; mask < (1u << (k - 1)); ++mask) groupings.push_back(mask);
       if (k == 2) groupings = {1};
     } else {
-      groupings.push_back(axis_grouping(partners));
+      std::vector<Point2> centroids;
+      for (const NodeLoop& l : partners) centroids.push_back(centroid(l));
+      groupings.push_back(axis_grouping(centroids));
     }
     const std::size_t n = vertices.size();
     const double edge = std::max(loop_length(uv) / static_cast<double>(n), 1e-300);
@@ -1110,156 +1108,12 @@ class Builder {
     return path;
   }
 
-  // The two loops a bridge (running from loop[p] to loop[q]) cuts `loop`
-  // into: q..p then the bridge, and p..q then the bridge backward. Both keep
-  // the loop's direction.
-  template <class T>
-  static std::pair<std::vector<T>, std::vector<T>> halves(const std::vector<T>& loop,
-                                                          const std::vector<T>& bridge,
-                                                          std::size_t p, std::size_t q) {
-    const std::size_t n = loop.size();
-    std::vector<T> first, second;
-    for (std::size_t i = q;; i = (i + 1) % n) {
-      first.push_back(loop[i]);
-      if (i == p) break;
-    }
-    first.insert(first.end(), bridge.begin(), bridge.end());
-    for (std::size_t i = p;; i = (i + 1) % n) {
-      second.push_back(loop[i]);
-      if (i == q) break;
-    }
-    second.insert(second.end(), bridge.rbegin(), bridge.rend());
-    return {std::move(first), std::move(second)};
-  }
-
-  // Cuts (p < q) of a loop into the run p..q and the rest such that one run
-  // lies near group a and the other near group b: the few best by the sum of
-  // the loop's distances to its run's group, no two with both ends close.
-  static std::vector<std::pair<std::size_t, std::size_t>> cut_candidates(
-      const std::vector<Point2>& loop, const std::vector<Point2>& a, const std::vector<Point2>& b) {
-    constexpr std::size_t kCandidates = 8;
-    const std::size_t n = loop.size();
-    std::vector<double> to_a(n + 1, 0), to_b(n + 1, 0);  // prefix sums of the distances
-    for (std::size_t i = 0; i < n; ++i) {
-      to_a[i + 1] = to_a[i] + nearest_distance(loop[i], a);
-      to_b[i + 1] = to_b[i] + nearest_distance(loop[i], b);
-    }
-    struct Cut {
-      double cost;
-      std::size_t p, q;
-    };
-    std::vector<Cut> best_per_start;
-    for (std::size_t i = 0; i < n; ++i) {
-      Cut best{HUGE_VAL, i, i};
-      for (std::size_t j = i + 2; j < n; ++j) {
-        if (i == 0 && j + 1 == n) continue;
-        const double in_a = to_a[j + 1] - to_a[i], out_a = to_a[n] - to_a[j] + to_a[i + 1];
-        const double in_b = to_b[j + 1] - to_b[i], out_b = to_b[n] - to_b[j] + to_b[i + 1];
-        const double cost = std::min(in_a + out_b, in_b + out_a);
-        if (cost < best.cost) best = {cost, i, j};
-      }
-      if (best.p != best.q) best_per_start.push_back(best);
-    }
-    std::sort(best_per_start.begin(), best_per_start.end(),
-              [](const Cut& x, const Cut& y) { return x.cost < y.cost; });
-    const auto apart = [n](std::size_t x, std::size_t y) {
-      const std::size_t d = x > y ? x - y : y - x;
-      return std::min(d, n - d) > n / 16;
-    };
-    std::vector<std::pair<std::size_t, std::size_t>> cuts;
-    for (const Cut& c : best_per_start) {
-      if (cuts.size() == kCandidates) break;
-      const bool distinct = std::all_of(cuts.begin(), cuts.end(), [&](const auto& k) {
-        return apart(c.p, k.first) || apart(c.q, k.second);
-      });
-      if (distinct) cuts.push_back({c.p, c.q});
-    }
-    return cuts;
-  }
-
-  static double nearest_distance(const Point2& x, const std::vector<Point2>& to) {
-    double nearest = HUGE_VAL;
-    for (const Point2& y : to) nearest = std::min(nearest, squared_distance(x, y));
-    return std::sqrt(nearest);
-  }
-
-  // The sum over `from` of each point's distance to the nearest of `to`.
-  static double nearest_sum(const std::vector<Point2>& from, const std::vector<Point2>& to) {
-    double sum = 0;
-    for (const Point2& x : from) sum += nearest_distance(x, to);
-    return sum;
-  }
-
-  // The partners ordered along the axis of their two farthest centroids and
-  // cut at the widest gap: bit i set when partner i is past the gap.
-  std::uint32_t axis_grouping(const std::vector<NodeLoop>& partners) const {
-    std::vector<Point2> c;
-    for (const NodeLoop& l : partners) c.push_back(centroid(l));
-    Point2 dir{1, 0};
-    double widest = -1;
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      for (std::size_t j = i + 1; j < c.size(); ++j) {
-        const double d = std::hypot(c[j][0] - c[i][0], c[j][1] - c[i][1]);
-        if (d > widest) widest = d, dir = {c[j][0] - c[i][0], c[j][1] - c[i][1]};
-      }
-    }
-    const auto along = [&](const Point2& q) { return q[0] * dir[0] + q[1] * dir[1]; };
-    std::vector<std::size_t> order(partners.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t x, std::size_t y) { return along(c[x]) < along(c[y]); });
-    std::size_t cut = 1;
-    double gap = -1;
-    for (std::size_t k = 1; k < order.size(); ++k) {
-      const double g = along(c[order[k]]) - along(c[order[k - 1]]);
-      if (g > gap) gap = g, cut = k;
-    }
-    std::uint32_t mask = 0;
-    for (std::size_t k = cut; k < order.size(); ++k) mask |= 1u << order[k];
-    return mask;
-  }
-
   std::vector<Point2> group_points(const std::vector<NodeLoop>& group) const {
     std::vector<Point2> points;
     for (const NodeLoop& l : group) {
       points.insert(points.end(), rings_[l.contour].uv.begin(), rings_[l.contour].uv.end());
     }
     return points;
-  }
-
-  // The two vertices of a loop nearest `pinch` on opposite sides of it (a
-  // peanut's waist, a horseshoe's two tips): the shortest bridge through it
-  // that cuts the loop into two halves of at least two edges each.
-  static std::pair<std::size_t, std::size_t> closest_approach(const std::vector<Point2>& uv,
-                                                              const Point2& pinch) {
-    const std::size_t n = uv.size();
-    std::vector<double> distance(n);
-    for (std::size_t i = 0; i < n; ++i) distance[i] = std::sqrt(squared_distance(uv[i], pinch));
-    std::pair<std::size_t, std::size_t> best{0, 0};
-    double best_length = HUGE_VAL;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double ix = uv[i][0] - pinch[0], iy = uv[i][1] - pinch[1], di = distance[i];
-      for (std::size_t j = i + 2; j < n; ++j) {
-        if (i == 0 && j + 1 == n) continue;
-        const double jx = uv[j][0] - pinch[0], jy = uv[j][1] - pinch[1], dj = distance[j];
-        if (di + dj >= best_length || (ix * jx + iy * jy > 0 && di > 0 && dj > 0)) continue;
-        best_length = di + dj, best = {i, j};
-      }
-    }
-    return best;
-  }
-
-  // Halfway between the nearest points of two point sets.
-  static Point2 midway(const std::vector<Point2>& a, const std::vector<Point2>& b) {
-    Point2 best{0, 0};
-    double nearest = HUGE_VAL;
-    for (const Point2& x : a) {
-      for (const Point2& y : b) {
-        const double d = squared_distance(x, y);
-        if (d < nearest) nearest = d, best = {0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1])};
-      }
-    }
-    return best;
   }
 
   static double mean_edge(const std::vector<std::vector<Point2>>& loops) {
