@@ -1,6 +1,7 @@
 # Sketch -> surface. CGAL is used privately: the 2D constrained Delaunay
 # triangulation in planar_patch.cpp, triangle intersection in patch_crossing.cpp.
 add_library(ergc_decoder
+  box_index.cpp
   loop_cuts.cpp
   patch_crossing.cpp
   planar_patch.cpp

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 
+#include "decoder/box_index.h"
 #include "decoder/patch_crossing.h"
 
 namespace ergc::decoder {
@@ -31,6 +32,7 @@ class Untangler {
 
   UntangleStats run() {
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) boxes_.push_back(box(t));
+    index_.build(boxes_);
     const std::vector<std::size_t> crossing = all_crossing();
     stats_.crossing_before = stats_.crossing_after = crossing.size();
     if (crossing.empty()) return stats_;
@@ -93,12 +95,10 @@ class Untangler {
     BoundingBox near = tangle;
     near.extend(tangle.min - margin);
     near.extend(tangle.max + margin);
-    std::vector<std::size_t> index;
+    const std::vector<std::size_t> index = index_.meeting(near, boxes_);
     std::vector<Triangle> tris;
     std::vector<bool> subject;
-    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
-      if (!boxes_[t].overlaps(near)) continue;
-      index.push_back(t);
+    for (const std::size_t t : index) {
       tris.push_back(mesh_.triangles[t]);
       subject.push_back(may_cross_[t]);
     }
@@ -175,10 +175,9 @@ class Untangler {
   void gather(std::size_t t) {
     const Triangle& tri = mesh_.triangles[t];
     BoundingBox around = boxes_[t];
-    for (std::size_t s = 0; s < mesh_.triangles.size(); ++s) {
+    for (const std::size_t s : index_.meeting(boxes_[t], boxes_)) {
       const Triangle& other = mesh_.triangles[s];
-      if (boxes_[s].overlaps(boxes_[t]) &&
-          (has(other, tri[0]) || has(other, tri[1]) || has(other, tri[2]))) {
+      if (has(other, tri[0]) || has(other, tri[1]) || has(other, tri[2])) {
         around.extend(boxes_[s].min);
         around.extend(boxes_[s].max);
       }
@@ -191,9 +190,7 @@ class Untangler {
     const Vec3 grow{reach, reach, reach};
     around.extend(around.min - grow);
     around.extend(around.max + grow);
-    local_.clear();
-    for (std::size_t s = 0; s < mesh_.triangles.size(); ++s)
-      if (boxes_[s].overlaps(around)) local_.push_back(s);
+    local_ = index_.meeting(around, boxes_);
   }
 
   // How much of the neighbourhood crosses, counting only crossings with an
@@ -216,7 +213,10 @@ class Untangler {
   }
 
   void refresh(const std::vector<std::size_t>& triangles) {
-    for (const std::size_t t : triangles) boxes_[t] = box(t);
+    for (const std::size_t t : triangles) {
+      boxes_[t] = box(t);
+      index_.changed(t);
+    }
   }
 
   bool repair(std::size_t t) {
@@ -376,6 +376,7 @@ class Untangler {
   std::size_t budget_;
   UntangleStats stats_;
   std::vector<BoundingBox> boxes_;  //!< one per triangle of mesh_
+  BoxIndex index_;                  //!< over boxes_, told of every box that changes
   std::vector<std::size_t> local_;  //!< the triangles near the one being repaired
 };
 
