@@ -9,6 +9,19 @@ void BoundingBox::extend(const Vec3& p) {
   max = {std::max(max.x, p.x), std::max(max.y, p.y), std::max(max.z, p.z)};
 }
 
+void BoundingBox::cover(const BoundingBox& other) {
+  if (other.empty()) return;
+  extend(other.min);
+  extend(other.max);
+}
+
+BoundingBox BoundingBox::grown(const Vec3& margin) const {
+  BoundingBox box = *this;
+  box.extend(min - margin);
+  box.extend(max + margin);
+  return box;
+}
+
 bool BoundingBox::overlaps(const BoundingBox& o) const {
   return min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y && o.min.y <= max.y &&
          min.z <= o.max.z && o.min.z <= max.z;

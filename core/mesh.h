@@ -39,6 +39,10 @@ struct BoundingBox {
   bool empty() const { return min.x > max.x; }
   double diagonal() const { return empty() ? 0.0 : norm(max - min); }
   void extend(const Vec3& p);
+  //! Extends the box to cover `other` (an empty one adds nothing).
+  void cover(const BoundingBox& other);
+  //! The box widened by `margin` on every side (of a box that is not empty).
+  BoundingBox grown(const Vec3& margin) const;
   //! Whether the two boxes share a point (closed boxes; never when one is empty).
   bool overlaps(const BoundingBox& other) const;
   //! Whether `p` lies in the closed box.

@@ -41,8 +41,7 @@ void BoxIndex::build(const std::vector<BoundingBox>& boxes) {
   BoundingBox all;
   double sides = 0;
   for (const BoundingBox& b : boxes) {
-    all.extend(b.min);
-    all.extend(b.max);
+    all.cover(b);
     sides += std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z});
   }
   built_ = boxes.size();

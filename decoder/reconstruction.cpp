@@ -558,10 +558,7 @@ class Builder {
     box.extend(node.representative);
     for (const NodeLoop& l : loops)
       for (const VertexIndex v : rings_[l.contour].vertices) box.extend(mesh_.positions[v]);
-    const Vec3 margin = (box.max - box.min) * 0.1;
-    box.extend(box.min - margin);
-    box.extend(box.max + margin);
-    return box;
+    return box.grown((box.max - box.min) * 0.1);
   }
 
   // Tries the planar, split and merged patches in that order and commits the

@@ -71,8 +71,7 @@ class Untangler {
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t r = root(i);
       ++size[r];
-      box[r].extend(boxes_[crossing[i]].min);
-      box[r].extend(boxes_[crossing[i]].max);
+      box[r].cover(boxes_[crossing[i]]);
     }
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < n; ++i)
@@ -91,10 +90,7 @@ class Untangler {
     std::size_t near = 0;
   };
   Crossing crossing_in(const BoundingBox& tangle) const {
-    const Vec3 margin = (tangle.max - tangle.min) * 0.5;
-    BoundingBox near = tangle;
-    near.extend(tangle.min - margin);
-    near.extend(tangle.max + margin);
+    const BoundingBox near = tangle.grown((tangle.max - tangle.min) * 0.5);
     const std::vector<std::size_t> index = index_.meeting(near, boxes_);
     std::vector<Triangle> tris;
     std::vector<bool> subject;
@@ -178,8 +174,7 @@ class Untangler {
     for (const std::size_t s : index_.meeting(boxes_[t], boxes_)) {
       const Triangle& other = mesh_.triangles[s];
       if (has(other, tri[0]) || has(other, tri[1]) || has(other, tri[2])) {
-        around.extend(boxes_[s].min);
-        around.extend(boxes_[s].max);
+        around.cover(boxes_[s]);
       }
     }
     double longest = 0;
@@ -187,10 +182,7 @@ class Untangler {
       longest =
           std::max(longest, norm(mesh_.positions[tri[(i + 1) % 3]] - mesh_.positions[tri[i]]));
     const double reach = kSplitReach * longest;
-    const Vec3 grow{reach, reach, reach};
-    around.extend(around.min - grow);
-    around.extend(around.max + grow);
-    local_ = index_.meeting(around, boxes_);
+    local_ = index_.meeting(around.grown({reach, reach, reach}), boxes_);
   }
 
   // How much of the neighbourhood crosses, counting only crossings with an

@@ -204,5 +204,18 @@ TEST(BoundingBox, OverlapsAndContainsAreClosed) {
   EXPECT_FALSE(unit.contains(Vec3{1, 1, 1.000001}));
 }
 
+TEST(BoundingBox, CoversABoxAndGrows) {
+  BoundingBox box{{0, 0, 0}, {1, 1, 1}};
+  box.cover(BoundingBox{});  // empty: adds nothing
+  EXPECT_EQ(box.min, (Vec3{0, 0, 0}));
+  EXPECT_EQ(box.max, (Vec3{1, 1, 1}));
+  box.cover(BoundingBox{{-1, 0.5, 0.5}, {0.5, 2, 0.5}});
+  EXPECT_EQ(box.min, (Vec3{-1, 0, 0}));
+  EXPECT_EQ(box.max, (Vec3{1, 2, 1}));
+  const BoundingBox grown = box.grown({0.5, 0, 1});
+  EXPECT_EQ(grown.min, (Vec3{-1.5, 0, -1}));
+  EXPECT_EQ(grown.max, (Vec3{1.5, 2, 2}));
+}
+
 }  // namespace
 }  // namespace ergc
