@@ -72,8 +72,54 @@ double segment_distance(const Point2& p, const Point2& a, const Point2& b) {
   return std::sqrt(ex * ex + ey * ey);
 }
 
+// The distance from p to each of the loops.
+std::vector<double> loop_distances(const Point2& p, const std::vector<std::vector<Point2>>& loops) {
+  std::vector<double> distance(loops.size(), HUGE_VAL);
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& ring = loops[l];
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      distance[l] =
+          std::min(distance[l], segment_distance(p, ring[i], ring[(i + 1) % ring.size()]));
+  }
+  return distance;
+}
+
+// Splits at its middle every edge of the region between two loop points that
+// `taken` names, until none is left (each split can make the Delaunay
+// flips join two other loop points). False when a middle falls on a point.
+bool split_taken_chords(Cdt& cdt, std::uint32_t total,
+                        const std::vector<std::vector<Point2>>& loops, const ChordTaken& taken,
+                        PlanarDomain& domain) {
+  constexpr int kRounds = 8;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<Point2> middles;
+    for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+      const Cdt::Face_handle f = e->first;
+      if (cdt.is_constrained(*e) || f->info().nesting % 2 != 1) continue;
+      const std::uint32_t a = f->vertex(Cdt::cw(e->second))->info().index;
+      const std::uint32_t b = f->vertex(Cdt::ccw(e->second))->info().index;
+      if (a >= total || b >= total || !taken(a, b)) continue;
+      const K::Point_2 m = CGAL::midpoint(f->vertex(Cdt::cw(e->second))->point(),
+                                          f->vertex(Cdt::ccw(e->second))->point());
+      middles.push_back({m.x(), m.y()});
+    }
+    if (middles.empty()) return true;
+    for (const Point2& p : middles) {
+      Cdt::Vertex_handle v = cdt.insert(K::Point_2(p[0], p[1]));
+      if (v->info().index != kUnset) return false;
+      v->info().index = total + static_cast<std::uint32_t>(domain.steiner.size());
+      domain.steiner.push_back(p);
+      const std::vector<double> distance = loop_distances(p, loops);
+      domain.loop_distance.insert(domain.loop_distance.end(), distance.begin(), distance.end());
+    }
+    mark_nesting(cdt);
+  }
+  return false;
+}
+
 std::optional<PlanarDomain> triangulate(const std::vector<std::vector<Point2>>& loops,
-                                        double spacing, std::size_t max_steiner) {
+                                        double spacing, std::size_t max_steiner,
+                                        const ChordTaken& taken) {
   Cdt cdt;
   std::uint32_t total = 0;
   std::vector<std::vector<Cdt::Vertex_handle>> handles(loops.size());
@@ -117,19 +163,9 @@ std::optional<PlanarDomain> triangulate(const std::vector<std::vector<Point2>>& 
         candidates.push_back({x, y});
       }
     }
-    std::vector<double> distance(loops.size());
     for (const Point2& p : candidates) {
-      double nearest = HUGE_VAL;
-      for (std::size_t l = 0; l < loops.size(); ++l) {
-        double d = HUGE_VAL;
-        const auto& ring = loops[l];
-        for (std::size_t i = 0; i < ring.size(); ++i) {
-          d = std::min(d, segment_distance(p, ring[i], ring[(i + 1) % ring.size()]));
-        }
-        distance[l] = d;
-        nearest = std::min(nearest, d);
-      }
-      if (nearest < 0.5 * spacing) continue;
+      const std::vector<double> distance = loop_distances(p, loops);
+      if (*std::min_element(distance.begin(), distance.end()) < 0.5 * spacing) continue;
       domain.steiner.push_back(p);
       domain.loop_distance.insert(domain.loop_distance.end(), distance.begin(), distance.end());
     }
@@ -141,6 +177,7 @@ std::optional<PlanarDomain> triangulate(const std::vector<std::vector<Point2>>& 
     if (cdt.number_of_vertices() != total + domain.steiner.size()) return std::nullopt;
     mark_nesting(cdt);
   }
+  if (taken && !split_taken_chords(cdt, total, loops, taken, domain)) return std::nullopt;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().nesting % 2 != 1) continue;
     std::array<std::uint32_t, 3> t{};
@@ -156,9 +193,10 @@ std::optional<PlanarDomain> triangulate(const std::vector<std::vector<Point2>>& 
 }  // namespace
 
 std::optional<PlanarDomain> triangulate_domain(const std::vector<std::vector<Point2>>& loops,
-                                               double spacing, std::size_t max_steiner) {
+                                               double spacing, std::size_t max_steiner,
+                                               const ChordTaken& taken) {
   try {
-    return triangulate(loops, spacing, max_steiner);
+    return triangulate(loops, spacing, max_steiner, taken);
   } catch (const std::exception&) {
     return std::nullopt;  // CGAL precondition or intersection failures
   }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -13,7 +14,8 @@ namespace ergc::decoder {
 using Point2 = std::array<double, 2>;
 
 struct PlanarDomain {
-  //! Interior points added on a grid, away from the loops.
+  //! Interior points added on a grid, away from the loops, and at the middles
+  //! of split chords.
   std::vector<Point2> steiner;
   //! For each interior point, its distance to each loop: row k holds loops.size() values.
   std::vector<double> loop_distance;
@@ -23,6 +25,10 @@ struct PlanarDomain {
   std::vector<std::array<std::uint32_t, 3>> triangles;
 };
 
+//! Whether the surface already has an edge between two loop points (indices
+//! into the loops concatenated in order), which a patch must then not repeat.
+using ChordTaken = std::function<bool(std::uint32_t, std::uint32_t)>;
+
 //! Triangulates the region bounded by `loops` (each a closed polygon, at least
 //! 3 points, any orientation): the faces of odd nesting depth, i.e. inside an
 //! odd number of loops. Interior points are added on a square grid of
@@ -31,8 +37,12 @@ struct PlanarDomain {
 //! (a shared point, a point on another loop's edge, intersecting edges) or
 //! CGAL fails; the caller then falls back to a combinatorial patch. Whether
 //! the region has the wanted topology (one piece, genus 0, every loop a
-//! boundary) is for the caller to check.
+//! boundary) is for the caller to check. Every edge between two loop points
+//! that `taken` names (other than a loop's own) is split at its middle by
+//! one more interior point, so that two patches on the same loops, a thin
+//! plate's top and bottom, share no edge but the loops'.
 std::optional<PlanarDomain> triangulate_domain(const std::vector<std::vector<Point2>>& loops,
-                                               double spacing, std::size_t max_steiner);
+                                               double spacing, std::size_t max_steiner,
+                                               const ChordTaken& taken = {});
 
 }  // namespace ergc::decoder

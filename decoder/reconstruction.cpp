@@ -798,7 +798,11 @@ class Builder {
       one_level = one_level && rings_[l.contour].height == rings_[loops[0].contour].height;
     }
     const std::size_t max_steiner = std::min<std::size_t>(4 * total, 20000);
-    const auto domain = triangulate_domain(uv, 1.5 * mean_edge(uv), max_steiner);
+    // The other side of a thin plate cut by one level has these loops too.
+    const auto taken = [&](std::uint32_t a, std::uint32_t b) {
+      return edges_.count(edge_key(index[a], index[b])) != 0;
+    };
+    const auto domain = triangulate_domain(uv, 1.5 * mean_edge(uv), max_steiner, taken);
     if (!domain || domain->triangles.empty()) return false;
 
     const double rep_height = dot(node.representative, sketch_.direction);

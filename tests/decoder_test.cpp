@@ -226,6 +226,56 @@ TEST(Decoder, AHubOnALoopOfFewerPointsThanItsCycleCrossesNothing) {
   EXPECT_EQ(crossing_count(*mesh), 0u);
 }
 
+// A plate thinner than the slices' spacing is cut by one level only: its
+// bottom and top are both patches of the same loops, a minimum's and a
+// maximum's with an empty arc between them. The top must not repeat the
+// bottom's chords between loop points (an edge of four triangles), so it
+// splits them rather than falling back to a fan or a hub.
+TEST(Decoder, AThinPlateCutOnceGetsTwoPlanarSides) {
+  const auto polygon = [](double radius) {
+    std::vector<std::array<double, 2>> points;
+    for (int i = 0; i < 12; ++i) {
+      const double a = 2 * M_PI * i / 12;
+      points.push_back({radius * std::cos(a), radius * std::sin(a)});
+    }
+    return points;
+  };
+  for (const bool washer : {false, true}) {
+    SCOPED_TRACE(washer ? "washer" : "disk");
+    Sketch s;
+    s.original.genus_per_component = {washer ? 1 : 0};
+    s.original.bounding_box = {{-1, -1, -0.05}, {1, 1, 0.05}};
+    s.levels = {0};
+    s.contours = {{0, polygon(1)}};
+    std::vector<std::uint32_t> loops{0};
+    if (washer) {
+      // The hole's contour runs the other way round, as a slice's does.
+      std::vector<std::array<double, 2>> hole = polygon(0.6);
+      std::reverse(hole.begin(), hole.end());
+      s.contours.push_back({0, hole});
+      loops.push_back(1);
+    }
+    // A washer's sides are degenerate nodes (two loops, on one side of them).
+    const auto type = [&](SketchNodeType extremum) {
+      return washer ? SketchNodeType::kDegenerate : extremum;
+    };
+    s.nodes = {
+        {type(SketchNodeType::kMinimum), SketchExtremum::kMinimum, loops, {0.8, 0, -0.05}, 0},
+        {type(SketchNodeType::kMaximum), SketchExtremum::kMaximum, loops, {0.8, 0, 0.05}, 0}};
+    for (const std::uint32_t c : loops) s.arcs.push_back({0, 1, {c}});
+    decoder::DecodeOptions options;
+    options.ring_spacing = 1;  // keeps the 12 points: the bottom is all chords
+    decoder::DecodeStats stats;
+    decoder::TopologyCheck check;
+    auto mesh = decoder::decode_surface(s, options, &stats, &check);
+    ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
+    expect_genus(check, {washer ? 1 : 0});
+    EXPECT_EQ(stats.planar_patches, 2u);
+    EXPECT_EQ(stats.fan_caps + stats.hub_patches, 0u);
+    EXPECT_EQ(crossing_count(*mesh), 0u);
+  }
+}
+
 // The untangling step on shapes built to cross: each must come out closed,
 // manifold, consistently oriented, of the same Euler characteristic, and
 // free of crossings.
