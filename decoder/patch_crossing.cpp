@@ -242,14 +242,23 @@ bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle>
   return sweep(positions, all, subject, [](std::size_t, std::size_t) { return true; });
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const std::vector<Vec3>& positions,
+                                                                std::span<const Triangle> triangles,
+                                                                const std::vector<bool>& subject) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  sweep(positions, triangles, subject, [&](std::size_t i, std::size_t k) {
+    pairs.emplace_back(std::min(i, k), std::max(i, k));
+    return false;
+  });
+  return pairs;
+}
+
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
                                             const std::vector<bool>& subject) {
   std::vector<bool> crossing(triangles.size(), false);
-  sweep(positions, triangles, subject, [&](std::size_t i, std::size_t k) {
+  for (const auto& [i, k] : crossing_pairs(positions, triangles, subject))
     crossing[i] = crossing[k] = true;
-    return false;
-  });
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < triangles.size(); ++i)
     if (crossing[i]) out.push_back(i);

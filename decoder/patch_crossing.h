@@ -6,6 +6,7 @@
 
 #include <array>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/mesh.h"
@@ -27,6 +28,12 @@ bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle>
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
                                             const std::vector<bool>& subject);
+
+//! The crossing pairs behind crossing_triangles, each (i, k) with i <= k
+//! (i == k for a degenerate triangle), in no particular order.
+std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const std::vector<Vec3>& positions,
+                                                                std::span<const Triangle> triangles,
+                                                                const std::vector<bool>& subject);
 
 //! Where two of the closed polylines `loops` (in one plane) meet, or one
 //! meets itself anywhere but where consecutive segments share a corner: the

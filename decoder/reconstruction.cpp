@@ -353,8 +353,8 @@ class Builder {
       for (const VertexIndex v : mesh_.triangles[t])
         if (mesh_.positions[v] != unsmoothed[v]) may_cross[t] = true;
     }
-    const UntangleStats untangled =
-        untangle_crossings(mesh_, movable_, contour_edges_, may_cross, kUntangleBudget);
+    const UntangleStats untangled = untangle_crossings(mesh_, movable_, contour_edges_, may_cross,
+                                                       kUntangleBudget, contour_crossings_);
     stats_.untangle_edits += untangled.flips + untangled.splits + untangled.moves;
   }
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <optional>
+#include <unordered_map>
 
 #include "decoder/box_index.h"
 #include "decoder/patch_crossing.h"
@@ -27,21 +29,30 @@ class Untangler {
  public:
   Untangler(Mesh& mesh, std::vector<std::uint8_t>& movable,
             const std::unordered_set<std::uint64_t>& held, const std::vector<bool>& may_cross,
-            std::size_t budget)
-      : mesh_(mesh), movable_(movable), held_(held), may_cross_(may_cross), budget_(budget) {}
+            std::size_t budget, std::span<const Vec3> unavoidable)
+      : mesh_(mesh),
+        movable_(movable),
+        held_(held),
+        may_cross_(may_cross),
+        budget_(budget),
+        unavoidable_(unavoidable) {}
 
   UntangleStats run() {
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) boxes_.push_back(box(t));
     index_.build(boxes_);
-    const std::vector<std::size_t> crossing = all_crossing();
+    const std::vector<std::pair<std::size_t, std::size_t>> pairs =
+        crossing_pairs(mesh_.positions, mesh_.triangles, may_cross_);
+    std::unordered_set<std::size_t> crossing;
+    for (const auto& [i, k] : pairs) crossing.insert({i, k});
     stats_.crossing_before = stats_.crossing_after = crossing.size();
-    if (crossing.empty()) return stats_;
+    if (pairs.empty()) return stats_;
     // Each tangle on its own, smallest first: one that cannot be undone
     // (the original crosses itself there) then neither takes back the
     // edits that undid another nor spends the budget before it.
-    for (const BoundingBox& tangle : tangles(crossing)) {
+    for (const BoundingBox& tangle : tangles(pairs)) {
       if (budget_ == 0) break;
-      untangle(tangle);
+      const auto holds = [&](const Vec3& p) { return tangle.contains(p); };
+      if (std::none_of(unavoidable_.begin(), unavoidable_.end(), holds)) untangle(tangle);
     }
     stats_.crossing_after = all_crossing().size();
     return stats_;
@@ -52,34 +63,41 @@ class Untangler {
     return crossing_triangles(mesh_.positions, mesh_.triangles, may_cross_);
   }
 
-  // The boxes of the groups of crossing triangles whose boxes meet (every
-  // crossing pair is in one group), fewest triangles first.
-  std::vector<BoundingBox> tangles(const std::vector<std::size_t>& crossing) const {
-    const std::size_t n = crossing.size();
-    std::vector<std::size_t> parent(n);
-    for (std::size_t i = 0; i < n; ++i) parent[i] = i;
-    const auto root = [&](std::size_t i) {
-      while (parent[i] != i) i = parent[i] = parent[parent[i]];
-      return i;
+  // The boxes of the groups of crossing triangles that cross one another or
+  // share a corner (every crossing pair is in one group), fewest triangles
+  // first. Boxes alone would chain far-apart crossings along a long thin
+  // part into one tangle, which one unavoidable crossing then spoils.
+  std::vector<BoundingBox> tangles(
+      const std::vector<std::pair<std::size_t, std::size_t>>& pairs) const {
+    std::unordered_map<std::size_t, std::size_t> parent;
+    const auto root = [&](std::size_t t) {
+      parent.try_emplace(t, t);
+      while (parent[t] != t) t = parent[t] = parent[parent[t]];
+      return t;
     };
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j)
-        if (boxes_[crossing[i]].overlaps(boxes_[crossing[j]])) parent[root(i)] = root(j);
+    const auto join = [&](std::size_t a, std::size_t b) { parent[root(a)] = root(b); };
+    std::unordered_map<VertexIndex, std::size_t> at_corner;
+    for (const auto& [i, k] : pairs) {
+      join(i, k);
+      for (const std::size_t t : {i, k}) {
+        for (const VertexIndex v : mesh_.triangles[t]) {
+          const auto [it, fresh] = at_corner.try_emplace(v, t);
+          if (!fresh) join(it->second, t);
+        }
+      }
     }
-    std::vector<std::size_t> size(n, 0);
-    std::vector<BoundingBox> box(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t r = root(i);
-      ++size[r];
-      box[r].cover(boxes_[crossing[i]]);
+    std::map<std::size_t, std::pair<std::size_t, BoundingBox>> groups;  // root: size, box
+    for (const auto& entry : parent) {
+      auto& [size, box] = groups[root(entry.first)];
+      ++size;
+      box.cover(boxes_[entry.first]);
     }
-    std::vector<std::size_t> order;
-    for (std::size_t i = 0; i < n; ++i)
-      if (size[i] > 0) order.push_back(i);
+    std::vector<std::pair<std::size_t, BoundingBox>> order;
+    for (const auto& entry : groups) order.push_back(entry.second);
     std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return size[a] < size[b]; });
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<BoundingBox> out;
-    for (const std::size_t r : order) out.push_back(box[r]);
+    for (const auto& entry : order) out.push_back(entry.second);
     return out;
   }
 
@@ -366,6 +384,7 @@ class Untangler {
   const std::unordered_set<std::uint64_t>& held_;
   std::vector<bool> may_cross_;  //!< one per triangle of mesh_: whether it may cross another
   std::size_t budget_;
+  std::span<const Vec3> unavoidable_;
   UntangleStats stats_;
   std::vector<BoundingBox> boxes_;  //!< one per triangle of mesh_
   BoxIndex index_;                  //!< over boxes_, told of every box that changes
@@ -376,8 +395,9 @@ class Untangler {
 
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
                                  const std::unordered_set<std::uint64_t>& held,
-                                 const std::vector<bool>& may_cross, std::size_t budget) {
-  return Untangler(mesh, movable, held, may_cross, budget).run();
+                                 const std::vector<bool>& may_cross, std::size_t budget,
+                                 std::span<const Vec3> unavoidable) {
+  return Untangler(mesh, movable, held, may_cross, budget, unavoidable).run();
 }
 
 }  // namespace ergc::decoder

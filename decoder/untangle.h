@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -40,13 +41,17 @@ struct UntangleStats {
 //! `mesh` and `movable` (as movable). Only pairs with a triangle whose
 //! `may_cross` entry is true (one per triangle) are searched at first: the
 //! caller knows that the others do not cross. The crossing triangles are
-//! grouped into tangles (their boxes meeting), which are untangled one by
-//! one, fewest triangles first, in rounds of edits; a tangle's edits are
-//! kept only when they take out all of its crossings and leave no new one
-//! near it, else it stays as it came (the original crossed itself there,
-//! say). At most `budget` edits are tried.
+//! grouped into tangles (crossing one another or sharing a corner), which
+//! are untangled one by one, fewest triangles first, in rounds of edits; a
+//! tangle's edits are kept only when they take out all of its crossings and
+//! leave no new one near it, else it stays as it came (the original crossed
+//! itself there, say). At most `budget` edits are tried. A tangle that holds one of the
+//! `unavoidable` points (where contours cross, so every surface through
+//! them crosses itself) is left as it came without trying any: it could
+//! only spend the budget that tangles after it need.
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
                                  const std::unordered_set<std::uint64_t>& held,
-                                 const std::vector<bool>& may_cross, std::size_t budget);
+                                 const std::vector<bool>& may_cross, std::size_t budget,
+                                 std::span<const Vec3> unavoidable = {});
 
 }  // namespace ergc::decoder

@@ -413,6 +413,50 @@ TEST(Untangle, EachTangleIsUndoneWhollyOrLeftAsBuilt) {
   EXPECT_EQ(mesh.triangles, before.triangles);
 }
 
+// Where contours cross no surface is clean, so a tangle holding such a
+// point is left as built without an edit tried. Two small spheres through
+// each other, which edits could pull apart, are left so when the caller
+// says contours cross there; the vertex pulled through the big sphere is
+// still moved back.
+TEST(Untangle, ATangleHoldingAnUnavoidablePointIsLeftUntried) {
+  Mesh mesh = test::make_sphere(1.0, 12, 24);
+  const VertexIndex v = 100;
+  const Vec3 home = mesh.positions[v];
+  mesh.positions[v] = home * -1.5;
+  const std::size_t big = mesh.positions.size(), big_triangles = mesh.triangles.size();
+  for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{5.3, 0, 0}}) {
+    const Mesh sphere = test::make_sphere(0.2, 6, 8, center);
+    const auto offset = static_cast<VertexIndex>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), sphere.positions.begin(), sphere.positions.end());
+    for (const Triangle& t : sphere.triangles)
+      mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  }
+  std::vector<bool> small_only(mesh.triangles.size(), false);
+  std::fill(small_only.begin() + static_cast<std::ptrdiff_t>(big_triangles), small_only.end(),
+            true);
+  const std::size_t small_crossing =
+      decoder::crossing_triangles(mesh.positions, mesh.triangles, small_only).size();
+  ASSERT_GT(small_crossing, 0u);
+  const std::vector<Vec3> where_contours_cross{{5.15, 0, 0}};
+  for (const bool told : {false, true}) {
+    SCOPED_TRACE(told ? "told" : "not told");
+    Mesh m = mesh;
+    std::vector<std::uint8_t> movable(m.positions.size(), 1);
+    std::fill_n(movable.begin(), big, 0);
+    movable[v] = 1;
+    const decoder::UntangleStats stats = decoder::untangle_crossings(
+        m, movable, {}, everywhere(m), 4000, told ? where_contours_cross : std::vector<Vec3>{});
+    EXPECT_LT(norm(m.positions[v] - home), 0.2);
+    EXPECT_EQ(stats.crossing_after, told ? small_crossing : 0u);
+    if (told) {
+      EXPECT_EQ(stats.flips + stats.splits, 0u);
+      EXPECT_TRUE(std::equal(m.positions.begin() + static_cast<std::ptrdiff_t>(big),
+                             m.positions.end(),
+                             mesh.positions.begin() + static_cast<std::ptrdiff_t>(big)));
+    }
+  }
+}
+
 TEST(Untangle, ACleanSurfaceIsNotTouched) {
   Mesh mesh = test::make_torus();
   const Mesh before = mesh;
