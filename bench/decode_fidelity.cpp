@@ -8,24 +8,30 @@
 // mesh; "orig SI" says whether the original itself self-intersects (a decoded
 // surface cannot be expected to avoid what the original does), and a
 // self-intersecting cell says how far its crossings are from the original's:
-// the largest distance from a crossing triangle's centroid to the nearest
-// centroid of a crossing triangle of the original, relative to the
-// diagonal ("new" when the original crosses nowhere). Used by
+// the largest distance from a point where two of its triangles cross
+// (decoder::crossing_points) to the nearest point where the original
+// crosses itself or two of its components come within 0.1 % of the
+// diagonal of each other (decoder::contact_points), relative to the
+// diagonal ("new" when the original does neither). Used by
 // bench/decode_fidelity.sh for the README table. With --exact the sketch is
 // the graph's contours as they are (encoder::build_sketch: no simplification,
 // no quantization, no container), which measures the decoder alone.
 //
 //   ergc_decode_fidelity [--exact] [--samples N] MESH...
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "compare/mesh_distance.h"
+#include "core/connectivity.h"
+#include "core/topology.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
 #include "encoder/sketch_encoder.h"
@@ -39,23 +45,43 @@ struct Cell {
   std::size_t bytes = 0;
   double hausdorff_rel = 0;
   bool self_intersects = false;
-  //! The farthest of its crossing triangles from the original's (centroids,
-  //! relative to the diagonal); infinite when the original has none.
+  //! The farthest of its crossing points from where the original crosses
+  //! or nearly touches itself (relative to the diagonal); infinite when the
+  //! original does neither.
   double crossing_distance_rel = 0;
   double decode_seconds = 0;
   bool ok = false;
 };
 
-std::vector<ergc::Vec3> crossing_centroids(const ergc::Mesh& mesh) {
-  std::vector<ergc::Vec3> centroids;
-  const std::vector<bool> all(mesh.triangles.size(), true);
-  for (const std::size_t t :
-       ergc::decoder::crossing_triangles(mesh.positions, mesh.triangles, all)) {
-    const ergc::Triangle& tri = mesh.triangles[t];
-    centroids.push_back((mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) *
-                        (1.0 / 3));
+// Points closer than this, relative to the diagonal, are one: they only
+// bound the measure below, which is printed to a tenth of a percent.
+constexpr double kMergeRel = 5e-4;
+// Parts of the original closer than this, relative to the diagonal, nearly
+// touch: a tenth of a percent is under a slice spacing at 128 slices on
+// every corpus mesh, so the bands between two levels cannot keep them apart.
+constexpr double kContactRel = 1e-3;
+
+// Where the original crosses itself or two of its components nearly touch,
+// one point per cell of a grid kMergeRel of the diagonal wide.
+std::vector<ergc::Vec3> where_original_crosses_or_touches(const ergc::Mesh& mesh, double diagonal) {
+  using namespace ergc;
+  std::vector<Vec3> points = decoder::crossing_points(mesh.positions, mesh.triangles);
+  std::vector<std::uint32_t> vertex_component;
+  measure_topology(mesh, build_edges(mesh), &vertex_component);
+  std::vector<std::uint32_t> part;
+  for (const Triangle& t : mesh.triangles) part.push_back(vertex_component[t[0]]);
+  const std::vector<Vec3> contacts =
+      decoder::contact_points(mesh.positions, mesh.triangles, part, kContactRel * diagonal);
+  points.insert(points.end(), contacts.begin(), contacts.end());
+  const double cell = kMergeRel * diagonal;
+  std::set<std::array<long long, 3>> seen;
+  std::vector<Vec3> merged;
+  for (const Vec3& p : points) {
+    const std::array<long long, 3> key{std::llround(p.x / cell), std::llround(p.y / cell),
+                                       std::llround(p.z / cell)};
+    if (seen.insert(key).second) merged.push_back(p);
   }
-  return centroids;
+  return merged;
 }
 
 // The largest distance from a point of `from` to the nearest of `to`
@@ -98,8 +124,10 @@ Cell measure(const ergc::Mesh& mesh, const ergc::erg::PreparedMesh& prepared,
   cell.hausdorff_rel = distance->hausdorff / prepared.topology.bounding_box.diagonal();
   cell.self_intersects = compare::self_intersects(*decoded).value_or(true);
   if (cell.self_intersects) {
-    cell.crossing_distance_rel = farthest_from(crossing_centroids(*decoded), original_crossings) /
-                                 prepared.topology.bounding_box.diagonal();
+    cell.crossing_distance_rel =
+        farthest_from(decoder::crossing_points(decoded->positions, decoded->triangles),
+                      original_crossings) /
+        prepared.topology.bounding_box.diagonal();
   }
   cell.ok = true;
   return cell;
@@ -139,7 +167,7 @@ int main(int argc, char** argv) {
     const std::string name = slash == std::string::npos ? file : file.substr(slash + 1);
     const bool original_si = compare::self_intersects(*mesh).value_or(false);
     const std::vector<Vec3> original_crossings =
-        original_si ? crossing_centroids(*mesh) : std::vector<Vec3>{};
+        where_original_crosses_or_touches(*mesh, prepared->topology.bounding_box.diagonal());
     std::printf("| %s | %zu | %s |", name.c_str(), mesh->triangles.size(),
                 original_si ? "yes" : "no");
     double seconds = 0;

@@ -265,4 +265,99 @@ std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
   return out;
 }
 
+namespace {
+
+// Where the edges of `a` pass through `b` (strictly from one side of its
+// plane to the other, inside it up to rounding).
+void edges_through(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b,
+                   std::vector<Vec3>& out) {
+  const Vec3 &b0 = positions[b[0]], &b1 = positions[b[1]], &b2 = positions[b[2]];
+  const Vec3 normal = cross(b1 - b0, b2 - b0);
+  const double area2 = dot(normal, normal);
+  if (!(area2 > 0)) return;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 &p = positions[a[i]], &q = positions[a[(i + 1) % 3]];
+    const double dp = dot(p - b0, normal), dq = dot(q - b0, normal);
+    if (!((dp < 0 && dq > 0) || (dp > 0 && dq < 0))) continue;
+    const Vec3 x = p + (q - p) * (dp / (dp - dq));
+    // Barycentric coordinates of x in b, each the share of one corner.
+    const double u = dot(cross(b2 - b1, x - b1), normal) / area2;
+    const double v = dot(cross(b0 - b2, x - b2), normal) / area2;
+    const double w = 1 - u - v;
+    constexpr double kSlack = 1e-9;
+    if (u >= -kSlack && v >= -kSlack && w >= -kSlack) out.push_back(x);
+  }
+}
+
+Vec3 centroid(const std::vector<Vec3>& positions, const Triangle& t) {
+  return (positions[t[0]] + positions[t[1]] + positions[t[2]]) * (1.0 / 3);
+}
+
+}  // namespace
+
+std::vector<Vec3> crossing_points(const std::vector<Vec3>& positions,
+                                  std::span<const Triangle> triangles) {
+  std::vector<Vec3> points;
+  const std::vector<bool> all(triangles.size(), true);
+  for (const auto& [i, k] : crossing_pairs(positions, triangles, all)) {
+    std::vector<Vec3> ends;
+    if (i != k) {
+      edges_through(positions, triangles[i], triangles[k], ends);
+      edges_through(positions, triangles[k], triangles[i], ends);
+    }
+    if (ends.empty()) {  // degenerate, folded flat, or met only at a corner
+      points.push_back((centroid(positions, triangles[i]) + centroid(positions, triangles[k])) *
+                       0.5);
+      continue;
+    }
+    Vec3 sum{0, 0, 0};
+    for (const Vec3& e : ends) sum = sum + e;
+    points.push_back(sum * (1.0 / static_cast<double>(ends.size())));
+  }
+  return points;
+}
+
+std::vector<Vec3> contact_points(const std::vector<Vec3>& positions,
+                                 std::span<const Triangle> triangles,
+                                 const std::vector<std::uint32_t>& part, double gap) {
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  std::vector<Box> boxes;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    if (is_degenerate(positions, triangles[i])) continue;
+    const BoundingBox b = bounding_box(positions, triangles.subspan(i, 1)).grown({gap, gap, gap});
+    double lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
+    boxes.emplace_back(lo, hi, i);
+  }
+  // Each triangle's corners, edge middles and centroid, each taken once.
+  constexpr int kSamples = 7;
+  std::vector<std::uint8_t> taken(triangles.size(), 0);
+  std::vector<Vec3> points;
+  const auto sample = [&](std::size_t t, int s) {
+    const Triangle& tri = triangles[t];
+    if (s < 3) return positions[tri[s]];
+    if (s < 6) return (positions[tri[s - 3]] + positions[tri[(s - 2) % 3]]) * 0.5;
+    return centroid(positions, tri);
+  };
+  const auto near = [&](std::size_t from, std::size_t to) {
+    const K::Triangle_3 other(point(positions, triangles[to][0]),
+                              point(positions, triangles[to][1]),
+                              point(positions, triangles[to][2]));
+    for (int s = 0; s < kSamples; ++s) {
+      if (taken[from] & (1u << s)) continue;
+      const Vec3 p = sample(from, s);
+      if (CGAL::squared_distance(K::Point_3(p.x, p.y, p.z), other) > gap * gap) continue;
+      taken[from] |= static_cast<std::uint8_t>(1u << s);
+      points.push_back(p);
+    }
+  };
+  const auto check = [&](const Box& a, const Box& b) {
+    if (part[a.info()] == part[b.info()]) return;
+    near(a.info(), b.info());
+    near(b.info(), a.info());
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check, std::ptrdiff_t(10),
+                                CGAL::Box_intersection_d::CLOSED);
+  return points;
+}
+
 }  // namespace ergc::decoder

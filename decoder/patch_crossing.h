@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -34,6 +35,22 @@ std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
 std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const std::vector<Vec3>& positions,
                                                                 std::span<const Triangle> triangles,
                                                                 const std::vector<bool>& subject);
+
+//! Where the surface crosses itself, for measuring rather than deciding: a
+//! point of each crossing pair's intersection (the mean of the points where
+//! an edge of one passes through the other; for a degenerate, a folded or a
+//! corner-sharing pair without such a point, the middle of the centroids).
+std::vector<Vec3> crossing_points(const std::vector<Vec3>& positions,
+                                  std::span<const Triangle> triangles);
+
+//! Where two parts of a surface nearly touch: the corners, edge middles and
+//! centroids of triangles that lie within `gap` of a triangle of another
+//! part (`part` holds one label per triangle), each point once. Surfaces
+//! closer than the slices can resolve, like the faces of CAD parts that
+//! meet, are where a decoded surface may cross without the original doing so.
+std::vector<Vec3> contact_points(const std::vector<Vec3>& positions,
+                                 std::span<const Triangle> triangles,
+                                 const std::vector<std::uint32_t>& part, double gap);
 
 //! Where two of the closed polylines `loops` (in one plane) meet, or one
 //! meets itself anywhere but where consecutive segments share a corner: the

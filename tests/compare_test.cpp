@@ -319,8 +319,8 @@ TEST(Compare, CrossingContoursAreCountedAndNotSearchedNearby) {
 // cross at that level; a node elsewhere whose every patch crossed is still
 // searched for one clean once blended (when any crossing level stopped
 // every search, 39 triangles crossed at the other end of the bull). What
-// crosses is where the original does: every crossing triangle's centroid
-// within 2 % of the diagonal of one of the original's.
+// crosses is where the original does: every point where two triangles
+// cross within 2 % of the diagonal of one where the original's do.
 TEST(Compare, OnlyWhereTheOriginalCrossesItselfDoesTheDecodedSurface) {
   auto mesh = formats::read_mesh(test::shared_mesh("good/bull.off"));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
@@ -328,17 +328,9 @@ TEST(Compare, OnlyWhereTheOriginalCrossesItselfDoesTheDecodedSurface) {
   const Mesh out = decoded(*mesh, {0, 0, 1}, 128, 1000, &stats);
   EXPECT_GE(stats.crossing_levels, 1u);
   EXPECT_GE(stats.blended_choices, 1u);
-  const auto centroids = [](const Mesh& m) {
-    std::vector<Vec3> c;
-    for (const std::size_t t : decoder::crossing_triangles(
-             m.positions, m.triangles, std::vector<bool>(m.triangles.size(), true))) {
-      const Triangle& tri = m.triangles[t];
-      c.push_back((m.positions[tri[0]] + m.positions[tri[1]] + m.positions[tri[2]]) * (1.0 / 3));
-    }
-    return c;
-  };
-  const std::vector<Vec3> original = centroids(*mesh), crossing = centroids(out);
-  ASSERT_EQ(original.size(), 4u);
+  const std::vector<Vec3> original = decoder::crossing_points(mesh->positions, mesh->triangles),
+                          crossing = decoder::crossing_points(out.positions, out.triangles);
+  ASSERT_FALSE(original.empty());
   ASSERT_FALSE(crossing.empty());
   const double diagonal = mesh->bounding_box().diagonal();
   for (const Vec3& p : crossing) {

@@ -169,6 +169,43 @@ TEST(PatchCrossing, PiercingTrianglesCrossAndNeighboursDoNot) {
   EXPECT_TRUE(decoder::patch_crosses(positions, std::vector<Triangle>{{0, 1, 2}, {3, 4, 5}}, {}));
 }
 
+TEST(PatchCrossing, CrossingPointsAreTheMiddlesOfWhereTrianglesMeet) {
+  // The piercing triangle of the test above meets the flat one along
+  // (0.2, 0.2, 0)-(0.5, 0.5, 0): where one of its edges passes through the
+  // flat triangle, and where the flat triangle's long edge passes through it.
+  const std::vector<Vec3> positions{{0, 0, 0},      {1, 0, 0},     {0, 1, 0},
+                                    {0.2, 0.2, -1}, {0.2, 0.2, 1}, {0.8, 0.8, 0},
+                                    {1, 1, 0},      {0, 0, 1},     {1, 0, 1}};
+  const std::vector<Vec3> points =
+      decoder::crossing_points(positions, std::vector<Triangle>{{0, 1, 2}, {3, 4, 5}});
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_LT(norm(points[0] - Vec3{0.35, 0.35, 0}), 1e-12);
+  EXPECT_TRUE(
+      decoder::crossing_points(positions, std::vector<Triangle>{{0, 1, 2}, {1, 6, 2}}).empty());
+}
+
+// Two unit cubes 0.0005 apart face to face: within a gap of 0.001 their
+// facing sides touch and nothing else does; within 0.0001, or as one part,
+// nothing does.
+TEST(PatchCrossing, ContactPointsAreWherePartsComeWithinTheGap) {
+  Mesh mesh = test::make_box({0, 0, 0}, {1, 1, 1}, 2);
+  const Mesh other = test::make_box({1.0005, 0, 0}, {2.0005, 1, 1}, 2);
+  const auto offset = static_cast<VertexIndex>(mesh.positions.size());
+  std::vector<std::uint32_t> part(mesh.triangles.size(), 0);
+  mesh.positions.insert(mesh.positions.end(), other.positions.begin(), other.positions.end());
+  for (const Triangle& t : other.triangles) {
+    mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    part.push_back(1);
+  }
+  const std::vector<Vec3> touching =
+      decoder::contact_points(mesh.positions, mesh.triangles, part, 0.001);
+  ASSERT_FALSE(touching.empty());
+  for (const Vec3& p : touching) EXPECT_TRUE(p.x == 1 || p.x == 1.0005) << p.x;
+  EXPECT_TRUE(decoder::contact_points(mesh.positions, mesh.triangles, part, 0.0001).empty());
+  const std::vector<std::uint32_t> one_part(mesh.triangles.size(), 0);
+  EXPECT_TRUE(decoder::contact_points(mesh.positions, mesh.triangles, one_part, 0.001).empty());
+}
+
 TEST(PatchCrossing, FoldsAtASharedVertexOrEdgeCrossAsCgalSays) {
   // A unit triangle in z = 0; one sharing its corner 0 whose far edge
   // pierces it; one sharing corner 0 that rises away; one sharing edge 0-1
