@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "compare/mesh_distance.h"
+#include "core/connectivity.h"
 #include "core/topology.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
@@ -338,6 +340,40 @@ TEST(Compare, OnlyWhereTheOriginalCrossesItselfDoesTheDecodedSurface) {
     for (const Vec3& q : original) nearest = std::min(nearest, norm(p - q));
     EXPECT_LT(nearest, 0.02 * diagonal) << p.x << " " << p.y << " " << p.z;
   }
+}
+
+// box.STL is ten CAD plates: they cross at the lid's and the floor's
+// joints, and the walls' finger joints come within 0.05 % of the diagonal
+// of each other at the corners. At 32 slices the lid, the floor and four
+// corner plates are each cut by one level; their second sides once fell
+// back to fans and hubs that crossed themselves 23 % of the diagonal from
+// anything in the original. Every crossing is now within 2 % of where the
+// original crosses or two of its plates come within 0.1 % of each other.
+TEST(Compare, BoxCrossesOnlyWhereItsPlatesCrossOrTouch) {
+  auto mesh = formats::read_mesh(test::shared_mesh("valid/box.STL"));
+  if (!mesh) GTEST_SKIP() << mesh.status().message();
+  decoder::DecodeStats stats;
+  const auto out = product_decoded(*mesh, 32, 1000, stats);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(stats.fan_caps + stats.hub_patches, 0u);
+  const double diagonal = mesh->bounding_box().diagonal();
+  std::vector<std::uint32_t> vertex_component;
+  measure_topology(*mesh, build_edges(*mesh), &vertex_component);
+  std::vector<std::uint32_t> plate;
+  for (const Triangle& t : mesh->triangles) plate.push_back(vertex_component[t[0]]);
+  std::vector<Vec3> original = decoder::crossing_points(mesh->positions, mesh->triangles);
+  const std::vector<Vec3> touching =
+      decoder::contact_points(mesh->positions, mesh->triangles, plate, 1e-3 * diagonal);
+  original.insert(original.end(), touching.begin(), touching.end());
+  const std::vector<Vec3> crossing = decoder::crossing_points(out->positions, out->triangles);
+  ASSERT_FALSE(crossing.empty());
+  std::size_t far = 0;
+  for (const Vec3& p : crossing) {
+    double nearest = HUGE_VAL;
+    for (const Vec3& q : original) nearest = std::min(nearest, norm(p - q));
+    far += nearest > 0.02 * diagonal ? 1 : 0;
+  }
+  EXPECT_EQ(far, 0u) << "of " << crossing.size();
 }
 
 constexpr UntangledCase kUntangledCases[] = {
