@@ -407,8 +407,10 @@ class Builder {
   // Appends the band tile_band builds between rings a and b to `out`: the
   // default tiling unless it crosses itself, `out` or the surface built so
   // far near it, then the first of the other criteria and alignments that
-  // does not (and the default when none avoids it). True when the band
-  // appended crosses none of those.
+  // does not. When none avoids them all (the surface around crosses this
+  // arc where the original crosses itself) the default stays, unless it
+  // crosses itself and another tiling does not: that crossing is the
+  // tiling's own. True when the band appended crosses none of those.
   bool tile_untangled(const std::vector<VertexIndex>& a, const std::vector<VertexIndex>& b,
                       std::span<const Triangle> also_around, std::vector<Triangle>& out) {
     std::vector<Triangle> band;
@@ -417,19 +419,28 @@ class Builder {
     around.insert(around.end(), also_around.begin(), also_around.end());
     bool clean = !patch_crosses(mesh_.positions, band, around);
     if (!clean) {
-      if (auto other = untangled_band(a, b, around)) {
-        band = std::move(*other);
+      const bool self_crossing = patch_crosses(mesh_.positions, band, {});
+      if (auto other = untangled_band(a, b, around, self_crossing)) {
+        band = std::move(other->band);
         ++stats_.retiled_bands;
-        clean = true;
+        clean = other->clean;
       }
     }
     out.insert(out.end(), band.begin(), band.end());
     return clean;
   }
 
-  std::optional<std::vector<Triangle>> untangled_band(const std::vector<VertexIndex>& a,
-                                                      const std::vector<VertexIndex>& b,
-                                                      const std::vector<Triangle>& around) {
+  // The first other tiling that crosses neither itself nor `around` (clean),
+  // else with `self_clean_will_do` the first that does not cross itself.
+  struct Retiled {
+    std::vector<Triangle> band;
+    bool clean = false;
+  };
+  std::optional<Retiled> untangled_band(const std::vector<VertexIndex>& a,
+                                        const std::vector<VertexIndex>& b,
+                                        const std::vector<Triangle>& around,
+                                        bool self_clean_will_do) {
+    std::optional<Retiled> self_clean;
     const std::size_t m = a.size();
     for (const BandCriterion criterion :
          {BandCriterion::kArea, BandCriterion::kParameter, BandCriterion::kLength}) {
@@ -437,17 +448,19 @@ class Builder {
       // three quarters of the way round.
       for (std::size_t quarter = 0; quarter < 4; ++quarter) {
         if (criterion == BandCriterion::kArea && quarter == 0) continue;  // the default
-        if (retile_budget_ == 0) return std::nullopt;
+        if (retile_budget_ == 0) return self_clean;
         --retile_budget_;
         std::vector<VertexIndex> rotated = a;
         std::rotate(rotated.begin(), rotated.begin() + static_cast<std::ptrdiff_t>(quarter * m / 4),
                     rotated.end());
         std::vector<Triangle> band;
         tile_band(mesh_.positions, rotated, b, band, criterion);
-        if (!patch_crosses(mesh_.positions, band, around)) return band;
+        if (!patch_crosses(mesh_.positions, band, around)) return Retiled{std::move(band), true};
+        if (self_clean_will_do && !self_clean && !patch_crosses(mesh_.positions, band, {}))
+          self_clean = Retiled{std::move(band), false};
       }
     }
-    return std::nullopt;
+    return self_clean;
   }
 
   // Appends committed triangles and remembers their box, for triangles_near.

@@ -342,28 +342,33 @@ TEST(Compare, OnlyWhereTheOriginalCrossesItselfDoesTheDecodedSurface) {
   }
 }
 
-// box.STL is ten CAD plates: they cross at the lid's and the floor's
-// joints, and the walls' finger joints come within 0.05 % of the diagonal
-// of each other at the corners. At 32 slices the lid, the floor and four
-// corner plates are each cut by one level; their second sides once fell
-// back to fans and hubs that crossed themselves 23 % of the diagonal from
-// anything in the original. Every crossing is now within 2 % of where the
-// original crosses or two of its plates come within 0.1 % of each other.
-TEST(Compare, BoxCrossesOnlyWhereItsPlatesCrossOrTouch) {
-  auto mesh = formats::read_mesh(test::shared_mesh("valid/box.STL"));
+// Where the original crosses itself, or two of its components come within
+// 0.1 % of the diagonal of each other, every crossing point of the decoded
+// surface (product path) lies within 2 % of the diagonal of such a place.
+struct CrossingCase {
+  const char* mesh;
+  int slices, sections;
+};
+void PrintTo(const CrossingCase& c, std::ostream* out) {
+  *out << c.mesh << " at " << c.slices << (c.sections ? " with sections" : "");
+}
+class CrossesOnlyWhereTheOriginalDoes : public testing::TestWithParam<CrossingCase> {};
+
+TEST_P(CrossesOnlyWhereTheOriginalDoes, OrWhereItsPartsTouch) {
+  auto mesh = formats::read_mesh(test::shared_mesh(GetParam().mesh));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
   decoder::DecodeStats stats;
-  const auto out = product_decoded(*mesh, 32, 1000, stats);
+  const auto out = product_decoded(*mesh, GetParam().slices, GetParam().sections, stats);
   ASSERT_TRUE(out.has_value());
   EXPECT_EQ(stats.fan_caps + stats.hub_patches, 0u);
   const double diagonal = mesh->bounding_box().diagonal();
   std::vector<std::uint32_t> vertex_component;
   measure_topology(*mesh, build_edges(*mesh), &vertex_component);
-  std::vector<std::uint32_t> plate;
-  for (const Triangle& t : mesh->triangles) plate.push_back(vertex_component[t[0]]);
+  std::vector<std::uint32_t> part;
+  for (const Triangle& t : mesh->triangles) part.push_back(vertex_component[t[0]]);
   std::vector<Vec3> original = decoder::crossing_points(mesh->positions, mesh->triangles);
   const std::vector<Vec3> touching =
-      decoder::contact_points(mesh->positions, mesh->triangles, plate, 1e-3 * diagonal);
+      decoder::contact_points(mesh->positions, mesh->triangles, part, 1e-3 * diagonal);
   original.insert(original.end(), touching.begin(), touching.end());
   const std::vector<Vec3> crossing = decoder::crossing_points(out->positions, out->triangles);
   ASSERT_FALSE(crossing.empty());
@@ -375,6 +380,21 @@ TEST(Compare, BoxCrossesOnlyWhereItsPlatesCrossOrTouch) {
   }
   EXPECT_EQ(far, 0u) << "of " << crossing.size();
 }
+
+// box.STL is ten CAD plates: they cross at the lid's and the floor's
+// joints, and the walls' finger joints come within 0.05 % of the diagonal
+// of each other at the corners. At 32 slices the lid, the floor and four
+// corner plates are each cut by one level; their second sides once fell
+// back to fans and hubs that crossed themselves 23 % of the diagonal from
+// anything in the original. bones.off at 32 slices with sections had a band
+// that crossed itself 4.2 % away, kept because every other tiling crossed
+// the bones around it too.
+constexpr CrossingCase kCrossingCases[] = {
+    {"valid/box.STL", 32, 1000},
+    {"valid/bones.off", 32, 1000},
+};
+INSTANTIATE_TEST_SUITE_P(ProductPath, CrossesOnlyWhereTheOriginalDoes,
+                         testing::ValuesIn(kCrossingCases));
 
 constexpr UntangledCase kUntangledCases[] = {
     {"good/1002_tray_bottom.STL", 32, 0, 0.02}, {"good/1002_tray_bottom.STL", 32, 1000, 0.02},
