@@ -189,14 +189,9 @@ TEST(PatchCrossing, CrossingPointsAreTheMiddlesOfWhereTrianglesMeet) {
 // nothing does.
 TEST(PatchCrossing, ContactPointsAreWherePartsComeWithinTheGap) {
   Mesh mesh = test::make_box({0, 0, 0}, {1, 1, 1}, 2);
-  const Mesh other = test::make_box({1.0005, 0, 0}, {2.0005, 1, 1}, 2);
-  const auto offset = static_cast<VertexIndex>(mesh.positions.size());
   std::vector<std::uint32_t> part(mesh.triangles.size(), 0);
-  mesh.positions.insert(mesh.positions.end(), other.positions.begin(), other.positions.end());
-  for (const Triangle& t : other.triangles) {
-    mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-    part.push_back(1);
-  }
+  test::append(mesh, test::make_box({1.0005, 0, 0}, {2.0005, 1, 1}, 2));
+  part.resize(mesh.triangles.size(), 1);
   const std::vector<Vec3> touching =
       decoder::contact_points(mesh.positions, mesh.triangles, part, 0.001);
   ASSERT_FALSE(touching.empty());
@@ -422,13 +417,8 @@ TEST(Untangle, EachTangleIsUndoneWhollyOrLeftAsBuilt) {
   mesh.positions[v] = home * -1.5;
   const std::size_t first_apart = mesh.positions.size(),
                     first_apart_triangle = mesh.triangles.size();
-  for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{5.5, 0.3, 0.2}}) {
-    const Mesh sphere = test::make_sphere(1.0, 12, 24, center);
-    const auto offset = static_cast<VertexIndex>(mesh.positions.size());
-    mesh.positions.insert(mesh.positions.end(), sphere.positions.begin(), sphere.positions.end());
-    for (const Triangle& t : sphere.triangles)
-      mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-  }
+  for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{5.5, 0.3, 0.2}})
+    test::append(mesh, test::make_sphere(1.0, 12, 24, center));
   const Mesh before = mesh;
   std::vector<bool> apart_only(mesh.triangles.size(), false);
   std::fill(apart_only.begin() + static_cast<std::ptrdiff_t>(first_apart_triangle),
@@ -461,13 +451,8 @@ TEST(Untangle, ATangleHoldingAnUnavoidablePointIsLeftUntried) {
   const Vec3 home = mesh.positions[v];
   mesh.positions[v] = home * -1.5;
   const std::size_t big = mesh.positions.size(), big_triangles = mesh.triangles.size();
-  for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{5.3, 0, 0}}) {
-    const Mesh sphere = test::make_sphere(0.2, 6, 8, center);
-    const auto offset = static_cast<VertexIndex>(mesh.positions.size());
-    mesh.positions.insert(mesh.positions.end(), sphere.positions.begin(), sphere.positions.end());
-    for (const Triangle& t : sphere.triangles)
-      mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-  }
+  for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{5.3, 0, 0}})
+    test::append(mesh, test::make_sphere(0.2, 6, 8, center));
   std::vector<bool> small_only(mesh.triangles.size(), false);
   std::fill(small_only.begin() + static_cast<std::ptrdiff_t>(big_triangles), small_only.end(),
             true);
