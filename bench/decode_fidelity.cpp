@@ -30,8 +30,6 @@
 #include <vector>
 
 #include "compare/mesh_distance.h"
-#include "core/connectivity.h"
-#include "core/topology.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
 #include "encoder/sketch_encoder.h"
@@ -65,14 +63,8 @@ constexpr double kContactRel = 1e-3;
 // one point per cell of a grid kMergeRel of the diagonal wide.
 std::vector<ergc::Vec3> where_original_crosses_or_touches(const ergc::Mesh& mesh, double diagonal) {
   using namespace ergc;
-  std::vector<Vec3> points = decoder::crossing_points(mesh.positions, mesh.triangles);
-  std::vector<std::uint32_t> vertex_component;
-  measure_topology(mesh, build_edges(mesh), &vertex_component);
-  std::vector<std::uint32_t> part;
-  for (const Triangle& t : mesh.triangles) part.push_back(vertex_component[t[0]]);
-  const std::vector<Vec3> contacts =
-      decoder::contact_points(mesh.positions, mesh.triangles, part, kContactRel * diagonal);
-  points.insert(points.end(), contacts.begin(), contacts.end());
+  const std::vector<Vec3> points =
+      decoder::crossing_or_contact_points(mesh, kContactRel * diagonal);
   const double cell = kMergeRel * diagonal;
   std::set<std::array<long long, 3>> seen;
   std::vector<Vec3> merged;

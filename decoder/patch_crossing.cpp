@@ -8,6 +8,9 @@
 #include <array>
 #include <cmath>
 
+#include "core/connectivity.h"
+#include "core/topology.h"
+
 namespace ergc::decoder {
 namespace {
 
@@ -357,6 +360,18 @@ std::vector<Vec3> contact_points(const std::vector<Vec3>& positions,
   };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check, std::ptrdiff_t(10),
                                 CGAL::Box_intersection_d::CLOSED);
+  return points;
+}
+
+std::vector<Vec3> crossing_or_contact_points(const Mesh& mesh, double gap) {
+  std::vector<Vec3> points = crossing_points(mesh.positions, mesh.triangles);
+  std::vector<std::uint32_t> vertex_component;
+  measure_topology(mesh, build_edges(mesh), &vertex_component);
+  std::vector<std::uint32_t> component;
+  component.reserve(mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) component.push_back(vertex_component[t[0]]);
+  const std::vector<Vec3> contacts = contact_points(mesh.positions, mesh.triangles, component, gap);
+  points.insert(points.end(), contacts.begin(), contacts.end());
   return points;
 }
 

@@ -52,6 +52,11 @@ std::vector<Vec3> contact_points(const std::vector<Vec3>& positions,
                                  std::span<const Triangle> triangles,
                                  const std::vector<std::uint32_t>& part, double gap);
 
+//! Where `mesh` crosses itself or two of its components come within `gap`
+//! of each other: its crossing_points, then the contact_points between its
+//! connected components.
+std::vector<Vec3> crossing_or_contact_points(const Mesh& mesh, double gap);
+
 //! Where two of the closed polylines `loops` (in one plane) meet, or one
 //! meets itself anywhere but where consecutive segments share a corner: the
 //! middle of every segment that meets another, in loop order (empty when

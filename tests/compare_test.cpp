@@ -5,14 +5,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "compare/mesh_distance.h"
-#include "core/connectivity.h"
 #include "core/topology.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
@@ -362,14 +360,7 @@ TEST_P(CrossesOnlyWhereTheOriginalDoes, OrWhereItsPartsTouch) {
   ASSERT_TRUE(out.has_value());
   EXPECT_EQ(stats.fan_caps + stats.hub_patches, 0u);
   const double diagonal = mesh->bounding_box().diagonal();
-  std::vector<std::uint32_t> vertex_component;
-  measure_topology(*mesh, build_edges(*mesh), &vertex_component);
-  std::vector<std::uint32_t> part;
-  for (const Triangle& t : mesh->triangles) part.push_back(vertex_component[t[0]]);
-  std::vector<Vec3> original = decoder::crossing_points(mesh->positions, mesh->triangles);
-  const std::vector<Vec3> touching =
-      decoder::contact_points(mesh->positions, mesh->triangles, part, 1e-3 * diagonal);
-  original.insert(original.end(), touching.begin(), touching.end());
+  const std::vector<Vec3> original = decoder::crossing_or_contact_points(*mesh, 1e-3 * diagonal);
   const std::vector<Vec3> crossing = decoder::crossing_points(out->positions, out->triangles);
   ASSERT_FALSE(crossing.empty());
   std::size_t far = 0;
