@@ -319,6 +319,18 @@ class StripBuilder {
 
 const std::string& element_word(const PlyElement& element) { return element.name; }
 
+// The messages both body readers give for a count the data cannot hold and
+// for data that stops inside element `i`.
+std::string too_many_for(const PlyElement& element, std::size_t bytes_left) {
+  return "header claims " + std::to_string(element.count) + " " + element.name +
+         " elements, more than the " + std::to_string(bytes_left) + " bytes of data can hold";
+}
+
+std::string ends_inside_text(const PlyElement& element, std::uint64_t i) {
+  return "file ends inside " + element_word(element) + " " + std::to_string(i) + " of " +
+         std::to_string(element.count);
+}
+
 // ---------------------------------------------------------------------------
 // Binary bodies.
 
@@ -401,20 +413,13 @@ class BinaryBody {
   // which reports exactly where the file ends.
   Status check_count(const PlyElement& element, std::size_t min_size) {
     if (min_size > 0 && element.count / 2 > remaining() / min_size + 8) {
-      return parse_error_at_line(name_,
-                                 "header claims " + std::to_string(element.count) + " " +
-                                     element.name + " elements, more than the " +
-                                     std::to_string(remaining()) + " bytes of data can hold",
-                                 element.line);
+      return parse_error_at_line(name_, too_many_for(element, remaining()), element.line);
     }
     return Status::ok();
   }
 
   Status ends_inside(const PlyElement& element, std::uint64_t i) const {
-    return parse_error_at_byte(name_,
-                               "file ends inside " + element_word(element) + " " +
-                                   std::to_string(i) + " of " + std::to_string(element.count),
-                               pos_);
+    return parse_error_at_byte(name_, ends_inside_text(element, i), pos_);
   }
 
   // Moves past one property value (a scalar or a whole list).
@@ -684,21 +689,13 @@ class AsciiBody {
   Status check_count(const PlyElement& element, std::size_t min_size) {
     const std::size_t left = cursor_.remaining() + 1;  // the last number needs no separator
     if (min_size > 0 && element.count / 2 > left / min_size + 8) {
-      return parse_error_at_line(name_,
-                                 "header claims " + std::to_string(element.count) + " " +
-                                     element.name + " elements, more than the " +
-                                     std::to_string(cursor_.remaining()) +
-                                     " bytes of data can hold",
-                                 element.line);
+      return parse_error_at_line(name_, too_many_for(element, cursor_.remaining()), element.line);
     }
     return Status::ok();
   }
 
   Status ends_inside(const PlyElement& element, std::uint64_t i) const {
-    return parse_error_at_line(name_,
-                               "file ends inside " + element_word(element) + " " +
-                                   std::to_string(i) + " of " + std::to_string(element.count),
-                               line());
+    return parse_error_at_line(name_, ends_inside_text(element, i), line());
   }
 
   Status bad_number(const PlyElement& element, std::uint64_t i, std::string_view token) const {
