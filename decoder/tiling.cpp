@@ -20,60 +20,65 @@ void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> 
     const Vec3 d = positions[b[j]] - positions[a[0]];
     if (dot(d, d) < best) best = dot(d, d), shift = j;
   }
-  const auto pa = [&](std::size_t i) { return positions[a[i % m]]; };
-  const auto pb = [&](std::size_t j) { return positions[b[(j + shift) % n]]; };
   const auto va = [&](std::size_t i) { return a[i % m]; };
   const auto vb = [&](std::size_t j) { return b[(j + shift) % n]; };
+  // The rings' points from the aligned starts, each closed by its first
+  // point again: the program below reads them m n times.
+  std::vector<Vec3> pa(m + 1), pb(n + 1);
+  for (std::size_t i = 0; i <= m; ++i) pa[i] = positions[va(i)];
+  for (std::size_t j = 0; j <= n; ++j) pb[j] = positions[vb(j)];
 
   // Area decides; a little of the spanning edge's length breaks its ties
   // (on a straight wall every fan of one edge to the ring above has the same
   // area, and the longest fans would win as often as the ladder).
   double perimeter_a = 0, perimeter_b = 0;
   std::vector<double> at_a(m + 1, 0), at_b(n + 1, 0);  // arc length from the aligned start
-  for (std::size_t i = 0; i < m; ++i) at_a[i + 1] = perimeter_a += norm(pa(i + 1) - pa(i));
-  for (std::size_t j = 0; j < n; ++j) at_b[j + 1] = perimeter_b += norm(pb(j + 1) - pb(j));
+  for (std::size_t i = 0; i < m; ++i) at_a[i + 1] = perimeter_a += norm(pa[i + 1] - pa[i]);
+  for (std::size_t j = 0; j < n; ++j) at_b[j + 1] = perimeter_b += norm(pb[j + 1] - pb[j]);
   const double tie_weight = 0.05 * (perimeter_a + perimeter_b) / static_cast<double>(m + n);
   const auto area = [](const Vec3& x, const Vec3& y, const Vec3& z) {
     return 0.5 * norm(cross(y - x, z - x));
   };
-  // The cost of the triangle that adds the spanning edge a_i - b_j, its
-  // other corner `third`.
-  const auto triangle_cost = [&](std::size_t i, std::size_t j, const Vec3& third) {
-    const Vec3 x = pa(i), y = pb(j);
+  // The cost of a triangle that adds the spanning edge a_i - b_j (of length
+  // `length`), its other corner `third`.
+  const auto triangle_cost = [&](std::size_t i, std::size_t j, const Vec3& third, double length) {
     switch (criterion) {
       case BandCriterion::kLength:
-        return norm(x - y);
+        return length;
       case BandCriterion::kParameter:
         return std::abs(at_a[i] / std::max(perimeter_a, 1e-300) -
                         at_b[j] / std::max(perimeter_b, 1e-300));
       case BandCriterion::kArea:
         break;
     }
-    return area(x, third, y) + tie_weight * norm(x - y);
+    return area(pa[i], third, pb[j]) + tie_weight * length;
   };
 
   // cost[i][j]: cheapest path from (0, 0) to (i, j); step[i][j] = 1 when the
-  // last move advanced on a, 2 on b.
+  // last move advanced on a, 2 on b. Both moves into (i, j) add the spanning
+  // edge a_i - b_j, whose length is found once; on equal cost the move on a wins.
   const std::size_t w = n + 1;
   std::vector<double> cost((m + 1) * w, std::numeric_limits<double>::infinity());
   std::vector<std::uint8_t> step((m + 1) * w, 0);
   cost[0] = 0;
   for (std::size_t i = 0; i <= m; ++i) {
-    for (std::size_t j = 0; j <= n; ++j) {
-      const double here = cost[i * w + j];
+    for (std::size_t j = i == 0 ? 1 : 0; j <= n; ++j) {
+      const double length = criterion == BandCriterion::kParameter ? 0 : norm(pa[i] - pb[j]);
+      double best = std::numeric_limits<double>::infinity();
+      std::uint8_t from = 0;
       // Every spanning edge must join a distinct pair of vertices: the path
       // leaves (0, 0) along a, enters the last column only above row 0 and the
       // last row only in the last column (so no vertex pair recurs modulo m, n).
-      if (i < m &&
-          !(i + 1 == m && j == 0)) {  // triangle (a_i, a_i+1, b_j): new spanning edge a_i+1 - b_j
-        const double c = here + triangle_cost(i + 1, j, pa(i));
-        if (c < cost[(i + 1) * w + j]) cost[(i + 1) * w + j] = c, step[(i + 1) * w + j] = 1;
+      if (i > 0 && !(i == m && j == 0)) {  // triangle (a_i-1, a_i, b_j)
+        const double c = cost[(i - 1) * w + j] + triangle_cost(i, j, pa[i - 1], length);
+        if (c < best) best = c, from = 1;
       }
-      if (j < n && i > 0 &&
-          !(j + 1 == n && i != m)) {  // triangle (a_i, b_j+1, b_j): new spanning edge a_i - b_j+1
-        const double c = here + triangle_cost(i, j + 1, pb(j));
-        if (c < cost[i * w + j + 1]) cost[i * w + j + 1] = c, step[i * w + j + 1] = 2;
+      if (j > 0 && i > 0 && !(j == n && i != m)) {  // triangle (a_i, b_j, b_j-1)
+        const double c = cost[i * w + j - 1] + triangle_cost(i, j, pb[j - 1], length);
+        if (c < best) best = c, from = 2;
       }
+      cost[i * w + j] = best;
+      step[i * w + j] = from;
     }
   }
   const std::size_t first = out.size();
