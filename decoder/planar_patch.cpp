@@ -104,6 +104,10 @@ bool split_taken_chords(Cdt& cdt, std::uint32_t total,
       middles.push_back({m.x(), m.y()});
     }
     if (middles.empty()) return true;
+    // CGAL lists an edge with whichever of its two faces sits first in
+    // memory, so its order changes from run to run: the points are numbered
+    // in an order of their own, and the domain is the same every run.
+    std::sort(middles.begin(), middles.end());
     for (const Point2& p : middles) {
       Cdt::Vertex_handle v = cdt.insert(K::Point_2(p[0], p[1]));
       if (v->info().index != kUnset) return false;
