@@ -2,6 +2,7 @@ add_library(ergc_core
   connectivity.cpp
   mesh.cpp
   orientation.cpp
+  quantization_grid.cpp
   topology.cpp
 )
 add_library(ergc::core ALIAS ergc_core)

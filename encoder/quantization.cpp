@@ -8,58 +8,37 @@
 #include <optional>
 #include <vector>
 
-#include "core/plane_frame.h"
+#include "core/quantization_grid.h"
 #include "encoder/contour_simplification.h"
 
 namespace ergc::encoder {
 namespace {
 
-//! The codec's grid of `bits` bits for `sketch` (docs/FORMAT.md): step
-//! diagonal / (2^bits - 1); contour points from the smallest plane
-//! coordinates of the box's corners, representatives from the box's minimum.
-struct Grid {
-  double step = 0;
-  std::int64_t max_q = 0;
-  double u_min = HUGE_VAL, v_min = HUGE_VAL;
+using Grid = QuantizationGrid;
 
-  //! `value` on the sub-grid of 2^s steps from `origin`, computed as the
-  //! codec dequantizes grid values (k * 2^s steps).
-  double snap(double value, double origin, int s) const {
-    const double scale = std::ldexp(1.0, s);
-    const double k = std::clamp(std::nearbyint((value - origin) / (step * scale)), 0.0,
-                                static_cast<double>(max_q >> s));
-    return origin + k * scale * step;
+//! A contour's points on the codec's sub-grid of 2^s steps, repeats dropped
+//! (cyclically).
+std::vector<std::array<double, 2>> snap_loop(const Grid& grid,
+                                             const std::vector<std::array<double, 2>>& points,
+                                             int s) {
+  std::vector<std::array<double, 2>> out;
+  out.reserve(points.size());
+  for (const auto& p : points) {
+    const std::array<double, 2> q{grid.snap(p[0], grid.u_min, s), grid.snap(p[1], grid.v_min, s)};
+    if (!out.empty() && out.back() == q) continue;
+    out.push_back(q);
   }
-  //! A contour's points on the sub-grid of 2^s steps, repeats dropped (cyclically).
-  std::vector<std::array<double, 2>> snap_loop(const std::vector<std::array<double, 2>>& points,
-                                               int s) const {
-    std::vector<std::array<double, 2>> out;
-    out.reserve(points.size());
-    for (const auto& p : points) {
-      const std::array<double, 2> q{snap(p[0], u_min, s), snap(p[1], v_min, s)};
-      if (!out.empty() && out.back() == q) continue;
-      out.push_back(q);
-    }
-    while (out.size() > 1 && out.back() == out.front()) out.pop_back();
-    return out;
-  }
-};
+  while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  return out;
+}
 
-//! The grid, or none for an empty box, a degenerate step or bits outside 1..30.
+//! The codec's grid for `sketch`, or none for an empty box, a degenerate
+//! step or bits outside 1..30.
 std::optional<Grid> grid_of(const Sketch& sketch, int bits) {
   const BoundingBox& box = sketch.original.bounding_box;
   if (box.empty() || bits < 1 || bits > 30) return std::nullopt;
-  Grid grid;
-  grid.max_q = (std::int64_t{1} << bits) - 1;
-  grid.step = box.diagonal() / static_cast<double>(grid.max_q);
+  const Grid grid(box, sketch.direction, bits);
   if (!(grid.step > 0)) return std::nullopt;
-  const PlaneFrame frame = PlaneFrame::from_direction(sketch.direction);
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 p{(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
-                 (corner & 4) ? box.max.z : box.min.z};
-    grid.u_min = std::min(grid.u_min, frame.to_u(p));
-    grid.v_min = std::min(grid.v_min, frame.to_v(p));
-  }
   return grid;
 }
 
@@ -67,7 +46,7 @@ std::optional<Grid> grid_of(const Sketch& sketch, int bits) {
 //! points (a contour smaller than the grid: left for the codec to snap).
 //! Returns the number of points removed.
 std::size_t snap_contour(SketchContour& contour, const Grid& grid) {
-  std::vector<std::array<double, 2>> out = grid.snap_loop(contour.points, 0);
+  std::vector<std::array<double, 2>> out = snap_loop(grid, contour.points, 0);
   if (out.size() < 3) return 0;
   const std::size_t removed = contour.points.size() - out.size();
   contour.points = std::move(out);
@@ -175,7 +154,7 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
     bool snapped = false;
     for (int s = shift; s >= 1 && !snapped; --s) {
       std::vector<std::vector<std::array<double, 2>>> after;
-      for (std::size_t i : indices) after.push_back(grid->snap_loop(sketch.contours[i].points, s));
+      for (std::size_t i : indices) after.push_back(snap_loop(*grid, sketch.contours[i].points, s));
       if (level_stays_consistent(before, after)) {
         for (std::size_t k = 0; k < indices.size(); ++k) {
           sketch.contours[indices[k]].points = std::move(after[k]);

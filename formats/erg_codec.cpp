@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "core/plane_frame.h"
+#include "core/quantization_grid.h"
 #include "formats/atomic_file.h"
 #include "formats/byte_order.h"
 #include "formats/erg_draco.h"
@@ -150,42 +151,13 @@ void put_section(std::string& out, const std::string& payload) {
 
 constexpr const char* kSectionNames[3] = {"header", "contours", "graph"};
 
-// ---------------------------------------------------------------------------
-// Quantization grid, a pure function of the box, the direction and the bits,
-// so that the writer and the reader agree bit for bit.
+// The quantization grid is core's QuantizationGrid; its levels are counted
+// in 2^kLevelBits steps of the box's extent along the direction.
+using Grid = QuantizationGrid;
 
-struct Grid {
-  PlaneFrame frame;
-  Vec3 box_min;
-  double step = 1;
-  double u_min = 0, v_min = 0;
-  double h_min = 0, h_max = 0;
-  std::int64_t max_q = 0;
-
-  Grid(const BoundingBox& box, const Vec3& direction, int bits)
-      : frame(PlaneFrame::from_direction(direction)), box_min(box.min) {
-    max_q = (std::int64_t{1} << bits) - 1;
-    step = box.diagonal() / static_cast<double>(max_q);
-    u_min = v_min = h_min = HUGE_VAL;
-    h_max = -HUGE_VAL;
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 p{(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
-                   (corner & 4) ? box.max.z : box.min.z};
-      u_min = std::min(u_min, frame.to_u(p));
-      v_min = std::min(v_min, frame.to_v(p));
-      h_min = std::min(h_min, dot(p, direction));
-      h_max = std::max(h_max, dot(p, direction));
-    }
-  }
-  std::int64_t quantize(double value, double origin) const {
-    const double q = std::nearbyint((value - origin) / step);
-    return static_cast<std::int64_t>(std::clamp(q, 0.0, static_cast<double>(max_q)));
-  }
-  double dequantize(std::int64_t q, double origin) const {
-    return origin + static_cast<double>(q) * step;
-  }
-  double level_step() const { return (h_max - h_min) / static_cast<double>(1 << kLevelBits); }
-};
+double level_step(const Grid& grid) {
+  return (grid.h_max - grid.h_min) / static_cast<double>(1 << kLevelBits);
+}
 
 std::uint8_t direction_code(const Vec3& d) {
   for (int axis = 0; axis < 3; ++axis) {
@@ -217,7 +189,7 @@ std::uint64_t closed_mesh_faces(const OriginalStats& stats) {
 //! Quantized levels when they stay distinct on the grid, else empty.
 std::vector<std::int64_t> quantized_levels(const std::vector<double>& levels, const Grid& grid) {
   std::vector<std::int64_t> q;
-  const double lstep = grid.level_step();
+  const double lstep = level_step(grid);
   if (!(lstep > 0)) return {};
   constexpr std::int64_t kTopLevel = std::int64_t{1} << kLevelBits;
   for (double h : levels) {
@@ -396,7 +368,7 @@ Sketch snap_to_grid(const Sketch& s, const Grid& grid, const std::vector<std::in
   Sketch out = s;
   if (!qlevels.empty()) {
     for (std::size_t i = 0; i < qlevels.size(); ++i) {
-      out.levels[i] = grid.h_min + static_cast<double>(qlevels[i]) * grid.level_step();
+      out.levels[i] = grid.h_min + static_cast<double>(qlevels[i]) * level_step(grid);
     }
   }
   quantized->clear();
@@ -880,14 +852,14 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
         previous_q += d;
         if (previous_q > kTopLevel) return fail("bad level", at);
       }
-      level = grid.h_min + static_cast<double>(previous_q) * grid.level_step();
+      level = grid.h_min + static_cast<double>(previous_q) * level_step(grid);
     } else if (level_mode == 0) {
       if (!h.varint(&value) || value > (std::uint64_t{1} << kLevelBits)) {
         return fail("bad level", h.offset());
       }
       previous_q += static_cast<std::int64_t>(value) + 1;
       if (previous_q > (std::int64_t{1} << kLevelBits)) return fail("bad level", h.offset());
-      level = grid.h_min + static_cast<double>(previous_q) * grid.level_step();
+      level = grid.h_min + static_cast<double>(previous_q) * level_step(grid);
     } else if (!h.f64(&level)) {
       return fail("bad level", h.offset());
     }
