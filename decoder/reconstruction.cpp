@@ -460,7 +460,78 @@ class Builder {
           self_clean = Retiled{std::move(band), false};
       }
     }
+    // Last, the default tiling with the rings' thin fingers closed.
+    if (retile_budget_ == 0) return self_clean;
+    if (auto zipped = zipped_band(a, b, around)) {
+      --retile_budget_;
+      if (!patch_crosses(mesh_.positions, *zipped, around)) {
+        ++stats_.closed_fingers;
+        return Retiled{std::move(*zipped), true};
+      }
+      if (self_clean_will_do && !self_clean && !patch_crosses(mesh_.positions, *zipped, {})) {
+        ++stats_.closed_fingers;
+        self_clean = Retiled{std::move(*zipped), false};
+      }
+    }
     return self_clean;
+  }
+
+  // How far from every point where contours cross the band's crossings
+  // reach: the largest distance from one of its crossing points to the
+  // nearest of those (0 for a clean band; infinite for one that crosses
+  // when no contours do).
+  double reach_of_crossings(const std::vector<Triangle>& band) const {
+    double reach = 0;
+    for (const Vec3& p : crossing_points(mesh_.positions, band)) {
+      double nearest = HUGE_VAL;
+      for (const Vec3& q : contour_crossings_) nearest = std::min(nearest, norm(p - q));
+      reach = std::max(reach, nearest);
+    }
+    return reach;
+  }
+
+  // The default band between rings a and b after closing the thin fingers
+  // of either (zip_fingers): those narrower than twice the rings' distance
+  // apart, which a band between them can only fan (a rung also spans the
+  // sides' offset along the finger). Nullopt when neither ring has one, or
+  // when a rung is an edge the surface (or `beside`, built with the band)
+  // already has.
+  std::optional<std::vector<Triangle>> zipped_band(const std::vector<VertexIndex>& a,
+                                                   const std::vector<VertexIndex>& b,
+                                                   std::span<const Triangle> beside) {
+    const double width = 2 * std::abs(median_height(a) - median_height(b));
+    const std::optional<ZippedRing> za = zip_fingers(mesh_.positions, a, width);
+    const std::vector<VertexIndex> b_back(b.rbegin(), b.rend());
+    const std::optional<ZippedRing> zb = zip_fingers(mesh_.positions, b_back, width);
+    if (!za && !zb) return std::nullopt;
+    std::vector<Triangle> band;
+    if (za) band = za->ladder;
+    if (zb) band.insert(band.end(), zb->ladder.begin(), zb->ladder.end());
+    // The ladders' rungs are new edges; the rings' own are shared anyway.
+    std::unordered_set<std::uint64_t> own, near;
+    for (const std::vector<VertexIndex>* ring : {&a, &b})
+      for (std::size_t i = 0; i < ring->size(); ++i)
+        own.insert(edge_key((*ring)[i], (*ring)[(i + 1) % ring->size()]));
+    for (const Triangle& t : beside)
+      for (int i = 0; i < 3; ++i) near.insert(edge_key(t[i], t[(i + 1) % 3]));
+    for (const Triangle& t : band) {
+      for (int i = 0; i < 3; ++i) {
+        const std::uint64_t key = edge_key(t[i], t[(i + 1) % 3]);
+        if (!own.count(key) && (edges_.count(key) || near.count(key))) return std::nullopt;
+      }
+    }
+    std::vector<VertexIndex> upper = zb ? zb->ring : b_back;
+    std::reverse(upper.begin(), upper.end());
+    tile_band(mesh_.positions, za ? za->ring : a, upper, band);
+    return band;
+  }
+
+  double median_height(const std::vector<VertexIndex>& ring) const {
+    std::vector<double> h;
+    h.reserve(ring.size());
+    for (const VertexIndex v : ring) h.push_back(dot(mesh_.positions[v], frame_.d));
+    std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
+    return h[h.size() / 2];
   }
 
   // Appends committed triangles and remembers their box, for triangles_near.
@@ -778,9 +849,12 @@ class Builder {
     }
     const bool hopeless = near_contour_crossing(reach);
     stats_.unsearched_nodes += hopeless ? 1 : 0;
-    if ((!hopeless && commit_clean_after_blending(node, loops, around)) ||
-        commit_first_patch(node, loops, nullptr))
-      return;
+    if (!hopeless && commit_clean_after_blending(node, loops, around)) return;
+    // Beside crossing contours, bands are judged by where they cross (split()).
+    beside_crossings_ = hopeless;
+    const bool committed = commit_first_patch(node, loops, nullptr);
+    beside_crossings_ = false;
+    if (committed) return;
     std::vector<Triangle> tris;
     if (loops.size() == 1) {
       fan_cap(node, loops[0], tris);
@@ -1060,7 +1134,21 @@ class Builder {
         const std::vector<Triangle> so_far = tris;
         tile_untangled(lower, upper, so_far, tris);
       } else {
-        tile_band(mesh_.positions, lower, upper, tris);
+        std::vector<Triangle> band;
+        tile_band(mesh_.positions, lower, upper, band);
+        // Any band will do here, but not one that folds a thin finger of a
+        // ring over itself when closing the finger does not cross; beside
+        // crossing contours, where every band may cross, when closing it
+        // keeps the crossings nearer them.
+        if (patch_crosses(mesh_.positions, band, {})) {
+          if (auto zipped = zipped_band(lower, upper, tris);
+              zipped && (beside_crossings_ ? reach_of_crossings(*zipped) < reach_of_crossings(band)
+                                           : !patch_crosses(mesh_.positions, *zipped, {}))) {
+            band = std::move(*zipped);
+            ++stats_.closed_fingers;
+          }
+        }
+        tris.insert(tris.end(), band.begin(), band.end());
       }
       return true;
     }
@@ -1261,8 +1349,9 @@ class Builder {
   //! The ranked first cuts of the node patch being built, and what they cut.
   std::vector<RankedCut> top_cuts_;
   std::vector<std::size_t> top_cuts_key_;
-  bool untangle_ = true;          //!< whether split patches tile their bands crossing-aware
-  double cut_slack_ = kCutSlack;  //!< how much costlier than the best a first cut may be
+  bool untangle_ = true;           //!< whether split patches tile their bands crossing-aware
+  bool beside_crossings_ = false;  //!< whether the node is beside crossing contours
+  double cut_slack_ = kCutSlack;   //!< how much costlier than the best a first cut may be
   std::unordered_set<std::uint64_t> contour_edges_;  //!< the rings' edges, held in untangling
   std::vector<Vec3> contour_crossings_;              //!< where contours of one level cross, lifted
   std::size_t retile_budget_ = 0;  //!< other tilings the current band or node may still try

@@ -28,6 +28,8 @@ struct DecodeOptions {
 struct DecodeStats {
   std::size_t tubes = 0;           //!< bands between consecutive sections of an arc
   std::size_t retiled_bands = 0;   //!< of those, tiled otherwise because the default crossed
+  std::size_t closed_fingers = 0;  //!< bands (of arcs, or of patches tried) tiled after a ring's
+                                   //!< thin fingers were closed
   std::size_t planar_patches = 0;  //!< constrained Delaunay patches (caps, annuli, branchings)
   std::size_t split_patches = 0;  //!< saddles whose single loop is cut by a bridge for two partners
   std::size_t merged_patches =
@@ -61,7 +63,10 @@ struct DecodeStats {
 //!
 //! Self-intersections are avoided where the sketch allows: a band whose
 //! default tiling crosses itself or the surface built near it is tiled by
-//! another criterion or alignment (decoder/tiling.h), a node takes the first
+//! another criterion or alignment, or with a ring's thin fingers closed
+//! (decoder/tiling.h; also a band in a patch that crosses itself, when
+//! closing them does not cross, or beside crossing contours keeps the
+//! crossings nearer them), a node takes the first
 //! patch kind and ranked cut that crosses nothing around it, else one that
 //! crosses nothing once smoothed and untangled on its own (unless contours
 //! of one level cross near it, when none can), a smoothed vertex whose

@@ -95,4 +95,91 @@ void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> 
   std::reverse(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
+std::optional<ZippedRing> zip_fingers(const std::vector<Vec3>& positions,
+                                      std::span<const VertexIndex> ring, double width) {
+  const std::size_t m = ring.size();
+  if (m < 6 || !(width > 0)) return std::nullopt;
+  const auto at = [&](std::ptrdiff_t i) {
+    const auto n = static_cast<std::ptrdiff_t>(m);
+    return static_cast<std::size_t>(((i % n) + n) % n);
+  };
+  const auto point = [&](std::ptrdiff_t i) { return positions[ring[at(i)]]; };
+  struct Finger {
+    std::ptrdiff_t left, right;  // the outermost rung: left, the tip edge, right
+    double length;               // along the ring from left to right
+  };
+  // The finger's width at point `next` as the ladder reaches it: its
+  // distance to the other side's next edge out from `other`, the rung's end
+  // there (a point to a point would count the sides' offset along the finger).
+  const auto width_at = [&](std::ptrdiff_t next, std::ptrdiff_t other, std::ptrdiff_t out) {
+    const Vec3 p = point(next), a = point(other), ab = point(other + out) - a;
+    const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+    return norm(p - (a + ab * t));
+  };
+  // From each edge of the ring as the tip, the ladder grows while the
+  // finger is within `width`, by the side whose next rung is shorter.
+  const auto grow = [&](std::ptrdiff_t tip) {
+    Finger f{tip, tip + 1, norm(point(tip + 1) - point(tip))};
+    if (f.length > width) return f;
+    while (f.right - f.left + 3 < static_cast<std::ptrdiff_t>(m)) {
+      const bool left_fits = width_at(f.left - 1, f.right, 1) <= width;
+      const bool right_fits = width_at(f.right + 1, f.left, -1) <= width;
+      if (!left_fits && !right_fits) break;
+      const double by_left = norm(point(f.left - 1) - point(f.right));
+      const double by_right = norm(point(f.left) - point(f.right + 1));
+      if (left_fits && (!right_fits || by_left <= by_right)) {
+        f.length += norm(point(f.left) - point(f.left - 1));
+        --f.left;
+      } else {
+        f.length += norm(point(f.right + 1) - point(f.right));
+        ++f.right;
+      }
+    }
+    return f;
+  };
+  std::vector<Finger> fingers;
+  for (std::size_t t = 0; t < m; ++t) {
+    const Finger f = grow(static_cast<std::ptrdiff_t>(t));
+    // A straight run of the ring makes rungs as long as itself: only one
+    // much longer than its widest rung is a finger.
+    if (f.right - f.left >= 4 && f.length >= 4 * width) fingers.push_back(f);
+  }
+  if (fingers.empty()) return std::nullopt;
+  std::stable_sort(fingers.begin(), fingers.end(),
+                   [](const Finger& x, const Finger& y) { return x.length > y.length; });
+  std::vector<bool> inside(m, false);  // strictly between a kept finger's ends
+  std::vector<bool> end(m, false);
+  ZippedRing out;
+  std::size_t removed = 0;
+  for (const Finger& f : fingers) {
+    bool free = true;
+    for (std::ptrdiff_t i = f.left; i <= f.right && free; ++i) free = !inside[at(i)] && !end[at(i)];
+    if (!free || removed + static_cast<std::size_t>(f.right - f.left - 1) + 3 > m) continue;
+    for (std::ptrdiff_t i = f.left + 1; i < f.right; ++i) inside[at(i)] = true;
+    end[at(f.left)] = end[at(f.right)] = true;
+    removed += static_cast<std::size_t>(f.right - f.left - 1);
+    // Triangulated from the outermost rung in, each step cutting off the
+    // shorter next rung: (l, l + 1, r) or (l, r - 1, r), each using a ring
+    // edge as given and the rung outside it reversed, down to the tip edge.
+    std::ptrdiff_t l = f.left, r = f.right;
+    std::vector<Triangle> rungs;
+    while (r - l > 1) {
+      const double by_left = norm(point(l + 1) - point(r));
+      const double by_right = norm(point(l) - point(r - 1));
+      if (by_left <= by_right) {
+        rungs.push_back({ring[at(l)], ring[at(l + 1)], ring[at(r)]});
+        ++l;
+      } else {
+        rungs.push_back({ring[at(l)], ring[at(r - 1)], ring[at(r)]});
+        --r;
+      }
+    }
+    out.ladder.insert(out.ladder.end(), rungs.begin(), rungs.end());
+  }
+  if (removed == 0) return std::nullopt;
+  for (std::size_t i = 0; i < m; ++i)
+    if (!inside[i]) out.ring.push_back(ring[i]);
+  return out;
+}
+
 }  // namespace ergc::decoder

@@ -2,6 +2,7 @@
 // "Reconstruction"): the band of triangles that joins two closed vertex rings.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,5 +37,22 @@ enum class BandCriterion {
 void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
                std::span<const VertexIndex> b, std::vector<Triangle>& out,
                BandCriterion criterion = BandCriterion::kArea);
+
+//! A ring with its thin fingers closed: `ring` is what is left of the
+//! ring, `ladder` the triangles across the fingers (on the ring's own points,
+//! using its edges as given).
+struct ZippedRing {
+  std::vector<VertexIndex> ring;
+  std::vector<Triangle> ladder;
+};
+
+//! Closes every thin finger of `ring`: a stretch that runs out and comes
+//! back within `width` of itself, at least four widths long end to end, its
+//! tip where the ring turns back. A band could only fan the finger's second
+//! side to one point of the other ring, across the first; a ladder of
+//! triangles between its two sides closes it instead. Nullopt when the ring
+//! has no such finger or closing them would leave fewer than 3 points.
+std::optional<ZippedRing> zip_fingers(const std::vector<Vec3>& positions,
+                                      std::span<const VertexIndex> ring, double width);
 
 }  // namespace ergc::decoder

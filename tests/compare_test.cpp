@@ -379,21 +379,44 @@ TEST_P(CrossesOnlyWhereTheOriginalDoes, OrWhereItsPartsTouch) {
 // back to fans and hubs that crossed themselves 23 % of the diagonal from
 // anything in the original. bones.off at 32 slices with sections had a band
 // that crossed itself 4.2 % away, kept because every other tiling crossed
-// the bones around it too.
+// the bones around it too. cow.off's contour at one level has a finger
+// thinner than the slice spacing whose sides cross (the neck); the band
+// above fanned its second side to one point, across the first, 5.6 % away
+// at 32 slices. box at 32 slices without sections crossed 8 % away in a
+// wall, until a finger there was closed too.
 constexpr CrossingCase kCrossingCases[] = {
-    {"valid/box.STL", 32, 1000},
-    {"valid/bones.off", 32, 1000},
+    {"valid/box.STL", 32, 1000}, {"valid/box.STL", 32, 0},   {"valid/bones.off", 32, 1000},
+    {"good/cow.off", 32, 0},     {"good/cow.off", 32, 1000},
 };
 INSTANTIATE_TEST_SUITE_P(ProductPath, CrossesOnlyWhereTheOriginalDoes,
                          testing::ValuesIn(kCrossingCases));
 
 constexpr UntangledCase kUntangledCases[] = {
-    {"good/1002_tray_bottom.STL", 32, 0, 0.02}, {"good/1002_tray_bottom.STL", 32, 1000, 0.02},
-    {"good/fixed_top.ply", 32, 0, 0.06},        {"good/fertility.off", 32, 1000, 0.02},
-    {"good/nefertiti.obj", 128, 1000, 0.02},    {"good/elephant.obj", 128, 1000, 0.02},
+    {"good/fixed_top.ply", 32, 0, 0.06},     {"good/fertility.off", 32, 1000, 0.02},
+    {"good/nefertiti.obj", 128, 1000, 0.02}, {"good/elephant.obj", 128, 1000, 0.02},
     {"good/ADIS16480.STL", 128, 1000, 0.02},
 };
 INSTANTIATE_TEST_SUITE_P(ProductPath, UntangledAfterBlending, testing::ValuesIn(kUntangledCases));
+
+// 1002_tray_bottom at 32 slices: a band in a patch folded a thin finger of
+// its lower ring over itself, and only untangling took that out. With the
+// finger closed the surface is clean as built.
+class ClosedFingers : public testing::TestWithParam<UntangledCase> {};
+
+TEST_P(ClosedFingers, DecodeWithoutSelfIntersectionOrUntangling) {
+  auto mesh = formats::read_mesh(test::shared_mesh(GetParam().mesh));
+  if (!mesh) GTEST_SKIP() << mesh.status().message();
+  decoder::DecodeStats stats;
+  expect_clean_and_close(*mesh, GetParam(), stats);
+  EXPECT_GE(stats.closed_fingers, 1u);
+  EXPECT_EQ(stats.untangle_edits, 0u);
+}
+
+constexpr UntangledCase kClosedFingerCases[] = {
+    {"good/1002_tray_bottom.STL", 32, 0, 0.02},
+    {"good/1002_tray_bottom.STL", 32, 1000, 0.02},
+};
+INSTANTIATE_TEST_SUITE_P(ProductPath, ClosedFingers, testing::ValuesIn(kClosedFingerCases));
 
 }  // namespace
 }  // namespace ergc
