@@ -5,6 +5,7 @@ set(ergc_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=un
     -fno-omit-frame-pointer)
 set(ergc_fuzz_codec_sources
   erg_reader_fuzz.cpp
+  ${PROJECT_SOURCE_DIR}/core/quantization_grid.cpp
   ${PROJECT_SOURCE_DIR}/formats/erg_codec.cpp
   ${PROJECT_SOURCE_DIR}/formats/erg_entropy.cpp
   ${PROJECT_SOURCE_DIR}/formats/erg_implied_arcs.cpp
