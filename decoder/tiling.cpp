@@ -162,19 +162,17 @@ std::optional<ZippedRing> zip_fingers(const std::vector<Vec3>& positions,
     // shorter next rung: (l, l + 1, r) or (l, r - 1, r), each using a ring
     // edge as given and the rung outside it reversed, down to the tip edge.
     std::ptrdiff_t l = f.left, r = f.right;
-    std::vector<Triangle> rungs;
     while (r - l > 1) {
       const double by_left = norm(point(l + 1) - point(r));
       const double by_right = norm(point(l) - point(r - 1));
       if (by_left <= by_right) {
-        rungs.push_back({ring[at(l)], ring[at(l + 1)], ring[at(r)]});
+        out.ladder.push_back({ring[at(l)], ring[at(l + 1)], ring[at(r)]});
         ++l;
       } else {
-        rungs.push_back({ring[at(l)], ring[at(r - 1)], ring[at(r)]});
+        out.ladder.push_back({ring[at(l)], ring[at(r - 1)], ring[at(r)]});
         --r;
       }
     }
-    out.ladder.insert(out.ladder.end(), rungs.begin(), rungs.end());
   }
   if (removed == 0) return std::nullopt;
   for (std::size_t i = 0; i < m; ++i)
