@@ -423,6 +423,7 @@ class Builder {
       if (auto other = untangled_band(a, b, around, self_crossing)) {
         band = std::move(other->band);
         ++stats_.retiled_bands;
+        stats_.closed_fingers += other->closed_fingers ? 1 : 0;
         clean = other->clean;
       }
     }
@@ -435,12 +436,21 @@ class Builder {
   struct Retiled {
     std::vector<Triangle> band;
     bool clean = false;
+    bool closed_fingers = false;  //!< the default tiling after zip_fingers
   };
   std::optional<Retiled> untangled_band(const std::vector<VertexIndex>& a,
                                         const std::vector<VertexIndex>& b,
                                         const std::vector<Triangle>& around,
                                         bool self_clean_will_do) {
-    std::optional<Retiled> self_clean;
+    std::optional<Retiled> chosen;
+    // Keeps `band` if it is clean (then the answer: true) or the first that
+    // does not cross itself, when that will do.
+    const auto consider = [&](std::vector<Triangle>& band, bool closed_fingers) {
+      const bool clean = !patch_crosses(mesh_.positions, band, around);
+      if (clean || (self_clean_will_do && !chosen && !patch_crosses(mesh_.positions, band, {})))
+        chosen = Retiled{std::move(band), clean, closed_fingers};
+      return clean;
+    };
     const std::size_t m = a.size();
     for (const BandCriterion criterion :
          {BandCriterion::kArea, BandCriterion::kParameter, BandCriterion::kLength}) {
@@ -448,32 +458,23 @@ class Builder {
       // three quarters of the way round.
       for (std::size_t quarter = 0; quarter < 4; ++quarter) {
         if (criterion == BandCriterion::kArea && quarter == 0) continue;  // the default
-        if (retile_budget_ == 0) return self_clean;
+        if (retile_budget_ == 0) return chosen;
         --retile_budget_;
         std::vector<VertexIndex> rotated = a;
         std::rotate(rotated.begin(), rotated.begin() + static_cast<std::ptrdiff_t>(quarter * m / 4),
                     rotated.end());
         std::vector<Triangle> band;
         tile_band(mesh_.positions, rotated, b, band, criterion);
-        if (!patch_crosses(mesh_.positions, band, around)) return Retiled{std::move(band), true};
-        if (self_clean_will_do && !self_clean && !patch_crosses(mesh_.positions, band, {}))
-          self_clean = Retiled{std::move(band), false};
+        if (consider(band, false)) return chosen;
       }
     }
     // Last, the default tiling with the rings' thin fingers closed.
-    if (retile_budget_ == 0) return self_clean;
+    if (retile_budget_ == 0) return chosen;
     if (auto zipped = zipped_band(a, b, around)) {
       --retile_budget_;
-      if (!patch_crosses(mesh_.positions, *zipped, around)) {
-        ++stats_.closed_fingers;
-        return Retiled{std::move(*zipped), true};
-      }
-      if (self_clean_will_do && !self_clean && !patch_crosses(mesh_.positions, *zipped, {})) {
-        ++stats_.closed_fingers;
-        self_clean = Retiled{std::move(*zipped), false};
-      }
+      consider(*zipped, true);
     }
-    return self_clean;
+    return chosen;
   }
 
   // How far from every point where contours cross the band's crossings
