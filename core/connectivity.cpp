@@ -13,66 +13,63 @@ MeshEdges build_edges(const Mesh& mesh) {
   MeshEdges edges;
   edges.triangle_edges.assign(triangle_count, {kNoIndex, kNoIndex, kNoIndex});
 
-  // Bucket every half-edge by its smaller endpoint (a counting sort), then
-  // find equal keys inside each small bucket: linear overall, no hashing.
-  std::vector<std::uint32_t> bucket_start(vertex_count + 1, 0);
+  // Sort every half-edge by (smaller endpoint, larger endpoint) with two
+  // stable counting sorts (least significant key first), so equal edges end
+  // up adjacent in face order: O(V + F) whatever the valences, where sorting
+  // inside each vertex's bucket would be quadratic at one high-valence vertex.
+  struct HalfEdge {
+    VertexIndex lo, hi;
+    std::uint32_t corner;  // 3 * triangle + local index; top bit: runs from the smaller end
+  };
+  constexpr std::uint32_t kForward = 1u << 31;
+  std::vector<HalfEdge> half_edges;
+  half_edges.reserve(3 * triangle_count);
   for (FaceIndex t = 0; t < triangle_count; ++t) {
     const Triangle& tri = mesh.triangles[t];
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) {
       edges.degenerate_triangles.push_back(t);
       continue;
     }
-    for (int i = 0; i < 3; ++i) ++bucket_start[std::min(tri[i], tri[(i + 1) % 3]) + 1];
-  }
-  std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
-
-  struct HalfEdge {
-    VertexIndex other;
-    std::uint32_t corner;  // 3 * triangle + local index; top bit: runs from the smaller end
-  };
-  constexpr std::uint32_t kForward = 1u << 31;
-  std::vector<HalfEdge> half_edges(bucket_start.back());
-  std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-  for (FaceIndex t = 0; t < triangle_count; ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) continue;
     for (int i = 0; i < 3; ++i) {
       const VertexIndex a = tri[i], b = tri[(i + 1) % 3];
-      half_edges[fill[std::min(a, b)]++] = {
-          std::max(a, b), (3 * t + static_cast<std::uint32_t>(i)) | (a < b ? kForward : 0u)};
+      half_edges.push_back({std::min(a, b), std::max(a, b),
+                            (3 * t + static_cast<std::uint32_t>(i)) | (a < b ? kForward : 0u)});
     }
   }
+  const auto counting_sort = [vertex_count](std::vector<HalfEdge>& items, auto key) {
+    std::vector<std::uint32_t> next(vertex_count + 1, 0);
+    for (const HalfEdge& h : items) ++next[key(h) + 1];
+    std::partial_sum(next.begin(), next.end(), next.begin());
+    std::vector<HalfEdge> sorted(items.size());
+    for (const HalfEdge& h : items) sorted[next[key(h)]++] = h;
+    items.swap(sorted);
+  };
+  counting_sort(half_edges, [](const HalfEdge& h) { return h.hi; });
+  counting_sort(half_edges, [](const HalfEdge& h) { return h.lo; });
 
   edges.endpoints.reserve(half_edges.size() / 2 + 1);
   edges.face_count.reserve(half_edges.size() / 2 + 1);
   edges.corners.reserve(half_edges.size() / 2 + 1);
-  for (VertexIndex lo = 0; lo < vertex_count; ++lo) {
-    auto first = half_edges.begin() + bucket_start[lo];
-    auto last = half_edges.begin() + bucket_start[lo + 1];
-    // Buckets hold about six entries: insertion sort beats std::sort here.
-    for (auto it = first; it != last; ++it) {
-      for (auto jt = it; jt != first && (jt - 1)->other > jt->other; --jt)
-        std::iter_swap(jt, jt - 1);
+  for (auto it = half_edges.begin(); it != half_edges.end();) {
+    auto run_end = it;
+    while (run_end != half_edges.end() && run_end->lo == it->lo && run_end->hi == it->hi) {
+      ++run_end;
     }
-    for (auto it = first; it != last;) {
-      auto run_end = it;
-      while (run_end != last && run_end->other == it->other) ++run_end;
-      const EdgeIndex e = static_cast<EdgeIndex>(edges.endpoints.size());
-      edges.endpoints.push_back({lo, it->other});
-      edges.face_count.push_back(static_cast<std::uint32_t>(run_end - it));
-      std::array<std::uint32_t, 2> incident{kNoIndex, kNoIndex};
-      int slot = 0;
-      for (auto h = it; h != run_end; ++h) {
-        const std::uint32_t corner = h->corner & ~kForward;
-        if (slot < 2) incident[slot++] = corner;
-        edges.triangle_edges[corner / 3][corner % 3] = e;
-      }
-      if (run_end - it == 2 && ((it->corner ^ (it + 1)->corner) & kForward) == 0) {
-        ++edges.same_direction_edges;
-      }
-      edges.corners.push_back(incident);
-      it = run_end;
+    const EdgeIndex e = static_cast<EdgeIndex>(edges.endpoints.size());
+    edges.endpoints.push_back({it->lo, it->hi});
+    edges.face_count.push_back(static_cast<std::uint32_t>(run_end - it));
+    std::array<std::uint32_t, 2> incident{kNoIndex, kNoIndex};
+    int slot = 0;
+    for (auto h = it; h != run_end; ++h) {
+      const std::uint32_t corner = h->corner & ~kForward;
+      if (slot < 2) incident[slot++] = corner;
+      edges.triangle_edges[corner / 3][corner % 3] = e;
     }
+    if (run_end - it == 2 && ((it->corner ^ (it + 1)->corner) & kForward) == 0) {
+      ++edges.same_direction_edges;
+    }
+    edges.corners.push_back(incident);
+    it = run_end;
   }
   return edges;
 }

@@ -89,6 +89,21 @@ Mesh make_torus(double R, double r, int major_segments, int minor_segments, Vec3
   return mesh;
 }
 
+Mesh make_bipyramid(std::size_t n) {
+  Mesh mesh;
+  mesh.positions = {{0, 0, 1}, {0, 0, -1}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle = 2 * M_PI * static_cast<double>(i) / static_cast<double>(n);
+    mesh.positions.push_back({std::cos(angle), std::sin(angle), 0});
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto a = static_cast<VertexIndex>(2 + i), b = static_cast<VertexIndex>(2 + (i + 1) % n);
+    mesh.triangles.push_back({a, b, 0});
+    mesh.triangles.push_back({b, a, 1});
+  }
+  return mesh;
+}
+
 Mesh make_box(Vec3 lo, Vec3 hi, int n) {
   Mesh mesh;
   std::map<std::array<int, 3>, VertexIndex> index_of;

@@ -25,6 +25,11 @@ Mesh make_sphere(double radius = 1.0, int rings = 24, int segments = 48, Vec3 ce
 Mesh make_torus(double R = 1.0, double r = 0.35, int major_segments = 64, int minor_segments = 32,
                 Vec3 axis = {0, 0, 1}, Vec3 center = {});
 
+//! Two apexes (vertices 0 and 1, at z = +1 and -1) over a ring of n vertices
+//! in the plane z = 0: 2n triangles, closed, genus 0, outward; both apexes
+//! have valence n.
+Mesh make_bipyramid(std::size_t n);
+
 //! An axis-aligned box [lo, hi] with `n` subdivisions per edge; flat faces.
 Mesh make_box(Vec3 lo, Vec3 hi, int n = 4);
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <random>
 
 #include "core/orientation.h"
 #include "tests/helpers.h"
@@ -120,6 +122,50 @@ TEST(Topology, RepeatedIndexIsDegenerate) {
   EXPECT_EQ(report.repeated_index_faces, 1u);
   EXPECT_EQ(report.degenerate_faces, 1u);
   EXPECT_FALSE(report.manifold);
+}
+
+TEST(Connectivity, HighValenceVerticesInAnyFaceOrder) {
+  const std::size_t n = 20000;
+  Mesh forward = test::make_bipyramid(n);
+  Mesh reversed = forward;
+  std::reverse(reversed.triangles.begin(), reversed.triangles.end());
+  Mesh shuffled = forward;
+  std::shuffle(shuffled.triangles.begin(), shuffled.triangles.end(), std::mt19937(7));
+  for (const Mesh* mesh : {&forward, &reversed, &shuffled}) {
+    const MeshEdges edges = build_edges(*mesh);
+    ASSERT_EQ(edges.edge_count(), 3 * n);  // the ring's n edges and 2n spokes
+    for (EdgeIndex e = 0; e < edges.edge_count(); ++e) {
+      ASSERT_LT(edges.endpoints[e][0], edges.endpoints[e][1]);
+      if (e > 0) {
+        ASSERT_LT(edges.endpoints[e - 1], edges.endpoints[e]);  // sorted, no repeats
+      }
+      ASSERT_EQ(edges.face_count[e], 2u);
+      for (int k = 0; k < 2; ++k) {
+        const std::uint32_t corner = edges.corners[e][k];
+        ASSERT_EQ(edges.triangle_edges[corner / 3][corner % 3], e);
+      }
+      // The two uses in face order.
+      ASSERT_LT(edges.corners[e][0] / 3, edges.corners[e][1] / 3);
+    }
+    EXPECT_EQ(edges.same_direction_edges, 0u);
+    const TopologyReport report = measure_topology(*mesh);
+    EXPECT_TRUE(report.is_closed_orientable_manifold());
+    EXPECT_EQ(report.genus, 0);
+  }
+}
+
+TEST(Connectivity, ManyCopiesOfOneTriangleShareThreeEdges) {
+  Mesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh.triangles.assign(80000, Triangle{0, 1, 2});
+  const MeshEdges edges = build_edges(mesh);
+  ASSERT_EQ(edges.edge_count(), 3u);
+  for (EdgeIndex e = 0; e < 3; ++e) {
+    EXPECT_EQ(edges.face_count[e], 80000u);
+    EXPECT_EQ(edges.corners[e][0] / 3, 0u);  // the first two uses, in face order
+    EXPECT_EQ(edges.corners[e][1] / 3, 1u);
+  }
+  EXPECT_EQ(measure_topology(mesh).nonmanifold_edges, 3u);
 }
 
 TEST(Orientation, FlippedFacesAreFoundAndFixed) {
