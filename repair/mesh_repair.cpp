@@ -10,9 +10,12 @@
 
 #include <algorithm>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <vector>
 
+#include "core/connectivity.h"
+#include "core/orientation.h"
 #include "core/topology.h"
 
 namespace ergc::repair {
@@ -33,6 +36,60 @@ bool is_reversed(const Polygon& before, const Polygon& after) {
   return after[(s + n - 1) % n] == before[1];
 }
 
+// The surface of an oriented soup of triangles whose edges and vertices are
+// all manifold, built in linear time straight from its edges; nothing when
+// two triangles of an edge run it the same way. CGAL's
+// polygon_soup_to_polygon_mesh finds each face's half-edges by walking
+// around its vertices, which is quadratic at a vertex of high valence.
+std::optional<SurfaceMesh> manifold_surface(const std::vector<Point>& points,
+                                            const std::vector<Polygon>& polygons) {
+  using Halfedge = SurfaceMesh::Halfedge_index;
+  Mesh soup;
+  soup.positions.resize(points.size());
+  for (const Polygon& p : polygons) {
+    soup.triangles.push_back({static_cast<VertexIndex>(p[0]), static_cast<VertexIndex>(p[1]),
+                              static_cast<VertexIndex>(p[2])});
+  }
+  const MeshEdges edges = build_edges(soup);
+  if (!edges.degenerate_triangles.empty() || edges.same_direction_edges > 0) return std::nullopt;
+  SurfaceMesh surface;
+  surface.reserve(points.size(), edges.edge_count(), soup.triangles.size());
+  for (const Point& p : points) surface.add_vertex(p);
+  std::vector<Halfedge> forward(edges.edge_count());  // each edge's half from its smaller end
+  for (EdgeIndex e = 0; e < edges.edge_count(); ++e) {
+    if (edges.face_count[e] > 2) return std::nullopt;
+    forward[e] = surface.add_edge(SurfaceMesh::Vertex_index(edges.endpoints[e][0]),
+                                  SurfaceMesh::Vertex_index(edges.endpoints[e][1]));
+  }
+  for (FaceIndex t = 0; t < soup.triangles.size(); ++t) {
+    const SurfaceMesh::Face_index f = surface.add_face();
+    std::array<Halfedge, 3> sides;
+    for (int i = 0; i < 3; ++i) {
+      const EdgeIndex e = edges.triangle_edges[t][i];
+      const bool runs_forward = soup.triangles[t][i] == edges.endpoints[e][0];
+      sides[i] = runs_forward ? forward[e] : surface.opposite(forward[e]);
+      surface.set_face(sides[i], f);
+    }
+    for (int i = 0; i < 3; ++i) surface.set_next(sides[i], sides[(i + 1) % 3]);
+    surface.set_halfedge(f, sides[0]);
+  }
+  // Border half-edges chain through their vertices (one border fan each, the
+  // vertices being manifold); a vertex's half-edge is a border one if it has any.
+  std::vector<Halfedge> border_from(points.size());
+  for (const Halfedge h : surface.halfedges()) {
+    if (surface.is_border(h)) border_from[surface.source(h)] = h;
+  }
+  for (const Halfedge h : surface.halfedges()) {
+    const SurfaceMesh::Vertex_index v = surface.target(h);
+    if (surface.is_border(h)) {
+      if (border_from[v] == Halfedge()) return std::nullopt;
+      surface.set_next(h, border_from[v]);
+    }
+    if (surface.halfedge(v) == Halfedge() || surface.is_border(h)) surface.set_halfedge(v, h);
+  }
+  if (!surface.is_valid(false)) return std::nullopt;
+  return surface;
+}
 }  // namespace
 
 std::string RepairReport::summary() const {
@@ -100,16 +157,42 @@ Expected<Mesh> repair_mesh(const Mesh& mesh, RepairReport* report_out) {
                             std::to_string(before.edges) + " edges are on a boundary)");
     }
 
-    const std::vector<Polygon> unoriented = polygons;
-    const std::size_t points_before = points.size();
-    PMP::orient_polygon_soup(points, polygons);
-    report.nonmanifold_vertices_split = points.size() - points_before;
-    for (std::size_t i = 0; i < polygons.size(); ++i) {
-      if (is_reversed(unoriented[i], polygons[i])) ++report.flipped_faces;
+    const bool triangles_only = std::all_of(polygons.begin(), polygons.end(),
+                                            [](const Polygon& p) { return p.size() == 3; });
+    if (triangles_only && before.nonmanifold_edges == 0 && before.nonmanifold_vertices == 0) {
+      // A manifold soup only needs its windings made to agree, which takes
+      // linear time here; CGAL's orient_polygon_soup keeps a sorted set per
+      // vertex and is quadratic at a vertex of high valence.
+      const MeshEdges edges = build_edges(welded);
+      std::vector<std::uint8_t> flips;
+      propagate_orientation(welded, edges, flips);
+      for (std::size_t i = 0; i < polygons.size(); ++i) {
+        if (flips[i] == 1) {
+          std::reverse(polygons[i].begin(), polygons[i].end());
+          ++report.flipped_faces;
+        }
+      }
+    } else {
+      const std::vector<Polygon> unoriented = polygons;
+      const std::size_t points_before = points.size();
+      PMP::orient_polygon_soup(points, polygons);
+      report.nonmanifold_vertices_split = points.size() - points_before;
+      for (std::size_t i = 0; i < polygons.size(); ++i) {
+        if (is_reversed(unoriented[i], polygons[i])) ++report.flipped_faces;
+      }
     }
 
     SurfaceMesh surface;
-    PMP::polygon_soup_to_polygon_mesh(points, polygons, surface);
+    std::optional<SurfaceMesh> built;
+    if (std::all_of(polygons.begin(), polygons.end(),
+                    [](const Polygon& p) { return p.size() == 3; })) {
+      built = manifold_surface(points, polygons);
+    }
+    if (built) {
+      surface = std::move(*built);
+    } else {
+      PMP::polygon_soup_to_polygon_mesh(points, polygons, surface);
+    }
     std::vector<SurfaceMesh::Halfedge_index> holes;
     PMP::extract_boundary_cycles(surface, std::back_inserter(holes));
     for (SurfaceMesh::Halfedge_index h : holes) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 
 #include "core/topology.h"
 #include "erg/reeb_graph.h"
@@ -65,6 +66,28 @@ TEST(Repair, FlippedFacesAreReoriented) {
   const TopologyReport after = repaired_topology(mesh, &report);
   EXPECT_TRUE(after.consistently_oriented);
   EXPECT_GT(report.flipped_faces, 0u);
+}
+
+TEST(Repair, HighValenceVerticesWithAHoleAndFlippedFaces) {
+  // The apexes have valence 20,000: CGAL's soup orientation and soup-to-mesh
+  // conversion are quadratic there, so repair builds the surface itself.
+  const std::size_t n = 20000;
+  Mesh mesh = test::make_bipyramid(n);
+  // A hole at the top apex: two of its neighbouring triangles (2 and 4) removed.
+  mesh.triangles.erase(mesh.triangles.begin() + 4);
+  mesh.triangles.erase(mesh.triangles.begin() + 2);
+  std::size_t flipped = 0;
+  for (std::size_t t = 3; t < mesh.triangles.size(); t += 7, ++flipped) {
+    std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  }
+  std::shuffle(mesh.triangles.begin() + 1, mesh.triangles.end(), std::mt19937(11));
+  RepairReport report;
+  const TopologyReport after = repaired_topology(mesh, &report);
+  EXPECT_TRUE(after.is_closed_orientable_manifold());
+  EXPECT_EQ(after.genus, 0);
+  EXPECT_EQ(report.flipped_faces, flipped);  // triangle 0 keeps its winding, so do the unflipped
+  EXPECT_EQ(report.holes_filled, 1u);
+  EXPECT_EQ(report.nonmanifold_vertices_split, 0u);
 }
 
 TEST(Repair, MoebiusBandAndSoupAreRefused) {
