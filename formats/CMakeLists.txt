@@ -12,6 +12,7 @@ add_library(ergc_formats
   graph_glb.cpp
   gzip_input.cpp
   huge_pages.cpp
+  json_nesting.cpp
   mesh_io.cpp
   mesh_writers.cpp
   obj_reader.cpp
@@ -22,7 +23,7 @@ add_library(ergc_formats
   vertex_welding.cpp
 )
 add_library(ergc::formats ALIAS ergc_formats)
-target_link_libraries(ergc_formats PUBLIC ergc::core ergc::erg nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
+target_link_libraries(ergc_formats PUBLIC ergc::core ergc::erg nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json CGAL::CGAL)
 
 # The .erg codec's Draco point stream: Draco is seen by erg_draco.cpp only and
 # linked privately (its tinygltf symbols must never meet tinygltf's headers).

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <new>
@@ -33,6 +34,7 @@
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
 #include "formats/huge_pages.h"
+#include "formats/json_nesting.h"
 #include "formats/parse_error.h"
 #include "formats/vertex_welding.h"
 
@@ -47,19 +49,36 @@ constexpr std::size_t kMaxSceneVertices = std::size_t{1} << 26;
 
 // ---------------------------------------------------------------------------
 // File access for external buffers: only regular files inside the glTF's own
-// directory, and never through an absolute path.
+// directory, and never through an absolute path, "..", or a symbolic link
+// (of the file or of a folder on the way) that leads out of it: the check is
+// made on the real paths, so that a server converting uploads cannot be made
+// to read its own files.
 
 struct FileAccess {
   std::string base_dir;
+  std::string real_base_dir;  // realpath of base_dir; empty when it has none
 };
 
-bool inside_base(const std::string& path, const FileAccess& access) {
-  const std::string prefix =
-      access.base_dir.back() == '/' ? access.base_dir : access.base_dir + "/";
-  if (path.size() <= prefix.size() || path.compare(0, prefix.size(), prefix) != 0) return false;
-  const std::string_view relative = std::string_view(path).substr(prefix.size());
+std::string real_path(const std::string& path) {
+  char* resolved = ::realpath(path.c_str(), nullptr);
+  if (resolved == nullptr) return {};
+  std::string result(resolved);
+  std::free(resolved);
+  return result;
+}
+
+bool below(const std::string& path, const std::string& directory) {
+  const std::string prefix = directory.back() == '/' ? directory : directory + "/";
+  return path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0;
+}
+
+// Whether the path's text stays below the glTF's directory: no absolute
+// path, no URL, no ".." component.
+bool spelled_inside_base(const std::string& path, const FileAccess& access) {
+  if (!below(path, access.base_dir)) return false;
+  const std::string_view relative = std::string_view(path).substr(
+      access.base_dir.size() + (access.base_dir.back() == '/' ? 0 : 1));
   if (relative.front() == '/' || relative.find("://") != std::string_view::npos) return false;
-  // No ".." component: the file must be below the glTF's directory.
   std::size_t start = 0;
   while (start <= relative.size()) {
     std::size_t end = relative.find('/', start);
@@ -70,10 +89,22 @@ bool inside_base(const std::string& path, const FileAccess& access) {
   return true;
 }
 
+// The real path of `path` when it names a file inside the glTF's directory,
+// else nothing. Callers open the real path, which has no link left to follow.
+std::optional<std::string> resolve_inside_base(const std::string& path, const FileAccess& access) {
+  if (!spelled_inside_base(path, access) || access.real_base_dir.empty()) return std::nullopt;
+  std::string real = real_path(path);
+  if (real.empty() || !below(real, access.real_base_dir)) return std::nullopt;
+  return real;
+}
+
+// Existence only; read_whole_file refuses what lies outside, with a message
+// that says so.
 bool file_exists(const std::string& path, void* user) {
   const auto& access = *static_cast<const FileAccess*>(user);
   struct stat info {};
-  return inside_base(path, access) && ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+  return spelled_inside_base(path, access) && ::stat(path.c_str(), &info) == 0 &&
+         S_ISREG(info.st_mode);
 }
 
 std::string expand_file_path(const std::string& path, void*) { return path; }
@@ -81,11 +112,14 @@ std::string expand_file_path(const std::string& path, void*) { return path; }
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                      void* user) {
   const auto& access = *static_cast<const FileAccess*>(user);
-  if (!inside_base(path, access)) {
-    if (err != nullptr) *err += "refusing to read " + path + " outside the glTF's directory";
+  const std::optional<std::string> real = resolve_inside_base(path, access);
+  if (!real.has_value()) {
+    if (err != nullptr) {
+      *err += "refused: it lies outside the glTF's directory";
+    }
     return false;
   }
-  Expected<std::string> bytes = read_file_bytes(path);
+  Expected<std::string> bytes = read_file_bytes(*real);
   if (!bytes) {
     if (err != nullptr) *err += bytes.status().message();
     return false;
@@ -153,6 +187,10 @@ Expected<std::size_t> check_glb(std::string_view bytes, const std::string& name)
     }
     if (chunk == 0 && chunk_type != 0x4E4F534Au) {
       return parse_error_at_byte(name, "first GLB chunk is not JSON", offset + 4);
+    }
+    if (chunk == 0) {
+      ERGC_RETURN_IF_ERROR(check_json_nesting(bytes.substr(offset + 8, chunk_length), name,
+                                              kMaxJsonNesting, offset + 8));
     }
     offset += 8 + std::size_t{chunk_length};
     ++chunk;
@@ -781,7 +819,8 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
   if (bytes.size() >= std::numeric_limits<unsigned int>::max()) {
     return parse_error(name, "file too large for glTF (4 GiB or more)");
   }
-  FileAccess access{directory_of(name)};
+  FileAccess access{directory_of(name), {}};
+  access.real_base_dir = real_path(access.base_dir);
   gltf::TinyGLTF loader;
   loader.SetFsCallbacks(
       {&file_exists, &expand_file_path, &read_whole_file, &write_whole_file, &access});
@@ -803,6 +842,7 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
       return parse_error_at_byte(name, "not glTF (neither a JSON object nor a GLB)",
                                  first == std::string_view::npos ? 0 : first);
     }
+    ERGC_RETURN_IF_ERROR(check_json_nesting(bytes, name));
     const std::optional<std::string> glb = embedded_buffer_as_glb(bytes);
     if (glb.has_value()) {
       loaded = loader.LoadBinaryFromMemory(&model, &error, &warning,

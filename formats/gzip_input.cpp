@@ -47,7 +47,9 @@ bool all_zero(std::string_view bytes) {
 }  // namespace
 
 Expected<std::string> read_file_bytes(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK so that opening a FIFO without a writer (or a device) returns
+  // at once; fstat then refuses it. It changes nothing for a regular file.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
   if (fd < 0) return parse_error(path, "cannot open (" + errno_text(errno) + ")");
   struct FdCloser {
     int fd;
@@ -57,7 +59,15 @@ Expected<std::string> read_file_bytes(const std::string& path) {
   struct stat info {};
   if (::fstat(fd, &info) != 0) return parse_error(path, "cannot stat (" + errno_text(errno) + ")");
   if (S_ISDIR(info.st_mode)) return parse_error(path, "is a directory, not a mesh file");
-  if (!S_ISREG(info.st_mode)) return parse_error(path, "is not a regular file");
+  if (!S_ISREG(info.st_mode)) {
+    return parse_error(path, std::string("is not a regular file (") +
+                                 (S_ISFIFO(info.st_mode)   ? "a FIFO"
+                                  : S_ISCHR(info.st_mode)  ? "a character device"
+                                  : S_ISBLK(info.st_mode)  ? "a block device"
+                                  : S_ISSOCK(info.st_mode) ? "a socket"
+                                                           : "not a file") +
+                                 ")");
+  }
   const auto size = static_cast<std::uint64_t>(info.st_size);
   if (size > kMaxInputBytes) {
     return parse_error(path, "file is too large (" + std::to_string(size) + " bytes, limit " +

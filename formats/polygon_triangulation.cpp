@@ -1,7 +1,14 @@
 #include "formats/polygon_triangulation.h"
 
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
 #include <cassert>
 #include <cmath>
+#include <exception>
+#include <utility>
 
 namespace ergc::formats {
 namespace {
@@ -104,6 +111,80 @@ void ear_clip(std::span<const VertexIndex> corners, const std::vector<Point2>& p
   triangles->push_back({corners[ring[0]], corners[ring[1]], corners[ring[2]]});
 }
 
+// A constrained Delaunay triangulation of the simple polygon `points`
+// (counter-clockwise), as triangles of `corners`: O(n log n) expected, where
+// ear clipping is quadratic. False, with nothing appended, when the polygon
+// is not simple (edges that cross or touch, repeated points).
+bool constrained_delaunay(std::span<const VertexIndex> corners, const std::vector<Point2>& points,
+                          std::vector<Triangle>* triangles) {
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>;
+  using Fbb = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;  // nesting depth
+  using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, Fbb>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Cdt =
+      CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+  const std::size_t n = corners.size();
+  try {
+    std::vector<std::pair<Kernel::Point_2, std::uint32_t>> located;
+    located.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      located.emplace_back(Kernel::Point_2(points[i].x, points[i].y),
+                           static_cast<std::uint32_t>(i));
+    }
+    Cdt cdt;
+    cdt.insert(located.begin(), located.end());  // spatially sorted first
+    if (cdt.number_of_vertices() != n || cdt.dimension() != 2) return false;
+    std::vector<Cdt::Vertex_handle> vertex(n);
+    for (const Cdt::Vertex_handle v : cdt.finite_vertex_handles()) vertex[v->info()] = v;
+    for (std::size_t i = 0; i < n; ++i) cdt.insert_constraint(vertex[i], vertex[(i + 1) % n]);
+    if (cdt.number_of_vertices() != n) return false;
+
+    // Each face's nesting depth: how many constraints separate it from the
+    // infinite face (CGAL's polygon-triangulation example). Inside a simple
+    // polygon is depth one; a deeper face means the polygon winds over itself.
+    for (const Cdt::Face_handle f : cdt.all_face_handles()) f->info() = -1;
+    std::vector<Cdt::Edge> border;
+    const auto flood = [&](Cdt::Face_handle start, int depth) {
+      std::vector<Cdt::Face_handle> stack{start};
+      while (!stack.empty()) {
+        const Cdt::Face_handle f = stack.back();
+        stack.pop_back();
+        if (f->info() != -1) continue;
+        f->info() = depth;
+        for (int i = 0; i < 3; ++i) {
+          if (f->neighbor(i)->info() != -1) continue;
+          if (cdt.is_constrained({f, i})) {
+            border.emplace_back(f, i);
+          } else {
+            stack.push_back(f->neighbor(i));
+          }
+        }
+      }
+    };
+    flood(cdt.infinite_face(), 0);
+    for (std::size_t k = 0; k < border.size(); ++k) {
+      const auto [f, i] = border[k];
+      if (f->neighbor(i)->info() == -1) flood(f->neighbor(i), f->info() + 1);
+    }
+    std::vector<Triangle> inside;
+    inside.reserve(n - 2);
+    for (const Cdt::Face_handle f : cdt.finite_face_handles()) {
+      if (f->info() != 1) continue;
+      inside.push_back({corners[f->vertex(0)->info()], corners[f->vertex(1)->info()],
+                        corners[f->vertex(2)->info()]});
+    }
+    for (const Cdt::Face_handle f : cdt.finite_face_handles()) {
+      if (f->info() > 1) return false;
+    }
+    if (inside.size() != n - 2) return false;  // what a simple polygon of n corners has
+    triangles->insert(triangles->end(), inside.begin(), inside.end());
+    return true;
+  } catch (const std::exception&) {  // constraints that cross
+    return false;
+  }
+}
+
 }  // namespace
 
 void triangulate_polygon(const std::vector<Vec3>& positions, std::span<const VertexIndex> corners,
@@ -114,8 +195,14 @@ void triangulate_polygon(const std::vector<Vec3>& positions, std::span<const Ver
     return;
   }
   const Vec3 normal = newell_normal(positions, corners);
-  if (!(dot(normal, normal) > 0) || corners.size() > kMaxEarClippingCorners) {
+  if (!(dot(normal, normal) > 0)) {
     fan(corners, triangles);
+    return;
+  }
+  if (corners.size() > kMaxEarClippingCorners) {
+    if (!constrained_delaunay(corners, project(positions, corners, normal), triangles)) {
+      fan(corners, triangles);
+    }
     return;
   }
   if (corners.size() == 4) {

@@ -16,16 +16,18 @@ struct PolygonList {
   std::vector<std::uint32_t> sizes;
 };
 
-//! Polygons with more corners than this are fan-triangulated (ear clipping is
-//! quadratic, and such faces come from broken or hostile files).
+//! Polygons with more corners than this get a constrained Delaunay
+//! triangulation (O(n log n)) instead of ear clipping (quadratic).
 inline constexpr std::size_t kMaxEarClippingCorners = 256;
 
 //! Appends triangles covering the polygon with `corners` (at least three, each
 //! < positions.size()) to `triangles`, with the polygon's winding. Triangles
 //! stay themselves; quads are split along the diagonal that keeps both halves
-//! oriented like the quad (right for concave quads); larger polygons are ear-
-//! clipped in the plane of their Newell normal, with a fan for what remains when
-//! no ear exists (self-intersecting or degenerate polygons).
+//! oriented like the quad (right for concave quads); larger polygons are
+//! triangulated in the plane of their Newell normal: ear-clipped up to
+//! kMaxEarClippingCorners corners, with a fan for what remains when no ear
+//! exists, and beyond that by a constrained Delaunay triangulation, with a fan
+//! when the polygon is not simple (self-intersecting or degenerate polygons).
 void triangulate_polygon(const std::vector<Vec3>& positions, std::span<const VertexIndex> corners,
                          std::vector<Triangle>* triangles);
 

@@ -32,6 +32,7 @@ add_library(ergc_fuzz_mesh_readers OBJECT
   ${PROJECT_SOURCE_DIR}/formats/gltf_io.cpp
   ${PROJECT_SOURCE_DIR}/formats/gzip_input.cpp
   ${PROJECT_SOURCE_DIR}/formats/huge_pages.cpp
+  ${PROJECT_SOURCE_DIR}/formats/json_nesting.cpp
   ${PROJECT_SOURCE_DIR}/formats/mesh_io.cpp
   ${PROJECT_SOURCE_DIR}/formats/mesh_writers.cpp
   ${PROJECT_SOURCE_DIR}/formats/obj_reader.cpp
@@ -44,7 +45,7 @@ add_library(ergc_fuzz_mesh_readers OBJECT
 target_compile_options(ergc_fuzz_mesh_readers PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_link_libraries(ergc_fuzz_mesh_readers PRIVATE ergc_options nlohmann_json::nlohmann_json
-                      ZLIB::ZLIB)
+                      ZLIB::ZLIB CGAL::CGAL)
 foreach(format obj off ply stl glb gltf)
   add_executable(mesh_${format}_fuzz mesh_reader_fuzz.cpp)
   target_compile_definitions(mesh_${format}_fuzz PRIVATE ERGC_FUZZ_EXT=".${format}")
@@ -52,3 +53,11 @@ foreach(format obj off ply stl glb gltf)
   target_link_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
   target_link_libraries(mesh_${format}_fuzz PRIVATE ergc_options ergc_fuzz_mesh_readers ZLIB::ZLIB)
 endforeach()
+
+# Polygon triangulation on its own: ear clipping and, past its bound, the
+# constrained Delaunay triangulation, with arbitrary (degenerate) corners.
+add_executable(polygon_triangulation_fuzz polygon_triangulation_fuzz.cpp
+               ${PROJECT_SOURCE_DIR}/formats/polygon_triangulation.cpp)
+target_compile_options(polygon_triangulation_fuzz PRIVATE ${ergc_fuzz_flags})
+target_link_options(polygon_triangulation_fuzz PRIVATE ${ergc_fuzz_flags})
+target_link_libraries(polygon_triangulation_fuzz PRIVATE ergc_options CGAL::CGAL)

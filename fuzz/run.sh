@@ -4,7 +4,9 @@
 #   erg_reader_fuzz   the .erg reader as shipped (checksums on)
 #   erg_payload_fuzz  checksums ignored, so mutations reach the section parsers
 #   mesh_FORMAT_fuzz  one mesh reader each: obj off ply stl glb gltf
-# Seeds: the golden .erg files and the small meshes in tests/data/seeds.
+#   polygon_triangulation_fuzz  ear clipping and the constrained Delaunay path
+# Seeds: the golden .erg files, the small meshes in tests/data/seeds (among
+# them a glTF nesting past the JSON bound) and generated polygons.
 #   fuzz/run.sh [SECONDS]   (default 60 per target; BUILD_DIR overrides the build dir)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,6 +15,7 @@ build="${BUILD_DIR:-build-fuzz}"
 formats=(obj off ply stl glb gltf)
 targets=(erg_reader_fuzz erg_payload_fuzz)
 for f in "${formats[@]}"; do targets+=("mesh_${f}_fuzz"); done
+targets+=(polygon_triangulation_fuzz)
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERGC_FUZZ=ON \
   -DERGC_BUILD_TESTS=OFF -DERGC_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
@@ -28,6 +31,19 @@ for ((i = 0; i < ${#targets[@]}; i += jobs)); do
     mkdir -p "$corpus"
     case "$target" in
       erg_*) cp tests/data/*.erg "$corpus/" ;;
+      polygon_*)
+        # A convex polygon of 300 corners (past ear clipping's bound) and a
+        # small star: 4 bytes a corner, x y z and "new vertex".
+        python3 -c "import math,sys
+def poly(n, star):
+    out = bytearray()
+    for i in range(n):
+        r = 100 if (i % 2 == 0 or not star) else 50
+        a = 2 * math.pi * i / n
+        out += bytes([int(r * math.cos(a)) & 255, int(r * math.sin(a)) & 255, 0, 0])
+    return bytes(out)
+open(sys.argv[1] + '/convex300', 'wb').write(poly(300, False))
+open(sys.argv[1] + '/star40', 'wb').write(poly(40, True))" "$corpus" ;;
       *) ext=${target#mesh_}; ext=${ext%_fuzz}; cp tests/data/seeds/*."$ext" "$corpus/" ;;
     esac
     "$build/fuzz/$target" -max_total_time="$seconds" -max_len=8192 -rss_limit_mb=2048 \

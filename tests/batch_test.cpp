@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -118,6 +119,32 @@ TEST_F(Batch, DirectoryWithABadFileEncodesTheRestAndExitsThree) {
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_EQ(run.err.rfind("ergc: error: " + in("bad.off"), 0), 0u) << run.err;
   EXPECT_EQ(files_under(path("out2")).size(), 3u);
+}
+
+TEST_F(Batch, HostileFilesAreRefusedAndTheBatchFinishes) {
+  // A glTF nesting 20,000 arrays crashed the JSON parser and with it the
+  // whole batch; a FIFO blocked it forever.
+  write_mixed_inputs();
+  std::ofstream(in("deep.gltf")) << R"({"asset":{"version":"2.0"},"extras":)"
+                                 << std::string(20000, '[') << std::string(20000, ']') << "}";
+  // The scan of a directory takes regular files only; a FIFO named on the
+  // command line is read, and refused.
+  ASSERT_EQ(::mkfifo(path("fifo.off").c_str(), 0600), 0);
+  const CommandResult run = run_ergc("encode " + in("") + " " + path("fifo.off") + " -o " +
+                                     path("out") + " --slices 8 --json -j 2");
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  const std::vector<nlohmann::json> lines = json_lines(run.out);
+  ASSERT_EQ(lines.size(), 7u) << run.out;
+  std::set<std::string> refused;
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (lines[i]["ok"] == false) {
+      refused.insert(fs::path(lines[i]["file"].get<std::string>()).filename().string());
+      EXPECT_EQ(lines[i]["exit_code"], 3) << lines[i];
+    }
+  }
+  EXPECT_EQ(refused, (std::set<std::string>{"bad.off", "deep.gltf", "fifo.off"}));
+  EXPECT_EQ(lines[6]["summary"]["ok"], 3);
+  EXPECT_EQ(lines[6]["summary"]["failed"], 3);
 }
 
 TEST_F(Batch, SeveralFilesAndAllGoodExitsZero) {

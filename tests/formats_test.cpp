@@ -2,6 +2,7 @@
 // details each reader must handle, and the untrusted-input promise (every
 // malformed file is a one-line kBadInput naming the file and the place).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -19,6 +20,7 @@
 #include "formats/atomic_file.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
+#include "formats/json_nesting.h"
 #include "formats/mesh_io.h"
 #include "formats/mesh_writers.h"
 #include "formats/polygon_triangulation.h"
@@ -898,6 +900,26 @@ TEST(Gltf, ExternalAndEmbeddedBuffers) {
   missing.replace(missing.find("tri.bin"), 7, "absent.bin");
   write_raw(dir.file("missing.gltf"), missing);
   expect_bad_input(read_mesh(dir.file("missing.gltf")), "missing.gltf");
+  // A link inside the folder that leads out of it, to a file or through a
+  // linked folder, is refused: the check is on the real path.
+  fs::create_symlink(other.file("secret.bin"), dir.file("link.bin"));
+  std::string linked = json;
+  linked.replace(linked.find("tri.bin"), 7, "link.bin");
+  write_raw(dir.file("linked.gltf"), linked);
+  expect_bad_input(read_mesh(dir.file("linked.gltf")), "linked.gltf",
+                   "refused: it lies outside the glTF's directory");
+  fs::create_directory_symlink(other.path(), dir.file("elsewhere"));
+  std::string through = json;
+  through.replace(through.find("tri.bin"), 7, "elsewhere/secret.bin");
+  write_raw(dir.file("through.gltf"), through);
+  expect_bad_input(read_mesh(dir.file("through.gltf")), "through.gltf",
+                   "refused: it lies outside the glTF's directory");
+  // A link that stays inside the folder is followed.
+  fs::create_symlink("tri.bin", dir.file("alias.bin"));
+  std::string alias = json;
+  alias.replace(alias.find("tri.bin"), 7, "alias.bin");
+  write_raw(dir.file("alias.gltf"), alias);
+  EXPECT_TRUE(read_mesh(dir.file("alias.gltf")).has_value());
 
   // Embedded as a data URI by our own writer.
   Expected<std::string> embedded = write_gltf_embedded(octahedron());
@@ -1068,6 +1090,26 @@ TEST(Gltf, MalformedFilesAreRejected) {
   expect_bad_input(parse(version, "version.glb"), "version.glb", "GLB version 1");
 }
 
+TEST(Gltf, DeepJsonNestingIsRefusedBeforeParsing) {
+  // 20,000 nested arrays overflowed the stack inside the JSON parser; the
+  // bound applies to .gltf, to a GLB's JSON chunk and to .gltf.gz alike.
+  const auto nested = [](std::size_t depth) {
+    return R"({"asset":{"version":"2.0"},"extras":)" + std::string(depth, '[') +
+           std::string(depth, ']') + "}";
+  };
+  const std::string deep = nested(20000);
+  expect_bad_input(parse(deep, "deep.gltf"), "deep.gltf", "JSON nesting deeper than 256 levels");
+  expect_bad_input(parse(glb_container(deep, ""), "deep.glb"), "deep.glb",
+                   "JSON nesting deeper than 256 levels (byte 311)");
+  expect_bad_input(parse(gzip_stored(deep), "deep.gltf.gz"), "deep.gltf.gz", "JSON nesting");
+  // Brackets inside strings do not count; nesting up to the bound parses.
+  const std::string in_string =
+      R"({"asset":{"version":"2.0","generator":")" + std::string(20000, '[') + R"(\"["}})";
+  expect_bad_input(parse(in_string, "string.gltf"), "string.gltf", "no faces");
+  expect_bad_input(parse(nested(kMaxJsonNesting - 1), "bound.gltf"), "bound.gltf", "no faces");
+  expect_bad_input(parse(nested(kMaxJsonNesting), "past.gltf"), "past.gltf", "JSON nesting");
+}
+
 // ---------------------------------------------------------------------------
 // Every reader: truncation, garbage, empty files, gzip.
 
@@ -1186,6 +1228,10 @@ TEST(Untrusted, EmptyMissingAndUnknownFiles) {
   write_raw(dir.file("mesh.xyz"), "v 0 0 0\n");
   expect_bad_input(read_mesh(dir.file("mesh.xyz")), "mesh.xyz", "unknown extension '.xyz'");
   expect_bad_input(read_mesh(dir.file("README")), "README", "no file extension");
+  // A FIFO with no writer used to block the open forever.
+  ASSERT_EQ(::mkfifo(dir.file("fifo.off").c_str(), 0600), 0);
+  expect_bad_input(read_mesh(dir.file("fifo.off")), "fifo.off", "is not a regular file (a FIFO)");
+  expect_bad_input(read_mesh("/dev/null.off"), "/dev/null.off", "cannot open");
 }
 
 TEST(Untrusted, GzipInput) {
@@ -1251,6 +1297,53 @@ TEST(Triangulation, SquareWithAReflexCornerAndADegeneratePolygon) {
   triangles.clear();
   triangulate_polygon(line, std::vector<VertexIndex>{0, 1, 2, 3, 4}, &triangles);
   EXPECT_EQ(triangles.size(), 3u);
+}
+
+TEST(Triangulation, LargeStarPolygonIsTriangulatedInsideItsOutline) {
+  // 2,000 corners alternating between two radii: far past ear clipping's
+  // bound, and not convex, so a fan would cover the outside of the star.
+  const std::size_t n = 2000;
+  std::vector<Vec3> positions;
+  std::vector<VertexIndex> corners;
+  double outline_area = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle = 2 * M_PI * static_cast<double>(i) / static_cast<double>(n);
+    const double radius = i % 2 == 0 ? 1.0 : 0.5;
+    positions.push_back({radius * std::cos(angle), radius * std::sin(angle), 0});
+    corners.push_back(static_cast<VertexIndex>(i));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    outline_area += cross(positions[i], positions[(i + 1) % n]).z / 2;
+  }
+  std::vector<Triangle> triangles;
+  triangulate_polygon(positions, corners, &triangles);
+  ASSERT_EQ(triangles.size(), n - 2);
+  double area = 0;
+  for (const Triangle& t : triangles) {
+    const double z = cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]).z;
+    EXPECT_GT(z, 0);  // the polygon's winding, and no triangle folded over another
+    area += z / 2;
+  }
+  EXPECT_NEAR(area, outline_area, 1e-9 * outline_area);
+
+  // The same star wound the other way round, then tilted out of the plane:
+  // the triangles follow the polygon's winding.
+  std::vector<VertexIndex> reversed(corners.rbegin(), corners.rend());
+  std::vector<Vec3> tilted = positions;
+  for (Vec3& p : tilted) p = {p.x, p.y * 0.6, p.y * 0.8};
+  triangles.clear();
+  triangulate_polygon(tilted, reversed, &triangles);
+  ASSERT_EQ(triangles.size(), n - 2);
+  for (const Triangle& t : triangles) {
+    const Vec3 normal = cross(tilted[t[1]] - tilted[t[0]], tilted[t[2]] - tilted[t[0]]);
+    EXPECT_LT(dot(normal, Vec3{0, -0.8, 0.6}), 0);
+  }
+
+  // A large polygon that crosses itself still gets n - 2 triangles.
+  std::swap(positions[10], positions[500]);
+  triangles.clear();
+  triangulate_polygon(positions, corners, &triangles);
+  EXPECT_EQ(triangles.size(), n - 2);
 }
 
 // Inputs the fuzzers found, kept so the fixes stay fixed.
