@@ -137,10 +137,40 @@ std::vector<std::array<double, 2>> answer(const std::vector<QuerySet>& sets, uns
 
 unsigned worker_count() { return std::clamp(std::thread::hardware_concurrency(), 1u, 16u); }
 
-}  // namespace
+// Where the distances are computed: centred on a box and scaled by a power of
+// two that brings its largest side near 1. The scale is exact and the shift
+// loses only what the coordinates cannot tell apart, and in this frame every
+// constructed point and squared distance stays a normal double, however small
+// or far from the origin the shapes are (at tiny scales CGAL's sampling and
+// distance filters otherwise made infinities and NaNs, which GMP's exact
+// fallback answers with SIGFPE).
+struct Frame {
+  Vec3 center;
+  int exponent = 0;  // coordinates are multiplied by 2^-exponent
 
-Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh,
-                                       const std::function<void(double)>& on_progress) {
+  //! Without `shift`, only the exact scaling: for exact predicates, which a
+  //! rounded shift could turn from touching to crossing.
+  explicit Frame(const BoundingBox& box, bool shift = true) {
+    if (box.empty()) return;
+    if (shift) center = box.min * 0.5 + box.max * 0.5;
+    const Vec3 side = box.max - box.min;
+    const double largest = std::max({side.x, side.y, side.z});
+    if (largest > 0) exponent = std::ilogb(largest);
+  }
+  Mesh apply(const Mesh& mesh) const {
+    Mesh out = mesh;
+    for (Vec3& p : out.positions) {
+      const Vec3 d = p - center;
+      p = {std::ldexp(d.x, -exponent), std::ldexp(d.y, -exponent), std::ldexp(d.z, -exponent)};
+    }
+    return out;
+  }
+  double length_back(double length) const { return std::ldexp(length, exponent); }
+};
+
+Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
+                                           std::size_t samples_per_mesh,
+                                           const std::function<void(double)>& on_progress) {
   const std::vector<Triangle3> ta = triangles_of(a), tb = triangles_of(b);
   if (ta.empty() || tb.empty()) {
     return usage_error("compare: both meshes need a triangle of non-zero area");
@@ -175,12 +205,29 @@ Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t
   return r;
 }
 
+}  // namespace
+
+Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh,
+                                       const std::function<void(double)>& on_progress) {
+  BoundingBox both = a.bounding_box();
+  both.cover(b.bounding_box());
+  const Frame frame(both);
+  Expected<DistanceReport> r =
+      distance_in_frame(frame.apply(a), frame.apply(b), samples_per_mesh, on_progress);
+  if (!r) return r;
+  for (double* length : {&r->hausdorff, &r->a_to_b, &r->b_to_a, &r->mean}) {
+    *length = frame.length_back(*length);
+  }
+  return r;
+}
+
 std::optional<bool> self_intersects(const Mesh& mesh) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   try {
+    const Mesh framed = Frame(mesh.bounding_box(), false).apply(mesh);
     std::vector<Point> points;
-    points.reserve(mesh.positions.size());
-    for (const Vec3& p : mesh.positions) points.push_back(to_point(p));
+    points.reserve(framed.positions.size());
+    for (const Vec3& p : framed.positions) points.push_back(to_point(p));
     std::vector<std::array<std::size_t, 3>> faces;
     faces.reserve(mesh.triangles.size());
     for (const Triangle& t : mesh.triangles) faces.push_back({t[0], t[1], t[2]});

@@ -3,6 +3,7 @@ add_library(ergc_core
   mesh.cpp
   orientation.cpp
   quantization_grid.cpp
+  sketch_validation.cpp
   topology.cpp
 )
 add_library(ergc::core ALIAS ergc_core)

@@ -1,12 +1,24 @@
 #include "core/mesh.h"
 
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
 
 namespace ergc {
 
 void BoundingBox::extend(const Vec3& p) {
   min = {std::min(min.x, p.x), std::min(min.y, p.y), std::min(min.z, p.z)};
   max = {std::max(max.x, p.x), std::max(max.y, p.y), std::max(max.z, p.z)};
+}
+
+double BoundingBox::diagonal() const {
+  if (empty()) return 0.0;
+  const Vec3 side = max - min;
+  const double squared = dot(side, side);
+  // The plain formula wherever it is exact enough, so results elsewhere keep
+  // their bits; a shape smaller than about 1e-154 needs the scaled one.
+  if (squared >= DBL_MIN || squared == 0) return std::sqrt(squared);
+  return std::hypot(side.x, side.y, side.z);
 }
 
 void BoundingBox::cover(const BoundingBox& other) {

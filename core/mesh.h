@@ -37,7 +37,8 @@ struct BoundingBox {
   Vec3 max{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
 
   bool empty() const { return min.x > max.x; }
-  double diagonal() const { return empty() ? 0.0 : norm(max - min); }
+  //! The length of the diagonal, also where its square would underflow.
+  double diagonal() const;
   void extend(const Vec3& p);
   //! Extends the box to cover `other` (an empty one adds nothing).
   void cover(const BoundingBox& other);
@@ -51,9 +52,22 @@ struct BoundingBox {
   bool contains(const BoundingBox& inner) const;
 };
 
+//! The largest coordinate magnitude ergc accepts. Within it every derived
+//! quantity stays finite (a diagonal, a squared distance, an orientation
+//! determinant's product of three differences) and every output format holds
+//! the coordinates (glTF and STL store floats, which end at 3.4e38).
+inline constexpr double kMaxCoordinate = 1e38;
+//! The smallest extent (largest side of the bounding box) of a mesh ergc
+//! accepts, other than a single point. Above it a triangle's area and an
+//! orientation determinant stay normal doubles (no underflow to denormals or
+//! zero), and the container's grid step stays well above the smallest double.
+inline constexpr double kMinExtent = 1e-50;
+
 //! A triangle mesh: positions indexed by the triangles' corners.
 //! Invariant kept by every reader: every index is < positions.size() and every
-//! coordinate is finite. Nothing else (closedness, manifoldness) is implied.
+//! coordinate is finite and at most kMaxCoordinate in magnitude, and the
+//! extent is 0 or at least kMinExtent. Nothing else (closedness,
+//! manifoldness) is implied.
 struct Mesh {
   std::vector<Vec3> positions;
   std::vector<Triangle> triangles;
