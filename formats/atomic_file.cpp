@@ -94,10 +94,13 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
   }
   if (fd < 0) return internal_error(path + ": cannot find a free temporary file name");
 
+  // The output cannot be written (a full disk or quota, a file-size limit, a
+  // read-only or failing device): a property of where it goes, not a bug, so
+  // the same code as any other unwritable output.
   auto fail = [&](const std::string& what) {
     if (fd >= 0) ::close(fd);
     ::unlink(temp_path.c_str());
-    return internal_error(path + ": " + what);
+    return usage_error(path + ": cannot write the output: " + what);
   };
 
   if (exists && ::fchmod(fd, existing.st_mode & 07777) != 0) {

@@ -15,9 +15,10 @@ namespace ergc::formats {
 //! directory fsync'ed). An existing destination keeps its permission bits; a
 //! new one gets 0666 minus the umask. On any failure the temporary file is
 //! removed and `path` is untouched.
-//! Errors: kUsage when `path` is empty, names a directory or another
-//! non-regular file, or its directory does not exist or is not writable;
-//! kInternal when writing, syncing or renaming fails (e.g. the disk is full).
+//! Errors, all kUsage (the output cannot be written there): `path` is empty,
+//! names a directory or another non-regular file, its directory does not
+//! exist or is not writable, or writing, syncing or renaming fails (a full
+//! disk or quota, a file-size limit, an I/O error).
 Status write_file_atomically(const std::string& path, std::string_view bytes);
 
 //! True when `a` and `b` name the same existing file (same device and inode),

@@ -15,12 +15,12 @@ namespace ergc::formats {
 
 //! What a reader saw besides the mesh itself.
 struct MeshReadInfo {
-  std::string format;                     //!< e.g. "OFF", "binary little-endian PLY"
-  std::size_t polygons = 0;               //!< faces as stored (before triangulation)
-  std::size_t triangulated_polygons = 0;  //!< stored faces with more than three corners
-  std::size_t welded_vertices = 0;        //!< duplicate positions merged (STL, glTF)
+  std::string format;                       //!< e.g. "OFF", "binary little-endian PLY"
+  std::size_t polygons = 0;                 //!< faces as stored (before triangulation)
+  std::size_t triangulated_polygons = 0;    //!< stored faces with more than three corners
+  std::size_t welded_vertices = 0;          //!< duplicate positions merged (STL, glTF)
   std::size_t dropped_strip_triangles = 0;  //!< degenerate stitching triangles of strips
-  bool compressed = false;                //!< read through gzip
+  bool compressed = false;                  //!< read through gzip
   bool all_triangles() const { return triangulated_polygons == 0; }
 };
 
@@ -29,8 +29,8 @@ struct MeshReadInfo {
 //! Polygons are triangulated; STL and glTF vertices are welded by exact position.
 //! Every failure is kBadInput: a missing, unreadable or empty file, an unknown
 //! extension, corrupt gzip, malformed or truncated content, a non-finite
-//! coordinate, an index out of range, counts the file cannot hold, or a mesh
-//! without faces. No exception escapes.
+//! coordinate or one beyond kMaxCoordinate (core/mesh.h), an index out of range, counts the file
+//! cannot hold, or a mesh without faces. No exception escapes.
 Expected<Mesh> read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
 
 //! Reads a mesh held in memory; `name` picks the format by extension and names

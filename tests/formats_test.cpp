@@ -2,11 +2,14 @@
 // details each reader must handle, and the untrusted-input promise (every
 // malformed file is a one-line kBadInput naming the file and the place).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -299,6 +302,31 @@ TEST(AtomicFile, FailureLeavesNothingBehind) {
   }
   EXPECT_EQ(entries, 1u);
   EXPECT_EQ(write_file_atomically("", "x").code(), StatusCode::kUsage);
+}
+
+TEST(AtomicFile, AFullDiskOrFileSizeLimitIsAnUnwritableOutput) {
+  // Past the file-size limit a write fails as on a full disk (EFBIG rather
+  // than ENOSPC): exit 2 like any unwritable output, not 1, and nothing left.
+  TempDir dir;
+  const std::string path = dir.file("big.erg");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{4096, 4096};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    const Status status = write_file_atomically(path, std::string(1 << 20, 'x'));
+    const bool as_promised =
+        status.code() == StatusCode::kUsage &&
+        status.message().find("cannot write the output") != std::string::npos &&
+        status.message().find("File too large") != std::string::npos;
+    ::_exit(as_promised ? 0 : 1);
+  }
+  int wait_status = 0;
+  ASSERT_EQ(::waitpid(child, &wait_status, 0), child);
+  ASSERT_TRUE(WIFEXITED(wait_status));
+  EXPECT_EQ(WEXITSTATUS(wait_status), 0);
+  EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
 TEST(AtomicFile, WritesExactBytes) {
@@ -1088,6 +1116,29 @@ TEST(Gltf, MalformedFilesAreRejected) {
   std::string version = triangle_glb(scene);
   version[4] = 1;
   expect_bad_input(parse(version, "version.glb"), "version.glb", "GLB version 1");
+}
+
+TEST(Untrusted, CoordinatesOutsideTheDocumentedRangeAreRefused) {
+  // Finite but unusable: beyond 1e38 a diagonal or a squared distance
+  // overflows (and glTF cannot hold it); below 1e-50 across, areas underflow.
+  expect_bad_input(parse("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n", "huge.obj"), "huge.obj",
+                   "vertex 1 (counting from 0) has coordinate 1e+39, beyond the range ergc "
+                   "accepts (magnitude at most 1e38)");
+  expect_bad_input(parse("v 0 0 0\nv 0 0 -1.7e308\nv 0 1 0\nf 1 2 3\n", "max.obj"), "max.obj",
+                   "coordinate -1.7e+308");
+  EXPECT_TRUE(parse("v 0 0 0\nv 1e38 0 0\nv 0 -1e38 0\nf 1 2 3\n", "edge.obj").has_value());
+  expect_bad_input(parse("v 0 0 0\nv 1e-60 0 0\nv 0 1e-60 0\nf 1 2 3\n", "tiny.obj"), "tiny.obj",
+                   "the mesh spans only 1e-60");
+  // One step of the coordinates' spacing across is a size like any other.
+  EXPECT_TRUE(
+      parse("v 1 1 1\nv 1 1 1\nv 1 1 1.0000000000000002\nf 1 2 3\n", "ulp.obj").has_value());
+  EXPECT_TRUE(parse("v 2 2 2\nv 2 2 2\nv 2 2 2\nf 1 2 3\n", "point.obj").has_value());
+  EXPECT_TRUE(parse("v 0 0 0\nv 1e-49 0 0\nv 0 1e-49 0\nf 1 2 3\n", "small.obj").has_value());
+  // A glTF whose node matrix scales a unit triangle past the range.
+  expect_bad_input(
+      parse(triangle_glb(R"("scenes":[{"nodes":[0]}],"nodes":[{"scale":[1e300,1,1],"mesh":0}])"),
+            "scaled.glb"),
+      "scaled.glb", "beyond the range ergc accepts");
 }
 
 TEST(Gltf, DeepJsonNestingIsRefusedBeforeParsing) {
