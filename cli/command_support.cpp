@@ -1,5 +1,6 @@
 #include "cli/command_support.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -51,9 +52,27 @@ Expected<Vec3> parse_direction(const std::string& text) {
   if (!numbers) return numbers.status();
   if (numbers->size() != 3) return usage_error("--direction takes x, y, z or three numbers X,Y,Z");
   const Vec3 d{(*numbers)[0], (*numbers)[1], (*numbers)[2]};
-  const double length = norm(d);
-  if (!(length > 0) || !std::isfinite(length)) return usage_error("--direction must not be zero");
-  return d * (1.0 / length);
+  // Divided by its largest component first, so that neither huge components
+  // (1e308) overflow the length nor tiny ones (1e-320) underflow it.
+  const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  if (!(largest > 0)) return usage_error("--direction must not be zero");
+  const Vec3 scaled{d.x / largest, d.y / largest, d.z / largest};
+  return scaled * (1.0 / norm(scaled));
+}
+
+const CLI::Validator& finite_number() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        const char* last = text.data() + text.size();
+        const auto [end, error] = std::from_chars(text.data(), last, value);
+        if (error != std::errc() || end != last || !std::isfinite(value)) {
+          return "'" + text + "' is not a finite number";
+        }
+        return {};
+      },
+      "FINITE");
+  return validator;
 }
 
 Expected<std::vector<double>> parse_levels(const std::string& text) {

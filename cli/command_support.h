@@ -2,6 +2,7 @@
 // option parsing helpers and the clock for `seconds`.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -21,6 +22,10 @@ void note(const std::string& message, bool quiet);
 
 //! `x`, `y`, `z` or `X,Y,Z` (any non-zero vector; normalized).
 Expected<Vec3> parse_direction(const std::string& text);
+
+//! A CLI11 check that refuses NaN, infinities and anything that is not a
+//! number (CLI11's own PositiveNumber and NonNegativeNumber let NaN through).
+const CLI::Validator& finite_number();
 
 //! `a,b,c`: finite heights.
 Expected<std::vector<double>> parse_levels(const std::string& text);

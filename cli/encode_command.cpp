@@ -10,6 +10,7 @@
 #include "cli/graph_input.h"
 #include "cli/progress.h"
 #include "cli/repair_command.h"
+#include "core/sketch_validation.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
 #include "formats/atomic_file.h"
@@ -165,6 +166,11 @@ int run_sketch_info(const std::string& path, bool json) {
   const Stopwatch clock;
   auto sketch = formats::read_sketch(path, &info);
   if (!sketch) return report_error(sketch.status());
+  // The checks decode makes before it builds anything: a file one verb
+  // refuses, the other refuses too.
+  if (Status valid = validate_sketch(*sketch); !valid.is_ok()) {
+    return report_error(valid.with_context(path));
+  }
   const double seconds = clock.seconds();
   const Sketch& s = *sketch;
   std::size_t counts[6] = {};
@@ -266,6 +272,7 @@ void add_encode_command(CLI::App& app, int& exit_code) {
       verb->add_option("--tolerance", options->tolerance,
                        "choose intermediate sections where the shape changes by more than T "
                        "(relative to the bounding-box diagonal)")
+          ->check(finite_number())
           ->check(CLI::PositiveNumber);
   sections->excludes(tolerance);
   verb->add_option("--bits", options->bits, "quantization bits (4..24, default 12)")
@@ -274,6 +281,7 @@ void add_encode_command(CLI::App& app, int& exit_code) {
   verb->add_option("--simplify", options->simplify,
                    "contour simplification tolerance relative to the bounding-box diagonal "
                    "(0: off; default half the level spacing)")
+      ->check(finite_number())
       ->check(CLI::NonNegativeNumber);
   verb->add_flag("--json", options->json,
                  "print one JSON object on stdout (batch: one per file, then a summary)");

@@ -1,6 +1,7 @@
 // ergc: thin command-line front end. Parsing and reporting only; every
 // algorithm lives in the modules.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -14,6 +15,9 @@
 #include "cli/repair_command.h"
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) a write should fail with EFBIG and be
+  // reported like a full disk, not kill the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   ergc::cli::enable_huge_pages(argv);
   CLI::App app{"ergc " ERGC_VERSION
                ": extended Reeb graph shape sketches of closed triangle meshes"};

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/plane_frame.h"
+#include "core/sketch_validation.h"
 #include "decoder/loop_cuts.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/planar_patch.h"
@@ -65,8 +66,6 @@ struct NodeLoop {
   bool node_above = false;
 };
 
-bool finite(double x) { return std::isfinite(x); }
-
 // Blending's smoothing: the hub vertices first, since they start far from
 // where they belong, then every free vertex by Taubin's lambda|mu.
 void smooth_blend(Mesh& mesh, const std::vector<std::uint8_t>& hub,
@@ -78,75 +77,15 @@ void smooth_blend(Mesh& mesh, const std::vector<std::uint8_t>& hub,
 
 // ---------------------------------------------------------------- structure
 
-Status check_structure(const Sketch& s, std::vector<std::vector<NodeLoop>>& node_loops) {
-  if (!finite(s.direction.x) || !finite(s.direction.y) || !finite(s.direction.z) ||
-      std::abs(norm(s.direction) - 1.0) > 1e-6) {
-    return bad_input("sketch: the height direction is not a unit vector");
-  }
-  for (std::size_t i = 0; i < s.levels.size(); ++i) {
-    if (!finite(s.levels[i]))
-      return bad_input("sketch: level " + std::to_string(i) + " is not finite");
-  }
-  for (std::size_t c = 0; c < s.contours.size(); ++c) {
-    const SketchContour& contour = s.contours[c];
-    if (contour.level >= s.levels.size()) {
-      return bad_input("sketch: contour " + std::to_string(c) + " names level " +
-                       std::to_string(contour.level) + " of " + std::to_string(s.levels.size()));
-    }
-    if (contour.points.empty())
-      return bad_input("sketch: contour " + std::to_string(c) + " is empty");
-    for (const auto& p : contour.points) {
-      if (!finite(p[0]) || !finite(p[1])) {
-        return bad_input("sketch: contour " + std::to_string(c) + " has a non-finite point");
-      }
-    }
-  }
-  // Every contour bounds exactly one patch below it and one above.
-  std::vector<int> below(s.contours.size(), 0), above(s.contours.size(), 0);
-  node_loops.assign(s.nodes.size(), {});
-  for (std::size_t a = 0; a < s.arcs.size(); ++a) {
-    const SketchArc& arc = s.arcs[a];
-    const std::string name = "sketch: arc " + std::to_string(a);
-    if (arc.lower_node >= s.nodes.size() || arc.upper_node >= s.nodes.size()) {
-      return bad_input(name + " names a node out of range");
-    }
-    if (arc.contours.empty()) return bad_input(name + " has no contour");
-    for (std::uint32_t c : arc.contours) {
-      if (c >= s.contours.size())
-        return bad_input(name + " names contour " + std::to_string(c) + " out of range");
-    }
-    for (std::size_t k = 0; k + 1 < arc.contours.size(); ++k) {
-      ++above[arc.contours[k]];
-      ++below[arc.contours[k + 1]];
-    }
-    ++below[arc.contours.front()];
+// The sketch's structure is checked in core (validate_sketch); this lists,
+// per node, the arc ends that are its loops.
+std::vector<std::vector<NodeLoop>> node_loops_of(const Sketch& s) {
+  std::vector<std::vector<NodeLoop>> node_loops(s.nodes.size());
+  for (const SketchArc& arc : s.arcs) {
     node_loops[arc.lower_node].push_back({arc.contours.front(), false});
-    ++above[arc.contours.back()];
     node_loops[arc.upper_node].push_back({arc.contours.back(), true});
   }
-  for (std::size_t c = 0; c < s.contours.size(); ++c) {
-    if (below[c] != 1 || above[c] != 1) {
-      return bad_input("sketch: contour " + std::to_string(c) + " bounds " +
-                       std::to_string(below[c]) + " patches below it and " +
-                       std::to_string(above[c]) + " above (a closed surface needs one each)");
-    }
-  }
-  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
-    std::vector<std::uint32_t> from_arcs, listed = s.nodes[n].contours;
-    for (const NodeLoop& l : node_loops[n]) from_arcs.push_back(l.contour);
-    std::sort(from_arcs.begin(), from_arcs.end());
-    std::sort(listed.begin(), listed.end());
-    if (from_arcs != listed || listed.empty()) {
-      return bad_input("sketch: node " + std::to_string(n) +
-                       "'s contours are not the ends of its arcs");
-    }
-    const Vec3& r = s.nodes[n].representative;
-    if (!finite(r.x) || !finite(r.y) || !finite(r.z)) {
-      return bad_input("sketch: node " + std::to_string(n) +
-                       " has a non-finite representative point");
-    }
-  }
-  return Status::ok();
+  return node_loops;
 }
 
 // -------------------------------------------------------------------- rings
@@ -1363,11 +1302,10 @@ class Builder {
 
 Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& options,
                                    DecodeStats* stats) {
-  std::vector<std::vector<NodeLoop>> node_loops;
-  ERGC_RETURN_IF_ERROR(check_structure(sketch, node_loops));
+  ERGC_RETURN_IF_ERROR(validate_sketch(sketch));
   DecodeStats local;
   Builder builder(sketch, options, stats ? *stats : local);
-  return builder.build(node_loops);
+  return builder.build(node_loops_of(sketch));
 }
 
 namespace {
@@ -1377,7 +1315,10 @@ std::string describe(long genus, std::size_t components, const std::vector<long>
                   (components == 1 ? " component" : " components");
   if (components > 1) {
     s += " (";
-    for (std::size_t i = 0; i < per.size(); ++i) s += (i ? "," : "") + std::to_string(per[i]);
+    for (std::size_t i = 0; i < per.size(); ++i) {
+      if (i > 0) s += ',';
+      s += std::to_string(per[i]);
+    }
     s += ")";
   }
   return s;

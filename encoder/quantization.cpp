@@ -76,12 +76,22 @@ void round_box_to_float(Sketch& sketch) {
     if (static_cast<double>(f) < v) f = std::nextafter(f, HUGE_VALF);
     return static_cast<double>(f);
   };
-  box.min = {down(box.min.x), down(box.min.y), down(box.min.z)};
-  box.max = {up(box.max.x), up(box.max.y), up(box.max.z)};
+  // Each rounding may grow the box by at most kBoxGrowth of its diagonal (the
+  // grid step grows by as little).
+  constexpr double kBoxGrowth = 1e-4;
+  const auto grows_little = [](const BoundingBox& from, const BoundingBox& to) {
+    const double allowed = kBoxGrowth * from.diagonal();
+    const double growth[6] = {from.min.x - to.min.x, from.min.y - to.min.y, from.min.z - to.min.z,
+                              to.max.x - from.max.x, to.max.y - from.max.y, to.max.z - from.max.z};
+    return std::all_of(std::begin(growth), std::end(growth),
+                       [&](double g) { return g >= 0 && g <= allowed; });
+  };
+  const BoundingBox float_box{{down(box.min.x), down(box.min.y), down(box.min.z)},
+                              {up(box.max.x), up(box.max.y), up(box.max.z)}};
+  if (!grows_little(box, float_box)) return;  // kept exact, stored as f64
+  box = float_box;
   // Shorter still: floats whose low mantissa byte is zero (the container
-  // stores those in three bytes), when that grows the box by at most
-  // kShortBoxGrowth of its diagonal (the grid step grows by as little).
-  constexpr double kShortBoxGrowth = 1e-4;
+  // stores those in three bytes).
   const auto shorten = [](double v, bool outward_up) {
     const auto bits = std::bit_cast<std::uint32_t>(static_cast<float>(v));
     const std::uint32_t truncated = bits & ~0xffu;  // toward zero
@@ -91,14 +101,7 @@ void round_box_to_float(Sketch& sketch) {
   const BoundingBox short_box{
       {shorten(box.min.x, false), shorten(box.min.y, false), shorten(box.min.z, false)},
       {shorten(box.max.x, true), shorten(box.max.y, true), shorten(box.max.z, true)}};
-  const double allowed = kShortBoxGrowth * box.diagonal();
-  const double growth[6] = {box.min.x - short_box.min.x, box.min.y - short_box.min.y,
-                            box.min.z - short_box.min.z, short_box.max.x - box.max.x,
-                            short_box.max.y - box.max.y, short_box.max.z - box.max.z};
-  if (std::all_of(std::begin(growth), std::end(growth),
-                  [&](double g) { return g >= 0 && g <= allowed; })) {
-    box = short_box;
-  }
+  if (grows_little(box, short_box)) box = short_box;
 }
 
 std::size_t snap_representatives(Sketch& sketch, int bits, int shift) {

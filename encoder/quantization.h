@@ -25,10 +25,13 @@ std::size_t snap_to_grid(Sketch& sketch, int bits);
 std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift);
 
 //! Rounds the sketch's bounding box outward to float32 values, which is how
-//! the container (version 2) stores it, and further to floats with a zero
-//! low mantissa byte (stored in three bytes) when that grows the box by at
-//! most 1e-4 of its diagonal: the grid is a function of the box, so it must
-//! be the stored box before anything is snapped onto the grid.
+//! the container (version 2) stores it most briefly, and further to floats
+//! with a zero low mantissa byte (stored in three bytes), each only when that
+//! grows the box by at most 1e-4 of its diagonal. Otherwise (a shape far from
+//! the origin for its size, where a float's spacing is a large part of the
+//! shape) the box stays as it is, stored as f64, so that the shape keeps the
+//! place and the precision the mesh gives it. The grid is a function of the
+//! box, so this is the stored box before anything is snapped onto the grid.
 void round_box_to_float(Sketch& sketch);
 
 //! Moves each node's representative onto the sub-grid of 2^shift grid steps

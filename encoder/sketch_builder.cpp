@@ -67,6 +67,14 @@ Sketch build_sketch(const erg::ReebGraph& graph, const TopologyReport& topology,
     out.level = level_index[contour.level];
     out.points.reserve(contour.points.size());
     for (const Vec3& p : contour.points) out.points.push_back({frame.to_u(p), frame.to_v(p)});
+    // A component of zero volume (two triangles back to back, any sheet whose
+    // sides lie on each other) is a closed surface whose contours run out and
+    // back over two points. A polygon needs three: the middle of the segment
+    // is added, a flat contour the decoder closes like any collapsed one.
+    if (out.points.size() == 2) {
+      const std::array<double, 2> a = out.points[0], b = out.points[1];
+      out.points.insert(out.points.begin() + 1, {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])});
+    }
     sketch.contours.push_back(std::move(out));
   }
   return sketch;

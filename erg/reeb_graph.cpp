@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 
 #include "erg/containment.h"
@@ -129,6 +130,16 @@ Expected<ReebGraph> build_erg(const PreparedMesh& input, const ErgOptions& optio
   if (!(hmax > hmin)) {
     return topology_error("the mesh is flat: every vertex lies at height " + std::to_string(hmin) +
                           " along the direction; choose another --direction");
+  }
+  if (levels.empty() && options.levels.empty()) {
+    // Uniform levels always lie inside the range unless the heights span so
+    // few representable values that every level rounds onto a vertex height.
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the mesh is flat along the direction to within the precision of its "
+                  "heights (they span only %.3g, at %.6g); choose another direction",
+                  hmax - hmin, hmin);
+    return topology_error(text);
   }
   if (levels.empty()) {
     return usage_error("no level lies strictly inside the height range [" + std::to_string(hmin) +

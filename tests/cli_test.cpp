@@ -4,10 +4,14 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "encoder/sketch_encoder.h"
+#include "erg/reeb_graph.h"
+#include "formats/erg_codec.h"
 #include "formats/mesh_io.h"
 #include "tests/cli_runner.h"
 #include "tests/helpers.h"
@@ -151,6 +155,67 @@ TEST(Cli, LevelsAndDirectionAreParsed) {
   EXPECT_EQ(run_ergc("graph " + path + " --direction w").exit_code, 2);
   EXPECT_EQ(run_ergc("graph " + path + " --levels 1,abc").exit_code, 2);
   EXPECT_EQ(run_ergc("graph " + path + " --levels 5").exit_code, 2);  // outside the mesh
+  std::filesystem::remove(path);
+}
+
+TEST(Cli, HostileOptionValuesAreUsageErrors) {
+  const std::string path = test::temp_path("sphere_options.off");
+  ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 12, 24), path).is_ok());
+  const std::string out = test::temp_path("sphere_options.erg");
+  // NaN slipped through CLI11's PositiveNumber.
+  for (const char* value : {"nan", "-nan", "inf", "1e999", "0x"}) {
+    const CommandResult run = run_ergc("encode " + path + " -o " + out + " --tolerance " + value);
+    EXPECT_EQ(run.exit_code, 2) << value << ": " << run.err;
+    EXPECT_EQ(run_ergc("encode " + path + " -o " + out + " --simplify " + value).exit_code, 2);
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Huge and tiny components are a direction like any other; only zero is not.
+  CommandResult run = run_ergc("graph " + path + " --direction 1e308,1e308,0 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto direction = nlohmann::json::parse(run.out)["direction"];
+  EXPECT_NEAR(direction[0].get<double>(), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(direction[1].get<double>(), std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(run_ergc("graph " + path + " --direction 0,1e-320,0").exit_code, 0);
+  run = run_ergc("graph " + path + " --direction 0,-0,0");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("must not be zero"), std::string::npos) << run.err;
+  std::filesystem::remove(path);
+}
+
+TEST(Cli, FlatToThePrecisionOfItsHeightsIsATopologyRefusal) {
+  // A tetrahedron whose heights span one step of the doubles at 1: every
+  // uniform level rounds onto a vertex height. Like any flat mesh: exit 4.
+  const std::string path = test::temp_path("flat_ulp.off");
+  std::ofstream(path) << "OFF\n4 4 0\n0 0 1\n1 0 1\n0 1 1\n0.3 0.3 1.0000000000000002\n"
+                         "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const CommandResult run = run_ergc("encode " + path + " -o " + test::temp_path("flat.erg"));
+  EXPECT_EQ(run.exit_code, 4) << run.err;
+  EXPECT_NE(run.err.find("flat along the direction to within the precision of its heights"),
+            std::string::npos)
+      << run.err;
+  std::filesystem::remove(path);
+}
+
+TEST(Cli, InfoRefusesTheSketchesDecodeRefuses) {
+  // A sketch whose arcs are gone: info used to describe it, decode refused it.
+  auto prepared = erg::prepare_mesh(test::make_torus(1.0, 0.35, 32, 16));
+  ASSERT_TRUE(prepared.has_value());
+  auto graph = erg::build_erg(*prepared, {});
+  ASSERT_TRUE(graph.has_value());
+  Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
+  sketch.arcs.clear();
+  const std::string path = test::temp_path("no_arcs.erg");
+  ASSERT_TRUE(formats::write_sketch(path, sketch, {}).is_ok());
+  for (const std::string& verb : {"info " + path, "info --json " + path,
+                                  "decode " + path + " -o " + test::temp_path("no_arcs.obj")}) {
+    const CommandResult run = run_ergc(verb);
+    EXPECT_EQ(run.exit_code, 3) << verb;
+    EXPECT_EQ(run.err, "ergc: error: " + path +
+                           ": sketch: contour 0 bounds 0 patches below it and 0 above (a closed "
+                           "surface needs one each)\n")
+        << verb;
+    EXPECT_TRUE(run.out.empty()) << verb;
+  }
   std::filesystem::remove(path);
 }
 

@@ -78,6 +78,38 @@ TEST(Compare, ConcentricSpheresAreTheirRadiiApart) {
   EXPECT_NEAR(d->mean, 0.5, 0.01);
 }
 
+TEST(Compare, DistancesAtEveryScaleAndOffsetTheReadersAccept) {
+  // Near the readers' smallest size (1e-50) CGAL's sampling and distance
+  // filters met infinities and NaNs (SIGFPE in GMP); near their largest
+  // coordinates (1e38) squared distances overflowed. Concentric spheres stay
+  // their radii apart, scaled, at any scale, and far from the origin.
+  const Mesh inner = test::make_sphere(1.0, 48, 96), outer = test::make_sphere(1.5, 48, 96);
+  const auto unit = compare::mesh_distance(inner, outer, 20000);
+  ASSERT_TRUE(unit.has_value());
+  struct Placement {
+    double scale;
+    Vec3 offset;
+  };
+  for (const Placement& placement :
+       {Placement{1e-48, {}}, Placement{3e-40, {1e-38, 0, 0}}, Placement{2e37, {}},
+        Placement{1e20, {1e30, -1e30, 0}}, Placement{1, {1e8, 0, 0}}}) {
+    Mesh a = inner, b = outer;
+    for (Mesh* m : {&a, &b}) {
+      for (Vec3& p : m->positions) p = p * placement.scale + placement.offset;
+    }
+    const auto d = compare::mesh_distance(a, b, 20000);
+    ASSERT_TRUE(d.has_value()) << placement.scale << ": " << d.status().message();
+    // Far from the origin the spheres' own coordinates are rounded.
+    const double rounding =
+        std::max(std::abs(placement.offset.x), std::abs(placement.offset.y)) * 1e-15;
+    EXPECT_NEAR(d->hausdorff, unit->hausdorff * placement.scale,
+                1e-9 * placement.scale + 4 * rounding)
+        << placement.scale;
+    EXPECT_NEAR(d->mean, unit->mean * placement.scale, 1e-9 * placement.scale + 4 * rounding);
+    EXPECT_EQ(compare::self_intersects(a), std::optional<bool>(false));
+  }
+}
+
 TEST(Compare, EmptyMeshIsAUsageError) {
   EXPECT_EQ(compare::mesh_distance(Mesh{}, test::make_sphere()).status().code(),
             StatusCode::kUsage);

@@ -16,6 +16,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "compare/mesh_distance.h"
 #include "core/topology.h"
 #include "decoder/box_index.h"
 #include "decoder/loop_cuts.h"
@@ -25,6 +26,7 @@
 #include "decoder/tiling.h"
 #include "decoder/untangle.h"
 #include "encoder/sketch_builder.h"
+#include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
 #include "formats/erg_codec.h"
 #include "formats/mesh_io.h"
@@ -154,6 +156,120 @@ TEST(Decoder, CollapsedContoursStillGiveAClosedSurface) {
     for (auto& p : c.points) p = c.points.front();  // quantized to one point
   }
   expect_genus(decode_and_check(s), {1});
+}
+
+// What `ergc encode` and `ergc decode` do, in memory: the graph, the
+// encoder's sketch, the container's bytes, and the surface decoded from them.
+Mesh through_container(const Mesh& mesh) {
+  auto prepared = erg::prepare_mesh(mesh);
+  EXPECT_TRUE(prepared.has_value()) << prepared.status().message();
+  auto graph = erg::build_erg(*prepared, {});
+  EXPECT_TRUE(graph.has_value()) << graph.status().message();
+  const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
+  auto bytes = formats::encode_sketch(sketch, {});
+  EXPECT_TRUE(bytes.has_value()) << bytes.status().message();
+  auto read = formats::decode_sketch(*bytes, "far.erg");
+  EXPECT_TRUE(read.has_value()) << read.status().message();
+  auto decoded = decoder::decode_surface(*read);
+  EXPECT_TRUE(decoded.has_value()) << decoded.status().message();
+  return decoded ? *decoded : Mesh{};
+}
+
+double relative_hausdorff(const Mesh& a, const Mesh& b) {
+  auto d = compare::mesh_distance(a, b, 20000);
+  EXPECT_TRUE(d.has_value());
+  return d ? d->hausdorff / a.bounding_box().diagonal() : HUGE_VAL;
+}
+
+TEST(Decoder, FarFromTheOriginTheShapeKeepsItsPlaceAndPrecision) {
+  // The sketch's box was rounded to floats, whose spacing at x = 1e11 is 8192:
+  // a unit cube there decoded 57 diagonals away (1e15: 578,939) with its
+  // topology intact. It now decodes as it does at the origin, give or take
+  // what the coordinates themselves can resolve (their spacing, 2^-52 |x|).
+  const Mesh cube = test::make_box({0, 0, 0}, {1, 1, 1}, 4);
+  const Mesh torus = test::make_torus(1.0, 0.35, 48, 24);
+  for (const Mesh* shape : {&cube, &torus}) {
+    const double at_origin = relative_hausdorff(*shape, through_container(*shape));
+    EXPECT_LT(at_origin, 0.1);
+    for (const double offset : {1e11, 1e13, 1e15}) {
+      if (shape == &torus && offset > 1e13) continue;  // its vertices would not be a torus
+      Mesh far = *shape;
+      for (Vec3& p : far.positions) p.x += offset;
+      const double spacing = std::ldexp(1.0, std::ilogb(offset) - 52);
+      const double far_error = relative_hausdorff(far, through_container(far));
+      EXPECT_LT(far_error, at_origin * 1.05 + 8 * spacing / far.bounding_box().diagonal())
+          << "offset " << offset;
+    }
+  }
+}
+
+TEST(Pipeline, HundredsOfComponentsOfEverySizeEncodeAndDecodeOrAreRefused) {
+  // A repaired scan holds hundreds of components, some tiny and some of zero
+  // volume (two triangles back to back; a sphere pressed flat), whose
+  // contours ran over two points: the writer refused them with exit 1. Every
+  // closed manifold now encodes and decodes to its topology, or is refused
+  // with a topology error (a component lying flat in a level plane).
+  std::mt19937 random(2024);
+  std::uniform_real_distribution<double> unit(-1, 1), exponent(-4, 0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Mesh mesh;
+    for (int k = 0; k < 300; ++k) {
+      Mesh part;
+      switch (random() % 6) {
+        case 0:  // a tetrahedron
+          part.positions = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+          part.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+          break;
+        case 1:  // two triangles back to back
+          part.positions = {{0, 0, -1}, {1, 0, 0}, {0, 1, 1}};
+          part.triangles = {{0, 1, 2}, {0, 2, 1}};
+          break;
+        case 2:
+          part = test::make_sphere(1.0, 3 + static_cast<int>(random() % 6),
+                                   4 + static_cast<int>(random() % 8));
+          break;
+        case 3:
+          part = test::make_torus(1.0, 0.3, 8 + static_cast<int>(random() % 16), 6);
+          break;
+        case 4:  // a sphere pressed flat across the levels: zero volume
+          part = test::make_sphere(1.0, 6, 10);
+          for (Vec3& p : part.positions) p.x = 0;
+          break;
+        default:  // a sphere pressed nearly flat
+          part = test::make_sphere(1.0, 6, 10);
+          for (Vec3& p : part.positions) p.y *= 1e-6;
+          break;
+      }
+      const double scale = std::pow(10.0, exponent(random));
+      const Vec3 center{unit(random), unit(random), unit(random)};
+      test::rotate_z_to(part, Vec3{unit(random), unit(random), 0.5} *
+                                  (1 / norm(Vec3{unit(random), unit(random), 0.5})));
+      for (Vec3& p : part.positions) p = center + p * scale;
+      test::append(mesh, part);
+    }
+    for (const int slices : {8, 32}) {
+      auto prepared = erg::prepare_mesh(mesh);
+      ASSERT_TRUE(prepared.has_value()) << prepared.status().message();
+      erg::ErgOptions options;
+      options.slices = slices;
+      auto graph = erg::build_erg(*prepared, options);
+      if (!graph) {
+        EXPECT_EQ(graph.status().code(), StatusCode::kTopology) << graph.status().message();
+        continue;
+      }
+      const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
+      auto bytes = formats::encode_sketch(sketch, {});
+      ASSERT_TRUE(bytes.has_value())
+          << "trial " << trial << ", " << slices << " slices: " << bytes.status().message();
+      auto read = formats::decode_sketch(*bytes, "parts.erg");
+      ASSERT_TRUE(read.has_value()) << read.status().message();
+      decoder::TopologyCheck check;
+      auto decoded = decoder::decode_surface(*read, {}, nullptr, &check);
+      ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+      EXPECT_TRUE(check.ok) << check.message;
+      EXPECT_EQ(check.report.components.size(), 300u);
+    }
+  }
 }
 
 TEST(PatchCrossing, PiercingTrianglesCrossAndNeighboursDoNot) {

@@ -6,7 +6,10 @@
 #include <random>
 
 #include "core/topology.h"
+#include "decoder/reconstruction.h"
+#include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
+#include "formats/erg_codec.h"
 #include "formats/mesh_io.h"
 #include "tests/helpers.h"
 #include "tests/manifest.h"
@@ -157,6 +160,17 @@ TEST_P(RepairCorpus, RepairsOrRefuses) {
     EXPECT_TRUE(graph->morse_ok());
     EXPECT_EQ(graph->loops(), *prepared->topology.genus);
     built = true;
+    // And the sketch of what repair made decodes to its topology: zero-volume
+    // components gave two-point contours, which the writer refused (exit 1).
+    if (prepared->mesh.triangles.size() > 200000) break;  // the decoder corpus covers big meshes
+    const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
+    const auto bytes = formats::encode_sketch(sketch, {});
+    ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
+    const auto read = formats::decode_sketch(*bytes, row.file + ".erg");
+    ASSERT_TRUE(read.has_value()) << read.status().message();
+    const auto decoded = decoder::decode_surface(*read);
+    ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+    EXPECT_TRUE(decoder::check_topology(*decoded, read->original).ok);
     break;
   }
   EXPECT_TRUE(built);
