@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <csignal>
 #include <iostream>
 
 #include "cli/progress.h"
+#include "formats/atomic_file.h"
 
 namespace ergc::cli {
 namespace {
@@ -30,7 +32,27 @@ Expected<std::vector<double>> parse_numbers(const std::string& text, const char*
   return values;
 }
 
+extern "C" void remove_temporaries_and_die(int signal_number) {
+  ergc::formats::remove_temporary_files();
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
 }  // namespace
+
+void remove_temporaries_on_signals() {
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction previous {};
+    // A signal the parent ignores (nohup, `cmd &` in a script) stays ignored.
+    if (sigaction(signal_number, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN) {
+      continue;
+    }
+    struct sigaction action {};
+    action.sa_handler = remove_temporaries_and_die;
+    sigemptyset(&action.sa_mask);
+    sigaction(signal_number, &action, nullptr);
+  }
+}
 
 int report_error(const Status& status) {
   clear_stage_line();

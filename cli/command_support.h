@@ -14,6 +14,12 @@
 
 namespace ergc::cli {
 
+//! On SIGINT, SIGTERM or SIGHUP (unless ignored by the parent), unlinks the
+//! output temporaries being written and lets the signal end the process, so
+//! that no verb leaves a half-written hidden file. Batch mode replaces it
+//! with its own handler, which lets writes in flight finish.
+void remove_temporaries_on_signals();
+
 //! Prints "ergc: error: MESSAGE" on stderr and returns the status's exit code.
 int report_error(const Status& status);
 

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <new>
 
+#include "cli/command_support.h"
 #include "cli/compare_command.h"
 #include "cli/decode_command.h"
 #include "cli/encode_command.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) a write should fail with EFBIG and be
   // reported like a full disk, not kill the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  ergc::cli::remove_temporaries_on_signals();
   ergc::cli::enable_huge_pages(argv);
   CLI::App app{"ergc " ERGC_VERSION
                ": extended Reeb graph shape sketches of closed triangle meshes"};

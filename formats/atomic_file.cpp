@@ -1,14 +1,19 @@
 #include "formats/atomic_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <random>
+#include <set>
 
 namespace ergc::formats {
 namespace {
@@ -43,6 +48,75 @@ std::string random_suffix() {
     bits /= 36;
   }
   return suffix;
+}
+
+// The temporary files being written now, for remove_temporary_files() to
+// unlink from a signal handler: fixed slots of heap strings, claimed and
+// released with atomic exchanges (lock-free, so async-signal-safe to read).
+constexpr int kTemporarySlots = 256;
+std::atomic<char*> g_temporaries[kTemporarySlots];
+
+class TemporaryRegistration {
+ public:
+  explicit TemporaryRegistration(const std::string& path) {
+    char* copy = ::strdup(path.c_str());
+    for (int i = 0; i < kTemporarySlots && copy != nullptr; ++i) {
+      char* expected = nullptr;
+      if (g_temporaries[i].compare_exchange_strong(expected, copy)) {
+        slot_ = i;
+        return;
+      }
+    }
+    std::free(copy);  // more writers than slots: this one is not cleaned on a signal
+  }
+  ~TemporaryRegistration() {
+    if (slot_ >= 0) std::free(g_temporaries[slot_].exchange(nullptr));
+  }
+  TemporaryRegistration(const TemporaryRegistration&) = delete;
+  TemporaryRegistration& operator=(const TemporaryRegistration&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
+// "NAME.ergc-tmp-HOST-PID-": what every temporary file of this process for
+// NAME starts with after its leading dot, so that a later run can tell whose
+// it was (remove_stale_temporaries).
+std::string host_name() {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0 || host[0] == '\0') return "host";
+  std::string name(host);
+  for (char& c : name) {
+    if (c == '-' || c == '/' || c == '.') c = '_';
+  }
+  return name;
+}
+
+// Removes, once per directory and process, the temporary files that an ergc
+// killed by SIGKILL (or a power cut) left in `directory`: those of this host
+// whose process no longer exists. A live writer's file is never touched.
+void remove_stale_temporaries(const std::string& directory) {
+  static std::mutex mutex;
+  static std::set<std::string> cleaned;
+  {
+    std::lock_guard lock(mutex);
+    if (!cleaned.insert(directory).second) return;
+  }
+  DIR* dir = ::opendir(directory.c_str());
+  if (dir == nullptr) return;
+  const std::string marker = ".ergc-tmp-" + host_name() + "-";
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    const std::size_t at = name.find(marker);
+    if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
+    const char* digits = name.c_str() + at + marker.size();
+    char* end = nullptr;
+    const long pid = std::strtol(digits, &end, 10);
+    if (end == digits || *end != '-' || pid <= 0) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    ::unlinkat(::dirfd(dir), entry->d_name, 0);
+  }
+  ::closedir(dir);
 }
 
 Status write_all(int fd, std::string_view bytes) {
@@ -82,17 +156,21 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
   }
   if (!S_ISDIR(directory.st_mode)) return usage_error(path + ": parent is not a directory");
 
+  remove_stale_temporaries(parts.directory);
   std::string temp_path;
   int fd = -1;
+  const std::string prefix = (parts.directory == "/" ? std::string("/") : parts.directory + "/") +
+                             "." + parts.file_name + ".ergc-tmp-" + host_name() + "-" +
+                             std::to_string(::getpid()) + "-";
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    temp_path = (parts.directory == "/" ? std::string("/") : parts.directory + "/") + "." +
-                parts.file_name + ".tmp-" + random_suffix();
+    temp_path = prefix + random_suffix();
     fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) {
       return usage_error(path + ": cannot create a file there (" + errno_text(errno) + ")");
     }
   }
   if (fd < 0) return internal_error(path + ": cannot find a free temporary file name");
+  const TemporaryRegistration registration(temp_path);
 
   // The output cannot be written (a full disk or quota, a file-size limit, a
   // read-only or failing device): a property of where it goes, not a bug, so
@@ -124,6 +202,13 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
     ::close(directory_fd);
   }
   return Status::ok();
+}
+
+void remove_temporary_files() {
+  for (std::atomic<char*>& slot : g_temporaries) {
+    const char* path = slot.load();
+    if (path != nullptr) ::unlink(path);
+  }
 }
 
 bool is_same_file(const std::string& a, const std::string& b) {

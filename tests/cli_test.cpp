@@ -1,10 +1,13 @@
 // The command-line contract of DESIGN.md: exit codes, one-line errors, JSON keys.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -217,6 +220,85 @@ TEST(Cli, InfoRefusesTheSketchesDecodeRefuses) {
     EXPECT_TRUE(run.out.empty()) << verb;
   }
   std::filesystem::remove(path);
+}
+
+// The hidden temporary files of `dir`: ".NAME.ergc-tmp-HOST-PID-XXXXXXXXXX".
+std::vector<std::string> temporaries_in(const std::string& dir) {
+  std::vector<std::string> found;
+  std::error_code error;  // files come and go while we look: no exceptions
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find(".ergc-tmp-") != std::string::npos) found.push_back(name);
+  }
+  return found;
+}
+
+TEST(Cli, SignalDuringASingleFileWriteLeavesNothingBehind) {
+  // SIGTERM while `ergc repair` writes a large output used to leave the
+  // full-size hidden temporary file; only batch mode cleaned up.
+  const std::string dir = test::temp_path("signal_dir");
+  std::filesystem::create_directories(dir);
+  const std::string input = dir + "/big.ply", output = dir + "/big.obj";
+  ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 600, 1200), input).is_ok());
+  bool caught = false;
+  for (int attempt = 0; attempt < 3 && !caught; ++attempt) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      ::execl(ERGC_BINARY, ERGC_BINARY, "repair", input.c_str(), "-o", output.c_str(),
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    int status = 0;
+    pid_t done = 0;
+    while ((done = ::waitpid(child, &status, WNOHANG)) == 0 &&
+           std::chrono::steady_clock::now() < deadline) {
+      if (!temporaries_in(dir).empty()) {
+        ::kill(child, SIGTERM);
+        caught = true;
+        break;
+      }
+    }
+    if (done == 0) {
+      ASSERT_EQ(::waitpid(child, &status, 0), child);
+    }
+    if (!caught) {
+      std::filesystem::remove(output);
+      continue;
+    }
+    ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    EXPECT_EQ(temporaries_in(dir), std::vector<std::string>{});
+    EXPECT_FALSE(std::filesystem::exists(output));
+  }
+  EXPECT_TRUE(caught) << "the write was never seen in flight";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, StaleTemporariesOfDeadProcessesAreRemoved) {
+  // What SIGKILL leaves: a later write into the folder removes the files of
+  // processes of this host that no longer exist, and no one else's.
+  const std::string dir = test::temp_path("stale_dir");
+  std::filesystem::create_directories(dir);
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  std::string name(host);
+  for (char& c : name) {
+    if (c == '-' || c == '/' || c == '.') c = '_';
+  }
+  const std::string dead = dir + "/.old.erg.ergc-tmp-" + name + "-999999999-abcdefghij";
+  const std::string alive =
+      dir + "/.old.erg.ergc-tmp-" + name + "-" + std::to_string(::getpid()) + "-abcdefghij";
+  const std::string other_host = dir + "/.old.erg.ergc-tmp-elsewhere-999999999-abcdefghij";
+  for (const std::string& path : {dead, alive, other_host}) std::ofstream(path) << "partial";
+  const std::string mesh = dir + "/sphere.off";
+  ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 8, 16), mesh).is_ok());
+  ASSERT_EQ(run_ergc("encode " + mesh + " -o " + dir + "/sphere.erg --slices 8").exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(dead));
+  EXPECT_TRUE(std::filesystem::exists(alive));
+  EXPECT_TRUE(std::filesystem::exists(other_host));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, EncodeIsDeterministicAcrossProcesses) {
