@@ -1,5 +1,6 @@
 add_library(ergc_core
   connectivity.cpp
+  memory.cpp
   mesh.cpp
   orientation.cpp
   quantization_grid.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "core/memory.h"
 #include "erg/containment.h"
 #include "erg/contours.h"
 #include "erg/levels.h"
@@ -144,6 +145,24 @@ Expected<ReebGraph> build_erg(const PreparedMesh& input, const ErgOptions& optio
   if (levels.empty()) {
     return usage_error("no level lies strictly inside the height range [" + std::to_string(hmin) +
                        ", " + std::to_string(hmax) + "]");
+  }
+
+  // The size of T* is known before it is built: each crossing of an edge by
+  // a level adds a vertex. Refuse what the machine cannot hold.
+  std::uint64_t crossings = 0;
+  for (const auto& [a, b] : edges.endpoints) {
+    const double lo = std::min(heights[a], heights[b]), hi = std::max(heights[a], heights[b]);
+    crossings += static_cast<std::uint64_t>(std::lower_bound(levels.begin(), levels.end(), hi) -
+                                            std::upper_bound(levels.begin(), levels.end(), lo));
+  }
+  const std::uint64_t needed = crossings * kBytesPerLevelCrossing;
+  const std::uint64_t allowed =
+      options.memory_limit > 0 ? options.memory_limit : available_memory_bytes();
+  if (needed > allowed) {
+    return usage_error(std::to_string(levels.size()) + " levels cross the mesh's edges " +
+                       std::to_string(crossings) + " times: slicing would need about " +
+                       format_bytes(needed) + ", more than the " + format_bytes(allowed) +
+                       " available; use fewer levels");
   }
 
   // Slice, grow regions, and add levels inside every region that hides a

@@ -91,7 +91,15 @@ struct ErgOptions {
   Vec3 direction{0, 0, 1};     //!< unit height direction
   int slices = 32;             //!< uniform levels, used when `levels` is empty
   std::vector<double> levels;  //!< explicit heights along `direction`
+  //! The most memory slicing may take, in bytes; 0: what the machine has
+  //! available (core/memory.h).
+  std::uint64_t memory_limit = 0;
 };
+
+//! What T* costs per crossing of an edge by a level (a vertex, two
+//! triangles, a contour point and their bookkeeping), measured: 75 bytes on
+//! fertility from 1,000 to 100,000 slices.
+inline constexpr std::uint64_t kBytesPerLevelCrossing = 80;
 
 //! What the build leaves besides the graph, for exports of T* (region colours).
 struct ErgTrace {
@@ -106,8 +114,10 @@ struct ErgTrace {
 //! of genus > 0 (a handle hidden between two levels) or with no boundary (a
 //! component inside one slab) get further levels until none is left.
 //! Fails with kUsage for options it cannot use (no level inside the height
-//! range), kTopology when a component lies flat in a level plane (the height
-//! is constant on it) and kInternal if refinement does not converge.
+//! range; levels that cross the mesh's edges so often that T* would need
+//! more than options.memory_limit, counted exactly before anything is cut), kTopology when a
+//! component lies flat in a level plane (the height is constant on it) and kInternal if refinement
+//! does not converge.
 Expected<ReebGraph> build_erg(const PreparedMesh& input, const ErgOptions& options,
                               ErgTrace* trace = nullptr);
 

@@ -37,6 +37,26 @@ void expect_counts(const ReebGraph& g, std::size_t min, std::size_t max, std::si
   EXPECT_TRUE(g.morse_ok());
 }
 
+TEST(Erg, SlicingThatWouldNotFitInMemoryIsRefusedUpFront) {
+  // fertility at 1,048,576 slices reached 15 GB before failing. The crossings
+  // of edges by levels are counted first (exactly: each adds a vertex to T*).
+  auto prepared = erg::prepare_mesh(test::make_bipyramid(48));
+  ASSERT_TRUE(prepared.has_value());
+  erg::ErgOptions options;
+  options.slices = 1000;
+  options.memory_limit = 1 << 20;
+  const auto refused = erg::build_erg(*prepared, options);
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.status().code(), StatusCode::kUsage);
+  // Every level crosses the 48 edges from the ring to the apex on its side.
+  EXPECT_NE(refused.status().message().find("1000 levels cross the mesh's edges 48000 times"),
+            std::string::npos)
+      << refused.status().message();
+  EXPECT_NE(refused.status().message().find("use fewer levels"), std::string::npos);
+  options.memory_limit = 48000 * erg::kBytesPerLevelCrossing;  // just enough
+  EXPECT_TRUE(erg::build_erg(*prepared, options).has_value());
+}
+
 TEST(Erg, SphereHasOneMinimumOneMaximumOneArc) {
   for (int slices : {1, 8, 32, 128}) {
     const ReebGraph g = graph_of(test::make_sphere(), along({0, 0, 1}, slices));
