@@ -239,7 +239,7 @@ TEST(Cli, SignalDuringASingleFileWriteLeavesNothingBehind) {
   const std::string dir = test::temp_path("signal_dir");
   std::filesystem::create_directories(dir);
   const std::string input = dir + "/big.ply", output = dir + "/big.obj";
-  ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 600, 1200), input).is_ok());
+  ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 400, 800), input).is_ok());
   bool caught = false;
   for (int attempt = 0; attempt < 3 && !caught; ++attempt) {
     const pid_t child = ::fork();

@@ -211,7 +211,11 @@ TEST(Pipeline, HundredsOfComponentsOfEverySizeEncodeAndDecodeOrAreRefused) {
   // with a topology error (a component lying flat in a level plane).
   std::mt19937 random(2024);
   std::uniform_real_distribution<double> unit(-1, 1), exponent(-4, 0);
-  for (int trial = 0; trial < 3; ++trial) {
+  // The sanitized build (eight times slower) runs one mesh at one slicing.
+  const int trials = test::kSanitizedBuild ? 1 : 3;
+  const std::vector<int> slice_counts =
+      test::kSanitizedBuild ? std::vector<int>{16} : std::vector<int>{8, 32};
+  for (int trial = 0; trial < trials; ++trial) {
     Mesh mesh;
     for (int k = 0; k < 300; ++k) {
       Mesh part;
@@ -247,7 +251,7 @@ TEST(Pipeline, HundredsOfComponentsOfEverySizeEncodeAndDecodeOrAreRefused) {
       for (Vec3& p : part.positions) p = center + p * scale;
       test::append(mesh, part);
     }
-    for (const int slices : {8, 32}) {
+    for (const int slices : slice_counts) {
       auto prepared = erg::prepare_mesh(mesh);
       ASSERT_TRUE(prepared.has_value()) << prepared.status().message();
       erg::ErgOptions options;

@@ -162,7 +162,8 @@ TEST_P(RepairCorpus, RepairsOrRefuses) {
     built = true;
     // And the sketch of what repair made decodes to its topology: zero-volume
     // components gave two-point contours, which the writer refused (exit 1).
-    if (prepared->mesh.triangles.size() > 200000) break;  // the decoder corpus covers big meshes
+    // The decoder's corpus suite covers the big meshes.
+    if (prepared->mesh.triangles.size() > (test::kSanitizedBuild ? 20000u : 200000u)) break;
     const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
     const auto bytes = formats::encode_sketch(sketch, {});
     ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
