@@ -5,6 +5,7 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <exception>
@@ -200,7 +201,15 @@ void triangulate_polygon(const std::vector<Vec3>& positions, std::span<const Ver
     return;
   }
   if (corners.size() > kMaxEarClippingCorners) {
-    if (!constrained_delaunay(corners, project(positions, corners, normal), triangles)) {
+    // A corner used twice makes the polygon not simple: fan it at once rather
+    // than triangulate millions of points to find out.
+    std::vector<bool> used(positions.size(), false);
+    const bool repeats = std::any_of(corners.begin(), corners.end(), [&](VertexIndex v) {
+      const bool seen = used[v];
+      used[v] = true;
+      return seen;
+    });
+    if (repeats || !constrained_delaunay(corners, project(positions, corners, normal), triangles)) {
       fan(corners, triangles);
     }
     return;
