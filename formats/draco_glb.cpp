@@ -1,5 +1,6 @@
 #include "formats/draco_glb.h"
 
+#include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
 
@@ -100,6 +101,66 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits) {
   append_u32(glb, 0x004E4942);  // BIN
   glb += bin;
   return glb;
+}
+
+Expected<DracoPrimitive> decode_draco_primitive(std::string_view bytes, int position_id,
+                                                std::size_t points, std::size_t corners) {
+  if (points > (std::size_t{1} << 26) || corners > (std::size_t{3} << 27)) {
+    return bad_input("the Draco primitive declares too many vertices or indices");
+  }
+  try {
+    draco::DecoderBuffer buffer;
+    buffer.Init(bytes.data(), bytes.size());
+    const auto geometry = draco::Decoder::GetEncodedGeometryType(&buffer);
+    if (!geometry.ok() || geometry.value() != draco::TRIANGULAR_MESH) {
+      return bad_input("the KHR_draco_mesh_compression buffer is not a Draco triangle mesh");
+    }
+    draco::Decoder decoder;
+    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+    if (!decoded.ok()) {
+      return bad_input(std::string("Draco cannot decode the primitive: ") +
+                       decoded.status().error_msg());
+    }
+    const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+    if (mesh->num_points() != points || std::size_t{mesh->num_faces()} * 3 != corners) {
+      return bad_input("the Draco primitive has " + std::to_string(mesh->num_points()) +
+                       " points and " + std::to_string(mesh->num_faces()) +
+                       " triangles where its accessors declare " + std::to_string(points) +
+                       " vertices and " + std::to_string(corners) + " indices");
+    }
+    const draco::PointAttribute* position = mesh->GetAttributeByUniqueId(position_id);
+    if (position == nullptr || position->num_components() != 3) {
+      return bad_input("the Draco primitive has no three-component attribute " +
+                       std::to_string(position_id) + " for POSITION");
+    }
+    DracoPrimitive out;
+    out.positions.reserve(points);
+    for (std::uint32_t i = 0; i < mesh->num_points(); ++i) {
+      const draco::AttributeValueIndex index = position->mapped_index(draco::PointIndex(i));
+      float xyz[3] = {0, 0, 0};
+      if (index.value() >= position->size() || !position->ConvertValue<float>(index, 3, xyz)) {
+        return bad_input("the Draco primitive's POSITION value " + std::to_string(i) +
+                         " cannot be read");
+      }
+      out.positions.push_back({xyz[0], xyz[1], xyz[2]});
+    }
+    out.triangles.reserve(mesh->num_faces());
+    for (std::uint32_t f = 0; f < mesh->num_faces(); ++f) {
+      const draco::Mesh::Face& face = mesh->face(draco::FaceIndex(f));
+      Triangle t{};
+      for (int c = 0; c < 3; ++c) {
+        if (face[c].value() >= points) {
+          return bad_input("the Draco primitive's triangle " + std::to_string(f) +
+                           " refers to a point out of range");
+        }
+        t[c] = face[c].value();
+      }
+      out.triangles.push_back(t);
+    }
+    return out;
+  } catch (const std::bad_alloc&) {
+    return bad_input("out of memory while decoding a Draco primitive");
+  }
 }
 
 }  // namespace ergc::formats

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/mesh.h"
 #include "core/status.h"
@@ -18,5 +20,21 @@ namespace ergc::formats {
 //! and the extension both used and required. Fails with kInternal when Draco
 //! fails or the mesh breaks its invariant.
 Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits = 14);
+
+//! One triangle primitive as a KHR_draco_mesh_compression buffer holds it.
+struct DracoPrimitive {
+  std::vector<Vec3> positions;  //!< one per Draco point (the glTF's vertices)
+  std::vector<Triangle> triangles;
+};
+
+//! Decodes the Draco mesh in `bytes` (a glTF buffer view), taking the
+//! attribute whose Draco unique id is `position_id` as POSITION (three
+//! components). `points` and `corners` are the counts the glTF's POSITION
+//! and index accessors declare (at most 2^26 and 3 * 2^27); the decoded mesh
+//! must have exactly those. Draco itself sizes its buffers by its own header,
+//! within its own checks. Errors are plain messages for the caller to place
+//! (kBadInput): not a Draco mesh, a count that disagrees, no such attribute.
+Expected<DracoPrimitive> decode_draco_primitive(std::string_view bytes, int position_id,
+                                                std::size_t points, std::size_t corners);
 
 }  // namespace ergc::formats

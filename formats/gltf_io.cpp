@@ -31,6 +31,7 @@
 #include <sstream>
 
 #include "formats/byte_order.h"
+#include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
 #include "formats/huge_pages.h"
@@ -42,6 +43,9 @@ namespace ergc::formats {
 namespace {
 
 namespace gltf = ::ergc_tinygltf;
+
+//! Where the JSON rewrite below keeps a Draco primitive's index accessor.
+constexpr const char* kDracoIndicesKey = "ergc_indices";
 
 //! A scene may instance its meshes many times; refuse to build more than this.
 constexpr std::size_t kMaxSceneTriangles = std::size_t{1} << 27;
@@ -577,18 +581,90 @@ class SceneCollector {
     if (position == primitive.attributes.end()) {
       return accessors_.error(what + " has no POSITION attribute");
     }
-    const std::size_t first_vertex = welder_.positions().size();
     std::size_t vertex_count = 0;
     remap_.clear();
+    indices_.clear();
+    const auto draco = primitive.extensions.find("KHR_draco_mesh_compression");
+    if (draco != primitive.extensions.end()) {
+      if (mode != TINYGLTF_MODE_TRIANGLES) {
+        return accessors_.error(what + " is Draco-compressed but not of mode TRIANGLES");
+      }
+      ERGC_RETURN_IF_ERROR(
+          gather_draco(draco->second, position->second, what, transform, &vertex_count));
+    } else {
+      ERGC_RETURN_IF_ERROR(gather(primitive, position->second, what, transform, &vertex_count));
+    }
+    return emit_triangles(mode, what, transform);
+  }
+
+  // The welded vertices of a Draco-compressed primitive into remap_, its
+  // triangles' corners into indices_.
+  Status gather_draco(const gltf::Value& extension, int position_accessor, const std::string& what,
+                      const Matrix& transform, std::size_t* vertex_count) {
+    const auto integer = [](const gltf::Value& object, const char* key) {
+      return object.IsObject() && object.Has(key) && object.Get(key).IsNumber()
+                 ? object.Get(key).GetNumberAsInt()
+                 : -1;
+    };
+    const int view = integer(extension, "bufferView");
+    const int position_id = extension.IsObject() && extension.Has("attributes")
+                                ? integer(extension.Get("attributes"), "POSITION")
+                                : -1;
+    const int index_accessor = integer(extension, kDracoIndicesKey);
+    if (view < 0 || position_id < 0 || index_accessor < 0) {
+      return accessors_.error(what + " has a malformed KHR_draco_mesh_compression extension");
+    }
+    if (static_cast<std::size_t>(view) >= model_.bufferViews.size()) {
+      return accessors_.error(what + " refers to buffer view " + std::to_string(view) + " of " +
+                              std::to_string(model_.bufferViews.size()));
+    }
+    const std::size_t length = model_.bufferViews[static_cast<std::size_t>(view)].byteLength;
+    Expected<const unsigned char*> bytes = accessors_.view_bytes(view, 0, length, nullptr, what);
+    if (!bytes) return bytes.status();
+    const std::size_t points = accessor_count(position_accessor);
+    const std::size_t corners = accessor_count(index_accessor);
+    if (points > kMaxSceneVertices - welder_.positions().size() ||
+        triangles_.size() + corners / 3 > kMaxSceneTriangles) {
+      return accessors_.error("the scene instantiates more than " +
+                              std::to_string(kMaxSceneVertices) + " vertices or " +
+                              std::to_string(kMaxSceneTriangles) + " triangles; refusing it");
+    }
+    Expected<DracoPrimitive> decoded =
+        decode_draco_primitive(std::string_view(reinterpret_cast<const char*>(*bytes), length),
+                               position_id, points, corners);
+    if (!decoded) return accessors_.error(what + ": " + decoded.status().message());
+    *vertex_count = decoded->positions.size();
+    remap_.reserve(decoded->positions.size());
+    for (std::size_t v = 0; v < decoded->positions.size(); ++v) {
+      const Vec3 world = transform_point(transform, decoded->positions[v]);
+      if (!std::isfinite(world.x) || !std::isfinite(world.y) || !std::isfinite(world.z)) {
+        return accessors_.error(what + " vertex " + std::to_string(v) +
+                                " has a non-finite position");
+      }
+      remap_.push_back(welder_.add(world));
+    }
+    indices_.reserve(3 * decoded->triangles.size());
+    for (const Triangle& t : decoded->triangles)
+      indices_.insert(indices_.end(), t.begin(), t.end());
+    return Status::ok();
+  }
+
+  // The welded vertices of a plain primitive into remap_, its indices (or
+  // 0..n-1) into indices_.
+  Status gather(const gltf::Primitive& primitive, int position_accessor, const std::string& what,
+                const Matrix& transform, std::size_t* vertex_count_out) {
+    const std::size_t first_vertex = welder_.positions().size();
+    std::size_t& vertex_count = *vertex_count_out;
+    std::vector<VertexIndex>& order = indices_;
     ERGC_RETURN_IF_ERROR(accessors_.for_each(
-        position->second, 3, &vertex_count, [&](std::size_t v, const double* xyz) -> Status {
+        position_accessor, 3, &vertex_count, [&](std::size_t v, const double* xyz) -> Status {
           if (v == 0) {  // the accessor is valid: reserve for all of it
-            if (accessor_count(position->second) > kMaxSceneVertices - first_vertex) {
+            if (accessor_count(position_accessor) > kMaxSceneVertices - first_vertex) {
               return accessors_.error("the scene instantiates more than " +
                                       std::to_string(kMaxSceneVertices) + " vertices; refusing it");
             }
-            remap_.reserve(accessor_count(position->second));
-            welder_.reserve(first_vertex + accessor_count(position->second));
+            remap_.reserve(accessor_count(position_accessor));
+            welder_.reserve(first_vertex + accessor_count(position_accessor));
           }
           const Vec3 world = transform_point(transform, Vec3{xyz[0], xyz[1], xyz[2]});
           if (!std::isfinite(world.x) || !std::isfinite(world.y) || !std::isfinite(world.z)) {
@@ -599,8 +675,6 @@ class SceneCollector {
           return Status::ok();
         }));
 
-    std::vector<VertexIndex>& order = indices_;
-    order.clear();
     if (primitive.indices >= 0) {
       std::size_t index_count = 0;
       ERGC_RETURN_IF_ERROR(accessors_.for_each(
@@ -620,7 +694,12 @@ class SceneCollector {
       order.resize(vertex_count);
       for (std::size_t i = 0; i < vertex_count; ++i) order[i] = static_cast<VertexIndex>(i);
     }
+    return Status::ok();
+  }
 
+  // The triangles of indices_ (as `mode` strings them) over remap_'s vertices.
+  Status emit_triangles(int mode, const std::string& what, const Matrix& transform) {
+    const std::vector<VertexIndex>& order = indices_;
     const bool mirrored = determinant3(transform) < 0;
     auto emit = [&](VertexIndex a, VertexIndex b, VertexIndex c, bool from_strip) {
       const VertexIndex ga = remap_[a], gb = remap_[b], gc = remap_[c];
@@ -679,8 +758,7 @@ class SceneCollector {
 
 Expected<Mesh> collect(const gltf::Model& model, const std::string& name, MeshReadInfo& info) {
   for (const std::string& extension : model.extensionsRequired) {
-    if (extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression" ||
-        extension == "KHR_meshopt_compression") {
+    if (extension == "EXT_meshopt_compression" || extension == "KHR_meshopt_compression") {
       return parse_error(name, "requires extension " + extension + ", which is not supported");
     }
   }
@@ -813,6 +891,52 @@ std::optional<std::string> embedded_buffer_as_glb(std::string_view text) {
   return glb;
 }
 
+// tinygltf refuses an index accessor without a buffer view, which is how
+// KHR_draco_mesh_compression declares it (the indices are in the Draco
+// buffer). So such a primitive's "indices" moves into its extension object,
+// under kDracoIndicesKey, before tinygltf parses the JSON; gather_draco reads
+// the count from it. Nothing when no primitive needs it.
+std::optional<std::string> with_draco_indices_moved(std::string_view json) {
+  if (json.find("KHR_draco_mesh_compression") == std::string_view::npos) return std::nullopt;
+  nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
+  if (document.is_discarded() || !document.is_object()) return std::nullopt;
+  const auto meshes = document.find("meshes");
+  if (meshes == document.end() || !meshes->is_array()) return std::nullopt;
+  bool moved = false;
+  for (nlohmann::json& mesh : *meshes) {
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) {
+      continue;
+    }
+    for (nlohmann::json& primitive : mesh["primitives"]) {
+      if (!primitive.is_object() || !primitive.contains("indices")) continue;
+      const auto extensions = primitive.find("extensions");
+      if (extensions == primitive.end() || !extensions->is_object()) continue;
+      const auto draco = extensions->find("KHR_draco_mesh_compression");
+      if (draco == extensions->end() || !draco->is_object()) continue;
+      (*draco)[kDracoIndicesKey] = primitive["indices"];
+      primitive.erase("indices");
+      moved = true;
+    }
+  }
+  if (!moved) return std::nullopt;
+  return document.dump();
+}
+
+// The GLB `bytes` (of declared `length`) with its JSON chunk replaced.
+std::string glb_with_json(std::string_view bytes, std::size_t length, std::string json) {
+  const std::uint32_t old_json = load_le<std::uint32_t>(bytes.data() + 12);
+  const std::string_view rest = bytes.substr(20 + old_json, length - 20 - old_json);
+  while (json.size() % 4 != 0) json += ' ';
+  std::string glb = "glTF";
+  append_le<std::uint32_t>(glb, 2);
+  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(20 + json.size() + rest.size()));
+  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(json.size()));
+  append_le<std::uint32_t>(glb, 0x4E4F534Au);
+  glb += json;
+  glb += rest;
+  return glb;
+}
+
 Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& name,
                                    MeshReadInfo& info) {
   if (bytes.empty()) return parse_error(name, "empty file");
@@ -832,6 +956,13 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
     info.format = "GLB";
     Expected<std::size_t> length = check_glb(bytes, name);
     if (!length) return length.status();
+    std::string rewritten;
+    const std::uint32_t json_length = load_le<std::uint32_t>(bytes.data() + 12);
+    if (const auto json = with_draco_indices_moved(bytes.substr(20, json_length))) {
+      rewritten = glb_with_json(bytes, *length, *json);
+      bytes = rewritten;
+      *length = rewritten.size();
+    }
     loaded = loader.LoadBinaryFromMemory(&model, &error, &warning,
                                          reinterpret_cast<const unsigned char*>(bytes.data()),
                                          static_cast<unsigned int>(*length), access.base_dir);
@@ -843,6 +974,8 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
                                  first == std::string_view::npos ? 0 : first);
     }
     ERGC_RETURN_IF_ERROR(check_json_nesting(bytes, name));
+    const std::optional<std::string> rewritten = with_draco_indices_moved(bytes);
+    if (rewritten) bytes = *rewritten;
     const std::optional<std::string> glb = embedded_buffer_as_glb(bytes);
     if (glb.has_value()) {
       loaded = loader.LoadBinaryFromMemory(&model, &error, &warning,

@@ -20,7 +20,9 @@
 #include <vector>
 
 #include "core/mesh.h"
+#include "core/topology.h"
 #include "formats/atomic_file.h"
+#include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
 #include "formats/json_nesting.h"
@@ -783,6 +785,14 @@ TEST(Stl, MalformedFilesAreRejected) {
 // ---------------------------------------------------------------------------
 // glTF and GLB.
 
+std::uint32_t load_le_u32(const std::string& bytes, std::size_t at) {
+  std::uint32_t value = 0;
+  for (int i = 0; i < 4; ++i) {
+    value |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+  }
+  return value;
+}
+
 std::string glb_container(std::string json, std::string bin) {
   while (json.size() % 4 != 0) json += ' ';
   while (bin.size() % 4 != 0) bin += '\0';
@@ -1096,11 +1106,11 @@ TEST(Gltf, MalformedFilesAreRejected) {
                                         "nodes":[{"children":[1],"mesh":0},{"children":[0]}])"),
                          "cycle.glb"),
                    "cycle.glb");
-  expect_bad_input(parse(triangle_glb(R"("extensionsUsed":["KHR_draco_mesh_compression"],
-                                        "extensionsRequired":["KHR_draco_mesh_compression"],)" +
+  expect_bad_input(parse(triangle_glb(R"("extensionsUsed":["EXT_meshopt_compression"],
+                                        "extensionsRequired":["EXT_meshopt_compression"],)" +
                                       scene),
-                         "draco.glb"),
-                   "draco.glb");
+                         "meshopt.glb"),
+                   "meshopt.glb", "requires extension EXT_meshopt_compression");
   expect_bad_input(
       parse(triangle_glb(R"("scenes":[{"nodes":[0]}],"nodes":[{"mesh":7}])"), "mesh.glb"),
       "mesh.glb");
@@ -1139,6 +1149,37 @@ TEST(Untrusted, CoordinatesOutsideTheDocumentedRangeAreRefused) {
       parse(triangle_glb(R"("scenes":[{"nodes":[0]}],"nodes":[{"scale":[1e300,1,1],"mesh":0}])"),
             "scaled.glb"),
       "scaled.glb", "beyond the range ergc accepts");
+}
+
+TEST(Gltf, DracoCompressedPrimitivesAreDecoded) {
+  // ergc could not read its own `decode --draco` output ("accessor[1] invalid
+  // bufferView"): KHR_draco_mesh_compression is now decoded through Draco.
+  const Mesh mesh = test::make_torus(1.0, 0.35, 24, 12);
+  Expected<std::string> glb = write_draco_glb(mesh, 16);
+  ASSERT_TRUE(glb.has_value()) << glb.status().message();
+  Expected<Mesh> back = parse(*glb, "draco.glb");
+  ASSERT_TRUE(back.has_value()) << back.status().message();
+  ASSERT_EQ(back->triangle_count(), mesh.triangle_count());
+  const TopologyReport topology = measure_topology(*back);
+  EXPECT_TRUE(topology.is_closed_orientable_manifold());
+  EXPECT_EQ(topology.genus, 1);
+  // 16 quantization bits over a 2.7-wide box: within 1e-4 of the original.
+  BoundingBox box = back->bounding_box();
+  EXPECT_NEAR(box.max.x, mesh.bounding_box().max.x, 1e-4);
+  EXPECT_NEAR(box.min.z, mesh.bounding_box().min.z, 1e-4);
+
+  // A corrupt Draco buffer, and counts that disagree with the accessors.
+  std::string corrupt = *glb;
+  const std::uint32_t json_length = load_le_u32(corrupt, 12);
+  const std::size_t bin = 20 + json_length + 8;
+  for (std::size_t i = bin + 8; i < corrupt.size(); i += 3) corrupt[i] = static_cast<char>(0x5a);
+  expect_bad_input(parse(corrupt, "corrupt.glb"), "corrupt.glb");
+  std::string miscounted = *glb;
+  const std::size_t count = miscounted.find("\"count\":288");
+  ASSERT_NE(count, std::string::npos);
+  miscounted.replace(count, 11, "\"count\":289");
+  expect_bad_input(parse(miscounted, "miscounted.glb"), "miscounted.glb",
+                   "where its accessors declare");
 }
 
 TEST(Gltf, DeepJsonNestingIsRefusedBeforeParsing) {
