@@ -5,6 +5,7 @@ set(ergc_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=un
     -fno-omit-frame-pointer)
 set(ergc_fuzz_codec_sources
   erg_reader_fuzz.cpp
+  ${PROJECT_SOURCE_DIR}/core/mesh.cpp
   ${PROJECT_SOURCE_DIR}/core/quantization_grid.cpp
   ${PROJECT_SOURCE_DIR}/formats/erg_codec.cpp
   ${PROJECT_SOURCE_DIR}/formats/erg_entropy.cpp
@@ -51,7 +52,9 @@ foreach(format obj off ply stl glb gltf)
   target_compile_definitions(mesh_${format}_fuzz PRIVATE ERGC_FUZZ_EXT=".${format}")
   target_compile_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
   target_link_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
-  target_link_libraries(mesh_${format}_fuzz PRIVATE ergc_options ergc_fuzz_mesh_readers ZLIB::ZLIB)
+  # Draco's GLB translation unit, like its point stream, is linked uninstrumented.
+  target_link_libraries(mesh_${format}_fuzz PRIVATE ergc_options ergc_fuzz_mesh_readers
+                        ergc_draco_glb ZLIB::ZLIB)
 endforeach()
 
 # Polygon triangulation on its own: ear clipping and, past its bound, the
