@@ -95,8 +95,9 @@ bool has_gzip_magic(std::string_view bytes) {
          static_cast<unsigned char>(bytes[1]) == 0x8b;
 }
 
-Expected<std::string> gunzip(std::string_view compressed, const std::string& name,
-                             std::uint64_t max_output) {
+Expected<std::string> gunzip(
+    std::string_view compressed, const std::string& name, std::uint64_t max_output,
+    const std::function<std::optional<std::uint64_t>(std::string_view head)>& extent) {
   if (compressed.empty()) return parse_error(name, "empty file (expected gzip data)");
   if (!has_gzip_magic(compressed) && !has_zlib_header(compressed)) {
     return parse_error_at_byte(name, "not gzip data (bad magic number)", 0);
@@ -121,12 +122,68 @@ Expected<std::string> gunzip(std::string_view compressed, const std::string& nam
     initial = hint + 1;  // +1 so that the end of the stream is seen without growing
   }
   initial = std::min<std::uint64_t>(initial, max_output + 1);
+  // With an extent to ask, start small and size the output once it is known.
+  const std::uint64_t sized_for_all = initial;
+  if (extent) initial = std::min<std::uint64_t>(initial, std::uint64_t{1} << 17);
   resize_huge(out, static_cast<std::size_t>(initial));
 
   const auto* next_in = reinterpret_cast<const Bytef*>(compressed.data());
   std::size_t in_left = compressed.size();
-  std::size_t produced = 0;
+  std::size_t produced = 0;           // bytes kept in `out`
+  std::uint64_t discarded = 0;        // bytes inflated past the extent, not kept
+  std::optional<std::uint64_t> keep;  // the extent, once asked
+  bool asked = !extent;
+  constexpr std::size_t kAskAfter = std::size_t{64} << 10;
+  std::string scratch;
   for (;;) {
+    if (!asked && produced >= kAskAfter) {
+      asked = true;
+      keep = extent(std::string_view(out.data(), produced));
+      const std::uint64_t wanted = keep ? std::min(*keep + 1, sized_for_all) : sized_for_all;
+      if (wanted > out.size()) resize_huge(out, static_cast<std::size_t>(wanted));
+    }
+    if (keep && produced >= *keep) {
+      // Past what the format can use: inflate into a scratch buffer, so the
+      // checksum and the trailer are still verified.
+      if (scratch.empty()) scratch.resize(std::size_t{1} << 16);
+      if (produced > *keep) {
+        discarded += produced - *keep;
+        produced = static_cast<std::size_t>(*keep);
+      }
+      stream.next_in = const_cast<Bytef*>(next_in);
+      stream.avail_in = static_cast<uInt>(std::min<std::size_t>(in_left, std::size_t{16} << 20));
+      stream.next_out = reinterpret_cast<Bytef*>(scratch.data());
+      stream.avail_out = static_cast<uInt>(scratch.size());
+      const uInt avail_in_before = stream.avail_in;
+      const int result = inflate(&stream, Z_NO_FLUSH);
+      const std::size_t consumed = avail_in_before - stream.avail_in;
+      next_in += consumed;
+      in_left -= consumed;
+      discarded += scratch.size() - stream.avail_out;
+      const std::size_t at_byte = compressed.size() - in_left;
+      if ((produced + discarded) / kMaxInflationRatio > compressed.size() &&
+          produced + discarded > kRatioCheckedAbove) {
+        return parse_error(name, "gzip data inflates more than " +
+                                     std::to_string(kMaxInflationRatio) +
+                                     " times (a decompression bomb?); refusing it");
+      }
+      if (result == Z_STREAM_END) {
+        if (in_left == 0) break;
+        const std::string_view rest(reinterpret_cast<const char*>(next_in), in_left);
+        if (has_gzip_magic(rest)) {
+          if (inflateReset(&stream) != Z_OK) return internal_error(name + ": zlib reset failed");
+          continue;
+        }
+        if (all_zero(rest)) break;
+        return parse_error_at_byte(name, "trailing garbage after the gzip data", at_byte);
+      }
+      if (result == Z_OK) continue;
+      if (result == Z_BUF_ERROR && in_left == 0) {
+        return parse_error_at_byte(name, "gzip data ends early (truncated file)", at_byte);
+      }
+      const std::string detail = stream.msg != nullptr ? stream.msg : "invalid deflate data";
+      return parse_error_at_byte(name, "corrupt gzip data: " + detail, at_byte);
+    }
     if (produced > kRatioCheckedAbove && produced / kMaxInflationRatio > compressed.size()) {
       return parse_error(name, "gzip data inflates more than " +
                                    std::to_string(kMaxInflationRatio) +
@@ -154,6 +211,11 @@ Expected<std::string> gunzip(std::string_view compressed, const std::string& nam
     const std::size_t at_byte = compressed.size() - in_left;
 
     if (result == Z_STREAM_END) {
+      if (!asked) {  // a short stream: ask once it is all out
+        asked = true;
+        keep = extent(std::string_view(out.data(), produced));
+        if (keep && produced > *keep) produced = static_cast<std::size_t>(*keep);
+      }
       if (in_left == 0) break;
       const std::string_view rest(reinterpret_cast<const char*>(next_in), in_left);
       if (has_gzip_magic(rest)) {  // another member follows (as `cat a.gz b.gz` makes)

@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -30,8 +32,16 @@ bool has_gzip_magic(std::string_view bytes);
 //! corrupt or truncated data, trailing garbage, when the output would exceed
 //! `max_output` bytes, or when past 64 MiB it is more than 100 times the input
 //! (a decompression bomb). Allocates at most about twice the output so far.
-Expected<std::string> gunzip(std::string_view compressed, const std::string& name,
-                             std::uint64_t max_output = kMaxInflatedBytes);
+//!
+//! `extent`, when given, is asked (once at least 64 KiB are out, or at the
+//! end) how many bytes the data's own header says it can use; past that
+//! many, the rest is still inflated and checked (checksum, bomb ratio) but not
+//! kept, so that memory follows what the format can read, not what the
+//! archive holds.
+Expected<std::string> gunzip(
+    std::string_view compressed, const std::string& name,
+    std::uint64_t max_output = kMaxInflatedBytes,
+    const std::function<std::optional<std::uint64_t>(std::string_view head)>& extent = {});
 
 //! True when `path` ends in ".gz" (case-insensitive).
 bool has_gz_suffix(std::string_view path);

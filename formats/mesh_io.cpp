@@ -114,6 +114,14 @@ Expected<Mesh> read_bytes(std::string_view bytes, const std::string& name, const
   return mesh;
 }
 
+// How much of an inflated file its format can read, where its header says:
+// a binary PLY's elements at their largest. The rest is inflated to check it
+// but not kept (a small header before a gigabyte of zeros costs kilobytes).
+std::function<std::optional<std::uint64_t>(std::string_view)> extent_of(const PathFormat& format) {
+  if (format.format == Format::kPly) return ply_binary_extent;
+  return {};
+}
+
 template <typename Function>
 auto guarded(const std::string& name, Function&& function) -> decltype(function()) {
   try {
@@ -138,7 +146,7 @@ Expected<Mesh> read_mesh(const std::string& path, MeshReadInfo* info) {
     if (!bytes) return bytes.status();
     if (format.gzip) {
       local.compressed = true;
-      Expected<std::string> inflated = gunzip(*bytes, path);
+      Expected<std::string> inflated = gunzip(*bytes, path, kMaxInflatedBytes, extent_of(format));
       if (!inflated) return inflated.status();
       *bytes = std::move(*inflated);
     }
@@ -158,7 +166,7 @@ Expected<Mesh> read_mesh_from_memory(std::string_view bytes, const std::string& 
     std::string_view input = bytes;
     if (format.gzip) {
       local.compressed = true;
-      Expected<std::string> inflated = gunzip(bytes, name);
+      Expected<std::string> inflated = gunzip(bytes, name, kMaxInflatedBytes, extent_of(format));
       if (!inflated) return inflated.status();
       inflated_bytes = std::move(*inflated);
       input = inflated_bytes;

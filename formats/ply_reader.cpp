@@ -901,4 +901,41 @@ Expected<Mesh> read_ply(std::string_view bytes, const std::string& name, MeshRea
   return mesh;
 }
 
+std::optional<std::uint64_t> ply_binary_extent(std::string_view head) {
+  if (head.find("end_header") == std::string_view::npos) return std::nullopt;
+  const Expected<PlyHeader> header = parse_header(head, "head");
+  if (!header || header->encoding == Encoding::kAscii) return std::nullopt;
+  const auto most_entries = [](PlyType count_type) -> std::optional<std::uint64_t> {
+    switch (count_type) {
+      case PlyType::kInt8:
+        return 127;
+      case PlyType::kUInt8:
+        return 255;
+      case PlyType::kInt16:
+        return 32767;
+      case PlyType::kUInt16:
+        return 65535;
+      default:
+        return std::nullopt;
+    }
+  };
+  constexpr std::uint64_t kLimit = std::uint64_t{1} << 62;
+  std::uint64_t total = header->body_offset;
+  for (const PlyElement& element : header->elements) {
+    std::uint64_t largest = 0;
+    for (const PlyProperty& p : element.properties) {
+      if (!p.is_list) {
+        largest += type_size(p.value_type);
+        continue;
+      }
+      const std::optional<std::uint64_t> entries = most_entries(p.count_type);
+      if (!entries) return std::nullopt;
+      largest += type_size(p.count_type) + *entries * type_size(p.value_type);
+    }
+    if (largest > 0 && element.count > (kLimit - total) / largest) return std::nullopt;
+    total += element.count * largest;
+  }
+  return total;
+}
+
 }  // namespace ergc::formats

@@ -6,6 +6,8 @@
 // -1 restarts). Every other element is skipped.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -23,5 +25,11 @@ namespace ergc::formats {
 //! that ends inside an element, a non-finite coordinate, a face with fewer
 //! than three corners, an index out of range, or no face/tristrips element.
 Expected<Mesh> read_ply(std::string_view bytes, const std::string& name, MeshReadInfo& info);
+
+//! For a binary PLY whose header lies in `head`: the most bytes the file can
+//! use (the header, then every element at its largest: lists at the most
+//! entries their count type can say). Nothing for ascii, an incomplete or bad
+//! header, or list counts of 32 bits (no useful bound). gunzip's extent.
+std::optional<std::uint64_t> ply_binary_extent(std::string_view head);
 
 }  // namespace ergc::formats

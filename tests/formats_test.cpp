@@ -28,6 +28,7 @@
 #include "formats/json_nesting.h"
 #include "formats/mesh_io.h"
 #include "formats/mesh_writers.h"
+#include "formats/ply_reader.h"
 #include "formats/polygon_triangulation.h"
 #include "formats/stl_reader.h"
 #include "tests/helpers.h"
@@ -1363,6 +1364,40 @@ TEST(Untrusted, GzipInput) {
   EXPECT_NE(bounded.status().message().find("bomb.gz: gzip data inflates to more than 4096 bytes"),
             std::string::npos);
   EXPECT_TRUE(gunzip(gzip_stored(std::string(4096, 'a')), "fits.gz", 4096).has_value());
+}
+
+TEST(Untrusted, GzipKeepsOnlyWhatABinaryPlyHeaderCanUse) {
+  // A 4-vertex PLY header before a gigabyte of zeros cost the gigabyte: what
+  // the header cannot use is now inflated and checked but not kept.
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 4\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  // 4 vertices of 12 bytes, 4 faces of at most 1 + 255 * 4 bytes.
+  EXPECT_EQ(ply_binary_extent(header), header.size() + 4 * 12 + 4 * (1 + 255 * 4));
+  EXPECT_EQ(ply_binary_extent(header.substr(0, 40)), std::nullopt);  // incomplete
+  std::string ascii = header;
+  ascii.replace(ascii.find("binary_little_endian"), 20, "ascii");
+  EXPECT_EQ(ply_binary_extent(ascii), std::nullopt);
+  std::string wide = header;
+  wide.replace(wide.find("list uchar"), 10, "list uint");
+  EXPECT_EQ(ply_binary_extent(wide), std::nullopt);  // 2^32 entries: no useful bound
+
+  const std::string octahedron_ply = bytes_of(octahedron(), ".ply");
+  const std::string padded = octahedron_ply + std::string(std::size_t{8} << 20, '\0');
+  const std::string gz = gzip_stored(padded);
+  const std::uint64_t extent = *ply_binary_extent(octahedron_ply);
+  Expected<std::string> kept = gunzip(gz, "padded.ply.gz", kMaxInflatedBytes, ply_binary_extent);
+  ASSERT_TRUE(kept.has_value()) << kept.status().message();
+  EXPECT_EQ(kept->size(), std::min<std::uint64_t>(extent, padded.size()));
+  EXPECT_EQ(kept->substr(0, octahedron_ply.size()), octahedron_ply);
+  Expected<Mesh> mesh = parse(gz, "padded.ply.gz");
+  ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
+  expect_same_geometry(octahedron(), *mesh, 0);
+  // What is not kept is still checked: a corrupt checksum at the end.
+  std::string corrupt = gz;
+  corrupt[corrupt.size() - 6] ^= 0x40;
+  expect_bad_input(parse(corrupt, "crc.ply.gz"), "crc.ply.gz", "corrupt gzip data");
 }
 
 // ---------------------------------------------------------------------------
