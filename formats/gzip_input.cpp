@@ -134,62 +134,30 @@ Expected<std::string> gunzip(
   std::optional<std::uint64_t> keep;  // the extent, once asked
   bool asked = !extent;
   constexpr std::size_t kAskAfter = std::size_t{64} << 10;
-  std::string scratch;
+  const auto ask = [&] {
+    asked = true;
+    keep = extent(std::string_view(out.data(), produced));
+    if (keep && produced > *keep) {
+      discarded += produced - *keep;
+      produced = static_cast<std::size_t>(*keep);
+    }
+  };
+  std::string scratch;  // where inflation goes past the extent: checked, not kept
   for (;;) {
-    if (!asked && produced >= kAskAfter) {
-      asked = true;
-      keep = extent(std::string_view(out.data(), produced));
-      const std::uint64_t wanted = keep ? std::min(*keep + 1, sized_for_all) : sized_for_all;
-      if (wanted > out.size()) resize_huge(out, static_cast<std::size_t>(wanted));
-    }
-    if (keep && produced >= *keep) {
-      // Past what the format can use: inflate into a scratch buffer, so the
-      // checksum and the trailer are still verified.
-      if (scratch.empty()) scratch.resize(std::size_t{1} << 16);
-      if (produced > *keep) {
-        discarded += produced - *keep;
-        produced = static_cast<std::size_t>(*keep);
-      }
-      stream.next_in = const_cast<Bytef*>(next_in);
-      stream.avail_in = static_cast<uInt>(std::min<std::size_t>(in_left, std::size_t{16} << 20));
-      stream.next_out = reinterpret_cast<Bytef*>(scratch.data());
-      stream.avail_out = static_cast<uInt>(scratch.size());
-      const uInt avail_in_before = stream.avail_in;
-      const int result = inflate(&stream, Z_NO_FLUSH);
-      const std::size_t consumed = avail_in_before - stream.avail_in;
-      next_in += consumed;
-      in_left -= consumed;
-      discarded += scratch.size() - stream.avail_out;
-      const std::size_t at_byte = compressed.size() - in_left;
-      if ((produced + discarded) / kMaxInflationRatio > compressed.size() &&
-          produced + discarded > kRatioCheckedAbove) {
-        return parse_error(name, "gzip data inflates more than " +
-                                     std::to_string(kMaxInflationRatio) +
-                                     " times (a decompression bomb?); refusing it");
-      }
-      if (result == Z_STREAM_END) {
-        if (in_left == 0) break;
-        const std::string_view rest(reinterpret_cast<const char*>(next_in), in_left);
-        if (has_gzip_magic(rest)) {
-          if (inflateReset(&stream) != Z_OK) return internal_error(name + ": zlib reset failed");
-          continue;
-        }
-        if (all_zero(rest)) break;
-        return parse_error_at_byte(name, "trailing garbage after the gzip data", at_byte);
-      }
-      if (result == Z_OK) continue;
-      if (result == Z_BUF_ERROR && in_left == 0) {
-        return parse_error_at_byte(name, "gzip data ends early (truncated file)", at_byte);
-      }
-      const std::string detail = stream.msg != nullptr ? stream.msg : "invalid deflate data";
-      return parse_error_at_byte(name, "corrupt gzip data: " + detail, at_byte);
-    }
-    if (produced > kRatioCheckedAbove && produced / kMaxInflationRatio > compressed.size()) {
+    const std::uint64_t total = produced + discarded;
+    if (total > kRatioCheckedAbove && total / kMaxInflationRatio > compressed.size()) {
       return parse_error(name, "gzip data inflates more than " +
                                    std::to_string(kMaxInflationRatio) +
                                    " times (a decompression bomb?); refusing it");
     }
-    if (produced == out.size()) {
+    if (!asked && produced >= kAskAfter) {
+      ask();
+      const std::uint64_t wanted = keep ? std::min(*keep + 1, sized_for_all) : sized_for_all;
+      if (wanted > out.size()) resize_huge(out, static_cast<std::size_t>(wanted));
+    }
+    const bool keeping = !keep || produced < *keep;
+    if (!keeping && scratch.empty()) scratch.resize(std::size_t{1} << 16);
+    if (keeping && produced == out.size()) {
       if (produced > max_output) break;
       const std::uint64_t grown =
           std::min<std::uint64_t>(std::uint64_t{out.size()} * 2, max_output + 1);
@@ -199,23 +167,20 @@ Expected<std::string> gunzip(
     constexpr std::size_t kChunk = std::size_t{16} << 20;
     stream.next_in = const_cast<Bytef*>(next_in);
     stream.avail_in = static_cast<uInt>(std::min(in_left, kChunk));
-    stream.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
-    stream.avail_out = static_cast<uInt>(std::min(out.size() - produced, kChunk));
+    stream.next_out = reinterpret_cast<Bytef*>(keeping ? out.data() + produced : scratch.data());
+    stream.avail_out =
+        static_cast<uInt>(keeping ? std::min(out.size() - produced, kChunk) : scratch.size());
     const uInt avail_in_before = stream.avail_in;
     const uInt avail_out_before = stream.avail_out;
     const int result = inflate(&stream, Z_NO_FLUSH);
     const std::size_t consumed = avail_in_before - stream.avail_in;
     next_in += consumed;
     in_left -= consumed;
-    produced += avail_out_before - stream.avail_out;
+    (keeping ? produced : discarded) += avail_out_before - stream.avail_out;
     const std::size_t at_byte = compressed.size() - in_left;
 
     if (result == Z_STREAM_END) {
-      if (!asked) {  // a short stream: ask once it is all out
-        asked = true;
-        keep = extent(std::string_view(out.data(), produced));
-        if (keep && produced > *keep) produced = static_cast<std::size_t>(*keep);
-      }
+      if (!asked) ask();  // a short stream: asked once it is all out
       if (in_left == 0) break;
       const std::string_view rest(reinterpret_cast<const char*>(next_in), in_left);
       if (has_gzip_magic(rest)) {  // another member follows (as `cat a.gz b.gz` makes)
@@ -234,7 +199,7 @@ Expected<std::string> gunzip(
       if (in_left == 0 && stream.avail_out > 0) {
         return parse_error_at_byte(name, "gzip data ends early (truncated file)", at_byte);
       }
-      if (result == Z_BUF_ERROR && consumed == 0 && produced < out.size()) {
+      if (result == Z_BUF_ERROR && consumed == 0 && avail_out_before > 0) {
         return parse_error_at_byte(name, "corrupt gzip data", at_byte);
       }
       continue;
