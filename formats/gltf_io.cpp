@@ -837,6 +837,23 @@ std::optional<std::string> decode_base64(std::string_view text) {
   return out;
 }
 
+// A GLB of `json` (padded to 4 bytes) followed by the chunks in `chunks`;
+// nothing when it would not fit the 32-bit length.
+std::optional<std::string> glb_of(std::string json, std::string_view chunks) {
+  while (json.size() % 4 != 0) json += ' ';
+  const std::uint64_t total = 12 + 8 + json.size() + std::uint64_t{chunks.size()};
+  if (total >= std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
+  std::string glb = "glTF";
+  glb.reserve(static_cast<std::size_t>(total));
+  append_le<std::uint32_t>(glb, 2);
+  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(total));
+  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(json.size()));
+  append_le<std::uint32_t>(glb, 0x4E4F534Au);
+  glb += json;
+  glb += chunks;
+  return glb;
+}
+
 // A large embedded buffer makes a .gltf slow to read: JSON parsers take a
 // string literal a character at a time (about 1.4 s for the 28 MB one of a
 // million triangles), and tinygltf decodes base64 a byte at a time. So when the
@@ -874,21 +891,13 @@ std::optional<std::string> embedded_buffer_as_glb(std::string_view text) {
   }
   buffer.erase("uri");
   std::string json = document.dump();
-  while (json.size() % 4 != 0) json += ' ';
   while (data->size() % 4 != 0) *data += '\0';
-  const std::uint64_t total = 12 + 8 + json.size() + 8 + data->size();
-  if (total >= std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
-  std::string glb = "glTF";
-  glb.reserve(static_cast<std::size_t>(total));
-  append_le<std::uint32_t>(glb, 2);
-  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(total));
-  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(json.size()));
-  append_le<std::uint32_t>(glb, 0x4E4F534Au);
-  glb += json;
-  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(data->size()));
-  append_le<std::uint32_t>(glb, 0x004E4942u);
-  glb += *data;
-  return glb;
+  std::string bin;
+  bin.reserve(8 + data->size());
+  append_le<std::uint32_t>(bin, static_cast<std::uint32_t>(data->size()));
+  append_le<std::uint32_t>(bin, 0x004E4942u);
+  bin += *data;
+  return glb_of(std::move(json), bin);
 }
 
 // tinygltf refuses an index accessor without a buffer view, which is how
@@ -923,18 +932,10 @@ std::optional<std::string> with_draco_indices_moved(std::string_view json) {
 }
 
 // The GLB `bytes` (of declared `length`) with its JSON chunk replaced.
-std::string glb_with_json(std::string_view bytes, std::size_t length, std::string json) {
+std::optional<std::string> glb_with_json(std::string_view bytes, std::size_t length,
+                                         std::string json) {
   const std::uint32_t old_json = load_le<std::uint32_t>(bytes.data() + 12);
-  const std::string_view rest = bytes.substr(20 + old_json, length - 20 - old_json);
-  while (json.size() % 4 != 0) json += ' ';
-  std::string glb = "glTF";
-  append_le<std::uint32_t>(glb, 2);
-  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(20 + json.size() + rest.size()));
-  append_le<std::uint32_t>(glb, static_cast<std::uint32_t>(json.size()));
-  append_le<std::uint32_t>(glb, 0x4E4F534Au);
-  glb += json;
-  glb += rest;
-  return glb;
+  return glb_of(std::move(json), bytes.substr(20 + old_json, length - 20 - old_json));
 }
 
 Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& name,
@@ -958,8 +959,9 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
     if (!length) return length.status();
     std::string rewritten;
     const std::uint32_t json_length = load_le<std::uint32_t>(bytes.data() + 12);
-    if (const auto json = with_draco_indices_moved(bytes.substr(20, json_length))) {
-      rewritten = glb_with_json(bytes, *length, *json);
+    const auto json = with_draco_indices_moved(bytes.substr(20, json_length));
+    if (auto glb = json ? glb_with_json(bytes, *length, *json) : std::nullopt) {
+      rewritten = std::move(*glb);
       bytes = rewritten;
       *length = rewritten.size();
     }
