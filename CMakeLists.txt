@@ -31,9 +31,18 @@ find_package(CLI11 CONFIG REQUIRED)
 add_library(ergc_options INTERFACE)
 target_compile_options(ergc_options INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${ERGC_WARNINGS_AS_ERRORS}>:-Werror>)
-target_include_directories(ergc_options INTERFACE ${PROJECT_SOURCE_DIR})
+configure_file(include/ergc/version.h.in ${PROJECT_BINARY_DIR}/include/ergc/version.h @ONLY)
+target_include_directories(ergc_options INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
+                           ${PROJECT_BINARY_DIR}/include)
 target_link_libraries(ergc_options INTERFACE Threads::Threads)  # batch encode, compare
 target_compile_definitions(ergc_options INTERFACE ERGC_VERSION="${PROJECT_VERSION}")
+if(ERGC_FUZZ)
+  # Coverage for libFuzzer in every ergc library; the targets in fuzz/ add
+  # the fuzzer's main.
+  target_compile_options(ergc_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(ergc_options INTERFACE -fsanitize=address,undefined)
+endif()
 if(ERGC_SANITIZE)
   target_compile_options(ergc_options INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -47,6 +56,9 @@ add_subdirectory(decoder)
 add_subdirectory(compare)
 add_subdirectory(repair)
 add_subdirectory(formats)
+add_subdirectory(container)
+add_subdirectory(graph_export)
+add_subdirectory(api)
 add_subdirectory(cli)
 
 if(ERGC_BUILD_TESTS)

@@ -30,12 +30,12 @@
 #include <vector>
 
 #include "compare/mesh_distance.h"
+#include "container/container.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
-#include "formats/erg_codec.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 
 namespace {
 
@@ -93,28 +93,28 @@ Cell measure(const ergc::Mesh& mesh, const ergc::erg::PreparedMesh& prepared,
              std::size_t samples, bool exact) {
   using namespace ergc;
   Cell cell;
-  erg::ErgOptions erg_options;
+  GraphSettings erg_options;
   erg_options.slices = slices;
   auto graph = erg::build_erg(prepared, erg_options);
   if (!graph) return cell;
-  encoder::EncodeOptions options;
+  EncodeSettings options;
   options.sections.sections_per_arc = sections;
   const Sketch sketch = exact ? encoder::build_sketch(*graph, prepared.topology, options.sections)
                               : encoder::encode_graph(*graph, prepared.topology, options);
-  auto bytes = formats::encode_sketch(sketch, {});
+  auto bytes = container::encode_sketch(sketch, {});
   if (!bytes) return cell;
-  auto stored = exact ? Expected<Sketch>(sketch) : formats::decode_sketch(*bytes, "bench.erg");
+  auto stored = exact ? Expected<Sketch>(sketch) : container::decode_sketch(*bytes, "bench.erg");
   if (!stored) return cell;
   const auto start = std::chrono::steady_clock::now();
   auto decoded = decoder::decode_surface(*stored);
   cell.decode_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!decoded) return cell;
-  const auto distance = compare::mesh_distance(mesh, *decoded, samples);
+  const auto distance = mesh_compare::mesh_distance(mesh, *decoded, samples);
   if (!distance) return cell;
   cell.bytes = bytes->size();
   cell.hausdorff_rel = distance->hausdorff / prepared.topology.bounding_box.diagonal();
-  cell.self_intersects = compare::self_intersects(*decoded).value_or(true);
+  cell.self_intersects = mesh_compare::self_intersects(*decoded).value_or(true);
   if (cell.self_intersects) {
     cell.crossing_distance_rel =
         farthest_from(decoder::crossing_points(decoded->positions, decoded->triangles),
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---:|---|---|---|---|---|---:|\n");
   int failures = 0;
   for (const std::string& file : files) {
-    auto mesh = formats::read_mesh(file);
+    auto mesh = ergc::read_mesh(file);
     if (!mesh) {
       std::fprintf(stderr, "%s\n", mesh.status().message().c_str());
       ++failures;
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     if (!prepared) continue;  // not closed: not in the table
     const std::size_t slash = file.rfind('/', file.rfind('/') - 1);
     const std::string name = slash == std::string::npos ? file : file.substr(slash + 1);
-    const bool original_si = compare::self_intersects(*mesh).value_or(false);
+    const bool original_si = mesh_compare::self_intersects(*mesh).value_or(false);
     const std::vector<Vec3> original_crossings =
         where_original_crosses_or_touches(*mesh, prepared->topology.bounding_box.diagonal());
     std::printf("| %s | %zu | %s |", name.c_str(), mesh->triangles.size(),

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "erg/reeb_graph.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 
 namespace {
 
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
       "Mtri/s |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& file : files) {
-    auto mesh = ergc::formats::read_mesh(file);
+    auto mesh = ergc::read_mesh(file);
     if (!mesh) {
       std::fprintf(stderr, "%s\n", mesh.status().message().c_str());
       return 3;
@@ -49,12 +49,12 @@ int main(int argc, char** argv) {
     const std::size_t triangles = mesh->triangles.size();
     for (int slices : slice_counts) {
       double best_prepare = 1e300, best_build = 1e300;
-      ergc::erg::ReebGraph graph;
+      ergc::ReebGraph graph;
       for (int r = 0; r < repeat; ++r) {
         const double t0 = now_seconds();
         auto prepared = ergc::erg::prepare_mesh(*mesh);
         const double t1 = now_seconds();
-        ergc::erg::ErgOptions options;
+        ergc::GraphSettings options;
         options.slices = slices;
         auto built = ergc::erg::build_erg(*prepared, options);
         const double t2 = now_seconds();

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "formats/gzip_input.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 
 namespace {
 
@@ -68,9 +68,9 @@ int main(int argc, char** argv) {
               "cpu ms");
   int failures = 0;
   for (const std::string& path : files) {
-    ergc::formats::MeshReadInfo info;
+    ergc::MeshReadInfo info;
     const auto start = Clock::now();
-    ergc::Expected<ergc::Mesh> mesh = ergc::formats::read_mesh(path, &info);
+    ergc::Expected<ergc::Mesh> mesh = ergc::read_mesh(path, &info);
     const double first = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     if (!mesh) {
       std::fprintf(stderr, "%s\n", mesh.status().message().c_str());
@@ -78,11 +78,11 @@ int main(int argc, char** argv) {
       continue;
     }
     const double triangles = static_cast<double>(mesh->triangle_count());
-    const double from_file = time_ms(repeats, [&] { return bool(ergc::formats::read_mesh(path)); });
+    const double from_file = time_ms(repeats, [&] { return bool(ergc::read_mesh(path)); });
     ergc::Expected<std::string> bytes = ergc::formats::read_file_bytes(path);
     double cpu = 0;
     const double from_memory = time_ms(
-        repeats, [&] { return bool(ergc::formats::read_mesh_from_memory(*bytes, path)); }, &cpu);
+        repeats, [&] { return bool(ergc::read_mesh_from_memory(*bytes, path)); }, &cpu);
     const std::string format = info.format + (info.compressed ? ", gzip" : "");
     const std::size_t slash = path.find_last_of('/');
     const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);

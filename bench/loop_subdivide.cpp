@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 
 namespace {
 
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: ergc_loop_subdivide IN OUT [--steps K]\n");
     return 2;
   }
-  auto mesh = ergc::formats::read_mesh(files[0]);
+  auto mesh = ergc::read_mesh(files[0]);
   if (!mesh) {
     std::fprintf(stderr, "ergc_loop_subdivide: %s\n", mesh.status().message().c_str());
     return 3;
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   loop(static_cast<std::size_t>(steps));
   loop.detach();
   const ergc::Mesh subdivided = from_openmesh(half_edge);
-  if (const ergc::Status written = ergc::formats::write_mesh(subdivided, files[1]);
+  if (const ergc::Status written = ergc::write_mesh(subdivided, files[1]);
       !written.is_ok()) {
     std::fprintf(stderr, "ergc_loop_subdivide: %s\n", written.message().c_str());
     return static_cast<int>(written.code());

@@ -9,10 +9,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "container/container.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
-#include "formats/erg_codec.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 
 int main(int argc, char** argv) {
   using namespace ergc;
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: ergc_sketch_size MESH OUT.ply OUT_FLOAT32.ply\n");
     return 2;
   }
-  auto mesh = formats::read_mesh(argv[1]);
+  auto mesh = ergc::read_mesh(argv[1]);
   if (!mesh) {
     std::fprintf(stderr, "%s\n", mesh.status().message().c_str());
     return 3;
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   nlohmann::json json;
   json["mesh"] = argv[1];
   json["triangles"] = mesh->triangle_count();
-  const Status ply = formats::write_mesh(*mesh, argv[2]);
+  const Status ply = ergc::write_mesh(*mesh, argv[2]);
   json["ply_bytes"] = ply.is_ok() ? std::filesystem::file_size(argv[2]) : 0;
   {
     std::ofstream f32(argv[3], std::ios::binary);
@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
   json["nodes"] = graph->nodes.size();
   const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
   for (bool draco : {false, true}) {
-    formats::SketchFileInfo info;
-    auto bytes = formats::encode_sketch(sketch, formats::CodecOptions{12, draco}, &info);
+    ContainerInfo info;
+    auto bytes = container::encode_sketch(sketch, draco, &info);
     if (!bytes) return 1;
     nlohmann::json& out = json[draco ? "erg_draco" : "erg"];
     out["bytes"] = bytes->size();

@@ -1,3 +1,4 @@
+# The ergc verbs: parse, call the public API (include/ergc), report.
 add_executable(ergc
   batch_encode.cpp batch_inputs.cpp progress.cpp
   command_support.cpp
@@ -11,8 +12,5 @@ add_executable(ergc
   main.cpp
   repair_command.cpp
 )
-target_link_libraries(ergc PRIVATE ergc::core ergc::erg ergc::encoder ergc::formats CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
-target_link_libraries(ergc PRIVATE ergc::decoder ergc::compare)
-target_link_libraries(ergc PRIVATE ergc::repair)
+target_link_libraries(ergc PRIVATE ergc::api CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(ergc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "cli/progress.h"
-#include "formats/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace ergc::cli {
 namespace {
@@ -33,7 +33,7 @@ Expected<std::vector<double>> parse_numbers(const std::string& text, const char*
 }
 
 extern "C" void remove_temporaries_and_die(int signal_number) {
-  ergc::formats::remove_temporary_files();
+  ergc::remove_temporary_files();
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
 }
@@ -74,12 +74,10 @@ Expected<Vec3> parse_direction(const std::string& text) {
   if (!numbers) return numbers.status();
   if (numbers->size() != 3) return usage_error("--direction takes x, y, z or three numbers X,Y,Z");
   const Vec3 d{(*numbers)[0], (*numbers)[1], (*numbers)[2]};
-  // Divided by its largest component first, so that neither huge components
-  // (1e308) overflow the length nor tiny ones (1e-320) underflow it.
-  const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
-  if (!(largest > 0)) return usage_error("--direction must not be zero");
-  const Vec3 scaled{d.x / largest, d.y / largest, d.z / largest};
-  return scaled * (1.0 / norm(scaled));
+  // Refused here, before a large mesh is read; the library makes it a unit
+  // vector.
+  if (d.x == 0 && d.y == 0 && d.z == 0) return usage_error("--direction must not be zero");
+  return d;
 }
 
 const CLI::Validator& finite_number() {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/status.h"
-#include "core/topology.h"
+#include "ergc/mesh.h"
+#include "ergc/status.h"
+#include "ergc/topology.h"
 
 namespace ergc::cli {
 
@@ -26,7 +26,8 @@ int report_error(const Status& status);
 //! Prints "ergc: note: MESSAGE" on stderr unless quiet.
 void note(const std::string& message, bool quiet);
 
-//! `x`, `y`, `z` or `X,Y,Z` (any non-zero vector; normalized).
+//! `x`, `y`, `z` or `X,Y,Z`: any finite non-zero vector, as given (the
+//! library normalizes it).
 Expected<Vec3> parse_direction(const std::string& text);
 
 //! A CLI11 check that refuses NaN, infinities and anything that is not a

@@ -6,11 +6,9 @@
 
 #include "cli/command_support.h"
 #include "cli/progress.h"
-#include "compare/mesh_distance.h"
-#include "erg/levels.h"
-#include "erg/reeb_graph.h"
-#include "formats/graph_export.h"
-#include "formats/mesh_io.h"
+#include "ergc/compare.h"
+#include "ergc/graph_export.h"
+#include "ergc/mesh_io.h"
 
 namespace ergc::cli {
 namespace {
@@ -31,37 +29,21 @@ std::vector<long> sorted_genus(const TopologyReport& r) {
   return g;
 }
 
-bool same_topology(const TopologyReport& a, const TopologyReport& b) {
-  return a.closed == b.closed && a.manifold == b.manifold && a.orientable == b.orientable &&
-         a.boundary_loops == b.boundary_loops && a.euler == b.euler &&
-         sorted_genus(a) == sorted_genus(b);
-}
-
-// The ERG of `mesh` at explicit `levels` along `direction`, or why there is none.
-nlohmann::json graph_of(const Mesh& mesh, const Vec3& direction, const std::vector<double>& levels,
-                        std::string& line) {
-  auto prepared = erg::prepare_mesh(mesh);
-  if (!prepared) {
-    line = "no graph (" + prepared.status().message() + ")";
-    return nullptr;
-  }
-  erg::ErgOptions options;
-  options.direction = direction;
-  options.levels = levels;
-  auto graph = erg::build_erg(*prepared, options);
-  if (!graph) {
-    line = "no graph (" + graph.status().message() + ")";
-    return nullptr;
-  }
-  const erg::NodeCounts n = graph->node_counts();
+// The graph's one-line summary for the text report, or why there is none.
+std::string graph_line(const std::optional<ReebGraph>& graph, const std::string& error) {
+  if (!graph) return "no graph (" + error + ")";
+  const NodeCounts n = graph->node_counts();
   char text[256];
   std::snprintf(text, sizeof text,
                 "%zu nodes (%zu min, %zu max, %zu saddle, %zu degenerate, %zu handle-like, %zu "
                 "macro), %zu arcs, %ld loops",
                 n.total, n.min, n.max, n.saddle, n.degenerate, n.handle_like, n.macro,
                 graph->arcs.size(), graph->loops());
-  line = text;
-  return formats::graph_summary(*graph);
+  return text;
+}
+
+nlohmann::json graph_json(const std::optional<ReebGraph>& graph) {
+  return graph ? nlohmann::json::parse(graph_summary_json(*graph)) : nlohmann::json(nullptr);
 }
 
 std::string topology_line(const TopologyReport& r) {
@@ -79,66 +61,53 @@ int run_compare(const CompareOptions& options) {
   // which step runs, on a terminal only.
   StageProgress progress("compare", !options.json && ProgressBar::stderr_is_terminal());
   progress.stage(std::string("reading ").append(options.a));
-  auto a = formats::read_mesh(options.a);
+  auto a = ergc::read_mesh(options.a);
   if (!a) return report_error(a.status());
   progress.stage(std::string("reading ").append(options.b));
-  auto b = formats::read_mesh(options.b);
+  auto b = ergc::read_mesh(options.b);
   if (!b) return report_error(b.status());
   const Stopwatch clock;
-
-  progress.stage("topology and graphs");
-  const TopologyReport ta = measure_topology(*a), tb = measure_topology(*b);
-  const bool equal = same_topology(ta, tb);
-
-  // Both graphs at A's levels, so their nodes and arcs line up.
-  double hmin = HUGE_VAL, hmax = -HUGE_VAL;
-  for (const Vec3& p : a->positions) {
-    hmin = std::min(hmin, dot(p, *direction));
-    hmax = std::max(hmax, dot(p, *direction));
-  }
-  const std::vector<double> levels = erg::uniform_levels(hmin, hmax, options.slices);
-  std::string graph_a, graph_b;
-  nlohmann::json ga = graph_of(*a, *direction, levels, graph_a);
-  nlohmann::json gb = graph_of(*b, *direction, levels, graph_b);
-
-  progress.stage("distances");
-  auto distance = compare::mesh_distance(*a, *b, static_cast<std::size_t>(options.samples),
-                                         [&](double done) { progress.fraction(done); });
-  if (!distance) return report_error(distance.status());
-  progress.stage(std::string("self-intersection of ").append(options.b));
-  const std::optional<bool> intersects = compare::self_intersects(*b);
+  CompareSettings settings;
+  settings.samples_per_mesh = static_cast<std::size_t>(options.samples);
+  settings.slices = options.slices;
+  settings.direction = *direction;
+  settings.on_stage = [&progress](const std::string& stage) { progress.stage(stage); };
+  settings.on_progress = [&progress](double done) { progress.fraction(done); };
+  auto compared = compare(*a, *b, settings);
+  if (!compared) return report_error(compared.status());
   progress.clear();
-  const double diagonal = ta.bounding_box.diagonal();
   const double seconds = clock.seconds();
-  const auto rel = [&](double x) { return diagonal > 0 ? x / diagonal : 0.0; };
+  const Comparison& c = *compared;
+  const TopologyReport &ta = c.a, &tb = c.b;
+  const bool equal = c.same_topology;
+  const std::optional<bool>& intersects = c.b_self_intersects;
 
   if (options.json) {
     print_json(
         {{"topology_equal", equal},
-         {"hausdorff", distance->hausdorff},
-         {"hausdorff_rel", rel(distance->hausdorff)},
-         {"hausdorff_a_to_b", distance->a_to_b},
-         {"hausdorff_b_to_a", distance->b_to_a},
-         {"mean", distance->mean},
-         {"mean_rel", rel(distance->mean)},
-         {"diagonal", diagonal},
-         {"samples", distance->samples},
+         {"hausdorff", c.hausdorff},
+         {"hausdorff_rel", c.hausdorff_rel()},
+         {"hausdorff_a_to_b", c.a_to_b},
+         {"hausdorff_b_to_a", c.b_to_a},
+         {"mean", c.mean},
+         {"mean_rel", c.mean_rel()},
+         {"diagonal", c.diagonal},
+         {"samples", c.samples},
          {"self_intersects", intersects ? nlohmann::json(*intersects) : nlohmann::json(nullptr)},
          {"a", topology_json(ta)},
          {"b", topology_json(tb)},
-         {"graph_a", ga},
-         {"graph_b", gb},
+         {"graph_a", graph_json(c.graph_a)},
+         {"graph_b", graph_json(c.graph_b)},
          {"seconds", seconds}});
   } else {
     std::printf("A           %s\n", topology_line(ta).c_str());
     std::printf("B           %s\n", topology_line(tb).c_str());
     std::printf("topology    %s\n", equal ? "equal" : "DIFFERENT");
-    std::printf("graph A     %s\n", graph_a.c_str());
-    std::printf("graph B     %s\n", graph_b.c_str());
+    std::printf("graph A     %s\n", graph_line(c.graph_a, c.graph_a_error).c_str());
+    std::printf("graph B     %s\n", graph_line(c.graph_b, c.graph_b_error).c_str());
     std::printf("hausdorff   %.6g (%.4f%% of A's diagonal %.6g; A->B %.6g, B->A %.6g)\n",
-                distance->hausdorff, 100 * rel(distance->hausdorff), diagonal, distance->a_to_b,
-                distance->b_to_a);
-    std::printf("mean        %.6g (%.4f%%)\n", distance->mean, 100 * rel(distance->mean));
+                c.hausdorff, 100 * c.hausdorff_rel(), c.diagonal, c.a_to_b, c.b_to_a);
+    std::printf("mean        %.6g (%.4f%%)\n", c.mean, 100 * c.mean_rel());
     std::printf("B self-intersects  %s\n",
                 intersects ? (*intersects ? "yes" : "no") : "unknown (not a polygon mesh)");
     std::printf("time        %.3f s\n", seconds);

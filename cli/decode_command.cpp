@@ -6,17 +6,16 @@
 #include <memory>
 
 #include "cli/command_support.h"
-#include "decoder/reconstruction.h"
-#include "formats/atomic_file.h"
-#include "formats/draco_glb.h"
-#include "formats/erg_codec.h"
-#include "formats/gltf_io.h"
-#include "formats/mesh_io.h"
+#include "cli/progress.h"
+#include "core/atomic_file.h"
+#include "ergc/decode.h"
+#include "ergc/files.h"
+#include "ergc/mesh_io.h"
 
 namespace ergc::cli {
 namespace {
 
-struct DecodeOptions {
+struct DecodeCliOptions {
   std::string input;
   std::string output;
   bool draco = false;
@@ -33,24 +32,9 @@ std::string extension_of(const std::string& path) {
   return ext;
 }
 
-Status write_output(const Mesh& mesh, const std::string& path, bool draco) {
-  const std::string ext = extension_of(path);
-  if (ext == "glb" && draco) {
-    auto bytes = formats::write_draco_glb(mesh);
-    if (!bytes) return bytes.status();
-    return formats::write_file_atomically(path, *bytes);
-  }
-  if (ext == "gltf") {
-    auto text = formats::write_gltf_embedded(mesh);
-    if (!text) return text.status();
-    return formats::write_file_atomically(path, *text);
-  }
-  return formats::write_mesh(mesh, path);
-}
-
-nlohmann::json decode_json(const decoder::TopologyCheck& check, const OriginalStats& original,
-                           double seconds) {
-  const TopologyReport& r = check.report;
+nlohmann::json decode_json(const Decoded& decoded, double seconds) {
+  const TopologyReport& r = decoded.topology;
+  const OriginalStats& original = decoded.original;
   nlohmann::json genus_per_component = nlohmann::json::array();
   for (const ComponentTopology& c : r.components)
     genus_per_component.push_back(c.genus.value_or(-1));
@@ -66,11 +50,11 @@ nlohmann::json decode_json(const decoder::TopologyCheck& check, const OriginalSt
           {"original_genus", original.genus()},
           {"original_components", original.components()},
           {"original_genus_per_component", original.genus_per_component},
-          {"topology_ok", check.ok},
+          {"topology_ok", decoded.topology_ok},
           {"seconds", seconds}};
 }
 
-int run_decode(const DecodeOptions& options) {
+int run_decode(const DecodeCliOptions& options) {
   const std::string ext = extension_of(options.output);
   if (ext != "glb" && ext != "gltf" && ext != "obj" && ext != "ply" && ext != "off" &&
       ext != "stl") {
@@ -80,28 +64,36 @@ int run_decode(const DecodeOptions& options) {
   if (options.draco && ext != "glb") {
     return report_error(usage_error(options.output + ": --draco needs a .glb output"));
   }
-  const Status same = formats::refuse_to_overwrite_input(options.input, options.output);
+  const Status same = ergc::refuse_to_overwrite_input(options.input, options.output);
   if (!same.is_ok()) return report_error(same);
 
-  auto sketch = formats::read_sketch(options.input);
-  if (!sketch) return report_error(sketch.status());
+  StageProgress progress("decode", !options.json && ProgressBar::stderr_is_terminal());
+  progress.stage(std::string("reading ").append(options.input));
+  auto bytes = read_file(options.input);
+  if (!bytes) return report_error(bytes.status());
   const Stopwatch clock;
-  decoder::DecodeStats stats;
-  auto mesh = decoder::reconstruct_surface(*sketch, {}, &stats);
-  if (!mesh) return report_error(mesh.status().with_context(options.input));
-  const decoder::TopologyCheck check = decoder::check_topology(*mesh, sketch->original);
+  DecodeSettings settings;
+  settings.allow_topology_change = true;  // reported below, then refused
+  settings.on_stage = [](const std::string& stage) { show_stage(stage); };
+  auto decoded = decode(*bytes, options.input, settings);
+  if (!decoded) return report_error(decoded.status());
   const double seconds = clock.seconds();
 
-  if (options.json) print_json(decode_json(check, sketch->original, seconds));
-  if (!check.ok) {
+  if (options.json) print_json(decode_json(*decoded, seconds));
+  if (!decoded->topology_ok) {
     // Nothing is written: a surface of the wrong topology is never an output.
     return report_error(
-        topology_error(options.input + ": topology not preserved: " + check.message));
+        topology_error(options.input + ": topology not preserved: " + decoded->topology_message));
   }
-  const Status written = write_output(*mesh, options.output, options.draco);
+  WriteSettings write;
+  write.draco = options.draco;
+  progress.stage(std::string("writing ").append(options.output));
+  const Status written = write_mesh(decoded->mesh, options.output, write);
   if (!written.is_ok()) return report_error(written);
+  progress.clear();
   if (!options.json) {
-    const TopologyReport& r = check.report;
+    const TopologyReport& r = decoded->topology;
+    const DecodeStats& stats = decoded->stats;
     std::printf("surface     %zu vertices, %zu triangles, %zu component%s\n", r.vertices, r.faces,
                 r.components.size(), r.components.size() == 1 ? "" : "s");
     std::printf(
@@ -119,7 +111,7 @@ int run_decode(const DecodeOptions& options) {
 }  // namespace
 
 void add_decode_command(CLI::App& app, int& exit_code) {
-  auto options = std::make_shared<DecodeOptions>();
+  auto options = std::make_shared<DecodeCliOptions>();
   CLI::App* verb = app.add_subcommand("decode", "Rebuild a closed surface from a .erg sketch");
   verb->add_option("FILE", options->input, ".erg sketch")->required();
   verb->add_option("-o,--output", options->output, "output mesh: .glb .gltf .obj .ply .off .stl")

@@ -10,44 +10,24 @@
 #include "cli/graph_input.h"
 #include "cli/progress.h"
 #include "cli/repair_command.h"
-#include "core/sketch_validation.h"
-#include "encoder/sketch_encoder.h"
-#include "erg/reeb_graph.h"
-#include "formats/atomic_file.h"
-#include "formats/erg_codec.h"
-#include "formats/graph_export.h"
-#include "formats/mesh_io.h"
+#include "ergc/encode.h"
+#include "ergc/files.h"
+#include "ergc/graph_export.h"
+#include "ergc/sketch_info.h"
 
 namespace ergc::cli {
 namespace {
 
-const char* node_type_name(SketchNodeType type) {
-  switch (type) {
-    case SketchNodeType::kMinimum:
-      return "min";
-    case SketchNodeType::kMaximum:
-      return "max";
-    case SketchNodeType::kSaddle:
-      return "saddle";
-    case SketchNodeType::kDegenerate:
-      return "degenerate";
-    case SketchNodeType::kHandleLike:
-      return "handle_like";
-    default:
-      return "macro";
-  }
-}
-
-nlohmann::json sections_json(const formats::SketchFileInfo& info) {
+nlohmann::json sections_json(const ContainerInfo& info) {
   nlohmann::json sections = nlohmann::json::object();
-  for (const formats::SectionSize& s : info.sections) sections[s.name] = s.bytes;
+  for (const SectionSize& s : info.sections) sections[s.name] = s.bytes;
   return sections;
 }
 
 void print_encode_text(const EncodeResult& r) {
   std::printf("sketch      %zu bytes: ", r.bytes);
   const char* sep = "";
-  for (const formats::SectionSize& s : r.info.sections) {
+  for (const SectionSize& s : r.info.sections) {
     std::printf("%s%s %zu", sep, s.name.c_str(), s.bytes);
     sep = ", ";
   }
@@ -88,26 +68,22 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   };
   GraphInputOptions in = options.in;
   in.input = input;
-  auto run = run_graph_pipeline(in, output, quiet, false);
-  if (!run) return fail(run.status());
-  const Stopwatch& clock = (*run)->clock;
-  const erg::ReebGraph* graph = &(*run)->graph;
-  const erg::PreparedMesh* prepared = &(*run)->prepared;
+  auto graph = graph_settings(in);
+  if (!graph) return fail(graph.status());
+  auto mesh = read_input_mesh(in, output, quiet);
+  if (!mesh) return fail(mesh.status());
 
-  show_stage("choosing, simplifying and coding the sections");
-  encoder::EncodeOptions encode_options;
-  encode_options.sections.sections_per_arc = options.sections;
-  encode_options.sections.tolerance = options.tolerance;
-  encode_options.bits = options.bits;
-  encode_options.simplify = options.simplify;
-  encoder::EncodeReport report;
-  const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, encode_options, &report);
-  formats::CodecOptions codec;
-  codec.bits = options.bits;
-  codec.draco = options.draco;
-  auto bytes = formats::encode_sketch(sketch, codec, &result.info);
-  if (!bytes) return fail(bytes.status().with_context(output));
-  const double seconds = clock.seconds();
+  EncodeSettings settings;
+  settings.graph = std::move(*graph);
+  settings.sections.sections_per_arc = options.sections;
+  settings.sections.tolerance = options.tolerance;
+  settings.bits = options.bits;
+  settings.simplify = options.simplify;
+  settings.draco = options.draco;
+  auto encoded = encode(mesh->mesh, settings);
+  if (!encoded) return fail(encoded.status().with_context(input));
+  const double seconds = mesh->clock.seconds();
+  note_reoriented_faces(input, encoded->graph, quiet);
 
   // The batch's interrupt check: once a signal has arrived, abandon the file
   // rather than start writing it.
@@ -116,34 +92,36 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
     return fail(internal_error(input + ": abandoned (interrupted)"));
   }
   show_stage(std::string("writing ").append(output));
-  const Status written = formats::write_file_atomically(output, *bytes);
+  const Status written = write_file(output, encoded->bytes);
   if (end_write) end_write();
   if (!written.is_ok()) return fail(written);
 
+  const ReebGraph& g = encoded->graph;
+  const EncodeReport& report = encoded->report;
+  result.info = report.container;
   result.seconds = seconds;
-  result.bytes = bytes->size();
-  result.triangles = sketch.original.faces;
-  result.points_before = report.simplification.points_before;
-  result.tolerance = report.tolerance;
-  const erg::NodeCounts n = graph->node_counts();
-  result.nodes = n.total;
-  result.arcs = graph->arcs.size();
-  result.genus = graph->genus();
-  result.morse_ok = graph->morse_ok();
+  result.bytes = encoded->bytes.size();
+  result.triangles = mesh->mesh.triangle_count();
+  result.points_before = report.points_before_simplification;
+  result.tolerance = report.simplify_tolerance;
+  result.nodes = g.node_counts().total;
+  result.arcs = g.arcs.size();
+  result.genus = g.genus();
+  result.morse_ok = g.morse_ok();
   result.exit_code = result.morse_ok ? 0 : 1;
 
-  nlohmann::json json = formats::graph_summary(*graph);
+  nlohmann::json json = nlohmann::json::parse(graph_summary_json(g));
   json["seconds"] = seconds;
-  json["bytes"] = bytes->size();
+  json["bytes"] = encoded->bytes.size();
   json["sections"] = sections_json(result.info);
   json["contours"] = result.info.contours;
   json["points"] = result.info.points;
-  json["points_before_simplification"] = report.simplification.points_before;
-  json["simplify_tolerance"] = report.tolerance;
+  json["points_before_simplification"] = report.points_before_simplification;
+  json["simplify_tolerance"] = report.simplify_tolerance;
   json["bits"] = options.bits;
   json["draco"] = options.draco;
   json["output"] = output;
-  if ((*run)->repairs) json["repair"] = repair_json(*(*run)->repairs);
+  if (mesh->repairs) json["repair"] = repair_json(*mesh->repairs);
   result.json = std::move(json);
   return result;
 }
@@ -158,23 +136,19 @@ bool is_sketch_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char magic[4] = {};
   if (!in.read(magic, 4)) return false;
-  return formats::has_erg_magic(std::string_view(magic, 4));
+  return is_sketch(std::string_view(magic, 4));
 }
 
 int run_sketch_info(const std::string& path, bool json) {
-  formats::SketchFileInfo info;
+  auto bytes = read_file(path);
+  if (!bytes) return report_error(bytes.status());
   const Stopwatch clock;
-  auto sketch = formats::read_sketch(path, &info);
+  auto sketch = inspect(*bytes, path);
   if (!sketch) return report_error(sketch.status());
-  // The checks decode makes before it builds anything: a file one verb
-  // refuses, the other refuses too.
-  if (Status valid = validate_sketch(*sketch); !valid.is_ok()) {
-    return report_error(valid.with_context(path));
-  }
   const double seconds = clock.seconds();
-  const Sketch& s = *sketch;
-  std::size_t counts[6] = {};
-  for (const SketchNode& n : s.nodes) ++counts[static_cast<int>(n.type)];
+  const SketchInfo& s = *sketch;
+  const ContainerInfo& info = s.container;
+  const std::size_t* counts = s.node_counts;
   const BoundingBox& box = s.original.bounding_box;
   if (json) {
     nlohmann::json j;
@@ -182,8 +156,8 @@ int run_sketch_info(const std::string& path, bool json) {
     j["format"] = "erg";
     j["version"] = info.version;
     j["bytes"] = info.total_bytes;
-    j["bits"] = info.options.bits;
-    j["draco"] = info.options.draco;
+    j["bits"] = info.bits;
+    j["draco"] = info.draco;
     j["sections"] = sections_json(info);
     j["original"] = {{"vertices", s.original.vertices},
                      {"faces", s.original.faces},
@@ -194,13 +168,12 @@ int run_sketch_info(const std::string& path, bool json) {
                      {"bbox_min", {box.min.x, box.min.y, box.min.z}},
                      {"bbox_max", {box.max.x, box.max.y, box.max.z}}};
     j["direction"] = {s.direction.x, s.direction.y, s.direction.z};
-    j["levels"] = s.levels.size();
-    j["nodes"] = {{"total", s.nodes.size()}, {"min", counts[0]},        {"max", counts[1]},
-                  {"saddle", counts[2]},     {"degenerate", counts[3]}, {"handle_like", counts[4]},
+    j["levels"] = s.levels;
+    j["nodes"] = {{"total", s.nodes},    {"min", counts[0]},        {"max", counts[1]},
+                  {"saddle", counts[2]}, {"degenerate", counts[3]}, {"handle_like", counts[4]},
                   {"macro", counts[5]}};
-    j["arcs"] = s.arcs.size();
-    j["loops"] = static_cast<long>(s.arcs.size()) - static_cast<long>(s.nodes.size()) +
-                 static_cast<long>(s.original.components());
+    j["arcs"] = s.arcs;
+    j["loops"] = s.loops();
     j["contours"] = info.contours;
     j["points"] = info.points;
     j["genus"] = s.original.genus();
@@ -215,10 +188,10 @@ int run_sketch_info(const std::string& path, bool json) {
   };
   std::printf("%s (ergc sketch, format version %d, %zu bytes)\n", path.c_str(), info.version,
               info.total_bytes);
-  row("encoding", std::to_string(info.options.bits) + " bits" +
-                      (info.options.draco ? ", points through Draco" : ", range coded"));
+  row("encoding", std::to_string(info.bits) + " bits" +
+                      (info.draco ? ", points through Draco" : ", range coded"));
   std::string sections;
-  for (const formats::SectionSize& sec : info.sections) {
+  for (const SectionSize& sec : info.sections) {
     sections += (sections.empty() ? "" : ", ") + sec.name + " " + std::to_string(sec.bytes);
   }
   row("sections (bytes)", sections);
@@ -237,16 +210,15 @@ int run_sketch_info(const std::string& path, bool json) {
   row("bounding box", text);
   std::snprintf(text, sizeof text, "%g, %g, %g", s.direction.x, s.direction.y, s.direction.z);
   row("direction", text);
-  row("levels", std::to_string(s.levels.size()));
-  std::string nodes = std::to_string(s.nodes.size()) + ":";
-  for (int t = 0; t < 6; ++t) {
+  row("levels", std::to_string(s.levels));
+  std::string nodes = std::to_string(s.nodes) + ":";
+  for (int t = 0; t < kNodeTypes; ++t) {
     if (counts[t] > 0) {
-      nodes +=
-          " " + std::to_string(counts[t]) + " " + node_type_name(static_cast<SketchNodeType>(t));
+      nodes += " " + std::to_string(counts[t]) + " " + node_type_name(static_cast<NodeType>(t));
     }
   }
   row("nodes", nodes);
-  row("arcs", std::to_string(s.arcs.size()));
+  row("arcs", std::to_string(s.arcs));
   row("contours / points", std::to_string(info.contours) + " / " + std::to_string(info.points));
   return 0;
 }

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "cli/graph_input.h"
-#include "core/status.h"
-#include "formats/erg_codec.h"
+#include "ergc/sketch_info.h"
+#include "ergc/status.h"
 
 namespace ergc::cli {
 
@@ -40,7 +40,7 @@ struct EncodeResult {
   bool abandoned = false;  //!< `begin_write` refused: nothing was written
   std::string output;
   nlohmann::json json;
-  formats::SketchFileInfo info;
+  ContainerInfo info;
   std::size_t bytes = 0;
   std::uint64_t triangles = 0;
   double seconds = 0;  //!< the verb's own work (DESIGN's `seconds`)

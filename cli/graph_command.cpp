@@ -7,10 +7,8 @@
 #include "cli/graph_input.h"
 #include "cli/progress.h"
 #include "cli/repair_command.h"
-#include "erg/reeb_graph.h"
-#include "formats/atomic_file.h"
-#include "formats/graph_export.h"
-#include "formats/mesh_io.h"
+#include "ergc/graph_export.h"
+#include "ergc/reeb_graph.h"
 
 namespace ergc::cli {
 namespace {
@@ -21,8 +19,8 @@ struct GraphOptions {
   bool json = false;
 };
 
-void print_summary(const erg::ReebGraph& g, double seconds) {
-  const erg::NodeCounts n = g.node_counts();
+void print_summary(const ReebGraph& g, double seconds) {
+  const NodeCounts n = g.node_counts();
   std::printf("levels      %zu (%d asked, %d nudged off vertex heights, %d added by refinement)\n",
               g.levels.size(), g.requested_levels, g.nudged_levels, g.refinements);
   std::printf(
@@ -37,22 +35,31 @@ void print_summary(const erg::ReebGraph& g, double seconds) {
 
 int run_graph(const GraphOptions& options) {
   StageProgress progress("graph", !options.json && ProgressBar::stderr_is_terminal());
-  auto run = run_graph_pipeline(options.in, options.output, options.json, !options.output.empty());
-  if (!run) return report_error(run.status());
-  const double seconds = (*run)->clock.seconds();
-  const erg::ReebGraph& graph = (*run)->graph;
-
-  if (!options.output.empty()) {
-    progress.stage(std::string("writing ").append(options.output));
-    const Status written =
-        formats::write_graph(options.output, graph, (*run)->prepared, (*run)->trace);
-    if (!written.is_ok()) return report_error(written);
+  auto settings = graph_settings(options.in);
+  if (!settings) return report_error(settings.status());
+  auto input = read_input_mesh(options.in, options.output, options.json);
+  if (!input) return report_error(input.status());
+  // `seconds` excludes writing the file (DESIGN), and an error once writing
+  // has begun is about the output, whose path it already names.
+  std::optional<double> seconds_before_writing;
+  settings->on_stage = [&](const std::string& stage) {
+    if (stage.rfind("writing ", 0) == 0) seconds_before_writing = input->clock.seconds();
+    show_stage(stage);
+  };
+  auto built = options.output.empty() ? reeb_graph(input->mesh, *settings)
+                                      : write_graph(options.output, input->mesh, *settings);
+  if (!built) {
+    return report_error(seconds_before_writing ? built.status()
+                                               : built.status().with_context(options.in.input));
   }
+  const double seconds = seconds_before_writing.value_or(input->clock.seconds());
+  const ReebGraph& graph = *built;
+  note_reoriented_faces(options.in.input, graph, options.json);
   progress.clear();
   if (options.json) {
-    nlohmann::json json = formats::graph_summary(graph);
+    nlohmann::json json = nlohmann::json::parse(graph_summary_json(graph));
     json["seconds"] = seconds;
-    if ((*run)->repairs) json["repair"] = repair_json(*(*run)->repairs);
+    if (input->repairs) json["repair"] = repair_json(*input->repairs);
     print_json(json);
   } else {
     print_summary(graph, seconds);

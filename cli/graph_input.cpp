@@ -1,8 +1,8 @@
 #include "cli/graph_input.h"
 
 #include "cli/progress.h"
-#include "formats/atomic_file.h"
-#include "formats/mesh_io.h"
+#include "core/atomic_file.h"
+#include "ergc/mesh_io.h"
 
 namespace ergc::cli {
 
@@ -16,51 +16,48 @@ void add_graph_input_options(CLI::App* verb, GraphInputOptions& options) {
   verb->add_flag("--repair", options.repair, "repair the mesh first (see ergc repair)");
 }
 
-Expected<std::unique_ptr<GraphRun>> run_graph_pipeline(const GraphInputOptions& options,
-                                                       const std::string& output, bool quiet,
-                                                       bool keep_trace) {
-  erg::ErgOptions erg_options;
+Expected<GraphSettings> graph_settings(const GraphInputOptions& options) {
+  GraphSettings settings;
   auto direction = parse_direction(options.direction);
   if (!direction) return direction.status();
-  erg_options.direction = *direction;
-  erg_options.slices = options.slices;
+  settings.direction = *direction;
+  settings.slices = options.slices;
   if (options.levels_option && options.levels_option->count() > 0) {
     auto levels = parse_levels(options.levels);
     if (!levels) return levels.status();
-    erg_options.levels = *levels;
+    settings.levels = *levels;
   }
+  settings.on_stage = [](const std::string& stage) { show_stage(stage); };
+  return settings;
+}
+
+Expected<InputMesh> read_input_mesh(const GraphInputOptions& options, const std::string& output,
+                                    bool quiet) {
   if (!output.empty()) {
-    const Status same = formats::refuse_to_overwrite_input(options.input, output);
+    const Status same = refuse_to_overwrite_input(options.input, output);
     if (!same.is_ok()) return same;
   }
-
   show_stage(std::string("reading ").append(options.input));
-  auto mesh = formats::read_mesh(options.input);
+  auto mesh = read_mesh(options.input);
   if (!mesh) return mesh.status();
-  auto run = std::make_unique<GraphRun>();
+  InputMesh input{std::move(*mesh), Stopwatch(), std::nullopt};
   if (options.repair) {
     show_stage("repairing");
-    repair::RepairReport repairs;
-    auto repaired = repair::repair_mesh(*mesh, &repairs);
+    RepairReport repairs;
+    auto repaired = repair_mesh(input.mesh, &repairs);
     if (!repaired) return repaired.status().with_context(options.input);
     note(options.input + ": repaired: " + repairs.summary(), quiet);
-    *mesh = std::move(*repaired);
-    run->repairs = repairs;
+    input.mesh = std::move(*repaired);
+    input.repairs = repairs;
   }
-  show_stage("checking topology and orientation");
-  auto prepared = erg::prepare_mesh(std::move(*mesh));
-  if (!prepared) return prepared.status().with_context(options.input);
-  if (prepared->orientation.flipped_faces > 0) {
-    note(options.input + ": reoriented " + std::to_string(prepared->orientation.flipped_faces) +
-             " faces for a consistent outward winding",
-         quiet);
-  }
-  run->prepared = std::move(*prepared);
-  show_stage("building the Reeb graph");
-  auto graph = erg::build_erg(run->prepared, erg_options, keep_trace ? &run->trace : nullptr);
-  if (!graph) return graph.status().with_context(options.input);
-  run->graph = std::move(*graph);
-  return run;
+  return input;
+}
+
+void note_reoriented_faces(const std::string& input, const ReebGraph& graph, bool quiet) {
+  if (graph.reoriented_faces == 0) return;
+  note(input + ": reoriented " + std::to_string(graph.reoriented_faces) +
+           " faces for a consistent outward winding",
+       quiet);
 }
 
 }  // namespace ergc::cli

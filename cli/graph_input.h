@@ -1,14 +1,14 @@
-// What `graph` and `encode` share: the options that choose the levels, and the
-// read -> (repair) -> prepare -> ERG pipeline with its notes.
+// What `graph` and `encode` share: the options that choose the levels, and
+// reading (and repairing) the input mesh with its notes.
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/command_support.h"
-#include "erg/reeb_graph.h"
-#include "repair/mesh_repair.h"
+#include "ergc/reeb_graph.h"
+#include "ergc/repair.h"
 
 namespace ergc::cli {
 
@@ -24,22 +24,24 @@ struct GraphInputOptions {
 //! Adds MESH, --slices | --levels, --direction and --repair to `verb`.
 void add_graph_input_options(CLI::App* verb, GraphInputOptions& options);
 
-//! The mesh prepared and its ERG built. `clock` starts after the file is read,
-//! so it times the verb's own work (DESIGN's `seconds`).
-struct GraphRun {
+//! The graph settings the options ask for; progress stages go to the
+//! terminal's status line (cli/progress.h).
+Expected<GraphSettings> graph_settings(const GraphInputOptions& options);
+
+//! The input mesh, read and, when asked, repaired. `clock` starts after the
+//! file is read, so it times the verb's own work (DESIGN's `seconds`).
+struct InputMesh {
+  Mesh mesh;
   Stopwatch clock;
-  erg::PreparedMesh prepared;
-  erg::ReebGraph graph;
-  erg::ErgTrace trace;
-  std::optional<repair::RepairReport> repairs;
+  std::optional<RepairReport> repairs;
 };
 
-//! Parses the options, refuses an `output` that is the input, reads the mesh,
-//! repairs it when asked, prepares it (notes on stderr unless `quiet`) and
-//! builds the ERG (keeping the trace when `keep_trace`). The Status carries the
-//! exit code.
-Expected<std::unique_ptr<GraphRun>> run_graph_pipeline(const GraphInputOptions& options,
-                                                       const std::string& output, bool quiet,
-                                                       bool keep_trace);
+//! Refuses an `output` that is the input, reads the mesh and repairs it when
+//! asked (a note on stderr unless `quiet`). The Status carries the exit code.
+Expected<InputMesh> read_input_mesh(const GraphInputOptions& options, const std::string& output,
+                                    bool quiet);
+
+//! The note that the graph's build reoriented faces, unless quiet or none were.
+void note_reoriented_faces(const std::string& input, const ReebGraph& graph, bool quiet);
 
 }  // namespace ergc::cli

@@ -8,7 +8,7 @@
 #include "cli/command_support.h"
 #include "cli/encode_command.h"
 #include "cli/progress.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 
 namespace ergc::cli {
 namespace {
@@ -20,8 +20,7 @@ struct InfoOptions {
 
 std::string yes_no(bool value) { return value ? "yes" : "no"; }
 
-void print_table(const std::string& path, const formats::MeshReadInfo& read,
-                 const TopologyReport& r) {
+void print_table(const std::string& path, const ergc::MeshReadInfo& read, const TopologyReport& r) {
   std::ostringstream genus;
   if (r.components.size() > 1) {
     const char* sep = "";
@@ -72,12 +71,12 @@ int run_info(const InfoOptions& options) {
   if (is_sketch_file(options.input)) return run_sketch_info(options.input, options.json);
   StageProgress progress("info", !options.json && ProgressBar::stderr_is_terminal());
   progress.stage(std::string("reading ").append(options.input));
-  formats::MeshReadInfo read;
-  auto mesh = formats::read_mesh(options.input, &read);
+  ergc::MeshReadInfo read;
+  auto mesh = ergc::read_mesh(options.input, &read);
   if (!mesh) return report_error(mesh.status());
   const Stopwatch clock;
   progress.stage("measuring");
-  const TopologyReport report = measure_topology(*mesh);
+  const TopologyReport report = topology(*mesh);
   const double seconds = clock.seconds();
   progress.clear();
   if (options.json) {

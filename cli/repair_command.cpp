@@ -5,8 +5,8 @@
 
 #include "cli/command_support.h"
 #include "cli/progress.h"
-#include "formats/atomic_file.h"
-#include "formats/mesh_io.h"
+#include "core/atomic_file.h"
+#include "ergc/mesh_io.h"
 
 namespace ergc::cli {
 namespace {
@@ -18,34 +18,34 @@ struct RepairOptions {
 };
 
 int run_repair(const RepairOptions& options) {
-  const Status same = formats::refuse_to_overwrite_input(options.input, options.output);
+  const Status same = ergc::refuse_to_overwrite_input(options.input, options.output);
   if (!same.is_ok()) return report_error(same);
   StageProgress progress("repair", !options.json && ProgressBar::stderr_is_terminal());
   progress.stage(std::string("reading ").append(options.input));
-  auto mesh = formats::read_mesh(options.input);
+  auto mesh = ergc::read_mesh(options.input);
   if (!mesh) return report_error(mesh.status());
   const Stopwatch clock;
   progress.stage("repairing");
-  repair::RepairReport report;
-  auto repaired = repair::repair_mesh(*mesh, &report);
+  ergc::RepairReport report;
+  auto repaired = ergc::repair_mesh(*mesh, &report);
   if (!repaired) return report_error(repaired.status().with_context(options.input));
   const double seconds = clock.seconds();
   progress.stage(std::string("writing ").append(options.output));
-  const Status written = formats::write_mesh(*repaired, options.output);
+  const Status written = ergc::write_mesh(*repaired, options.output);
   if (!written.is_ok()) return report_error(written);
-  const TopologyReport topology = measure_topology(*repaired);
+  const TopologyReport measured = topology(*repaired);
   progress.clear();
   if (options.json) {
     nlohmann::json json = repair_json(report);
-    json["topology"] = topology_json(topology);
+    json["topology"] = topology_json(measured);
     json["seconds"] = seconds;
     print_json(json);
   } else {
     std::printf("%s: %s\n", options.input.c_str(), report.summary().c_str());
     std::printf("result: %zu vertices, %zu faces, %zu components, genus %s, closed %s\n",
-                topology.vertices, topology.faces, topology.components.size(),
-                topology.genus ? std::to_string(*topology.genus).c_str() : "-",
-                topology.closed ? "yes" : "no");
+                measured.vertices, measured.faces, measured.components.size(),
+                measured.genus ? std::to_string(*measured.genus).c_str() : "-",
+                measured.closed ? "yes" : "no");
     std::printf("written %s\n", options.output.c_str());
   }
   return 0;
@@ -53,7 +53,7 @@ int run_repair(const RepairOptions& options) {
 
 }  // namespace
 
-nlohmann::json repair_json(const repair::RepairReport& r) {
+nlohmann::json repair_json(const ergc::RepairReport& r) {
   return {{"welded_vertices", r.welded_vertices},
           {"degenerate_faces_removed", r.degenerate_faces_removed},
           {"duplicate_faces_removed", r.duplicate_faces_removed},

@@ -4,13 +4,13 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "repair/mesh_repair.h"
+#include "ergc/repair.h"
 
 namespace ergc::cli {
 
 void add_repair_command(CLI::App& app, int& exit_code);
 
 //! The report's counts as JSON (also used by `--repair` on other verbs).
-nlohmann::json repair_json(const repair::RepairReport& report);
+nlohmann::json repair_json(const ergc::RepairReport& report);
 
 }  // namespace ergc::cli

@@ -20,7 +20,7 @@
 #include <thread>
 #include <vector>
 
-namespace ergc::compare {
+namespace ergc::mesh_compare {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -240,4 +240,4 @@ std::optional<bool> self_intersects(const Mesh& mesh) {
   }
 }
 
-}  // namespace ergc::compare
+}  // namespace ergc::mesh_compare

@@ -6,10 +6,10 @@
 #include <functional>
 #include <optional>
 
-#include "core/mesh.h"
-#include "core/status.h"
+#include "ergc/mesh.h"
+#include "ergc/status.h"
 
-namespace ergc::compare {
+namespace ergc::mesh_compare {
 
 struct DistanceReport {
   double hausdorff = 0;  //!< symmetric: max(a_to_b, b_to_a)
@@ -40,4 +40,4 @@ Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b,
 //! not a polygon mesh CGAL can build (non-manifold edges or vertices).
 std::optional<bool> self_intersects(const Mesh& mesh);
 
-}  // namespace ergc::compare
+}  // namespace ergc::mesh_compare

@@ -1,11 +1,15 @@
 add_library(ergc_core
+  atomic_file.cpp
   connectivity.cpp
+  huge_pages.cpp
   memory.cpp
   mesh.cpp
+  node_type.cpp
   orientation.cpp
   quantization_grid.cpp
   sketch_validation.cpp
   topology.cpp
+  version.cpp
 )
 add_library(ergc::core ALIAS ergc_core)
 target_link_libraries(ergc_core PUBLIC ergc_options)

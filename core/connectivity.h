@@ -9,7 +9,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 namespace ergc {
 

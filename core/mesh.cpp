@@ -1,4 +1,4 @@
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 #include <algorithm>
 #include <cfloat>

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "core/connectivity.h"
-#include "core/mesh.h"
-#include "core/status.h"
+#include "ergc/mesh.h"
+#include "ergc/status.h"
 
 namespace ergc {
 

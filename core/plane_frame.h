@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 namespace ergc {
 

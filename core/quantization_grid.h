@@ -6,8 +6,8 @@
 
 #include <cstdint>
 
-#include "core/mesh.h"
 #include "core/plane_frame.h"
+#include "ergc/mesh.h"
 
 namespace ergc {
 

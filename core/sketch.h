@@ -6,37 +6,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/mesh.h"
+#include "ergc/mesh.h"
+#include "ergc/node_type.h"
+#include "ergc/topology.h"
 
 namespace ergc {
-
-//! The original mesh's statistics, so the decoder can prove its output keeps them.
-struct OriginalStats {
-  std::uint64_t vertices = 0;
-  std::uint64_t faces = 0;
-  std::int64_t euler = 0;
-  std::vector<std::int32_t> genus_per_component;  //!< in order of first triangle
-  BoundingBox bounding_box;
-
-  std::size_t components() const { return genus_per_component.size(); }
-  std::int64_t genus() const {
-    std::int64_t sum = 0;
-    for (std::int32_t g : genus_per_component) sum += g;
-    return sum;
-  }
-};
-
-//! Node types, numbered as stored (values are part of the format).
-enum class SketchNodeType : std::uint8_t {
-  kMinimum = 0,
-  kMaximum = 1,
-  kSaddle = 2,
-  kDegenerate = 3,
-  kHandleLike = 4,
-  kMacro = 5,
-};
-//! For degenerate and handle-like nodes: on which side of its loops the node lies.
-enum class SketchExtremum : std::uint8_t { kNone = 0, kMinimum = 1, kMaximum = 2 };
 
 //! A closed polygon in a level plane, as 2D coordinates in that plane's frame
 //! (PlaneFrame::from_direction(direction)). Oriented as the surface induces:
@@ -48,8 +22,8 @@ struct SketchContour {
 };
 
 struct SketchNode {
-  SketchNodeType type = SketchNodeType::kMinimum;
-  SketchExtremum extremum = SketchExtremum::kNone;
+  NodeType type = NodeType::kMinimum;
+  ExtremumKind extremum = ExtremumKind::kNone;
   std::vector<std::uint32_t> contours;  //!< its boundary loops (the critical sections)
   Vec3 representative;                  //!< extreme vertex of an extremum, saddle vertex otherwise
   std::uint32_t component = 0;
@@ -71,6 +45,11 @@ struct Sketch {
   std::vector<SketchContour> contours;
   std::vector<SketchNode> nodes;
   std::vector<SketchArc> arcs;
+  //! The quantization grid the points are on: `bits` bits per coordinate
+  //! over the original's bounding box diagonal (core/quantization_grid.h).
+  //! The encoder snaps to it and checks the topology there; the container
+  //! stores points on this grid and records it, so the two never disagree.
+  int bits = 12;
 };
 
 }  // namespace ergc

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "core/sketch.h"
-#include "core/status.h"
+#include "ergc/status.h"
 
 namespace ergc {
 

@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 namespace ergc::decoder {
 

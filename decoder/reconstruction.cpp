@@ -232,7 +232,7 @@ void separate_touching_points(std::vector<Ring>& rings) {
 
 class Builder {
  public:
-  Builder(const Sketch& sketch, const DecodeOptions& options, DecodeStats& stats)
+  Builder(const Sketch& sketch, const DecodeSettings& options, DecodeStats& stats)
       : sketch_(sketch),
         options_(options),
         stats_(stats),
@@ -1271,7 +1271,7 @@ class Builder {
   }
 
   const Sketch& sketch_;
-  const DecodeOptions& options_;
+  const DecodeSettings& options_;
   DecodeStats& stats_;
   PlaneFrame frame_;
   double spacing_ = 0;
@@ -1300,7 +1300,7 @@ class Builder {
 
 }  // namespace
 
-Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& options,
+Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeSettings& options,
                                    DecodeStats* stats) {
   ERGC_RETURN_IF_ERROR(validate_sketch(sketch));
   DecodeStats local;
@@ -1348,7 +1348,7 @@ TopologyCheck check_topology(const Mesh& mesh, const OriginalStats& original) {
   return check;
 }
 
-Expected<Mesh> decode_surface(const Sketch& sketch, const DecodeOptions& options,
+Expected<Mesh> decode_surface(const Sketch& sketch, const DecodeSettings& options,
                               DecodeStats* stats, TopologyCheck* check) {
   auto mesh = reconstruct_surface(sketch, options, stats);
   if (!mesh) return mesh.status();

@@ -6,43 +6,13 @@
 #include <cstddef>
 #include <string>
 
-#include "core/mesh.h"
 #include "core/sketch.h"
-#include "core/status.h"
 #include "core/topology.h"
+#include "ergc/decode.h"
+#include "ergc/mesh.h"
+#include "ergc/status.h"
 
 namespace ergc::decoder {
-
-struct DecodeOptions {
-  //! Contours are resampled by arc length to this spacing when they hold more
-  //! points than it needs, and their edges longer than four spacings are
-  //! split; 0 means the original bounding box diagonal / 500.
-  double ring_spacing = 0;
-  //! Upper bound on the points of one decoded contour.
-  int max_ring_points = 512;
-  //! Taubin lambda|mu passes over the free (non-contour) vertices; 0 disables blending.
-  int smoothing_iterations = 10;
-};
-
-//! How the node patches were built, for reports and tests.
-struct DecodeStats {
-  std::size_t tubes = 0;           //!< bands between consecutive sections of an arc
-  std::size_t retiled_bands = 0;   //!< of those, tiled otherwise because the default crossed
-  std::size_t closed_fingers = 0;  //!< bands (of arcs, or of patches tried) tiled after a ring's
-                                   //!< thin fingers were closed
-  std::size_t planar_patches = 0;  //!< constrained Delaunay patches (caps, annuli, branchings)
-  std::size_t split_patches = 0;  //!< saddles whose single loop is cut by a bridge for two partners
-  std::size_t merged_patches =
-      0;                     //!< macro-nodes: the loops of one side joined by corridors, then split
-  std::size_t fan_caps = 0;  //!< fallback caps: a fan to the representative point
-  std::size_t hub_patches = 0;          //!< fallback: every loop joined by a short tube to a hub
-  std::size_t unsmoothed_vertices = 0;  //!< put back after smoothing made their triangles cross
-  std::size_t untangle_edits = 0;       //!< flips, splits and moves that took out crossings left
-  std::size_t blended_choices = 0;   //!< patches chosen because they crossed nothing once blended
-  std::size_t crossing_levels = 0;   //!< levels whose contours cross: no clean surface exists
-  std::size_t unsearched_nodes = 0;  //!< nodes all of whose patches crossed, with contours
-                                     //!< crossing near them: no clean patch was searched for
-};
 
 //! Rebuilds a closed surface from `sketch` alone. Every arc segment becomes a
 //! band tiled between consecutive sections (decoder/tiling.h); every node a
@@ -79,7 +49,7 @@ struct DecodeStats {
 //! Fails with kBadInput when the sketch's structure is inconsistent (an index
 //! out of range, a contour not bounding exactly one patch above and one
 //! below, a node whose loops do not match its arcs' ends, a non-finite value).
-Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeOptions& options = {},
+Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeSettings& options = {},
                                    DecodeStats* stats = nullptr);
 
 //! The decoder's proof: its output measured and compared with the original.
@@ -96,7 +66,7 @@ TopologyCheck check_topology(const Mesh& mesh, const OriginalStats& original);
 
 //! reconstruct_surface, then check_topology: kTopology naming both values when
 //! the check fails. `check` (optional) receives the measurement either way.
-Expected<Mesh> decode_surface(const Sketch& sketch, const DecodeOptions& options = {},
+Expected<Mesh> decode_surface(const Sketch& sketch, const DecodeSettings& options = {},
                               DecodeStats* stats = nullptr, TopologyCheck* check = nullptr);
 
 }  // namespace ergc::decoder

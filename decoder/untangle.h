@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 namespace ergc::decoder {
 

@@ -56,6 +56,7 @@ std::size_t snap_contour(SketchContour& contour, const Grid& grid) {
 }  // namespace
 
 std::size_t snap_to_grid(Sketch& sketch, int bits) {
+  sketch.bits = bits;
   const std::optional<Grid> grid = grid_of(sketch, bits);
   if (!grid) return 0;
   std::size_t removed = 0;

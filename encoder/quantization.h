@@ -12,7 +12,8 @@ namespace ergc::encoder {
 
 //! Moves every contour point onto the grid of `bits` bits and removes points
 //! that then repeat their predecessor (cyclically), never leaving fewer than
-//! 3 points. Returns the number of points removed.
+//! 3 points; records `bits` as Sketch::bits. Returns the number of points
+//! removed.
 std::size_t snap_to_grid(Sketch& sketch, int bits);
 
 //! Like snap_to_grid, but level by level onto the coarser grid of step

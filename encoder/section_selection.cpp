@@ -15,7 +15,7 @@ struct Shape {
   double radius = 0;      // sqrt(|area| / pi)
 };
 
-Shape shape_of(const erg::Contour& contour, const PlaneFrame& frame) {
+Shape shape_of(const Contour& contour, const PlaneFrame& frame) {
   Shape s;
   s.height = contour.height;
   double area2 = 0, sx = 0, sy = 0, mx = 0, my = 0;
@@ -64,7 +64,7 @@ std::vector<std::size_t> even_sections(std::size_t chain_length, int count) {
   return out;
 }
 
-std::vector<std::size_t> shape_sections(const erg::ReebGraph& graph,
+std::vector<std::size_t> shape_sections(const ReebGraph& graph,
                                         const std::vector<std::uint32_t>& chain, double tolerance) {
   std::vector<std::size_t> out;
   const std::size_t n = chain.size();

@@ -21,7 +21,7 @@ std::vector<std::size_t> even_sections(std::size_t chain_length, int count);
 //! combines the distance of its centroid from the interpolated centroid and
 //! the difference of its mean radius (sqrt(area / pi)) from the interpolated
 //! one. Returns ascending positions excluding both ends.
-std::vector<std::size_t> shape_sections(const erg::ReebGraph& graph,
+std::vector<std::size_t> shape_sections(const ReebGraph& graph,
                                         const std::vector<std::uint32_t>& chain, double tolerance);
 
 }  // namespace ergc::encoder

@@ -8,8 +8,8 @@
 
 namespace ergc::encoder {
 
-Sketch build_sketch(const erg::ReebGraph& graph, const TopologyReport& topology,
-                    const SectionOptions& options) {
+Sketch build_sketch(const ReebGraph& graph, const TopologyReport& topology,
+                    const SectionSettings& options) {
   Sketch sketch;
   sketch.direction = graph.direction;
   sketch.original.vertices = topology.vertices;
@@ -28,16 +28,16 @@ Sketch build_sketch(const erg::ReebGraph& graph, const TopologyReport& topology,
     if (inserted) order.push_back(c);
     return it->second;
   };
-  for (const erg::Node& node : graph.nodes) {
+  for (const Node& node : graph.nodes) {
     SketchNode out;
-    out.type = static_cast<SketchNodeType>(node.type);
-    out.extremum = static_cast<SketchExtremum>(node.extremum);
+    out.type = node.type;
+    out.extremum = node.extremum;
     out.representative = node.representative;
     out.component = node.component;
     for (std::uint32_t c : node.contours) out.contours.push_back(keep(c));
     sketch.nodes.push_back(std::move(out));
   }
-  for (const erg::Arc& arc : graph.arcs) {
+  for (const Arc& arc : graph.arcs) {
     SketchArc out;
     out.lower_node = arc.lower_node;
     out.upper_node = arc.upper_node;
@@ -62,7 +62,7 @@ Sketch build_sketch(const erg::ReebGraph& graph, const TopologyReport& topology,
   }
   const PlaneFrame frame = PlaneFrame::from_direction(graph.direction);
   for (std::uint32_t c : order) {
-    const erg::Contour& contour = graph.contours[c];
+    const Contour& contour = graph.contours[c];
     SketchContour out;
     out.level = level_index[contour.level];
     out.points.reserve(contour.points.size());

@@ -4,10 +4,10 @@
 
 namespace ergc::encoder {
 
-Sketch encode_graph(const erg::ReebGraph& graph, const TopologyReport& topology,
-                    const EncodeOptions& options, EncodeReport* report) {
+Sketch encode_graph(const ReebGraph& graph, const TopologyReport& topology,
+                    const EncodeSettings& options, SketchReport* report) {
   Sketch sketch = build_sketch(graph, topology, options.sections);
-  EncodeReport local;
+  SketchReport local;
   const double diagonal = topology.bounding_box.diagonal();
   if (options.simplify >= 0) {
     local.tolerance = options.simplify * diagonal;

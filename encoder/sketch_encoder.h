@@ -1,5 +1,5 @@
 // The encoder pipeline (DESIGN "Sketch"): graph -> sections -> grid snapping
-// -> topology-preserving simplification. The result is what formats'
+// -> topology-preserving simplification. The result is what the container's
 // encode_sketch stores without further loss.
 #pragma once
 
@@ -11,27 +11,8 @@
 
 namespace ergc::encoder {
 
-//! The default coarse-grid step as a fraction of the simplification tolerance.
-inline constexpr double kDefaultGridFraction = 1.0;
-
-struct EncodeOptions {
-  SectionOptions sections;
-  int bits = 12;  //!< the container's quantization bits
-  //! Simplification tolerance relative to the bounding-box diagonal; < 0
-  //! means the default, kDefaultSimplifyFraction of the mean level spacing;
-  //! 0 disables simplification.
-  double simplify = -1;
-  //! Contour points go onto the coarsest sub-grid of the codec's grid whose
-  //! step is at most this fraction of the simplification tolerance (level by
-  //! level, only where that keeps the level's topology; the codec stores such
-  //! points in fewer bits). 0 keeps every point on the fine grid.
-  double grid_fraction = kDefaultGridFraction;
-};
-
-//! The default tolerance as a fraction of the mean spacing between levels.
-inline constexpr double kDefaultSimplifyFraction = 0.5;
-
-struct EncodeReport {
+//! What encode_graph did to the graph's contours.
+struct SketchReport {
   double tolerance = 0;  //!< the absolute simplification tolerance used
   std::size_t snapped_duplicates = 0;
   int grid_shift = 0;           //!< contour points on a grid of 2^grid_shift codec steps
@@ -42,9 +23,10 @@ struct EncodeReport {
 };
 
 //! The sketch of `graph` (built on the mesh `topology` describes), ready for
-//! the codec: sections chosen, points on the grid of `options.bits`, contours
-//! simplified without changing the topology.
-Sketch encode_graph(const erg::ReebGraph& graph, const TopologyReport& topology,
-                    const EncodeOptions& options, EncodeReport* report = nullptr);
+//! the container: sections chosen, points on the grid of `settings.bits`
+//! (recorded as Sketch::bits), contours simplified without changing the
+//! topology. settings.graph and settings.draco are not used here.
+Sketch encode_graph(const ReebGraph& graph, const TopologyReport& topology,
+                    const EncodeSettings& settings, SketchReport* report = nullptr);
 
 }  // namespace ergc::encoder

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "core/mesh.h"
 #include "core/plane_frame.h"
+#include "ergc/mesh.h"
 
 namespace ergc::erg {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/connectivity.h"
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 namespace ergc::erg {
 

@@ -4,10 +4,10 @@
 
 #include "core/connectivity.h"
 #include "core/orientation.h"
-#include "core/status.h"
 #include "core/topology.h"
 #include "erg/contours.h"
 #include "erg/regions.h"
+#include "ergc/status.h"
 
 namespace ergc::erg {
 

@@ -29,73 +29,7 @@ double signed_area(const std::vector<Vec3>& loop, const PlaneFrame& frame) {
 
 }  // namespace
 
-const char* node_type_name(NodeType type) {
-  switch (type) {
-    case NodeType::kMinimum:
-      return "min";
-    case NodeType::kMaximum:
-      return "max";
-    case NodeType::kSaddle:
-      return "saddle";
-    case NodeType::kDegenerate:
-      return "degenerate";
-    case NodeType::kHandleLike:
-      return "handle_like";
-    case NodeType::kMacro:
-      return "macro";
-  }
-  return "unknown";
-}
-
-NodeCounts ReebGraph::node_counts() const {
-  NodeCounts counts;
-  counts.total = nodes.size();
-  for (const Node& node : nodes) {
-    switch (node.type) {
-      case NodeType::kMinimum:
-        ++counts.min;
-        break;
-      case NodeType::kMaximum:
-        ++counts.max;
-        break;
-      case NodeType::kSaddle:
-        ++counts.saddle;
-        break;
-      case NodeType::kDegenerate:
-        ++counts.degenerate;
-        break;
-      case NodeType::kHandleLike:
-        ++counts.handle_like;
-        break;
-      case NodeType::kMacro:
-        ++counts.macro;
-        break;
-    }
-  }
-  return counts;
-}
-
-long ReebGraph::euler() const {
-  long sum = 0;
-  for (const GraphComponent& c : components) sum += c.euler;
-  return sum;
-}
-long ReebGraph::genus() const {
-  long sum = 0;
-  for (const GraphComponent& c : components) sum += c.genus;
-  return sum;
-}
-long ReebGraph::loops() const {
-  long sum = 0;
-  for (const GraphComponent& c : components) sum += c.loops;
-  return sum;
-}
-bool ReebGraph::morse_ok() const {
-  return std::all_of(components.begin(), components.end(),
-                     [](const GraphComponent& c) { return c.morse_ok(); });
-}
-
-Expected<ReebGraph> build_erg(const PreparedMesh& input, const ErgOptions& options,
+Expected<ReebGraph> build_erg(const PreparedMesh& input, const GraphSettings& options,
                               ErgTrace* trace) {
   const Mesh& mesh = input.mesh;
   const MeshEdges& edges = input.edges;

@@ -2,16 +2,8 @@
 # renamed namespace: Debian's libdraco exports its own older tinygltf, and
 # linking TinyGLTF::TinyGLTF next to it crashes.
 add_library(ergc_formats
-  atomic_file.cpp
-  erg_codec.cpp
-  erg_entropy.cpp
-  erg_implied_arcs.cpp
-  erg_point_prediction.cpp
   gltf_io.cpp
-  graph_export.cpp
-  graph_glb.cpp
   gzip_input.cpp
-  huge_pages.cpp
   json_nesting.cpp
   mesh_io.cpp
   mesh_writers.cpp
@@ -23,13 +15,7 @@ add_library(ergc_formats
   vertex_welding.cpp
 )
 add_library(ergc::formats ALIAS ergc_formats)
-target_link_libraries(ergc_formats PUBLIC ergc::core ergc::erg nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json CGAL::CGAL)
-
-# The .erg codec's Draco point stream: Draco is seen by erg_draco.cpp only and
-# linked privately (its tinygltf symbols must never meet tinygltf's headers).
-add_library(ergc_erg_draco STATIC erg_draco.cpp)
-target_link_libraries(ergc_erg_draco PRIVATE ergc_options draco::draco)
-target_link_libraries(ergc_formats PRIVATE ergc_erg_draco)
+target_link_libraries(ergc_formats PUBLIC ergc::core PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json CGAL::CGAL)
 
 # GLB with KHR_draco_mesh_compression for `ergc decode --draco`: Draco only,
 # never tinygltf, in this translation unit.

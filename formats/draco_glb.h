@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/status.h"
+#include "ergc/mesh.h"
+#include "ergc/status.h"
 
 namespace ergc::formats {
 

@@ -30,13 +30,13 @@
 #include <optional>
 #include <sstream>
 
-#include "formats/byte_order.h"
+#include "core/byte_order.h"
+#include "core/huge_pages.h"
+#include "core/parse_error.h"
 #include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
-#include "formats/huge_pages.h"
 #include "formats/json_nesting.h"
-#include "formats/parse_error.h"
 #include "formats/vertex_welding.h"
 
 namespace ergc::formats {

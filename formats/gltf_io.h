@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/status.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh.h"
+#include "ergc/status.h"
+#include "ergc/mesh_io.h"
 
 namespace ergc::formats {
 

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <limits>
 
-#include "formats/huge_pages.h"
-#include "formats/parse_error.h"
+#include "core/huge_pages.h"
+#include "core/parse_error.h"
 
 namespace ergc::formats {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/status.h"
+#include "ergc/status.h"
 
 namespace ergc::formats {
 

@@ -1,6 +1,6 @@
 #include "formats/json_nesting.h"
 
-#include "formats/parse_error.h"
+#include "core/parse_error.h"
 
 namespace ergc::formats {
 

@@ -1,19 +1,20 @@
 // The dispatcher: picks a reader or writer by extension, inflates .gz input,
 // refuses empty meshes, and keeps every exception inside the module.
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <new>
 
-#include "formats/atomic_file.h"
+#include "core/atomic_file.h"
+#include "core/parse_error.h"
+#include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
 #include "formats/mesh_writers.h"
 #include "formats/obj_reader.h"
 #include "formats/off_reader.h"
-#include "formats/parse_error.h"
 #include "formats/ply_reader.h"
 #include "formats/stl_reader.h"
 
@@ -142,6 +143,10 @@ auto guarded(const std::string& name, Function&& function) -> decltype(function(
 }
 
 }  // namespace
+}  // namespace ergc::formats
+
+namespace ergc {
+using namespace formats;  // the readers and writers this file dispatches to
 
 Expected<Mesh> read_mesh(const std::string& path, MeshReadInfo* info) {
   return guarded(path, [&]() -> Expected<Mesh> {
@@ -183,10 +188,13 @@ Expected<Mesh> read_mesh_from_memory(std::string_view bytes, const std::string& 
   });
 }
 
-Status write_mesh(const Mesh& mesh, const std::string& path) {
+Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings& settings) {
   try {
     const PathFormat format = classify(path);
     if (format.gzip) return usage_error(path + ": compressed (.gz) output is not supported");
+    if (settings.draco && format.format != Format::kGlb) {
+      return usage_error(path + ": Draco compression needs a .glb output");
+    }
     Expected<std::string> bytes = Status(StatusCode::kInternal, "no writer");
     switch (format.format) {
       case Format::kObj:
@@ -202,7 +210,7 @@ Status write_mesh(const Mesh& mesh, const std::string& path) {
         bytes = write_stl_bytes(mesh);
         break;
       case Format::kGlb:
-        bytes = write_glb(mesh);
+        bytes = settings.draco ? write_draco_glb(mesh) : write_glb(mesh);
         break;
       case Format::kGltf:
         bytes = write_gltf_embedded(mesh);
@@ -222,4 +230,4 @@ Status write_mesh(const Mesh& mesh, const std::string& path) {
   }
 }
 
-}  // namespace ergc::formats
+}  // namespace ergc

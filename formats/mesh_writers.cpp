@@ -6,7 +6,7 @@
 #include <cstring>
 #include <limits>
 
-#include "formats/byte_order.h"
+#include "core/byte_order.h"
 
 namespace ergc::formats {
 namespace {

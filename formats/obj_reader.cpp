@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "formats/huge_pages.h"
-#include "formats/parse_error.h"
+#include "core/huge_pages.h"
+#include "core/parse_error.h"
 #include "formats/polygon_triangulation.h"
 #include "formats/text_cursor.h"
 

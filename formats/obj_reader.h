@@ -6,9 +6,9 @@
 #include <string>
 #include <string_view>
 
-#include "core/mesh.h"
-#include "core/status.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh.h"
+#include "ergc/status.h"
+#include "ergc/mesh_io.h"
 
 namespace ergc::formats {
 

@@ -6,9 +6,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "formats/byte_order.h"
-#include "formats/huge_pages.h"
-#include "formats/parse_error.h"
+#include "core/byte_order.h"
+#include "core/huge_pages.h"
+#include "core/parse_error.h"
 #include "formats/polygon_triangulation.h"
 #include "formats/text_cursor.h"
 

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 namespace ergc::formats {
 

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <limits>
 
-#include "formats/byte_order.h"
-#include "formats/huge_pages.h"
-#include "formats/parse_error.h"
+#include "core/byte_order.h"
+#include "core/huge_pages.h"
+#include "core/parse_error.h"
 #include "formats/text_cursor.h"
 #include "formats/vertex_welding.h"
 

@@ -4,7 +4,7 @@
 #include <bit>
 #include <limits>
 
-#include "formats/huge_pages.h"
+#include "core/huge_pages.h"
 
 namespace ergc::formats {
 namespace {

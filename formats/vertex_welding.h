@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 namespace ergc::formats {
 

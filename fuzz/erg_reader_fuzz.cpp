@@ -7,17 +7,17 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "formats/erg_codec.h"
+#include "container/container.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  ergc::formats::SketchFileInfo info;
-  auto sketch = ergc::formats::decode_sketch(bytes, "fuzz.erg", &info);
+  ergc::ContainerInfo info;
+  auto sketch = ergc::container::decode_sketch(bytes, "fuzz.erg", &info);
   if (!sketch) {
     if (sketch.status().code() != ergc::StatusCode::kBadInput) std::abort();
     return 0;
   }
-  auto again = ergc::formats::encode_sketch(*sketch, info.options);
+  auto again = ergc::container::encode_sketch(*sketch, info.draco);
   // A decodable file is a valid sketch, so the writer must accept it.
   if (!again) std::abort();
   return 0;

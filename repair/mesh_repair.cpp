@@ -1,4 +1,4 @@
-#include "repair/mesh_repair.h"
+#include "ergc/repair.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -91,6 +91,10 @@ std::optional<SurfaceMesh> manifold_surface(const std::vector<Point>& points,
   return surface;
 }
 }  // namespace
+}  // namespace ergc::repair
+
+namespace ergc {
+using namespace repair;  // the soup and hole-filling steps above
 
 std::string RepairReport::summary() const {
   std::ostringstream out;
@@ -260,4 +264,4 @@ Expected<Mesh> repair_mesh(const Mesh& mesh, RepairReport* report_out) {
   }
 }
 
-}  // namespace ergc::repair
+}  // namespace ergc

@@ -27,7 +27,7 @@ target_compile_definitions(ergc_tests PRIVATE
 add_dependencies(ergc_tests ergc)
 target_link_libraries(ergc_tests PRIVATE ergc::encoder ZLIB::ZLIB)
 target_link_libraries(ergc_tests PRIVATE ergc::decoder ergc::encoder ergc::compare)
-target_link_libraries(ergc_tests PRIVATE ergc::repair)
+target_link_libraries(ergc_tests PRIVATE ergc::repair ergc::container ergc::graph_export ergc::api)
 gtest_discover_tests(ergc_tests DISCOVERY_TIMEOUT 60)
 
 # Every GLB ergc writes passes the Khronos glTF validator (npm gltf-validator).

@@ -17,8 +17,8 @@
 #include <sstream>
 #include <thread>
 
-#include "formats/erg_codec.h"
-#include "formats/mesh_io.h"
+#include "container/container.h"
+#include "ergc/mesh_io.h"
 #include "tests/cli_runner.h"
 #include "tests/helpers.h"
 
@@ -67,11 +67,11 @@ class Batch : public ::testing::Test {
 
   // Three good meshes (one in a subdirectory, one gzip-free PLY) and one bad.
   void write_mixed_inputs() {
-    ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 12, 24), in("sphere.off")).is_ok());
-    ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 32, 16, {1, 0, 0}), in("torus.ply"))
+    ASSERT_TRUE(ergc::write_mesh(test::make_sphere(1.0, 12, 24), in("sphere.off")).is_ok());
+    ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 32, 16, {1, 0, 0}), in("torus.ply"))
                     .is_ok());
     ASSERT_TRUE(
-        formats::write_mesh(test::make_sphere(0.5, 10, 20, {3, 0, 0}), in("sub/ball.obj")).is_ok());
+        ergc::write_mesh(test::make_sphere(0.5, 10, 20, {3, 0, 0}), in("sub/ball.obj")).is_ok());
     std::ofstream(in("bad.off")) << "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n";
     std::ofstream(in("notes.txt")) << "not a mesh, not picked up\n";
   }
@@ -193,7 +193,7 @@ TEST_F(Batch, SigtermLeavesOnlyCompleteOutputs) {
     // Appended, not "m" + ...: GCC 12 misreports that as overlapping (-Wrestrict).
     std::string name = "m";
     name += std::to_string(i) + ".off";
-    ASSERT_TRUE(formats::write_mesh(mesh, in(name)).is_ok());
+    ASSERT_TRUE(ergc::write_mesh(mesh, in(name)).is_ok());
   }
   const std::string input = in(""), output = path("out");
   const pid_t child = ::fork();
@@ -228,7 +228,7 @@ TEST_F(Batch, SigtermLeavesOnlyCompleteOutputs) {
   for (const std::string& file : files) {
     EXPECT_EQ(file.find(".tmp"), std::string::npos) << file;
     const std::string bytes = read_bytes(fs::path(output) / file);
-    EXPECT_TRUE(formats::decode_sketch(bytes, file).has_value()) << file;
+    EXPECT_TRUE(container::decode_sketch(bytes, file).has_value()) << file;
   }
 }
 

@@ -12,10 +12,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "api/sketch_file.h"
+#include "container/container.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
-#include "formats/erg_codec.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 #include "tests/cli_runner.h"
 #include "tests/helpers.h"
 
@@ -44,7 +45,7 @@ TEST(Cli, VersionAndHelpOnEveryVerb) {
 
 TEST(Cli, StageLineOnlyOnATerminalAndNeverUnderJson) {
   const std::string mesh = test::temp_path("stage_torus.off");
-  ASSERT_TRUE(formats::write_mesh(test::make_torus(), mesh).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_torus(), mesh).is_ok());
   const CommandResult shown = test::run_ergc_on_terminal("graph " + mesh);
   EXPECT_EQ(shown.exit_code, 0);
   EXPECT_NE(shown.err.find("ergc graph: building the Reeb graph"), std::string::npos) << shown.err;
@@ -57,7 +58,7 @@ TEST(Cli, StageLineOnlyOnATerminalAndNeverUnderJson) {
   Mesh open = test::make_torus();
   open.triangles.pop_back();
   const std::string open_mesh = test::temp_path("stage_open.off");
-  ASSERT_TRUE(formats::write_mesh(open, open_mesh).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(open, open_mesh).is_ok());
   const CommandResult error = test::run_ergc_on_terminal("graph " + open_mesh);
   EXPECT_EQ(error.exit_code, 4);
   EXPECT_NE(error.err.find("(0:00)\r\033[Kergc: error: " + open_mesh), std::string::npos)
@@ -93,7 +94,7 @@ TEST(Cli, InfoReportsOpenMeshAndGraphRefusesIt) {
   Mesh mesh = test::make_sphere();
   mesh.triangles.pop_back();
   const std::string path = test::temp_path("open.off");
-  ASSERT_TRUE(formats::write_mesh(mesh, path).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(mesh, path).is_ok());
   CommandResult run = run_ergc("info " + path + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto info = nlohmann::json::parse(run.out);
@@ -113,7 +114,7 @@ TEST(Cli, InfoReportsOpenMeshAndGraphRefusesIt) {
 
 TEST(Cli, GraphJsonHasTheContractKeysAndWritesEveryExport) {
   const std::string path = test::temp_path("torus.ply");
-  ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), path).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), path).is_ok());
   for (const char* ext : {".json", ".dot", ".glb"}) {
     const std::string out = test::temp_path(std::string("graph") + ext);
     const CommandResult run =
@@ -142,13 +143,13 @@ TEST(Cli, GraphJsonHasTheContractKeysAndWritesEveryExport) {
   // The output never replaces the input.
   const CommandResult same = run_ergc("graph " + path + " -o " + path);
   EXPECT_NE(same.exit_code, 0);
-  EXPECT_TRUE(formats::read_mesh(path).has_value());
+  EXPECT_TRUE(ergc::read_mesh(path).has_value());
   std::filesystem::remove(path);
 }
 
 TEST(Cli, LevelsAndDirectionAreParsed) {
   const std::string path = test::temp_path("torus_levels.off");
-  ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), path).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), path).is_ok());
   CommandResult run = run_ergc("graph " + path + " --levels 0 --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(nlohmann::json::parse(run.out)["nodes"]["handle_like"], 2);
@@ -163,7 +164,7 @@ TEST(Cli, LevelsAndDirectionAreParsed) {
 
 TEST(Cli, HostileOptionValuesAreUsageErrors) {
   const std::string path = test::temp_path("sphere_options.off");
-  ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 12, 24), path).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_sphere(1.0, 12, 24), path).is_ok());
   const std::string out = test::temp_path("sphere_options.erg");
   // NaN slipped through CLI11's PositiveNumber.
   for (const char* value : {"nan", "-nan", "inf", "1e999", "0x"}) {
@@ -208,7 +209,7 @@ TEST(Cli, InfoRefusesTheSketchesDecodeRefuses) {
   Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
   sketch.arcs.clear();
   const std::string path = test::temp_path("no_arcs.erg");
-  ASSERT_TRUE(formats::write_sketch(path, sketch, {}).is_ok());
+  ASSERT_TRUE(api::write_sketch(path, sketch, {}).is_ok());
   for (const std::string& verb : {"info " + path, "info --json " + path,
                                   "decode " + path + " -o " + test::temp_path("no_arcs.obj")}) {
     const CommandResult run = run_ergc(verb);
@@ -239,7 +240,7 @@ TEST(Cli, SignalDuringASingleFileWriteLeavesNothingBehind) {
   const std::string dir = test::temp_path("signal_dir");
   std::filesystem::create_directories(dir);
   const std::string input = dir + "/big.ply", output = dir + "/big.obj";
-  ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 400, 800), input).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_sphere(1.0, 400, 800), input).is_ok());
   bool caught = false;
   for (int attempt = 0; attempt < 3 && !caught; ++attempt) {
     const pid_t child = ::fork();
@@ -293,7 +294,7 @@ TEST(Cli, StaleTemporariesOfDeadProcessesAreRemoved) {
   const std::string other_host = dir + "/.old.erg.ergc-tmp-elsewhere-999999999-abcdefghij";
   for (const std::string& path : {dead, alive, other_host}) std::ofstream(path) << "partial";
   const std::string mesh = dir + "/sphere.off";
-  ASSERT_TRUE(formats::write_mesh(test::make_sphere(1.0, 8, 16), mesh).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_sphere(1.0, 8, 16), mesh).is_ok());
   ASSERT_EQ(run_ergc("encode " + mesh + " -o " + dir + "/sphere.erg --slices 8").exit_code, 0);
   EXPECT_FALSE(std::filesystem::exists(dead));
   EXPECT_TRUE(std::filesystem::exists(alive));

@@ -11,10 +11,11 @@
 #include <fstream>
 #include <random>
 
+#include "api/sketch_file.h"
+#include "container/container.h"
+#include "container/entropy_coder.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
-#include "formats/erg_codec.h"
-#include "formats/erg_entropy.h"
 #include "formats/gzip_input.h"
 #include "tests/helpers.h"
 
@@ -24,11 +25,11 @@ namespace {
 Sketch sketch_of(const Mesh& mesh, int slices, int sections = 0) {
   auto prepared = erg::prepare_mesh(mesh);
   EXPECT_TRUE(prepared.has_value());
-  erg::ErgOptions options;
+  GraphSettings options;
   options.slices = slices;
   auto graph = erg::build_erg(*prepared, options);
   EXPECT_TRUE(graph.has_value());
-  encoder::EncodeOptions encode;
+  EncodeSettings encode;
   encode.sections.sections_per_arc = sections;
   return encoder::encode_graph(*graph, prepared->topology, encode);
 }
@@ -40,8 +41,8 @@ std::string read_bytes(const std::string& path) {
 }
 
 TEST(EntropyCoder, RoundTripsSignedIntegersInEveryBucket) {
-  formats::RangeEncoder rc;
-  formats::IntegerModel model;
+  container::RangeEncoder rc;
+  container::IntegerModel model;
   std::mt19937 random(7);
   std::vector<std::int64_t> values;
   for (int i = 0; i < 5000; ++i) {
@@ -51,22 +52,23 @@ TEST(EntropyCoder, RoundTripsSignedIntegersInEveryBucket) {
     values.push_back(v);
   }
   for (std::size_t i = 0; i < values.size(); ++i) {
-    model.encode(rc, values[i], i ? formats::IntegerModel::bucket_after(values[i - 1]) : 0);
+    model.encode(rc, values[i], i ? container::IntegerModel::bucket_after(values[i - 1]) : 0);
   }
   const std::string bytes = rc.finish();
-  formats::RangeDecoder dec(bytes);
-  formats::IntegerModel model2;
+  container::RangeDecoder dec(bytes);
+  container::IntegerModel model2;
   for (std::size_t i = 0; i < values.size(); ++i) {
     std::int64_t v = 0;
-    ASSERT_TRUE(model2.decode(dec, &v, i ? formats::IntegerModel::bucket_after(values[i - 1]) : 0));
+    ASSERT_TRUE(
+        model2.decode(dec, &v, i ? container::IntegerModel::bucket_after(values[i - 1]) : 0));
     ASSERT_EQ(v, values[i]) << i;
   }
   EXPECT_FALSE(dec.overrun());
 }
 
 TEST(EntropyCoder, SkewedDataCompresses) {
-  formats::RangeEncoder rc;
-  formats::IntegerModel model;
+  container::RangeEncoder rc;
+  container::IntegerModel model;
   for (int i = 0; i < 10000; ++i) model.encode(rc, i % 17 == 0 ? 1 : 0);
   EXPECT_LT(rc.finish().size(), 550u);  // entropy ~0.33 bits per value, not 1+
 }
@@ -77,12 +79,12 @@ TEST(EntropyCoder, SkewedDataCompresses) {
 TEST(EntropyCoder, TrimmedStreamsDecodeAndStillDetectOverruns) {
   bool any_trimmed = false;
   for (int length : {1, 2, 3, 7, 50}) {
-    formats::RangeEncoder rc;
-    formats::IntegerModel model;
+    container::RangeEncoder rc;
+    container::IntegerModel model;
     for (int i = 0; i < length; ++i) model.encode(rc, (i * 37) % 11 - 5);
     const std::string bytes = rc.finish();
-    formats::RangeDecoder dec(bytes, formats::StreamEnd::kTrimmed);
-    formats::IntegerModel model2;
+    container::RangeDecoder dec(bytes, container::StreamEnd::kTrimmed);
+    container::IntegerModel model2;
     for (int i = 0; i < length; ++i) {
       std::int64_t v = 0;
       ASSERT_TRUE(model2.decode(dec, &v));
@@ -90,12 +92,12 @@ TEST(EntropyCoder, TrimmedStreamsDecodeAndStillDetectOverruns) {
     }
     EXPECT_FALSE(dec.overrun());
     // A stream read as complete (version 1) may not lack those bytes.
-    formats::RangeDecoder strict(bytes, formats::StreamEnd::kComplete);
-    formats::IntegerModel model3;
+    container::RangeDecoder strict(bytes, container::StreamEnd::kComplete);
+    container::IntegerModel model3;
     std::int64_t v = 0;
     for (int i = 0; i < length; ++i) model3.decode(strict, &v);
     const bool trimmed = dec.position() > bytes.size();
-    EXPECT_LE(dec.position(), bytes.size() + formats::kTrimmedZeroBytes);
+    EXPECT_LE(dec.position(), bytes.size() + container::kTrimmedZeroBytes);
     EXPECT_EQ(strict.overrun(), trimmed);
     any_trimmed = any_trimmed || trimmed;
   }
@@ -105,16 +107,14 @@ TEST(EntropyCoder, TrimmedStreamsDecodeAndStillDetectOverruns) {
 TEST(Codec, RoundTripIsOnTheGridAndByteExact) {
   const Sketch sketch = sketch_of(test::make_torus(1.0, 0.35, 48, 24), 12, 2);
   for (bool draco : {false, true}) {
-    formats::CodecOptions options;
-    options.draco = draco;
-    formats::SketchFileInfo info;
-    auto bytes = formats::encode_sketch(sketch, options, &info);
+    ContainerInfo info;
+    auto bytes = container::encode_sketch(sketch, draco, &info);
     ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
     EXPECT_EQ(info.total_bytes, bytes->size());
     std::size_t sum = 5;
     for (const auto& s : info.sections) sum += s.bytes;
     EXPECT_EQ(sum, bytes->size());
-    auto decoded = formats::decode_sketch(*bytes, "t.erg");
+    auto decoded = container::decode_sketch(*bytes, "t.erg");
     ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
     const Sketch& d = *decoded;
     ASSERT_EQ(d.contours.size(), sketch.contours.size());
@@ -145,7 +145,7 @@ TEST(Codec, RoundTripIsOnTheGridAndByteExact) {
     for (std::size_t i = 0; i < d.levels.size(); ++i) {
       EXPECT_NEAR(d.levels[i], sketch.levels[i], 1e-6);
     }
-    auto again = formats::encode_sketch(d, options);
+    auto again = container::encode_sketch(d, draco);
     ASSERT_TRUE(again.has_value());
     EXPECT_EQ(*again, *bytes) << "draco " << draco;
   }
@@ -155,21 +155,21 @@ TEST(Codec, CoarseSubGridContoursCostFewerBytesAndRoundTripExactly) {
   const Mesh torus = test::make_torus(1.0, 0.35, 48, 24);
   auto prepared = erg::prepare_mesh(torus);
   ASSERT_TRUE(prepared.has_value());
-  erg::ErgOptions erg_options;
+  GraphSettings erg_options;
   erg_options.slices = 12;
   auto graph = erg::build_erg(*prepared, erg_options);
   ASSERT_TRUE(graph.has_value());
   std::size_t sizes[2] = {};
   for (int coarse = 0; coarse < 2; ++coarse) {
-    encoder::EncodeOptions encode;
+    EncodeSettings encode;
     encode.grid_fraction = coarse ? 1.0 : 0.0;
-    encoder::EncodeReport report;
+    encoder::SketchReport report;
     const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, encode, &report);
     EXPECT_EQ(report.grid_shift > 0, coarse == 1);
-    auto bytes = formats::encode_sketch(sketch, {});
+    auto bytes = container::encode_sketch(sketch, {});
     ASSERT_TRUE(bytes.has_value());
     sizes[coarse] = bytes->size();
-    auto decoded = formats::decode_sketch(*bytes, "t.erg");
+    auto decoded = container::decode_sketch(*bytes, "t.erg");
     ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
     ASSERT_EQ(decoded->contours.size(), sketch.contours.size());
     const double step = sketch.original.bounding_box.diagonal() / 4095;
@@ -182,7 +182,7 @@ TEST(Codec, CoarseSubGridContoursCostFewerBytesAndRoundTripExactly) {
                     1e-9 * step);
       }
     }
-    auto again = formats::encode_sketch(*decoded, {});
+    auto again = container::encode_sketch(*decoded, {});
     ASSERT_TRUE(again.has_value());
     EXPECT_EQ(*again, *bytes);
   }
@@ -199,31 +199,29 @@ TEST(Codec, IrregularAndSparseLevelsRoundTrip) {
     const double t = static_cast<double>(i * i) / static_cast<double>((n - 1) * (n - 1));
     sketch.levels[i] = lo + (hi - lo) * t + (i == 2 ? 1e-4 : 0.0);
   }
-  auto bytes = formats::encode_sketch(sketch, {});
+  auto bytes = container::encode_sketch(sketch, {});
   ASSERT_TRUE(bytes.has_value());
-  auto decoded = formats::decode_sketch(*bytes, "t.erg");
+  auto decoded = container::decode_sketch(*bytes, "t.erg");
   ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
   ASSERT_EQ(decoded->levels.size(), n);
   for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(decoded->levels[i], sketch.levels[i], 1e-6);
-  auto again = formats::encode_sketch(*decoded, {});
+  auto again = container::encode_sketch(*decoded, {});
   ASSERT_TRUE(again.has_value());
   EXPECT_EQ(*again, *bytes);
 }
 
 TEST(Codec, MoreBitsMeanFinerPointsAndMoreBytes) {
-  const Sketch sketch = sketch_of(test::make_sphere(), 8);
+  Sketch sketch = sketch_of(test::make_sphere(), 8);
   std::size_t previous = 0;
   for (int bits : {6, 10, 14, 18}) {
-    formats::CodecOptions options;
-    options.bits = bits;
-    auto bytes = formats::encode_sketch(sketch, options);
+    sketch.bits = bits;
+    auto bytes = container::encode_sketch(sketch);
     ASSERT_TRUE(bytes.has_value());
     EXPECT_GT(bytes->size(), previous);
     previous = bytes->size();
   }
-  formats::CodecOptions bad;
-  bad.bits = 30;
-  EXPECT_EQ(formats::encode_sketch(sketch, bad).status().code(), StatusCode::kUsage);
+  sketch.bits = 30;
+  EXPECT_EQ(container::encode_sketch(sketch).status().code(), StatusCode::kUsage);
 }
 
 // The arcs of a graph-built sketch follow from its nodes and are not stored;
@@ -235,10 +233,10 @@ TEST(Codec, ArcsInAnotherOrderAreStoredExplicitlyAndRoundTrip) {
   std::reverse(reordered.arcs.begin(), reordered.arcs.end());
   std::size_t sizes[2] = {};
   for (const Sketch* s : std::array<const Sketch*, 2>{&sketch, &reordered}) {
-    auto bytes = formats::encode_sketch(*s, {});
+    auto bytes = container::encode_sketch(*s, {});
     ASSERT_TRUE(bytes.has_value());
     sizes[s == &reordered] = bytes->size();
-    auto decoded = formats::decode_sketch(*bytes, "a.erg");
+    auto decoded = container::decode_sketch(*bytes, "a.erg");
     ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
     ASSERT_EQ(decoded->arcs.size(), s->arcs.size());
     for (std::size_t k = 0; k < s->arcs.size(); ++k) {
@@ -246,7 +244,7 @@ TEST(Codec, ArcsInAnotherOrderAreStoredExplicitlyAndRoundTrip) {
       EXPECT_EQ(decoded->arcs[k].upper_node, s->arcs[k].upper_node) << k;
       EXPECT_EQ(decoded->arcs[k].contours, s->arcs[k].contours) << k;
     }
-    auto again = formats::encode_sketch(*decoded, {});
+    auto again = container::encode_sketch(*decoded, {});
     ASSERT_TRUE(again.has_value());
     EXPECT_EQ(*again, *bytes);
   }
@@ -257,10 +255,10 @@ TEST(Codec, InvalidSketchIsRefusedByTheWriter) {
   Sketch sketch = sketch_of(test::make_sphere(), 4);
   Sketch broken = sketch;
   broken.nodes[0].contours.push_back(999);
-  EXPECT_EQ(formats::encode_sketch(broken, {}).status().code(), StatusCode::kInternal);
+  EXPECT_EQ(container::encode_sketch(broken, {}).status().code(), StatusCode::kInternal);
   broken = sketch;
   broken.contours[0].points.resize(2);
-  EXPECT_EQ(formats::encode_sketch(broken, {}).status().code(), StatusCode::kInternal);
+  EXPECT_EQ(container::encode_sketch(broken, {}).status().code(), StatusCode::kInternal);
 }
 
 //! Corrupt variants of one valid file per format version: version 1 from its
@@ -271,7 +269,8 @@ class CorruptInput : public ::testing::TestWithParam<int> {
     if (GetParam() == 1) {
       bytes_ = read_bytes(std::string(ERGC_TEST_DATA) + "/torus_v1.erg");
     } else {
-      auto encoded = formats::encode_sketch(sketch_of(test::make_torus(1.0, 0.35, 32, 16), 6), {});
+      auto encoded =
+          container::encode_sketch(sketch_of(test::make_torus(1.0, 0.35, 32, 16), 6), {});
       ASSERT_TRUE(encoded.has_value());
       bytes_ = *encoded;
     }
@@ -280,18 +279,18 @@ class CorruptInput : public ::testing::TestWithParam<int> {
   }
   std::string bytes_;
 };
-INSTANTIATE_TEST_SUITE_P(Versions, CorruptInput, ::testing::Values(1, int{formats::kErgVersion}));
+INSTANTIATE_TEST_SUITE_P(Versions, CorruptInput, ::testing::Values(1, int{container::kErgVersion}));
 
 TEST_P(CorruptInput, EveryTruncationIsBadInput) {
   for (std::size_t n = 0; n < bytes_.size(); ++n) {
-    auto decoded = formats::decode_sketch(std::string_view(bytes_).substr(0, n), "cut.erg");
+    auto decoded = container::decode_sketch(std::string_view(bytes_).substr(0, n), "cut.erg");
     ASSERT_FALSE(decoded.has_value()) << n;
     EXPECT_EQ(decoded.status().code(), StatusCode::kBadInput);
     EXPECT_EQ(decoded.status().message().find('\n'), std::string::npos);
     EXPECT_EQ(decoded.status().message().rfind("cut.erg: ", 0), 0u);
   }
   std::string longer = bytes_ + '\0';
-  auto decoded = formats::decode_sketch(longer, "long.erg");
+  auto decoded = container::decode_sketch(longer, "long.erg");
   ASSERT_FALSE(decoded.has_value());
   EXPECT_NE(decoded.status().message().find("trailing"), std::string::npos);
 }
@@ -306,7 +305,7 @@ TEST_P(CorruptInput, RandomBitFlipsAreBadInputQuickly) {
       flipped[random() % flipped.size()] ^= static_cast<char>(1u << (random() % 8));
     }
     if (flipped == bytes_) continue;
-    auto decoded = formats::decode_sketch(flipped, "flip.erg");
+    auto decoded = container::decode_sketch(flipped, "flip.erg");
     ASSERT_FALSE(decoded.has_value()) << trial;
     ASSERT_EQ(decoded.status().code(), StatusCode::kBadInput);
   }
@@ -316,13 +315,13 @@ TEST_P(CorruptInput, RandomBitFlipsAreBadInputQuickly) {
 TEST_P(CorruptInput, WrongMagicAndFutureVersion) {
   std::string wrong = bytes_;
   wrong[0] = 'X';
-  auto decoded = formats::decode_sketch(wrong, "m.erg");
+  auto decoded = container::decode_sketch(wrong, "m.erg");
   ASSERT_FALSE(decoded.has_value());
   EXPECT_NE(decoded.status().message().find("bad magic"), std::string::npos);
-  for (int version : {0, formats::kErgVersion + 1}) {
+  for (int version : {0, container::kErgVersion + 1}) {
     std::string other = bytes_;
     other[4] = static_cast<char>(version);
-    decoded = formats::decode_sketch(other, "v.erg");
+    decoded = container::decode_sketch(other, "v.erg");
     ASSERT_FALSE(decoded.has_value());
     EXPECT_EQ(decoded.status().code(), StatusCode::kBadInput);
     EXPECT_NE(decoded.status().message().find("unsupported version " + std::to_string(version) +
@@ -376,7 +375,7 @@ TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
     const std::string forged =
         prefix + section(version, 'C', payload) + section(version, 'G', "\x01\x01\0\0\0\0");
     const auto start = std::chrono::steady_clock::now();
-    auto decoded = formats::decode_sketch(forged, "forged.erg");
+    auto decoded = container::decode_sketch(forged, "forged.erg");
     ASSERT_FALSE(decoded.has_value());
     EXPECT_EQ(decoded.status().code(), StatusCode::kBadInput);
     EXPECT_NE(decoded.status().message().find("absurd"), std::string::npos)
@@ -391,11 +390,11 @@ TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
   put_varint(header, 10);
   put_varint(header, 4);
   put_varint(header, std::uint64_t{1} << 50);
-  const std::string forged = std::string(formats::kErgMagic, 4) + static_cast<char>(version) +
+  const std::string forged = std::string(container::kErgMagic, 4) + static_cast<char>(version) +
                              section(version, 'H', header) +
                              section(version, 'C', std::string(3, '\0')) +
                              section(version, 'G', std::string(2, '\0'));
-  auto decoded = formats::decode_sketch(forged, "forged.erg");
+  auto decoded = container::decode_sketch(forged, "forged.erg");
   ASSERT_FALSE(decoded.has_value());
   EXPECT_NE(decoded.status().message().find("component count"), std::string::npos)
       << decoded.status().message();
@@ -441,11 +440,11 @@ TEST(CorruptPayloads, Version2FlipsWithValidChecksumsAreRefusedOrValid) {
                   static_cast<uInt>(payload + length - start)));
         std::memcpy(flipped.data() + payload + length, &crc, 4);
       }
-      formats::SketchFileInfo info;
-      auto decoded = formats::decode_sketch(flipped, "forged.erg", &info);
+      ContainerInfo info;
+      auto decoded = container::decode_sketch(flipped, "forged.erg", &info);
       if (decoded.has_value()) {
         ++accepted;
-        EXPECT_TRUE(formats::encode_sketch(*decoded, info.options).has_value()) << trial;
+        EXPECT_TRUE(container::encode_sketch(*decoded, info.draco).has_value()) << trial;
       } else {
         ASSERT_EQ(decoded.status().code(), StatusCode::kBadInput) << trial;
         EXPECT_EQ(decoded.status().message().find('\n'), std::string::npos);
@@ -460,7 +459,7 @@ TEST(CorruptPayloads, Version2FlipsWithValidChecksumsAreRefusedOrValid) {
 TEST(FuzzRegressions, DracoHugePointCountIsRefusedBeforeDracoRuns) {
   const std::string path = std::string(ERGC_TEST_DATA) + "/draco_huge_point_count.erg";
   const auto start = std::chrono::steady_clock::now();
-  auto decoded = formats::decode_sketch(read_bytes(path), path);
+  auto decoded = container::decode_sketch(read_bytes(path), path);
   ASSERT_FALSE(decoded.has_value());
   EXPECT_EQ(decoded.status().code(), StatusCode::kBadInput);
   EXPECT_NE(decoded.status().message().find("Draco"), std::string::npos);
@@ -477,14 +476,14 @@ struct Golden {
 //! Decodes a golden file and checks what it pins: version, counts, and the
 //! graph invariants (one component in each file).
 Sketch decode_golden(const Golden& g, int version, std::string* bytes,
-                     formats::SketchFileInfo* info) {
+                     ContainerInfo* info) {
   const std::string path = std::string(ERGC_TEST_DATA) + "/" + g.file;
   *bytes = read_bytes(path);
-  auto sketch = formats::decode_sketch(*bytes, path, info);
+  auto sketch = container::decode_sketch(*bytes, path, info);
   EXPECT_TRUE(sketch.has_value()) << sketch.status().message();
   if (!sketch) return {};
   EXPECT_EQ(info->version, version) << g.file;
-  EXPECT_EQ(info->options.draco, g.draco) << g.file;
+  EXPECT_EQ(info->draco, g.draco) << g.file;
   EXPECT_EQ(sketch->nodes.size(), g.nodes) << g.file;
   EXPECT_EQ(sketch->arcs.size(), g.arcs) << g.file;
   EXPECT_EQ(sketch->original.genus(), g.genus) << g.file;
@@ -537,12 +536,12 @@ TEST(GoldenFiles, Version1FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) 
                             {"fertility_draco_v1.erg", 11, 14, 4, true}};
   for (const Golden& g : goldens) {
     std::string bytes;
-    formats::SketchFileInfo info;
+    ContainerInfo info;
     const Sketch sketch = decode_golden(g, 1, &bytes, &info);
-    auto current = formats::encode_sketch(sketch, info.options);
+    auto current = container::encode_sketch(sketch, info.draco);
     ASSERT_TRUE(current.has_value()) << g.file;
-    EXPECT_EQ((*current)[4], formats::kErgVersion);
-    auto back = formats::decode_sketch(*current, g.file);
+    EXPECT_EQ((*current)[4], container::kErgVersion);
+    auto back = container::decode_sketch(*current, g.file);
     ASSERT_TRUE(back.has_value()) << back.status().message();
     expect_same_sketch(*back, sketch, g.file);
   }
@@ -555,9 +554,9 @@ TEST(GoldenFiles, Version2FilesDecodeAndReencodeByteExactly) {
                             {"fertility_draco_v2.erg", 11, 14, 4, true}};
   for (const Golden& g : goldens) {
     std::string bytes;
-    formats::SketchFileInfo info;
+    ContainerInfo info;
     const Sketch sketch = decode_golden(g, 2, &bytes, &info);
-    auto again = formats::encode_sketch(sketch, info.options);
+    auto again = container::encode_sketch(sketch, info.draco);
     ASSERT_TRUE(again.has_value());
     EXPECT_EQ(*again, bytes) << g.file;
   }
@@ -567,20 +566,19 @@ TEST(SketchFiles, WriteIsAtomicAndReadNamesThePath) {
   const std::string dir =
       std::filesystem::temp_directory_path() / ("ergc_codec_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const Sketch sketch = sketch_of(test::make_sphere(), 4);
+  Sketch sketch = sketch_of(test::make_sphere(), 4);
   const std::string path = dir + "/s.erg";
-  ASSERT_TRUE(formats::write_sketch(path, sketch, {}).is_ok());
-  auto back = formats::read_sketch(path);
+  ASSERT_TRUE(api::write_sketch(path, sketch).is_ok());
+  auto back = api::read_sketch(path);
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->nodes.size(), sketch.nodes.size());
-  formats::CodecOptions bad;
-  bad.bits = 2;
-  EXPECT_FALSE(formats::write_sketch(dir + "/fail.erg", sketch, bad).is_ok());
+  sketch.bits = 2;
+  EXPECT_FALSE(api::write_sketch(dir + "/fail.erg", sketch).is_ok());
   EXPECT_FALSE(std::filesystem::exists(dir + "/fail.erg"));
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1u);  // no temporary left behind
-  auto missing = formats::read_sketch(dir + "/missing.erg");
+  auto missing = api::read_sketch(dir + "/missing.erg");
   ASSERT_FALSE(missing.has_value());
   EXPECT_NE(missing.status().message().find("missing.erg"), std::string::npos);
   std::filesystem::remove_all(dir);

@@ -11,14 +11,14 @@
 #include <vector>
 
 #include "compare/mesh_distance.h"
+#include "container/container.h"
 #include "core/topology.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
 #include "encoder/sketch_builder.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
-#include "formats/erg_codec.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 #include "tests/helpers.h"
 
 namespace ergc {
@@ -27,7 +27,7 @@ namespace {
 // A mesh prepared for the ERG, and its graph.
 struct Graphed {
   erg::PreparedMesh prepared;
-  erg::ReebGraph graph;
+  ReebGraph graph;
 };
 
 // The graph of `mesh` along `direction` at `slices` levels; empty (with a
@@ -36,7 +36,7 @@ std::optional<Graphed> graph_of(const Mesh& mesh, Vec3 direction, int slices) {
   auto prepared = erg::prepare_mesh(mesh);
   EXPECT_TRUE(prepared.has_value()) << prepared.status().message();
   if (!prepared) return std::nullopt;
-  erg::ErgOptions options;
+  GraphSettings options;
   options.direction = direction;
   options.slices = slices;
   auto graph = erg::build_erg(*prepared, options);
@@ -46,7 +46,7 @@ std::optional<Graphed> graph_of(const Mesh& mesh, Vec3 direction, int slices) {
 }
 
 Mesh decoded(const Mesh& mesh, Vec3 direction, int slices, int sections,
-             decoder::DecodeStats* stats = nullptr) {
+             DecodeStats* stats = nullptr) {
   const auto g = graph_of(mesh, direction, slices);
   if (!g) return Mesh{};
   auto out = decoder::decode_surface(
@@ -64,7 +64,7 @@ Mesh nearly_flat_torus() {
 
 TEST(Compare, IdenticalMeshesAreAtDistanceZero) {
   const Mesh s = test::make_sphere();
-  const auto d = compare::mesh_distance(s, s, 1000);
+  const auto d = mesh_compare::mesh_distance(s, s, 1000);
   ASSERT_TRUE(d.has_value());
   EXPECT_NEAR(d->hausdorff, 0.0, 1e-12);
   EXPECT_NEAR(d->mean, 0.0, 1e-12);
@@ -72,7 +72,7 @@ TEST(Compare, IdenticalMeshesAreAtDistanceZero) {
 
 TEST(Compare, ConcentricSpheresAreTheirRadiiApart) {
   const auto d =
-      compare::mesh_distance(test::make_sphere(1.0, 48, 96), test::make_sphere(1.5, 48, 96), 20000);
+      mesh_compare::mesh_distance(test::make_sphere(1.0, 48, 96), test::make_sphere(1.5, 48, 96), 20000);
   ASSERT_TRUE(d.has_value());
   EXPECT_NEAR(d->hausdorff, 0.5, 0.01);
   EXPECT_NEAR(d->mean, 0.5, 0.01);
@@ -84,7 +84,7 @@ TEST(Compare, DistancesAtEveryScaleAndOffsetTheReadersAccept) {
   // coordinates (1e38) squared distances overflowed. Concentric spheres stay
   // their radii apart, scaled, at any scale, and far from the origin.
   const Mesh inner = test::make_sphere(1.0, 48, 96), outer = test::make_sphere(1.5, 48, 96);
-  const auto unit = compare::mesh_distance(inner, outer, 20000);
+  const auto unit = mesh_compare::mesh_distance(inner, outer, 20000);
   ASSERT_TRUE(unit.has_value());
   struct Placement {
     double scale;
@@ -97,7 +97,7 @@ TEST(Compare, DistancesAtEveryScaleAndOffsetTheReadersAccept) {
     for (Mesh* m : {&a, &b}) {
       for (Vec3& p : m->positions) p = p * placement.scale + placement.offset;
     }
-    const auto d = compare::mesh_distance(a, b, 20000);
+    const auto d = mesh_compare::mesh_distance(a, b, 20000);
     ASSERT_TRUE(d.has_value()) << placement.scale << ": " << d.status().message();
     // Far from the origin the spheres' own coordinates are rounded.
     const double rounding =
@@ -106,12 +106,12 @@ TEST(Compare, DistancesAtEveryScaleAndOffsetTheReadersAccept) {
                 1e-9 * placement.scale + 4 * rounding)
         << placement.scale;
     EXPECT_NEAR(d->mean, unit->mean * placement.scale, 1e-9 * placement.scale + 4 * rounding);
-    EXPECT_EQ(compare::self_intersects(a), std::optional<bool>(false));
+    EXPECT_EQ(mesh_compare::self_intersects(a), std::optional<bool>(false));
   }
 }
 
 TEST(Compare, EmptyMeshIsAUsageError) {
-  EXPECT_EQ(compare::mesh_distance(Mesh{}, test::make_sphere()).status().code(),
+  EXPECT_EQ(mesh_compare::mesh_distance(Mesh{}, test::make_sphere()).status().code(),
             StatusCode::kUsage);
 }
 
@@ -120,8 +120,8 @@ TEST(Compare, ParallelQueriesAreReproducibleAndReportMonotoneProgress) {
   const Mesh inner = test::make_sphere(1.0, 24, 48), outer = test::make_sphere(1.5, 24, 48);
   std::vector<double> seen;
   const auto first =
-      compare::mesh_distance(inner, outer, 60000, [&](double done) { seen.push_back(done); });
-  const auto second = compare::mesh_distance(inner, outer, 60000);
+      mesh_compare::mesh_distance(inner, outer, 60000, [&](double done) { seen.push_back(done); });
+  const auto second = mesh_compare::mesh_distance(inner, outer, 60000);
   ASSERT_TRUE(first.has_value() && second.has_value());
   EXPECT_NEAR(first->hausdorff, 0.5, 0.02);
   EXPECT_EQ(first->hausdorff, second->hausdorff);
@@ -134,10 +134,10 @@ TEST(Compare, ParallelQueriesAreReproducibleAndReportMonotoneProgress) {
 }
 
 TEST(Compare, SelfIntersectionIsFound) {
-  EXPECT_EQ(compare::self_intersects(test::make_torus()), std::optional<bool>(false));
+  EXPECT_EQ(mesh_compare::self_intersects(test::make_torus()), std::optional<bool>(false));
   Mesh two = test::make_sphere();
   test::append(two, test::make_sphere(1.0, 24, 48, {0.5, 0, 0}));
-  EXPECT_EQ(compare::self_intersects(two), std::optional<bool>(true));
+  EXPECT_EQ(mesh_compare::self_intersects(two), std::optional<bool>(true));
 }
 
 // One analytic shape per case, so that the five run in parallel and a failure
@@ -166,14 +166,14 @@ TEST_P(MoreSections, GiveASmallerDistance) {
   double coarse = 0, fine = 0;
   for (int slices : {8, 128}) {
     const Mesh out = decoded(shape, {0, 0, 1}, slices, 1000);
-    const auto d = compare::mesh_distance(shape, out, 20000);
+    const auto d = mesh_compare::mesh_distance(shape, out, 20000);
     ASSERT_TRUE(d.has_value());
     (slices == 8 ? coarse : fine) = d->hausdorff;
   }
   EXPECT_LT(fine, coarse);
   EXPECT_LT(fine / diagonal, 0.02);
-  const auto none = compare::mesh_distance(shape, decoded(shape, {0, 0, 1}, 32, 0), 20000);
-  const auto all = compare::mesh_distance(shape, decoded(shape, {0, 0, 1}, 32, 1000), 20000);
+  const auto none = mesh_compare::mesh_distance(shape, decoded(shape, {0, 0, 1}, 32, 0), 20000);
+  const auto all = mesh_compare::mesh_distance(shape, decoded(shape, {0, 0, 1}, 32, 1000), 20000);
   ASSERT_TRUE(none.has_value() && all.has_value());
   EXPECT_LE(all->hausdorff, none->hausdorff * 1.0001);
 }
@@ -189,14 +189,14 @@ TEST(Compare, HorseshoeSaddlesAreCutAtTheirTips) {
   const double diagonal = torus.bounding_box().diagonal();
   for (int slices : {32, 128}) {
     SCOPED_TRACE(slices);
-    decoder::DecodeStats stats;
+    DecodeStats stats;
     const Mesh out = decoded(torus, {0, 0, 1}, slices, 1000, &stats);
     EXPECT_EQ(stats.split_patches, 2u);
     EXPECT_EQ(stats.hub_patches, 0u);
-    const auto d = compare::mesh_distance(torus, out, 20000);
+    const auto d = mesh_compare::mesh_distance(torus, out, 20000);
     ASSERT_TRUE(d.has_value());
     EXPECT_LT(d->hausdorff / diagonal, 0.01);
-    EXPECT_EQ(compare::self_intersects(out), std::optional<bool>(false));
+    EXPECT_EQ(mesh_compare::self_intersects(out), std::optional<bool>(false));
   }
 }
 
@@ -204,13 +204,13 @@ TEST(Compare, HorseshoeSaddlesAreCutAtTheirTips) {
 // their loops are joined by corridors and split, no hub patch is needed,
 // and the surface stays close (the hubs were 6% away).
 TEST(Compare, MacroNodesAreJoinedByCorridorsNotHubs) {
-  auto mesh = formats::read_mesh(test::shared_mesh("good/bull.off"));
+  auto mesh = ergc::read_mesh(test::shared_mesh("good/bull.off"));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
-  decoder::DecodeStats stats;
+  DecodeStats stats;
   const Mesh out = decoded(*mesh, {0, 0, 1}, 128, 1000, &stats);
   EXPECT_GE(stats.merged_patches, 3u);
   EXPECT_EQ(stats.hub_patches, 0u);
-  const auto d = compare::mesh_distance(*mesh, out, 20000);
+  const auto d = mesh_compare::mesh_distance(*mesh, out, 20000);
   ASSERT_TRUE(d.has_value());
   EXPECT_LT(d->hausdorff / mesh->bounding_box().diagonal(), 0.02);
 }
@@ -229,22 +229,22 @@ TEST(Compare, ZeroWidthSpikesInAContourAreDropped) {
   }
   auto out = decoder::decode_surface(sketch);
   ASSERT_TRUE(out.has_value()) << out.status().message();
-  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+  EXPECT_EQ(mesh_compare::self_intersects(*out), std::optional<bool>(false));
 }
 
 // What `ergc encode` then `ergc decode` give: simplified, quantized contours
 // through the container's bytes.
 std::optional<Mesh> product_decoded(const Mesh& mesh, int slices, int sections,
-                                    decoder::DecodeStats& stats) {
+                                    DecodeStats& stats) {
   const auto g = graph_of(mesh, {0, 0, 1}, slices);
   if (!g) return std::nullopt;
-  encoder::EncodeOptions encode;
+  EncodeSettings encode;
   encode.sections.sections_per_arc = sections;
   auto bytes =
-      formats::encode_sketch(encoder::encode_graph(g->graph, g->prepared.topology, encode), {});
+      container::encode_sketch(encoder::encode_graph(g->graph, g->prepared.topology, encode), {});
   EXPECT_TRUE(bytes.has_value());
   if (!bytes) return std::nullopt;
-  auto sketch = formats::decode_sketch(*bytes, "test.erg");
+  auto sketch = container::decode_sketch(*bytes, "test.erg");
   EXPECT_TRUE(sketch.has_value());
   if (!sketch) return std::nullopt;
   auto out = decoder::decode_surface(*sketch, {}, &stats);
@@ -264,15 +264,15 @@ TEST(Compare, ProductPathDecodesTheseWithoutSelfIntersection) {
   for (const char* name :
        {"good/spot.obj", "good/armadillo.off", "good/homer.obj", "valid/knot2.off"}) {
     SCOPED_TRACE(name);
-    auto mesh = formats::read_mesh(test::shared_mesh(name));
+    auto mesh = ergc::read_mesh(test::shared_mesh(name));
     if (!mesh) GTEST_SKIP() << mesh.status().message();
-    decoder::DecodeStats stats;
+    DecodeStats stats;
     const auto out = product_decoded(*mesh, 128, 1000, stats);
     ASSERT_TRUE(out.has_value());
     if (std::string(name) == "good/spot.obj") {
       EXPECT_GE(stats.retiled_bands, 1u);
     }
-    EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
+    EXPECT_EQ(mesh_compare::self_intersects(*out), std::optional<bool>(false));
   }
 }
 
@@ -293,11 +293,11 @@ void PrintTo(const UntangledCase& c, std::ostream* out) {
 
 // Decodes `mesh` as case `c` through the product path, into `stats`, and
 // expects the surface not to self-intersect and to stay within c's bound.
-void expect_clean_and_close(const Mesh& mesh, const UntangledCase& c, decoder::DecodeStats& stats) {
+void expect_clean_and_close(const Mesh& mesh, const UntangledCase& c, DecodeStats& stats) {
   const auto out = product_decoded(mesh, c.slices, c.sections, stats);
   ASSERT_TRUE(out.has_value());
-  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(false));
-  const auto d = compare::mesh_distance(mesh, *out, 20000);
+  EXPECT_EQ(mesh_compare::self_intersects(*out), std::optional<bool>(false));
+  const auto d = mesh_compare::mesh_distance(mesh, *out, 20000);
   ASSERT_TRUE(d.has_value());
   EXPECT_LT(d->hausdorff / mesh.bounding_box().diagonal(), c.max_hausdorff_rel);
 }
@@ -305,9 +305,9 @@ void expect_clean_and_close(const Mesh& mesh, const UntangledCase& c, decoder::D
 class UntangledAfterBlending : public testing::TestWithParam<UntangledCase> {};
 
 TEST_P(UntangledAfterBlending, DecodesWithoutSelfIntersection) {
-  auto mesh = formats::read_mesh(test::shared_mesh(GetParam().mesh));
+  auto mesh = ergc::read_mesh(test::shared_mesh(GetParam().mesh));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
-  decoder::DecodeStats stats;
+  DecodeStats stats;
   expect_clean_and_close(*mesh, GetParam(), stats);
   EXPECT_GE(stats.untangle_edits, 1u);
 }
@@ -318,9 +318,9 @@ TEST_P(UntangledAfterBlending, DecodesWithoutSelfIntersection) {
 class ChosenOnceBlended : public testing::TestWithParam<UntangledCase> {};
 
 TEST_P(ChosenOnceBlended, DecodesWithoutSelfIntersection) {
-  auto mesh = formats::read_mesh(test::shared_mesh(GetParam().mesh));
+  auto mesh = ergc::read_mesh(test::shared_mesh(GetParam().mesh));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
-  decoder::DecodeStats stats;
+  DecodeStats stats;
   expect_clean_and_close(*mesh, GetParam(), stats);
   EXPECT_GE(stats.blended_choices, 1u);
   EXPECT_EQ(stats.crossing_levels, 0u);
@@ -337,14 +337,14 @@ INSTANTIATE_TEST_SUITE_P(ProductPath, ChosenOnceBlended, testing::ValuesIn(kChos
 // so no surface through them is clean and no patch is searched for one
 // near them.
 TEST(Compare, CrossingContoursAreCountedAndNotSearchedNearby) {
-  auto mesh = formats::read_mesh(test::shared_mesh("valid/box.STL"));
+  auto mesh = ergc::read_mesh(test::shared_mesh("valid/box.STL"));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
-  decoder::DecodeStats stats;
+  DecodeStats stats;
   const auto out = product_decoded(*mesh, 32, 0, stats);
   ASSERT_TRUE(out.has_value());
   EXPECT_GE(stats.crossing_levels, 1u);
   EXPECT_GE(stats.unsearched_nodes, 1u);
-  EXPECT_EQ(compare::self_intersects(*out), std::optional<bool>(true));
+  EXPECT_EQ(mesh_compare::self_intersects(*out), std::optional<bool>(true));
 }
 
 // bull.off crosses itself in one place (4 triangles), and its contours
@@ -354,9 +354,9 @@ TEST(Compare, CrossingContoursAreCountedAndNotSearchedNearby) {
 // crosses is where the original does: every point where two triangles
 // cross within 2 % of the diagonal of one where the original's do.
 TEST(Compare, OnlyWhereTheOriginalCrossesItselfDoesTheDecodedSurface) {
-  auto mesh = formats::read_mesh(test::shared_mesh("good/bull.off"));
+  auto mesh = ergc::read_mesh(test::shared_mesh("good/bull.off"));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
-  decoder::DecodeStats stats;
+  DecodeStats stats;
   const Mesh out = decoded(*mesh, {0, 0, 1}, 128, 1000, &stats);
   EXPECT_GE(stats.crossing_levels, 1u);
   EXPECT_GE(stats.blended_choices, 1u);
@@ -385,9 +385,9 @@ void PrintTo(const CrossingCase& c, std::ostream* out) {
 class CrossesOnlyWhereTheOriginalDoes : public testing::TestWithParam<CrossingCase> {};
 
 TEST_P(CrossesOnlyWhereTheOriginalDoes, OrWhereItsPartsTouch) {
-  auto mesh = formats::read_mesh(test::shared_mesh(GetParam().mesh));
+  auto mesh = ergc::read_mesh(test::shared_mesh(GetParam().mesh));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
-  decoder::DecodeStats stats;
+  DecodeStats stats;
   const auto out = product_decoded(*mesh, GetParam().slices, GetParam().sections, stats);
   ASSERT_TRUE(out.has_value());
   EXPECT_EQ(stats.fan_caps + stats.hub_patches, 0u);
@@ -436,9 +436,9 @@ INSTANTIATE_TEST_SUITE_P(ProductPath, UntangledAfterBlending, testing::ValuesIn(
 class ClosedFingers : public testing::TestWithParam<UntangledCase> {};
 
 TEST_P(ClosedFingers, DecodeWithoutSelfIntersectionOrUntangling) {
-  auto mesh = formats::read_mesh(test::shared_mesh(GetParam().mesh));
+  auto mesh = ergc::read_mesh(test::shared_mesh(GetParam().mesh));
   if (!mesh) GTEST_SKIP() << mesh.status().message();
-  decoder::DecodeStats stats;
+  DecodeStats stats;
   expect_clean_and_close(*mesh, GetParam(), stats);
   EXPECT_GE(stats.closed_fingers, 1u);
   EXPECT_EQ(stats.untangle_edits, 0u);

@@ -6,7 +6,7 @@
 
 #include "core/topology.h"
 #include "erg/reeb_graph.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 #include "tests/helpers.h"
 #include "tests/manifest.h"
 
@@ -17,8 +17,8 @@ class ClosedCorpus : public testing::TestWithParam<test::ManifestRow> {};
 
 TEST_P(ClosedCorpus, InfoMatchesManifest) {
   const test::ManifestRow& row = GetParam();
-  formats::MeshReadInfo read;
-  const auto mesh = formats::read_mesh(test::shared_mesh(row.file), &read);
+  ergc::MeshReadInfo read;
+  const auto mesh = ergc::read_mesh(test::shared_mesh(row.file), &read);
   ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
   const TopologyReport report = measure_topology(*mesh);
   if (row.all_triangles) {
@@ -38,7 +38,7 @@ TEST_P(ClosedCorpus, InfoMatchesManifest) {
 
 TEST_P(ClosedCorpus, ErgLoopsEqualGenusInEveryDirectionAndDensity) {
   const test::ManifestRow& row = GetParam();
-  auto mesh = formats::read_mesh(test::shared_mesh(row.file));
+  auto mesh = ergc::read_mesh(test::shared_mesh(row.file));
   ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
   auto prepared = erg::prepare_mesh(std::move(*mesh));
   ASSERT_TRUE(prepared.has_value()) << prepared.status().message();
@@ -47,7 +47,7 @@ TEST_P(ClosedCorpus, ErgLoopsEqualGenusInEveryDirectionAndDensity) {
   std::size_t coarse_nodes = 0, fine_nodes = 0;
   for (Vec3 direction : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
     for (int slices : {8, 32, 128}) {
-      erg::ErgOptions options;
+      GraphSettings options;
       options.direction = direction;
       options.slices = slices;
       const auto graph = erg::build_erg(*prepared, options);
@@ -76,7 +76,7 @@ class BadCorpus : public testing::TestWithParam<test::ManifestRow> {};
 TEST_P(BadCorpus, MalformedIsRefusedOthersAreMeasured) {
   const test::ManifestRow& row = GetParam();
   const std::string path = test::shared_mesh(row.file);
-  const auto mesh = formats::read_mesh(path);
+  const auto mesh = ergc::read_mesh(path);
   if (row.defect == "malformed_file") {
     ASSERT_FALSE(mesh.has_value());
     EXPECT_EQ(mesh.status().code(), StatusCode::kBadInput);

@@ -16,7 +16,9 @@
 #include <set>
 #include <unordered_set>
 
+#include "api/sketch_file.h"
 #include "compare/mesh_distance.h"
+#include "container/container.h"
 #include "core/topology.h"
 #include "decoder/box_index.h"
 #include "decoder/loop_cuts.h"
@@ -28,8 +30,7 @@
 #include "encoder/sketch_builder.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
-#include "formats/erg_codec.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 #include "tests/cli_runner.h"
 #include "tests/helpers.h"
 #include "tests/manifest.h"
@@ -41,7 +42,7 @@ Sketch sketch_of(const Mesh& mesh, Vec3 direction = {0, 0, 1}, int slices = 32,
                  int sections_per_arc = 0) {
   auto prepared = erg::prepare_mesh(mesh);
   EXPECT_TRUE(prepared.has_value()) << prepared.status().message();
-  erg::ErgOptions options;
+  GraphSettings options;
   options.direction = direction;
   options.slices = slices;
   auto graph = erg::build_erg(*prepared, options);
@@ -50,7 +51,7 @@ Sketch sketch_of(const Mesh& mesh, Vec3 direction = {0, 0, 1}, int slices = 32,
 }
 
 decoder::TopologyCheck decode_and_check(const Sketch& sketch, Mesh* out = nullptr,
-                                        decoder::DecodeStats* stats = nullptr) {
+                                        DecodeStats* stats = nullptr) {
   decoder::TopologyCheck check;
   auto mesh = decoder::decode_surface(sketch, {}, stats, &check);
   EXPECT_TRUE(mesh.has_value()) << mesh.status().message();
@@ -81,7 +82,7 @@ double signed_volume(const Mesh& m) {
 TEST(Decoder, SphereDecodesToOneOutwardGenusZeroComponent) {
   for (int slices : {1, 4, 32}) {
     Mesh out;
-    decoder::DecodeStats stats;
+    DecodeStats stats;
     // With every section kept the tubes follow the sphere.
     expect_genus(
         decode_and_check(sketch_of(test::make_sphere(), {0, 0, 1}, slices, 1000), &out, &stats),
@@ -117,7 +118,7 @@ TEST(Decoder, ContourVerticesAreKeptAndSectionsAreUsed) {
   const Sketch none = sketch_of(test::make_torus(), {1, 0, 0}, 32, 0);
   const Sketch all = sketch_of(test::make_torus(), {1, 0, 0}, 32, 1000);
   EXPECT_GT(all.contours.size(), none.contours.size());
-  decoder::DecodeStats a, b;
+  DecodeStats a, b;
   decode_and_check(none, nullptr, &a);
   decode_and_check(all, nullptr, &b);
   EXPECT_GT(b.tubes, a.tubes);
@@ -166,9 +167,9 @@ Mesh through_container(const Mesh& mesh) {
   auto graph = erg::build_erg(*prepared, {});
   EXPECT_TRUE(graph.has_value()) << graph.status().message();
   const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
-  auto bytes = formats::encode_sketch(sketch, {});
+  auto bytes = container::encode_sketch(sketch, {});
   EXPECT_TRUE(bytes.has_value()) << bytes.status().message();
-  auto read = formats::decode_sketch(*bytes, "far.erg");
+  auto read = container::decode_sketch(*bytes, "far.erg");
   EXPECT_TRUE(read.has_value()) << read.status().message();
   auto decoded = decoder::decode_surface(*read);
   EXPECT_TRUE(decoded.has_value()) << decoded.status().message();
@@ -176,7 +177,7 @@ Mesh through_container(const Mesh& mesh) {
 }
 
 double relative_hausdorff(const Mesh& a, const Mesh& b) {
-  auto d = compare::mesh_distance(a, b, 20000);
+  auto d = mesh_compare::mesh_distance(a, b, 20000);
   EXPECT_TRUE(d.has_value());
   return d ? d->hausdorff / a.bounding_box().diagonal() : HUGE_VAL;
 }
@@ -254,7 +255,7 @@ TEST(Pipeline, HundredsOfComponentsOfEverySizeEncodeAndDecodeOrAreRefused) {
     for (const int slices : slice_counts) {
       auto prepared = erg::prepare_mesh(mesh);
       ASSERT_TRUE(prepared.has_value()) << prepared.status().message();
-      erg::ErgOptions options;
+      GraphSettings options;
       options.slices = slices;
       auto graph = erg::build_erg(*prepared, options);
       if (!graph) {
@@ -262,10 +263,10 @@ TEST(Pipeline, HundredsOfComponentsOfEverySizeEncodeAndDecodeOrAreRefused) {
         continue;
       }
       const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
-      auto bytes = formats::encode_sketch(sketch, {});
+      auto bytes = container::encode_sketch(sketch, {});
       ASSERT_TRUE(bytes.has_value())
           << "trial " << trial << ", " << slices << " slices: " << bytes.status().message();
-      auto read = formats::decode_sketch(*bytes, "parts.erg");
+      auto read = container::decode_sketch(*bytes, "parts.erg");
       ASSERT_TRUE(read.has_value()) << read.status().message();
       decoder::TopologyCheck check;
       auto decoded = decoder::decode_surface(*read, {}, nullptr, &check);
@@ -365,13 +366,13 @@ TEST(Decoder, AHubOnALoopOfFewerPointsThanItsCycleCrossesNothing) {
         {x - 0.25, -0.25}, {x + 0.25, -0.25}, {x + 0.25, 0.25}, {x - 0.25, 0.25}};
   };
   s.contours = {{1, square(-1)}, {1, square(1)}};
-  s.nodes = {{SketchNodeType::kMinimum, SketchExtremum::kMinimum, {0}, {-1, 0, 0}, 0},
-             {SketchNodeType::kMinimum, SketchExtremum::kMinimum, {1}, {1, 0, 0}, 0},
-             {SketchNodeType::kHandleLike, SketchExtremum::kNone, {0, 1}, {0, 0, 2}, 0}};
+  s.nodes = {{NodeType::kMinimum, ExtremumKind::kMinimum, {0}, {-1, 0, 0}, 0},
+             {NodeType::kMinimum, ExtremumKind::kMinimum, {1}, {1, 0, 0}, 0},
+             {NodeType::kHandleLike, ExtremumKind::kNone, {0, 1}, {0, 0, 2}, 0}};
   s.arcs = {{0, 2, {0}}, {1, 2, {1}}};
-  decoder::DecodeOptions options;
+  DecodeSettings options;
   options.ring_spacing = 1;
-  decoder::DecodeStats stats;
+  DecodeStats stats;
   decoder::TopologyCheck check;
   auto mesh = decoder::decode_surface(s, options, &stats, &check);
   ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
@@ -410,16 +411,13 @@ TEST(Decoder, AThinPlateCutOnceGetsTwoPlanarSides) {
       loops.push_back(1);
     }
     // A washer's sides are degenerate nodes (two loops, on one side of them).
-    const auto type = [&](SketchNodeType extremum) {
-      return washer ? SketchNodeType::kDegenerate : extremum;
-    };
-    s.nodes = {
-        {type(SketchNodeType::kMinimum), SketchExtremum::kMinimum, loops, {0.8, 0, -0.05}, 0},
-        {type(SketchNodeType::kMaximum), SketchExtremum::kMaximum, loops, {0.8, 0, 0.05}, 0}};
+    const auto type = [&](NodeType extremum) { return washer ? NodeType::kDegenerate : extremum; };
+    s.nodes = {{type(NodeType::kMinimum), ExtremumKind::kMinimum, loops, {0.8, 0, -0.05}, 0},
+               {type(NodeType::kMaximum), ExtremumKind::kMaximum, loops, {0.8, 0, 0.05}, 0}};
     for (const std::uint32_t c : loops) s.arcs.push_back({0, 1, {c}});
-    decoder::DecodeOptions options;
+    DecodeSettings options;
     options.ring_spacing = 1;  // keeps the 12 points: the bottom is all chords
-    decoder::DecodeStats stats;
+    DecodeStats stats;
     decoder::TopologyCheck check;
     auto mesh = decoder::decode_surface(s, options, &stats, &check);
     ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
@@ -889,7 +887,7 @@ class DecodeCorpus : public testing::TestWithParam<test::ManifestRow> {};
 
 TEST_P(DecodeCorpus, EveryDirectionAndDensityKeepsTheGenus) {
   const test::ManifestRow& row = GetParam();
-  auto mesh = formats::read_mesh(test::shared_mesh(row.file));
+  auto mesh = ergc::read_mesh(test::shared_mesh(row.file));
   ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
   auto prepared = erg::prepare_mesh(std::move(*mesh));
   ASSERT_TRUE(prepared.has_value()) << prepared.status().message();
@@ -905,7 +903,7 @@ TEST_P(DecodeCorpus, EveryDirectionAndDensityKeepsTheGenus) {
       const int slices = densities[s];
       SCOPED_TRACE(testing::Message() << "direction " << direction.x << "," << direction.y << ","
                                       << direction.z << " slices " << slices);
-      erg::ErgOptions options;
+      GraphSettings options;
       options.direction = direction;
       options.slices = slices;
       const auto graph = erg::build_erg(*prepared, options);
@@ -929,8 +927,7 @@ using CliRun = test::CommandResult;
 
 TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
   const std::string erg = temp_path("torus.erg");
-  ASSERT_TRUE(
-      formats::write_sketch(erg, sketch_of(test::make_torus(), {1, 0, 0}, 32, 4), {}).is_ok());
+  ASSERT_TRUE(api::write_sketch(erg, sketch_of(test::make_torus(), {1, 0, 0}, 32, 4), {}).is_ok());
   for (const char* ext : {"glb", "gltf", "obj", "ply", "off", "stl"}) {
     const std::string out = temp_path(std::string("torus.") + ext);
     const CliRun run = run_ergc("decode " + erg + " -o " + out + " --json");
@@ -943,7 +940,7 @@ TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
     }
     EXPECT_EQ(json["genus"], 1);
     EXPECT_EQ(json["topology_ok"], true);
-    auto back = formats::read_mesh(out);
+    auto back = ergc::read_mesh(out);
     ASSERT_TRUE(back.has_value()) << ext << ": " << back.status().message();
     const TopologyReport r = measure_topology(*back);
     EXPECT_TRUE(r.closed) << ext;
@@ -965,7 +962,7 @@ TEST(DecodeCli, TopologyMismatchIsExitFourAndLeavesNoFile) {
   Sketch s = sketch_of(test::make_torus());
   s.original.genus_per_component = {3};
   const std::string erg = temp_path("liar.erg"), out = temp_path("liar.glb");
-  ASSERT_TRUE(formats::write_sketch(erg, s, {}).is_ok());
+  ASSERT_TRUE(api::write_sketch(erg, s, {}).is_ok());
   const CliRun run = run_ergc("decode " + erg + " -o " + out);
   EXPECT_EQ(run.exit_code, 4);
   EXPECT_NE(run.err.find("genus 1"), std::string::npos) << run.err;
@@ -976,9 +973,9 @@ TEST(DecodeCli, TopologyMismatchIsExitFourAndLeavesNoFile) {
 
 TEST(CompareCli, KeysAndRequireSameTopology) {
   const std::string a = temp_path("a.off"), b = temp_path("b.off"), c = temp_path("c.off");
-  ASSERT_TRUE(formats::write_mesh(test::make_torus(), a).is_ok());
-  ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24), b).is_ok());
-  ASSERT_TRUE(formats::write_mesh(test::make_sphere(), c).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_torus(), a).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 48, 24), b).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_sphere(), c).is_ok());
   CliRun run = run_ergc("compare " + a + " " + b + " --json --require-same-topology");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);

@@ -13,14 +13,14 @@
 #include <fstream>
 #include <numbers>
 
+#include "container/container.h"
 #include "encoder/contour_simplification.h"
 #include "encoder/quantization.h"
 #include "encoder/reach_simplification.h"
 #include "encoder/section_selection.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
-#include "formats/erg_codec.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 #include "tests/cli_runner.h"
 #include "tests/helpers.h"
 
@@ -105,7 +105,7 @@ TEST(SectionSelection, ToleranceKeepsSectionsWhereTheShapeChanges) {
   // tolerance keeps many sections, a large one none.
   auto prepared = erg::prepare_mesh(test::make_sphere(1.0, 48, 64));
   ASSERT_TRUE(prepared.has_value());
-  erg::ErgOptions options;
+  GraphSettings options;
   options.slices = 24;
   auto graph = erg::build_erg(*prepared, options);
   ASSERT_TRUE(graph.has_value());
@@ -119,7 +119,7 @@ TEST(SectionSelection, ToleranceKeepsSectionsWhereTheShapeChanges) {
   EXPECT_TRUE(none.empty());
   EXPECT_TRUE(std::is_sorted(fine.begin(), fine.end()));
   // The sphere is symmetric: the chosen sections are too (roughly).
-  encoder::SectionOptions with_tolerance;
+  SectionSettings with_tolerance;
   with_tolerance.tolerance = 0.01;
   const Sketch sketch = encoder::build_sketch(*graph, prepared->topology, with_tolerance);
   EXPECT_GT(sketch.arcs[0].contours.size(), 2u);
@@ -220,9 +220,9 @@ TEST(ContourSimplification, RemovedPointsStayWithinTheTolerance) {
 TEST(Quantization, SnapsOntoTheCodecGridSoTheCodecLosesNothing) {
   Sketch s = nested_circles(200);
   encoder::snap_to_grid(s, 8);
-  auto bytes = formats::encode_sketch(s, formats::CodecOptions{8, false});
+  auto bytes = container::encode_sketch(s);
   ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
-  auto back = formats::decode_sketch(*bytes, "q.erg");
+  auto back = container::decode_sketch(*bytes, "q.erg");
   ASSERT_TRUE(back.has_value());
   for (std::size_t k = 0; k < s.contours.size(); ++k) {
     ASSERT_EQ(back->contours[k].points.size(), s.contours[k].points.size());
@@ -255,9 +255,9 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOnAFinerSubGridIfNeeded) 
     for (std::size_t k = 0; k < s.contours.size(); ++k) {
       EXPECT_EQ(signed_area(s.contours[k]) > 0, signed_area(original.contours[k]) > 0);
     }
-    auto bytes = formats::encode_sketch(s, formats::CodecOptions{12, false});
+    auto bytes = container::encode_sketch(s);
     ASSERT_TRUE(bytes.has_value());
-    auto back = formats::decode_sketch(*bytes, "q.erg");
+    auto back = container::decode_sketch(*bytes, "q.erg");
     ASSERT_TRUE(back.has_value()) << back.status().message();
     for (std::size_t k = 0; k < s.contours.size(); ++k) {
       ASSERT_EQ(back->contours[k].points.size(), s.contours[k].points.size());
@@ -269,7 +269,7 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOnAFinerSubGridIfNeeded) 
     // Fewer bytes than the same sketch on the fine grid.
     Sketch fine_sketch = original;
     encoder::snap_to_grid(fine_sketch, 12);
-    auto fine_bytes = formats::encode_sketch(fine_sketch, formats::CodecOptions{12, false});
+    auto fine_bytes = container::encode_sketch(fine_sketch);
     ASSERT_TRUE(fine_bytes.has_value());
     EXPECT_LT(bytes->size(), fine_bytes->size());
   }
@@ -314,10 +314,10 @@ TEST(Quantization, RepresentativesGoOntoTheCoarseGridButStayOnTheirSide) {
   s.levels = {0.0, 0.56};
   s.contours[2].level = 1;
   SketchNode max_node, min_node;
-  max_node.type = SketchNodeType::kMaximum;
+  max_node.type = NodeType::kMaximum;
   max_node.contours = {2};
   max_node.representative = {4.5, 0.01, 0.57};  // the coarse grid would put it at 0.547
-  min_node.type = SketchNodeType::kMinimum;
+  min_node.type = NodeType::kMinimum;
   min_node.contours = {0};
   min_node.representative = {0.03, 0.02, -0.4};
   s.nodes = {max_node, min_node};
@@ -334,9 +334,9 @@ TEST(Quantization, RepresentativesGoOntoTheCoarseGridButStayOnTheirSide) {
   EXPECT_GT(s.nodes[0].representative.z, 0.56);
   EXPECT_LT(norm(s.nodes[0].representative - max_node.representative), step);
   // The codec stores both without further loss.
-  auto bytes = formats::encode_sketch(s, formats::CodecOptions{12, false});
+  auto bytes = container::encode_sketch(s);
   ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
-  auto back = formats::decode_sketch(*bytes, "r.erg");
+  auto back = container::decode_sketch(*bytes, "r.erg");
   ASSERT_TRUE(back.has_value()) << back.status().message();
   for (std::size_t n = 0; n < 2; ++n) {
     EXPECT_LT(norm(back->nodes[n].representative - s.nodes[n].representative), 1e-9);
@@ -346,11 +346,11 @@ TEST(Quantization, RepresentativesGoOntoTheCoarseGridButStayOnTheirSide) {
 TEST(EncodePipeline, KeepsTheGraphAndShrinksTheContours) {
   auto prepared = erg::prepare_mesh(test::make_genus_chain(3));
   ASSERT_TRUE(prepared.has_value());
-  erg::ErgOptions options;
+  GraphSettings options;
   options.slices = 16;
   auto graph = erg::build_erg(*prepared, options);
   ASSERT_TRUE(graph.has_value());
-  encoder::EncodeReport report;
+  encoder::SketchReport report;
   const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {}, &report);
   EXPECT_EQ(sketch.nodes.size(), graph->nodes.size());
   EXPECT_EQ(sketch.arcs.size(), graph->arcs.size());
@@ -363,9 +363,9 @@ TEST(EncodePipeline, KeepsTheGraphAndShrinksTheContours) {
     levels[c.level].push_back(&c);
   }
   for (const auto& [level, contours] : levels) EXPECT_TRUE(level_is_simple(contours)) << level;
-  encoder::EncodeOptions off;
+  EncodeSettings off;
   off.simplify = 0;
-  encoder::EncodeReport unsimplified;
+  encoder::SketchReport unsimplified;
   encoder::encode_graph(*graph, prepared->topology, off, &unsimplified);
   EXPECT_EQ(unsimplified.simplification.points_after, unsimplified.simplification.points_before);
 }
@@ -383,7 +383,7 @@ class EncodeCli : public ::testing::Test {
                .string();
     std::filesystem::create_directories(dir_);
     mesh_ = dir_ + "/torus.off";
-    ASSERT_TRUE(formats::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), mesh_).is_ok());
+    ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), mesh_).is_ok());
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string dir_, mesh_;
@@ -432,7 +432,7 @@ TEST_F(EncodeCli, OpenMeshIsExitFourAndLeavesNoFile) {
   Mesh open = test::make_sphere();
   open.triangles.pop_back();
   const std::string path = dir_ + "/open.off";
-  ASSERT_TRUE(formats::write_mesh(open, path).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(open, path).is_ok());
   const std::string out = dir_ + "/open.erg";
   const CommandResult run = run_ergc("encode " + path + " -o " + out);
   EXPECT_EQ(run.exit_code, 4);

@@ -7,7 +7,7 @@
 namespace ergc::erg {
 namespace {
 
-ReebGraph graph_of(const Mesh& mesh, ErgOptions options = {}) {
+ReebGraph graph_of(const Mesh& mesh, GraphSettings options = {}) {
   auto prepared = prepare_mesh(mesh);
   EXPECT_TRUE(prepared.has_value()) << prepared.status().message();
   auto graph = build_erg(*prepared, options);
@@ -15,8 +15,8 @@ ReebGraph graph_of(const Mesh& mesh, ErgOptions options = {}) {
   return *graph;
 }
 
-ErgOptions along(Vec3 direction, int slices = 32) {
-  ErgOptions options;
+GraphSettings along(Vec3 direction, int slices = 32) {
+  GraphSettings options;
   options.direction = direction;
   options.slices = slices;
   return options;
@@ -42,7 +42,7 @@ TEST(Erg, SlicingThatWouldNotFitInMemoryIsRefusedUpFront) {
   // of edges by levels are counted first (exactly: each adds a vertex to T*).
   auto prepared = erg::prepare_mesh(test::make_bipyramid(48));
   ASSERT_TRUE(prepared.has_value());
-  erg::ErgOptions options;
+  GraphSettings options;
   options.slices = 1000;
   options.memory_limit = 1 << 20;
   const auto refused = erg::build_erg(*prepared, options);
@@ -84,7 +84,7 @@ TEST(Erg, UprightTorusHasMinTwoSaddlesMaxFourArcs) {
 }
 
 TEST(Erg, UprightTorusCutThroughItsCentreHasTwoHandleLikeNodes) {
-  ErgOptions options;
+  GraphSettings options;
   options.levels = {0.0};
   const ReebGraph g = graph_of(test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0}), options);
   expect_counts(g, 0, 0, 0, 0, 2, 0, 2);
@@ -142,7 +142,7 @@ TEST(Erg, GenusThreeChainStandingAndLying) {
 
 TEST(Erg, CubeWithLevelsOnItsVertexRowsIsNudged) {
   const Mesh cube = test::make_box({0, 0, 0}, {1, 1, 1}, 4);
-  ErgOptions options;
+  GraphSettings options;
   options.levels = {0.25, 0.5, 0.75};
   const ReebGraph g = graph_of(cube, options);
   EXPECT_EQ(g.nudged_levels, 3);
@@ -164,7 +164,7 @@ TEST(Erg, HiddenHandleIsFoundByRefinement) {
   // One slice only: the single level sees a flat torus as two concentric
   // loops; standing, a single level through the hole misses both saddles.
   const Mesh torus = test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0});
-  ErgOptions options;
+  GraphSettings options;
   options.levels = {1.0};  // above the hole: the region below holds the handle
   const ReebGraph g = graph_of(torus, options);
   EXPECT_GT(g.refinements, 0);

@@ -19,14 +19,14 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
+#include "core/atomic_file.h"
 #include "core/topology.h"
-#include "formats/atomic_file.h"
+#include "ergc/mesh.h"
 #include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
 #include "formats/json_nesting.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 #include "formats/mesh_writers.h"
 #include "formats/ply_reader.h"
 #include "formats/polygon_triangulation.h"

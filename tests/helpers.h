@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "core/mesh.h"
+#include "ergc/mesh.h"
 
 namespace ergc::test {
 

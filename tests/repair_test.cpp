@@ -1,16 +1,16 @@
-#include "repair/mesh_repair.h"
+#include "ergc/repair.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
+#include "container/container.h"
 #include "core/topology.h"
 #include "decoder/reconstruction.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
-#include "formats/erg_codec.h"
-#include "formats/mesh_io.h"
+#include "ergc/mesh_io.h"
 #include "tests/helpers.h"
 #include "tests/manifest.h"
 
@@ -133,7 +133,7 @@ class RepairCorpus : public testing::TestWithParam<test::ManifestRow> {};
 
 TEST_P(RepairCorpus, RepairsOrRefuses) {
   const test::ManifestRow& row = GetParam();
-  const auto mesh = formats::read_mesh(test::shared_mesh(row.file));
+  const auto mesh = ergc::read_mesh(test::shared_mesh(row.file));
   ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
   RepairReport report;
   const auto repaired = repair_mesh(*mesh, &report);
@@ -150,7 +150,7 @@ TEST_P(RepairCorpus, RepairsOrRefuses) {
   // direction that works, and there must be one.
   bool built = false;
   for (Vec3 d : {Vec3{0, 0, 1}, Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 2, 3}}) {
-    erg::ErgOptions options;
+    GraphSettings options;
     options.direction = d;
     const auto graph = erg::build_erg(*prepared, options);
     if (!graph) {
@@ -165,9 +165,9 @@ TEST_P(RepairCorpus, RepairsOrRefuses) {
     // The decoder's corpus suite covers the big meshes.
     if (prepared->mesh.triangles.size() > (test::kSanitizedBuild ? 20000u : 200000u)) break;
     const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
-    const auto bytes = formats::encode_sketch(sketch, {});
+    const auto bytes = container::encode_sketch(sketch, {});
     ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
-    const auto read = formats::decode_sketch(*bytes, row.file + ".erg");
+    const auto read = container::decode_sketch(*bytes, row.file + ".erg");
     ASSERT_TRUE(read.has_value()) << read.status().message();
     const auto decoded = decoder::decode_surface(*read);
     ASSERT_TRUE(decoded.has_value()) << decoded.status().message();

@@ -1,0 +1,82 @@
+// ergc::compare: topology, graphs at shared levels, distances, self-intersection.
+#include "ergc/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "api/graph_pipeline.h"
+#include "compare/mesh_distance.h"
+#include "core/topology.h"
+#include "erg/levels.h"
+
+namespace ergc {
+namespace {
+
+std::vector<long> sorted_genus(const TopologyReport& r) {
+  std::vector<long> g;
+  for (const ComponentTopology& c : r.components) g.push_back(c.genus.value_or(-1));
+  std::sort(g.begin(), g.end());
+  return g;
+}
+
+bool same_topology(const TopologyReport& a, const TopologyReport& b) {
+  return a.closed == b.closed && a.manifold == b.manifold && a.orientable == b.orientable &&
+         a.boundary_loops == b.boundary_loops && a.euler == b.euler &&
+         sorted_genus(a) == sorted_genus(b);
+}
+
+// The graph of `mesh` at `levels`, or why there is none.
+std::optional<ReebGraph> graph_at(const Mesh& mesh, const GraphSettings& settings,
+                                  std::string& error) {
+  auto run = api::run_graph(mesh, settings, false);
+  if (!run) {
+    error = run.status().message();
+    return std::nullopt;
+  }
+  return std::move(run->graph);
+}
+
+}  // namespace
+
+Expected<Comparison> compare(const Mesh& a, const Mesh& b, const CompareSettings& settings) {
+  const auto stage = [&settings](const char* step) {
+    if (settings.on_stage) settings.on_stage(step);
+  };
+  if (settings.slices < 1) return usage_error("the number of slices must be at least 1");
+  auto direction = api::unit_direction(settings.direction);
+  if (!direction) return direction.status();
+
+  stage("topology and graphs");
+  Comparison c;
+  c.a = measure_topology(a);
+  c.b = measure_topology(b);
+  c.same_topology = same_topology(c.a, c.b);
+  // Both graphs at A's levels, so their nodes and arcs line up.
+  double hmin = HUGE_VAL, hmax = -HUGE_VAL;
+  for (const Vec3& p : a.positions) {
+    hmin = std::min(hmin, dot(p, *direction));
+    hmax = std::max(hmax, dot(p, *direction));
+  }
+  GraphSettings graph;
+  graph.direction = *direction;
+  graph.levels = erg::uniform_levels(hmin, hmax, settings.slices);
+  c.graph_a = graph_at(a, graph, c.graph_a_error);
+  c.graph_b = graph_at(b, graph, c.graph_b_error);
+
+  stage("distances");
+  auto distance =
+      mesh_compare::mesh_distance(a, b, settings.samples_per_mesh, settings.on_progress);
+  if (!distance) return distance.status();
+  c.hausdorff = distance->hausdorff;
+  c.a_to_b = distance->a_to_b;
+  c.b_to_a = distance->b_to_a;
+  c.mean = distance->mean;
+  c.samples = distance->samples;
+  c.diagonal = c.a.bounding_box.diagonal();
+  stage("self-intersection of B");
+  c.b_self_intersects = mesh_compare::self_intersects(b);
+  return c;
+}
+
+}  // namespace ergc

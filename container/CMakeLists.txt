@@ -1,0 +1,16 @@
+# Sketch <-> .erg bytes (docs/FORMAT.md). Depends on core only, so the fuzz
+# targets and the WebAssembly decoder link it alone.
+add_library(ergc_container
+  container.cpp
+  entropy_coder.cpp
+  implied_arcs.cpp
+  point_prediction.cpp
+)
+add_library(ergc::container ALIAS ergc_container)
+target_link_libraries(ergc_container PUBLIC ergc::core)
+
+# The Draco point stream: Draco is seen by draco_points.cpp only and linked
+# privately (its tinygltf symbols must never meet tinygltf's headers).
+add_library(ergc_draco_points STATIC draco_points.cpp)
+target_link_libraries(ergc_draco_points PRIVATE ergc_options draco::draco)
+target_link_libraries(ergc_container PRIVATE ergc_draco_points)

@@ -1,0 +1,52 @@
+// The .erg container: a Sketch as bytes and back (docs/FORMAT.md).
+//
+// Points are quantized to a grid of `bits` bits over the bounding box
+// diagonal, predicted along each loop and entropy coded by an adaptive binary
+// range coder (or, with `draco`, stored through a Draco point cloud). The
+// reader treats every byte as untrusted: every section is length-prefixed and
+// CRC-32 checked, every count is bounded by the bytes that remain, and any
+// failure is a kBadInput Status "NAME: what (byte N)". Never throws, never
+// asserts on input.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/sketch.h"
+#include "ergc/sketch_info.h"
+#include "ergc/status.h"
+
+namespace ergc::container {
+
+//! The container version this build writes; readers accept 1..kErgVersion.
+inline constexpr std::uint8_t kErgVersion = 2;
+//! The four magic bytes every .erg file starts with: "ERG" 0x1A.
+inline constexpr char kErgMagic[4] = {'E', 'R', 'G', '\x1a'};
+
+//! The container bytes of `sketch`, its points on the grid of sketch.bits
+//! (so decode_sketch returns them there), the point stream range coded or,
+//! with `draco`, a Draco point cloud; encode(decode(encode(s))) == encode(s).
+//! `info`, when given, describes the result. Fails with kUsage for
+//! sketch.bits outside 4..24 and kInternal for a sketch that breaks its own
+//! invariants (an index out of range, a contour with fewer than three points,
+//! levels not ascending, a non-finite coordinate, an empty box).
+Expected<std::string> encode_sketch(const Sketch& sketch, bool draco = false,
+                                    ContainerInfo* info = nullptr);
+
+//! Parses container bytes; `name` names the input in messages. Accepts
+//! versions 1..kErgVersion; any corruption (truncation, bit flip, bad CRC,
+//! absurd count, index out of range, trailing bytes, wrong magic, a newer
+//! version: "unsupported version N") is kBadInput "NAME: what (byte N)".
+//! Allocates at most a bounded multiple of bytes.size().
+Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name);
+//! The same, also describing the container in `*info`.
+Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
+                               ContainerInfo* info);
+
+//! True when `bytes` starts with kErgMagic (for dispatch in `ergc info`).
+bool has_erg_magic(std::string_view bytes);
+
+}  // namespace ergc::container

@@ -1,0 +1,7 @@
+#include "ergc/version.h"
+
+namespace ergc {
+
+const char* version() { return ERGC_VERSION; }
+
+}  // namespace ergc

@@ -1,0 +1,68 @@
+// Shape sketch -> closed surface, with the proof that it keeps the original's
+// topology (DESIGN "Reconstruction").
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "ergc/mesh.h"
+#include "ergc/progress.h"
+#include "ergc/status.h"
+#include "ergc/topology.h"
+
+namespace ergc {
+
+struct DecodeSettings {
+  //! Contours are resampled by arc length to this spacing when they hold more
+  //! points than it needs, and their edges longer than four spacings are
+  //! split; 0 means the original bounding box diagonal / 500.
+  double ring_spacing = 0;
+  //! Upper bound on the points of one decoded contour.
+  int max_ring_points = 512;
+  //! Taubin lambda|mu passes over the free (non-contour) vertices; 0 disables blending.
+  int smoothing_iterations = 10;
+  //! When false (the default) a surface whose topology differs from the
+  //! original's is an error (kTopology); when true it is returned with
+  //! Decoded::topology_ok false, for reports that show both.
+  bool allow_topology_change = false;
+  StageCallback on_stage;  //!< told each step as it starts
+};
+
+//! How the node patches were built, for reports and tests.
+struct DecodeStats {
+  std::size_t tubes = 0;           //!< bands between consecutive sections of an arc
+  std::size_t retiled_bands = 0;   //!< of those, tiled otherwise because the default crossed
+  std::size_t closed_fingers = 0;  //!< bands tiled after a ring's thin fingers were closed
+  std::size_t planar_patches = 0;  //!< constrained Delaunay patches (caps, annuli, branchings)
+  std::size_t split_patches = 0;  //!< saddles whose single loop is cut by a bridge for two partners
+  std::size_t merged_patches = 0;       //!< macro-nodes: the loops of one side joined by corridors
+  std::size_t fan_caps = 0;             //!< fallback caps: a fan to the representative point
+  std::size_t hub_patches = 0;          //!< fallback: every loop joined by a short tube to a hub
+  std::size_t unsmoothed_vertices = 0;  //!< put back after smoothing made their triangles cross
+  std::size_t untangle_edits = 0;       //!< flips, splits and moves that took out crossings left
+  std::size_t blended_choices = 0;   //!< patches chosen because they crossed nothing once blended
+  std::size_t crossing_levels = 0;   //!< levels whose contours cross: no clean surface exists
+  std::size_t unsearched_nodes = 0;  //!< nodes all of whose patches crossed, near crossing contours
+};
+
+struct Decoded {
+  Mesh mesh;
+  TopologyReport topology;  //!< measured on `mesh`
+  OriginalStats original;   //!< what the container stored of the original
+  //! Closed, manifold, consistently oriented, and the same genus per
+  //! component as the original (components compared as multisets).
+  bool topology_ok = false;
+  std::string topology_message;  //!< when not ok: both values, e.g. "genus 3 in 1 component, ..."
+  DecodeStats stats;
+};
+
+//! Rebuilds a closed surface from container bytes alone: a tube per arc
+//! segment, a genus-0 patch per node, blending, then the topology check.
+//! `name` names the input in messages. Errors: kBadInput for corrupt bytes
+//! or an inconsistent sketch; kTopology when the surface does not keep the
+//! original's topology (unless settings.allow_topology_change).
+Expected<Decoded> decode(std::string_view bytes, const std::string& name,
+                         const DecodeSettings& settings = {});
+
+}  // namespace ergc

@@ -1,0 +1,56 @@
+// Mesh files in and out: OBJ, OFF, PLY, STL, glTF and GLB, each optionally gzip
+// compressed. Every reader treats its input as untrusted: counts are checked
+// against the file size before anything is allocated, and every failure is a
+// kBadInput Status whose message reads "FILE: what (where)".
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "ergc/mesh.h"
+#include "ergc/status.h"
+
+namespace ergc {
+
+//! What a reader saw besides the mesh itself.
+struct MeshReadInfo {
+  std::string format;                       //!< e.g. "OFF", "binary little-endian PLY"
+  std::size_t polygons = 0;                 //!< faces as stored (before triangulation)
+  std::size_t triangulated_polygons = 0;    //!< stored faces with more than three corners
+  std::size_t welded_vertices = 0;          //!< duplicate positions merged (STL, glTF)
+  std::size_t dropped_strip_triangles = 0;  //!< degenerate stitching triangles of strips
+  bool compressed = false;                  //!< read through gzip
+  bool all_triangles() const { return triangulated_polygons == 0; }
+};
+
+//! Reads the mesh at `path`, choosing the format by extension (.obj .off .ply
+//! .stl .gltf .glb, case-insensitive, each optionally followed by .gz).
+//! Polygons are triangulated; STL and glTF vertices are welded by exact position.
+//! Every failure is kBadInput: a missing, unreadable or empty file, an unknown
+//! extension, corrupt gzip, malformed or truncated content, a non-finite
+//! coordinate or one beyond kMaxCoordinate (core/mesh.h), an index out of range, counts the file
+//! cannot hold, or a mesh without faces. No exception escapes.
+Expected<Mesh> read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
+
+//! Reads a mesh held in memory; `name` picks the format by extension and names
+//! the input in messages. For tests and fuzzing.
+Expected<Mesh> read_mesh_from_memory(std::string_view bytes, const std::string& name,
+                                     MeshReadInfo* info = nullptr);
+
+//! How write_mesh encodes what the extension leaves open.
+struct WriteSettings {
+  //! A .glb with KHR_draco_mesh_compression (14-bit positions); any other
+  //! extension with it set is kUsage.
+  bool draco = false;
+};
+
+//! Writes `mesh` to `path` by extension (.obj .off .ply .stl .glb, and .gltf
+//! with its buffer embedded), atomically: a temporary file beside it, then a
+//! rename; on failure nothing is left (formats/atomic_file.h). OBJ, OFF and PLY
+//! (binary, double) are lossless; STL and glTF store floats.
+//! Errors: kUsage for an unknown extension or an unwritable path, kInternal
+//! for a mesh breaking its invariant or a failed write.
+Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings& settings = {});
+
+}  // namespace ergc

@@ -1,0 +1,55 @@
+// What a .erg container holds, read without rebuilding a surface (`ergc info`).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ergc/mesh.h"
+#include "ergc/node_type.h"
+#include "ergc/status.h"
+#include "ergc/topology.h"
+
+namespace ergc {
+
+//! One section of a container as stored (framing included: tag, length, CRC).
+struct SectionSize {
+  std::string name;  //!< "header", "graph", "contours", "points" or "points (draco)"
+  std::size_t bytes = 0;
+};
+
+//! How a container is laid out: docs/FORMAT.md.
+struct ContainerInfo {
+  int version = 0;
+  int bits = 0;        //!< quantization bits per coordinate, relative to the bbox diagonal
+  bool draco = false;  //!< the point stream is a Draco point cloud
+  std::size_t total_bytes = 0;
+  std::size_t contours = 0;
+  std::size_t points = 0;
+  std::vector<SectionSize> sections;  //!< in file order; bytes sum to total_bytes minus the prefix
+};
+
+//! A container's contents in counts: what `ergc info FILE.erg` prints.
+struct SketchInfo {
+  ContainerInfo container;
+  OriginalStats original;
+  Vec3 direction{0, 0, 1};
+  std::size_t levels = 0;
+  std::size_t node_counts[kNodeTypes] = {};  //!< indexed by NodeType
+  std::size_t nodes = 0;
+  std::size_t arcs = 0;
+  //! Independent cycles of the stored graph: arcs - nodes + components.
+  long loops() const;
+};
+
+//! Reads container bytes and checks the sketch as decode would before it
+//! builds anything, so a file one refuses the other refuses too. `name`
+//! names the input in messages. Errors: kBadInput "NAME: what (byte N)" for
+//! any corruption or an inconsistent sketch.
+Expected<SketchInfo> inspect(std::string_view bytes, const std::string& name);
+
+//! True when `bytes` starts with the container's magic ("ERG" 0x1A).
+bool is_sketch(std::string_view bytes);
+
+}  // namespace ergc
