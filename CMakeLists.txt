@@ -17,6 +17,13 @@ option(ERGC_BUILD_BENCH "Build the benchmarks" ${ergc_top_level})
 option(ERGC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(ERGC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ERGC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(ERGC_INSTALL "Generate the install rules (library, headers, package config, ergc)"
+       ${ergc_top_level})
+
+include(GNUInstallDirs)
+# The modules are static libraries linked into libergc.so (api/) as well as
+# into the ergc program, so their code is position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -35,7 +42,6 @@ configure_file(include/ergc/version.h.in ${PROJECT_BINARY_DIR}/include/ergc/vers
 target_include_directories(ergc_options INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
                            ${PROJECT_BINARY_DIR}/include)
 target_link_libraries(ergc_options INTERFACE Threads::Threads)  # batch encode, compare
-target_compile_definitions(ergc_options INTERFACE ERGC_VERSION="${PROJECT_VERSION}")
 if(ERGC_FUZZ)
   # Coverage for libFuzzer in every ergc library; the targets in fuzz/ add
   # the fuzzer's main.

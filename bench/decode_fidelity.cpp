@@ -25,16 +25,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "compare/mesh_distance.h"
-#include "container/container.h"
 #include "decoder/patch_crossing.h"
 #include "decoder/reconstruction.h"
-#include "encoder/sketch_encoder.h"
+#include "encoder/sketch_builder.h"
 #include "erg/reeb_graph.h"
+#include "ergc/compare.h"
+#include "ergc/decode.h"
+#include "ergc/encode.h"
 #include "ergc/mesh_io.h"
 
 namespace {
@@ -88,36 +91,65 @@ double farthest_from(const std::vector<ergc::Vec3>& from, const std::vector<ergc
   return farthest;
 }
 
+// The sketch of `mesh` at `slices` and `sections` and its decode: through the
+// public API (encode, decode) as a user gets it, or with `exact` the graph's
+// contours as they are, straight into the decoder.
+struct Decode {
+  std::size_t bytes = 0;
+  double seconds = 0;
+  ergc::Mesh surface;
+};
+
+std::optional<Decode> encode_and_decode(const ergc::Mesh& mesh,
+                                        const ergc::erg::PreparedMesh& prepared, int slices,
+                                        int sections, bool exact) {
+  using namespace ergc;
+  EncodeSettings settings;
+  settings.graph.slices = slices;
+  settings.sections.sections_per_arc = sections;
+  Decode out;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point start;
+  if (exact) {
+    auto graph = erg::build_erg(prepared, settings.graph);
+    if (!graph) return std::nullopt;
+    const Sketch sketch = encoder::build_sketch(*graph, prepared.topology, settings.sections);
+    start = Clock::now();
+    auto decoded = decoder::decode_surface(sketch);
+    if (!decoded) return std::nullopt;
+    out.surface = std::move(*decoded);
+  } else {
+    auto encoded = encode(mesh, settings);
+    if (!encoded) return std::nullopt;
+    out.bytes = encoded->bytes.size();
+    start = Clock::now();
+    auto decoded = decode(encoded->bytes, "bench.erg");
+    if (!decoded) return std::nullopt;
+    out.surface = std::move(decoded->mesh);
+  }
+  out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
 Cell measure(const ergc::Mesh& mesh, const ergc::erg::PreparedMesh& prepared,
              const std::vector<ergc::Vec3>& original_crossings, int slices, int sections,
              std::size_t samples, bool exact) {
   using namespace ergc;
   Cell cell;
-  GraphSettings erg_options;
-  erg_options.slices = slices;
-  auto graph = erg::build_erg(prepared, erg_options);
-  if (!graph) return cell;
-  EncodeSettings options;
-  options.sections.sections_per_arc = sections;
-  const Sketch sketch = exact ? encoder::build_sketch(*graph, prepared.topology, options.sections)
-                              : encoder::encode_graph(*graph, prepared.topology, options);
-  auto bytes = container::encode_sketch(sketch, {});
-  if (!bytes) return cell;
-  auto stored = exact ? Expected<Sketch>(sketch) : container::decode_sketch(*bytes, "bench.erg");
-  if (!stored) return cell;
-  const auto start = std::chrono::steady_clock::now();
-  auto decoded = decoder::decode_surface(*stored);
-  cell.decode_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::optional<Decode> decoded = encode_and_decode(mesh, prepared, slices, sections, exact);
   if (!decoded) return cell;
-  const auto distance = mesh_compare::mesh_distance(mesh, *decoded, samples);
-  if (!distance) return cell;
-  cell.bytes = bytes->size();
-  cell.hausdorff_rel = distance->hausdorff / prepared.topology.bounding_box.diagonal();
-  cell.self_intersects = mesh_compare::self_intersects(*decoded).value_or(true);
+  cell.decode_seconds = decoded->seconds;
+  CompareSettings compare_settings;
+  compare_settings.samples_per_mesh = samples;
+  const auto compared = compare(mesh, decoded->surface, compare_settings);
+  if (!compared) return cell;
+  cell.bytes = decoded->bytes;
+  cell.hausdorff_rel = compared->hausdorff_rel();
+  cell.self_intersects = compared->b_self_intersects.value_or(true);
   if (cell.self_intersects) {
     cell.crossing_distance_rel =
-        farthest_from(decoder::crossing_points(decoded->positions, decoded->triangles),
+        farthest_from(decoder::crossing_points(decoded->surface.positions,
+                                               decoded->surface.triangles),
                       original_crossings) /
         prepared.topology.bounding_box.diagonal();
   }

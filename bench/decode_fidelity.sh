@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's decode-fidelity table: every closed corpus mesh in
+# The decode-fidelity table of docs/performance.md: every closed corpus mesh in
 # ../shared/meshes/{good,valid} encoded into .erg bytes at default settings,
 # decoded from them and compared with the original (bench/decode_fidelity.cpp).
 #   bench/decode_fidelity.sh [BUILD_DIR] [--exact]    (default: build; --exact:

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the README's ERG performance tables:
+# Reproduces the ERG performance tables of docs/performance.md:
 #  1. ergc_erg_bench: prepare + ERG (file parsing excluded), best of 5 runs,
 #     at 32 and 128 slices;
 #  2. whole `ergc info` and `ergc graph` processes: wall time, the verb's own

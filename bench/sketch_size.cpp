@@ -9,9 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "container/container.h"
-#include "encoder/sketch_encoder.h"
-#include "erg/reeb_graph.h"
+#include "ergc/encode.h"
 #include "ergc/mesh_io.h"
 
 int main(int argc, char** argv) {
@@ -46,26 +44,25 @@ int main(int argc, char** argv) {
       f32.write(reinterpret_cast<const char*>(t.data()), sizeof(Triangle));
     }
   }
-  auto prepared = erg::prepare_mesh(std::move(*mesh));
-  json["closed"] = prepared.has_value();
-  if (!prepared) {
-    std::printf("%s\n", json.dump().c_str());
-    return 0;
-  }
-  auto graph = erg::build_erg(*prepared, {});
-  if (!graph) {
-    std::fprintf(stderr, "%s\n", graph.status().message().c_str());
-    return 1;
-  }
-  json["genus"] = graph->genus();
-  json["nodes"] = graph->nodes.size();
-  const Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
   for (bool draco : {false, true}) {
-    ContainerInfo info;
-    auto bytes = container::encode_sketch(sketch, draco, &info);
-    if (!bytes) return 1;
+    EncodeSettings settings;
+    settings.draco = draco;
+    auto encoded = encode(*mesh, settings);
+    if (!encoded) {
+      // An open or non-manifold mesh has no sketch: reported, not a failure.
+      if (encoded.status().code() != StatusCode::kTopology) {
+        std::fprintf(stderr, "%s\n", encoded.status().message().c_str());
+        return 1;
+      }
+      json["closed"] = false;
+      break;
+    }
+    json["closed"] = true;
+    json["genus"] = encoded->graph.genus();
+    json["nodes"] = encoded->graph.nodes.size();
+    const ContainerInfo& info = encoded->report.container;
     nlohmann::json& out = json[draco ? "erg_draco" : "erg"];
-    out["bytes"] = bytes->size();
+    out["bytes"] = encoded->bytes.size();
     for (const auto& s : info.sections) out["sections"][s.name] = s.bytes;
     out["points"] = info.points;
     out["contours"] = info.contours;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sketch-size table of the README: for every closed corpus mesh in
+# The sketch-size table of docs/performance.md: for every closed corpus mesh in
 # ../shared/meshes/{good,valid}, the default .erg sketch and the --draco one
 # beside the raw binary PLY (formats::write_mesh: double coordinates) and
 # draco_encoder's output at its defaults (fed the same mesh as a float32 PLY,

@@ -14,3 +14,6 @@ add_executable(ergc
 )
 target_link_libraries(ergc PRIVATE ergc::api CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(ergc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(ERGC_INSTALL)
+  install(TARGETS ergc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

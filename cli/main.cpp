@@ -14,6 +14,7 @@
 #include "cli/huge_pages.h"
 #include "cli/info_command.h"
 #include "cli/repair_command.h"
+#include "ergc/version.h"
 
 int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) a write should fail with EFBIG and be
@@ -21,9 +22,9 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   ergc::cli::remove_temporaries_on_signals();
   ergc::cli::enable_huge_pages(argv);
-  CLI::App app{"ergc " ERGC_VERSION
+  CLI::App app{"ergc " ERGC_VERSION_STRING
                ": extended Reeb graph shape sketches of closed triangle meshes"};
-  app.set_version_flag("--version", "ergc " ERGC_VERSION);
+  app.set_version_flag("--version", "ergc " ERGC_VERSION_STRING);
   app.require_subcommand(1);
   int exit_code = 0;
   ergc::cli::add_info_command(app, exit_code);

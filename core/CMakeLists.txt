@@ -1,6 +1,7 @@
 add_library(ergc_core
   atomic_file.cpp
   connectivity.cpp
+  graph_counts.cpp
   huge_pages.cpp
   memory.cpp
   mesh.cpp
@@ -9,7 +10,6 @@ add_library(ergc_core
   quantization_grid.cpp
   sketch_validation.cpp
   topology.cpp
-  version.cpp
 )
 add_library(ergc::core ALIAS ergc_core)
 target_link_libraries(ergc_core PUBLIC ergc_options)

@@ -1,6 +1,5 @@
 add_library(ergc_erg
   containment.cpp
-  graph_counts.cpp
   contours.cpp
   levels.cpp
   prepared_mesh.cpp

@@ -10,6 +10,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "ergc/version.h"
+
 namespace ergc::formats {
 namespace {
 
@@ -60,7 +62,7 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits) {
   if (!status.ok()) return internal_error(std::string("draco glb: ") + status.error_msg());
 
   nlohmann::json gltf;
-  gltf["asset"] = {{"version", "2.0"}, {"generator", "ergc " ERGC_VERSION}};
+  gltf["asset"] = {{"version", "2.0"}, {"generator", "ergc " ERGC_VERSION_STRING}};
   gltf["extensionsUsed"] = {"KHR_draco_mesh_compression"};
   gltf["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   gltf["scene"] = 0;

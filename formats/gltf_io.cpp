@@ -33,6 +33,7 @@
 #include "core/byte_order.h"
 #include "core/huge_pages.h"
 #include "core/parse_error.h"
+#include "ergc/version.h"
 #include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
@@ -1003,7 +1004,7 @@ class ModelBuilder {
  public:
   ModelBuilder() {
     model_.asset.version = "2.0";
-    model_.asset.generator = "ergc " ERGC_VERSION;
+    model_.asset.generator = "ergc " ERGC_VERSION_STRING;
     model_.buffers.emplace_back();
     model_.scenes.emplace_back();
     model_.defaultScene = 0;

@@ -1,6 +1,6 @@
 // The dispatcher: picks a reader or writer by extension, inflates .gz input,
 // refuses empty meshes, and keeps every exception inside the module.
-#include "ergc/mesh_io.h"
+#include "formats/mesh_io.h"
 
 #include <algorithm>
 #include <cmath>
@@ -143,10 +143,6 @@ auto guarded(const std::string& name, Function&& function) -> decltype(function(
 }
 
 }  // namespace
-}  // namespace ergc::formats
-
-namespace ergc {
-using namespace formats;  // the readers and writers this file dispatches to
 
 Expected<Mesh> read_mesh(const std::string& path, MeshReadInfo* info) {
   return guarded(path, [&]() -> Expected<Mesh> {
@@ -230,4 +226,4 @@ Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings
   }
 }
 
-}  // namespace ergc
+}  // namespace ergc::formats

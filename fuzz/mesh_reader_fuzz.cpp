@@ -8,11 +8,11 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "ergc/mesh_io.h"
+#include "formats/mesh_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  const auto mesh = ergc::read_mesh_from_memory(bytes, "fuzz" ERGC_FUZZ_EXT);
+  const auto mesh = ergc::formats::read_mesh_from_memory(bytes, "fuzz" ERGC_FUZZ_EXT);
   if (!mesh) {
     if (mesh.status().code() != ergc::StatusCode::kBadInput) std::abort();
     return 0;

@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "erg/retiled_mesh.h"
+#include "ergc/version.h"
 #include "graph_export/graph_glb.h"
 
 namespace ergc::graph_export {
@@ -118,7 +119,8 @@ nlohmann::json graph_document(const ReebGraph& graph) {
 
 std::string graph_dot(const ReebGraph& graph) {
   std::ostringstream out;
-  out << "// Extended Reeb graph written by ergc " << ERGC_VERSION << "; render with: dot -Tsvg\n";
+  out << "// Extended Reeb graph written by ergc " << ERGC_VERSION_STRING
+      << "; render with: dot -Tsvg\n";
   out << "graph erg {\n  rankdir=BT;\n  node [style=filled, fontcolor=white, shape=circle];\n";
   std::map<double, std::vector<std::size_t>> by_height;
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {

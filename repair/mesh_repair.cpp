@@ -1,4 +1,4 @@
-#include "ergc/repair.h"
+#include "repair/mesh_repair.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <iterator>
 #include <optional>
-#include <sstream>
 #include <vector>
 
 #include "core/connectivity.h"
@@ -91,31 +90,6 @@ std::optional<SurfaceMesh> manifold_surface(const std::vector<Point>& points,
   return surface;
 }
 }  // namespace
-}  // namespace ergc::repair
-
-namespace ergc {
-using namespace repair;  // the soup and hole-filling steps above
-
-std::string RepairReport::summary() const {
-  std::ostringstream out;
-  const char* sep = "";
-  const auto add = [&](std::size_t n, const std::string& what) {
-    if (n == 0) return;
-    out << sep << what << ' ' << n;
-    sep = ", ";
-  };
-  add(welded_vertices, "welded vertices");
-  add(degenerate_faces_removed, "removed degenerate faces");
-  add(duplicate_faces_removed, "removed duplicate faces");
-  add(isolated_vertices_removed, "removed isolated vertices");
-  add(flipped_faces, "flipped faces");
-  add(nonmanifold_vertices_split, "split non-manifold vertices");
-  add(holes_filled, "filled holes");
-  add(hole_faces_added, "added hole faces");
-  add(holes_unfaired, "holes left unfaired");
-  const std::string text = out.str();
-  return text.empty() ? "nothing to repair" : text;
-}
 
 Expected<Mesh> repair_mesh(const Mesh& mesh, RepairReport* report_out) {
   RepairReport report;
@@ -264,4 +238,4 @@ Expected<Mesh> repair_mesh(const Mesh& mesh, RepairReport* report_out) {
   }
 }
 
-}  // namespace ergc
+}  // namespace ergc::repair

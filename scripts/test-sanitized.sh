@@ -11,7 +11,7 @@ build=${ERGC_ASAN_BUILD_DIR:-$root/build-asan}
 # sanitizer reports need and drops the variable records.
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DERGC_SANITIZE=ON \
-  -DERGC_BUILD_BENCH=OFF >/dev/null
+  -DERGC_BUILD_BENCH=OFF -DERGC_INSTALL=OFF -DERGC_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)" --target ergc ergc_tests
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

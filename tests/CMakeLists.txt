@@ -35,3 +35,12 @@ add_test(NAME gltf_validator
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh $<TARGET_FILE:ergc>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# `cmake --install` into a fresh prefix, then a consumer project built with
+# find_package(ergc) and with pkg-config, run on a bundled mesh.
+if(ERGC_INSTALL)
+  add_test(NAME install_and_consume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
+endif()

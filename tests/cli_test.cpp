@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "api/sketch_file.h"
 #include "container/container.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
@@ -209,7 +208,7 @@ TEST(Cli, InfoRefusesTheSketchesDecodeRefuses) {
   Sketch sketch = encoder::encode_graph(*graph, prepared->topology, {});
   sketch.arcs.clear();
   const std::string path = test::temp_path("no_arcs.erg");
-  ASSERT_TRUE(api::write_sketch(path, sketch, {}).is_ok());
+  ASSERT_TRUE(test::write_sketch(path, sketch, {}).is_ok());
   for (const std::string& verb : {"info " + path, "info --json " + path,
                                   "decode " + path + " -o " + test::temp_path("no_arcs.obj")}) {
     const CommandResult run = run_ergc(verb);

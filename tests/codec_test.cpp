@@ -11,7 +11,6 @@
 #include <fstream>
 #include <random>
 
-#include "api/sketch_file.h"
 #include "container/container.h"
 #include "container/entropy_coder.h"
 #include "encoder/sketch_encoder.h"
@@ -568,17 +567,17 @@ TEST(SketchFiles, WriteIsAtomicAndReadNamesThePath) {
   std::filesystem::create_directories(dir);
   Sketch sketch = sketch_of(test::make_sphere(), 4);
   const std::string path = dir + "/s.erg";
-  ASSERT_TRUE(api::write_sketch(path, sketch).is_ok());
-  auto back = api::read_sketch(path);
+  ASSERT_TRUE(test::write_sketch(path, sketch).is_ok());
+  auto back = test::read_sketch(path);
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->nodes.size(), sketch.nodes.size());
   sketch.bits = 2;
-  EXPECT_FALSE(api::write_sketch(dir + "/fail.erg", sketch).is_ok());
+  EXPECT_FALSE(test::write_sketch(dir + "/fail.erg", sketch).is_ok());
   EXPECT_FALSE(std::filesystem::exists(dir + "/fail.erg"));
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1u);  // no temporary left behind
-  auto missing = api::read_sketch(dir + "/missing.erg");
+  auto missing = test::read_sketch(dir + "/missing.erg");
   ASSERT_FALSE(missing.has_value());
   EXPECT_NE(missing.status().message().find("missing.erg"), std::string::npos);
   std::filesystem::remove_all(dir);

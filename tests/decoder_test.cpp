@@ -16,7 +16,6 @@
 #include <set>
 #include <unordered_set>
 
-#include "api/sketch_file.h"
 #include "compare/mesh_distance.h"
 #include "container/container.h"
 #include "core/topology.h"
@@ -927,7 +926,7 @@ using CliRun = test::CommandResult;
 
 TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
   const std::string erg = temp_path("torus.erg");
-  ASSERT_TRUE(api::write_sketch(erg, sketch_of(test::make_torus(), {1, 0, 0}, 32, 4), {}).is_ok());
+  ASSERT_TRUE(test::write_sketch(erg, sketch_of(test::make_torus(), {1, 0, 0}, 32, 4), {}).is_ok());
   for (const char* ext : {"glb", "gltf", "obj", "ply", "off", "stl"}) {
     const std::string out = temp_path(std::string("torus.") + ext);
     const CliRun run = run_ergc("decode " + erg + " -o " + out + " --json");
@@ -962,7 +961,7 @@ TEST(DecodeCli, TopologyMismatchIsExitFourAndLeavesNoFile) {
   Sketch s = sketch_of(test::make_torus());
   s.original.genus_per_component = {3};
   const std::string erg = temp_path("liar.erg"), out = temp_path("liar.glb");
-  ASSERT_TRUE(api::write_sketch(erg, s, {}).is_ok());
+  ASSERT_TRUE(test::write_sketch(erg, s, {}).is_ok());
   const CliRun run = run_ergc("decode " + erg + " -o " + out);
   EXPECT_EQ(run.exit_code, 4);
   EXPECT_NE(run.err.find("genus 1"), std::string::npos) << run.err;

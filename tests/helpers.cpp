@@ -6,6 +6,9 @@
 #include <map>
 #include <unordered_map>
 
+#include "container/container.h"
+#include "ergc/files.h"
+
 namespace ergc::test {
 namespace {
 
@@ -268,6 +271,18 @@ void append(Mesh& mesh, const Mesh& other) {
 std::string shared_mesh(const std::string& relative) {
   const std::filesystem::path path = std::filesystem::path(ERGC_SHARED_MESHES) / relative;
   return std::filesystem::exists(path) ? path.string() : std::string();
+}
+
+Status write_sketch(const std::string& path, const Sketch& sketch, bool draco) {
+  auto bytes = container::encode_sketch(sketch, draco);
+  if (!bytes) return bytes.status();
+  return write_file(path, *bytes);
+}
+
+Expected<Sketch> read_sketch(const std::string& path, ContainerInfo* info) {
+  auto bytes = read_file(path);
+  if (!bytes) return bytes.status();
+  return container::decode_sketch(*bytes, path, info);
 }
 
 }  // namespace ergc::test

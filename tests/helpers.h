@@ -4,7 +4,10 @@
 #include <functional>
 #include <string>
 
+#include "core/sketch.h"
 #include "ergc/mesh.h"
+#include "ergc/sketch_info.h"
+#include "ergc/status.h"
 
 namespace ergc::test {
 
@@ -54,5 +57,10 @@ void append(Mesh& mesh, const Mesh& other);
 
 //! The path of a file in ../shared/meshes, or empty when the corpus is absent.
 std::string shared_mesh(const std::string& relative);
+
+//! The container bytes of `sketch` written atomically to `path`.
+Status write_sketch(const std::string& path, const Sketch& sketch, bool draco = false);
+//! The Sketch in the container at `path`.
+Expected<Sketch> read_sketch(const std::string& path, ContainerInfo* info = nullptr);
 
 }  // namespace ergc::test

@@ -2,6 +2,6 @@
 
 namespace ergc {
 
-const char* version() { return ERGC_VERSION; }
+const char* version() { return ERGC_VERSION_STRING; }
 
 }  // namespace ergc
