@@ -1,10 +1,12 @@
 add_library(ergc_erg
   containment.cpp
-  graph_counts.cpp
   contours.cpp
+  graph_counts.cpp
+  heights.cpp
   levels.cpp
   prepared_mesh.cpp
   reeb_graph.cpp
+  refinement.cpp
   regions.cpp
   retiled_mesh.cpp
 )

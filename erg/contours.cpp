@@ -80,4 +80,18 @@ ContourSet insert_contours(const Mesh& mesh, const MeshEdges& edges,
   return set;
 }
 
+std::vector<Contour> contour_polygons(const ContourSet& contours,
+                                      const std::vector<double>& levels) {
+  std::vector<Contour> polygons(contours.contours.size());
+  for (std::uint32_t c = 0; c < polygons.size(); ++c) {
+    const ContourLoop& loop = contours.contours[c];
+    Contour& polygon = polygons[c];
+    polygon.level = loop.level;
+    polygon.height = levels[loop.level];
+    polygon.points.reserve(loop.cuts.size());
+    for (CutIndex cut : loop.cuts) polygon.points.push_back(contours.cut_position[cut]);
+  }
+  return polygons;
+}
+
 }  // namespace ergc::erg

@@ -12,6 +12,7 @@
 
 #include "core/connectivity.h"
 #include "ergc/mesh.h"
+#include "ergc/reeb_graph.h"
 
 namespace ergc::erg {
 
@@ -49,5 +50,11 @@ struct ContourSet {
 //! surface above the level lies on the left when seen from outside.
 ContourSet insert_contours(const Mesh& mesh, const MeshEdges& edges,
                            const std::vector<double>& heights, const std::vector<double>& levels);
+
+//! The loops of `contours` as the graph's polygons (one Contour per
+//! ContourLoop, same order), at the heights `levels` they were cut at. Their
+//! `arc` is left for arc tracing (erg/arcs.h) to set.
+std::vector<Contour> contour_polygons(const ContourSet& contours,
+                                      const std::vector<double>& levels);
 
 }  // namespace ergc::erg

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace ergc::erg {
 
@@ -65,6 +67,39 @@ bool split_level(std::vector<double>& region_heights, double& level) {
     }
   }
   return false;
+}
+
+Expected<InitialLevels> initial_levels(const GraphSettings& settings,
+                                       const VertexHeights& heights) {
+  const double hmin = heights.min, hmax = heights.max;
+  InitialLevels levels;
+  std::vector<double> requested = settings.levels;
+  if (requested.empty()) {
+    if (settings.slices < 1) return usage_error("--slices must be at least 1");
+    requested = uniform_levels(hmin, hmax, settings.slices);
+  }
+  levels.requested = static_cast<int>(requested.size());
+  levels.heights = place_levels(std::move(requested), heights.heights, heights.referenced, hmin,
+                                hmax, &levels.nudged);
+  if (!(hmax > hmin)) {
+    return topology_error("the mesh is flat: every vertex lies at height " + std::to_string(hmin) +
+                          " along the direction; choose another --direction");
+  }
+  if (levels.heights.empty() && settings.levels.empty()) {
+    // Uniform levels always lie inside the range unless the heights span so
+    // few representable values that every level rounds onto a vertex height.
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the mesh is flat along the direction to within the precision of its "
+                  "heights (they span only %.3g, at %.6g); choose another direction",
+                  hmax - hmin, hmin);
+    return topology_error(text);
+  }
+  if (levels.heights.empty()) {
+    return usage_error("no level lies strictly inside the height range [" + std::to_string(hmin) +
+                       ", " + std::to_string(hmax) + "]");
+  }
+  return levels;
 }
 
 }  // namespace ergc::erg

@@ -4,6 +4,10 @@
 
 #include <vector>
 
+#include "erg/heights.h"
+#include "ergc/reeb_graph.h"
+#include "ergc/status.h"
+
 namespace ergc::erg {
 
 //! N levels at hmin + (k + 1/2)(hmax - hmin)/N, k = 0..N-1, strictly inside.
@@ -24,5 +28,19 @@ std::vector<double> place_levels(std::vector<double> levels, const std::vector<d
 //! `region_heights` (reordered): in the gap between two distinct heights
 //! nearest the median. False when all heights are equal.
 bool split_level(std::vector<double>& region_heights, double& level);
+
+//! The levels a graph starts from, before refinement.
+struct InitialLevels {
+  std::vector<double> heights;  //!< ascending, strictly inside the range, none at a vertex height
+  int requested = 0;            //!< slices or explicit levels asked for
+  int nudged = 0;               //!< levels moved off a vertex height
+};
+
+//! settings.levels, or settings.slices uniform levels when none are given,
+//! made usable by place_levels. Fails with kUsage when fewer than one slice
+//! is asked for or no explicit level lies strictly inside the height range,
+//! and with kTopology when the heights have no range (the mesh is flat along
+//! the direction, or so nearly that every uniform level meets a vertex).
+Expected<InitialLevels> initial_levels(const GraphSettings& settings, const VertexHeights& heights);
 
 }  // namespace ergc::erg

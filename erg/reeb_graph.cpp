@@ -2,21 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <unordered_map>
+#include <string>
 
 #include "core/memory.h"
 #include "erg/containment.h"
 #include "erg/contours.h"
+#include "erg/heights.h"
 #include "erg/levels.h"
-#include "erg/regions.h"
+#include "erg/refinement.h"
 
 namespace ergc::erg {
 namespace {
 
-// Refinement halves the vertices of every offending region per round, so this
-// many rounds are never needed on a mesh that fits in memory.
-constexpr int kMaxRefinementRounds = 64;
+// The size of T* is known before it is built: each crossing of an edge by a
+// level adds a vertex. Refuses what the machine cannot hold.
+Status check_slicing_fits(const MeshEdges& edges, const VertexHeights& h,
+                          const std::vector<double>& levels, std::uint64_t memory_limit) {
+  std::uint64_t crossings = 0;
+  for (const auto& [a, b] : edges.endpoints) {
+    const double lo = std::min(h.heights[a], h.heights[b]);
+    const double hi = std::max(h.heights[a], h.heights[b]);
+    crossings += static_cast<std::uint64_t>(std::lower_bound(levels.begin(), levels.end(), hi) -
+                                            std::upper_bound(levels.begin(), levels.end(), lo));
+  }
+  const std::uint64_t needed = crossings * kBytesPerLevelCrossing;
+  const std::uint64_t allowed = memory_limit > 0 ? memory_limit : available_memory_bytes();
+  if (needed <= allowed) return Status::ok();
+  return usage_error(std::to_string(levels.size()) + " levels cross the mesh's edges " +
+                     std::to_string(crossings) + " times: slicing would need about " +
+                     format_bytes(needed) + ", more than the " + format_bytes(allowed) +
+                     " available; use fewer levels");
+}
 
 double signed_area(const std::vector<Vec3>& loop, const PlaneFrame& frame) {
   double area = 0;
@@ -31,137 +47,31 @@ double signed_area(const std::vector<Vec3>& loop, const PlaneFrame& frame) {
 
 Expected<ReebGraph> build_erg(const PreparedMesh& input, const GraphSettings& options,
                               ErgTrace* trace) {
-  const Mesh& mesh = input.mesh;
-  const MeshEdges& edges = input.edges;
   const double length = norm(options.direction);
   if (!(length > 0) || !std::isfinite(length)) return usage_error("the direction has no length");
-  const Vec3 direction = options.direction * (1.0 / length);
-
-  const std::size_t vertex_count = mesh.positions.size();
-  std::vector<double> heights(vertex_count);
-  std::vector<char> referenced(vertex_count, 0);
-  for (const Triangle& t : mesh.triangles) {
-    for (VertexIndex v : t) referenced[v] = 1;
-  }
-  double hmin = HUGE_VAL, hmax = -HUGE_VAL;
-  for (VertexIndex v = 0; v < vertex_count; ++v) {
-    heights[v] = dot(mesh.positions[v], direction);
-    if (referenced[v]) {
-      hmin = std::min(hmin, heights[v]);
-      hmax = std::max(hmax, heights[v]);
-    }
-  }
-
   ReebGraph graph;
-  graph.direction = direction;
-  std::vector<double> requested = options.levels;
-  if (requested.empty()) {
-    if (options.slices < 1) return usage_error("--slices must be at least 1");
-    requested = uniform_levels(hmin, hmax, options.slices);
-  }
-  graph.requested_levels = static_cast<int>(requested.size());
-  std::vector<double> levels =
-      place_levels(std::move(requested), heights, referenced, hmin, hmax, &graph.nudged_levels);
-  if (!(hmax > hmin)) {
-    return topology_error("the mesh is flat: every vertex lies at height " + std::to_string(hmin) +
-                          " along the direction; choose another --direction");
-  }
-  if (levels.empty() && options.levels.empty()) {
-    // Uniform levels always lie inside the range unless the heights span so
-    // few representable values that every level rounds onto a vertex height.
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "the mesh is flat along the direction to within the precision of its "
-                  "heights (they span only %.3g, at %.6g); choose another direction",
-                  hmax - hmin, hmin);
-    return topology_error(text);
-  }
-  if (levels.empty()) {
-    return usage_error("no level lies strictly inside the height range [" + std::to_string(hmin) +
-                       ", " + std::to_string(hmax) + "]");
-  }
+  graph.direction = options.direction * (1.0 / length);
+  const Vec3 direction = graph.direction;
+  const VertexHeights height_field = measure_heights(input.mesh, direction);
 
-  // The size of T* is known before it is built: each crossing of an edge by
-  // a level adds a vertex. Refuse what the machine cannot hold.
-  std::uint64_t crossings = 0;
-  for (const auto& [a, b] : edges.endpoints) {
-    const double lo = std::min(heights[a], heights[b]), hi = std::max(heights[a], heights[b]);
-    crossings += static_cast<std::uint64_t>(std::lower_bound(levels.begin(), levels.end(), hi) -
-                                            std::upper_bound(levels.begin(), levels.end(), lo));
-  }
-  const std::uint64_t needed = crossings * kBytesPerLevelCrossing;
-  const std::uint64_t allowed =
-      options.memory_limit > 0 ? options.memory_limit : available_memory_bytes();
-  if (needed > allowed) {
-    return usage_error(std::to_string(levels.size()) + " levels cross the mesh's edges " +
-                       std::to_string(crossings) + " times: slicing would need about " +
-                       format_bytes(needed) + ", more than the " + format_bytes(allowed) +
-                       " available; use fewer levels");
-  }
+  auto levels = initial_levels(options, height_field);
+  if (!levels) return levels.status();
+  graph.requested_levels = levels->requested;
+  graph.nudged_levels = levels->nudged;
+  ERGC_RETURN_IF_ERROR(
+      check_slicing_fits(input.edges, height_field, levels->heights, options.memory_limit));
+  auto slicing = slice_and_refine(input, height_field, std::move(levels->heights));
+  if (!slicing) return slicing.status();
+  graph.levels = slicing->levels;
+  graph.refinements = slicing->added_levels;
+  graph.contours = contour_polygons(slicing->contours, graph.levels);
 
-  // Slice, grow regions, and add levels inside every region that hides a
-  // handle (genus > 0) or holds a whole component (no boundary), until none does.
-  ContourSet contours;
-  RegionSet regions;
-  const std::size_t first_level_count = levels.size();
-  for (int round = 0;; ++round) {
-    contours = insert_contours(mesh, edges, heights, levels);
-    regions = grow_regions(mesh, edges, contours);
-    std::unordered_map<RegionIndex, std::vector<double>> offending;
-    for (RegionIndex r = 0; r < regions.regions.size(); ++r) {
-      const Region& region = regions.regions[r];
-      if (region.genus() > 0 || region.contours.empty()) offending[r];
-    }
-    if (offending.empty()) break;
-    if (round == kMaxRefinementRounds) {
-      return internal_error("refinement did not converge after " +
-                            std::to_string(kMaxRefinementRounds) + " rounds");
-    }
-    for (VertexIndex v = 0; v < vertex_count; ++v) {
-      if (!referenced[v]) continue;
-      auto it = offending.find(regions.vertex_region[v]);
-      if (it != offending.end()) it->second.push_back(heights[v]);
-    }
-    const std::size_t before = levels.size();
-    for (auto& [r, region_heights] : offending) {
-      double level = 0;
-      if (split_level(region_heights, level)) {
-        levels.push_back(level);
-        continue;
-      }
-      // All its vertices at one height: a closed component lying flat in a
-      // level plane (zero volume). No level can cut it.
-      std::uint32_t component = 0;
-      for (VertexIndex v = 0; v < vertex_count; ++v) {
-        if (referenced[v] && regions.vertex_region[v] == r) {
-          component = input.vertex_component[v];
-          break;
-        }
-      }
-      return topology_error(
-          "component " + std::to_string(component) + " lies flat in the plane at height " +
-          std::to_string(region_heights[0]) +
-          " orthogonal to the direction, so no level can slice it; choose another "
-          "--direction");
-    }
-    int ignored = 0;
-    levels = place_levels(std::move(levels), heights, referenced, hmin, hmax, &ignored);
-    if (levels.size() == before) return internal_error("refinement could not split a region");
-  }
-  graph.levels = levels;
-  graph.refinements = static_cast<int>(levels.size() - first_level_count);
-
-  // Contours as polygons.
-  const std::size_t contour_count = contours.contours.size();
-  graph.contours.resize(contour_count);
-  for (std::uint32_t c = 0; c < contour_count; ++c) {
-    const ContourLoop& loop = contours.contours[c];
-    Contour& contour = graph.contours[c];
-    contour.level = loop.level;
-    contour.height = levels[loop.level];
-    contour.points.reserve(loop.cuts.size());
-    for (CutIndex cut : loop.cuts) contour.points.push_back(contours.cut_position[cut]);
-  }
+  ContourSet& contours = slicing->contours;
+  RegionSet& regions = slicing->regions;
+  const Mesh& mesh = input.mesh;
+  const std::vector<double>& heights = height_field.heights;
+  const std::vector<char>& referenced = height_field.referenced;
+  const std::size_t vertex_count = mesh.positions.size();
 
   // Classification (paper section 3).
   const PlaneFrame frame = PlaneFrame::from_direction(direction);
