@@ -2,10 +2,12 @@
 // degenerate versus handle-like critical areas).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "core/plane_frame.h"
 #include "ergc/mesh.h"
+#include "ergc/reeb_graph.h"
 
 namespace ergc::erg {
 
@@ -15,5 +17,12 @@ namespace ergc::erg {
 //! `outer` with exact predicates (CGAL).
 bool loop_contains(const std::vector<Vec3>& outer, const std::vector<Vec3>& inner,
                    const PlaneFrame& frame);
+
+//! True when one of the loops `loops` (indices into `contours`; at least
+//! one) contains all the others: the loops of a degenerate critical area
+//! rather than a handle-like one (paper section 3, Fig. 4). The loops lie at
+//! one level and are simple and disjoint, as loop_contains requires.
+bool one_loop_contains_the_others(const std::vector<Contour>& contours,
+                                  const std::vector<std::uint32_t>& loops, const PlaneFrame& frame);
 
 }  // namespace ergc::erg
