@@ -75,7 +75,7 @@ Expected<InitialLevels> initial_levels(const GraphSettings& settings,
   InitialLevels levels;
   std::vector<double> requested = settings.levels;
   if (requested.empty()) {
-    if (settings.slices < 1) return usage_error("--slices must be at least 1");
+    if (settings.slices < 1) return usage_error("the number of slices must be at least 1");
     requested = uniform_levels(hmin, hmax, settings.slices);
   }
   levels.requested = static_cast<int>(requested.size());
@@ -83,7 +83,7 @@ Expected<InitialLevels> initial_levels(const GraphSettings& settings,
                                 hmax, &levels.nudged);
   if (!(hmax > hmin)) {
     return topology_error("the mesh is flat: every vertex lies at height " + std::to_string(hmin) +
-                          " along the direction; choose another --direction");
+                          " along the direction; choose another direction");
   }
   if (levels.heights.empty() && settings.levels.empty()) {
     // Uniform levels always lie inside the range unless the heights span so

@@ -8,7 +8,7 @@ Expected<PreparedMesh> prepare_mesh(Mesh mesh) {
   prepared.topology = measure_topology(mesh, prepared.edges, &prepared.vertex_component);
   if (!prepared.topology.is_closed_orientable_manifold()) {
     return topology_error("not a closed orientable 2-manifold: " + prepared.topology.defects() +
-                          " (hint: ergc repair, or --repair)");
+                          " (it may be repairable)");
   }
   auto fix = orient_consistently(mesh, prepared.edges, prepared.vertex_component,
                                  prepared.topology.components.size());

@@ -31,8 +31,8 @@ struct ErgTrace {
 //! orientable manifold). Levels that meet a vertex height are nudged; regions
 //! of genus > 0 (a handle hidden between two levels) or with no boundary (a
 //! component inside one slab) get further levels until none is left.
-//! Fails with kUsage for options it cannot use (no level inside the height
-//! range; levels that cross the mesh's edges so often that T* would need
+//! Fails with kUsage for options it cannot use (fewer than one slice; no level
+//! inside the height range; levels that cross the mesh's edges so often that T* would need
 //! more than options.memory_limit, counted exactly before anything is cut), kTopology when a
 //! component lies flat in a level plane (the height is constant on it) and kInternal if refinement
 //! does not converge.

@@ -41,7 +41,7 @@ Status flat_component_error(const PreparedMesh& input, const VertexHeights& h,
   return topology_error("component " + std::to_string(component) +
                         " lies flat in the plane at height " + std::to_string(height) +
                         " orthogonal to the direction, so no level can slice it; choose "
-                        "another --direction");
+                        "another direction");
 }
 
 }  // namespace

@@ -230,6 +230,38 @@ TEST(Erg, FlatComponentIsRefusedAlongItsNormal) {
   EXPECT_TRUE(across->morse_ok());
 }
 
+TEST(Erg, ErrorsSpeakInLibraryTermsNotCommandLineFlags) {
+  auto sphere = prepare_mesh(test::make_sphere());
+  ASSERT_TRUE(sphere.has_value());
+  const auto no_slice = build_erg(*sphere, along({0, 0, 1}, 0));
+  ASSERT_FALSE(no_slice.has_value());
+  EXPECT_EQ(no_slice.status().code(), StatusCode::kUsage);
+  EXPECT_EQ(no_slice.status().message(), "the number of slices must be at least 1");
+
+  // Only a zero-volume pillow: every vertex at one height.
+  Mesh pillow;
+  pillow.positions = {{0, 0, 0.5}, {1, 0, 0.5}, {0, 1, 0.5}};
+  pillow.triangles = {{0, 1, 2}, {0, 2, 1}};
+  auto flat = prepare_mesh(pillow);
+  ASSERT_TRUE(flat.has_value()) << flat.status().message();
+  const auto along_normal = build_erg(*flat, along({0, 0, 1}, 8));
+  ASSERT_FALSE(along_normal.has_value());
+  EXPECT_EQ(along_normal.status().code(), StatusCode::kTopology);
+  const std::string& message = along_normal.status().message();
+  EXPECT_NE(message.find("the mesh is flat"), std::string::npos) << message;
+  EXPECT_NE(message.find("; choose another direction"), std::string::npos) << message;
+  EXPECT_EQ(message.find("--"), std::string::npos) << message;
+
+  Mesh open = test::make_sphere();
+  open.triangles.pop_back();
+  const auto refused = prepare_mesh(open);
+  ASSERT_FALSE(refused.has_value());
+  const std::string& why = refused.status().message();
+  EXPECT_NE(why.find("(it may be repairable)"), std::string::npos) << why;
+  EXPECT_EQ(why.find("--"), std::string::npos) << why;
+  EXPECT_EQ(why.find("ergc"), std::string::npos) << why;
+}
+
 TEST(Erg, OpenMeshIsRefused) {
   Mesh mesh = test::make_sphere();
   mesh.triangles.pop_back();
