@@ -5,9 +5,11 @@ add_executable(ergc_tests
   helpers.cpp
   batch_test.cpp
   cli_runner.cpp
+  classification_test.cpp
   cli_test.cpp
   compare_test.cpp
   codec_test.cpp
+  containment_test.cpp
   corpus_test.cpp
   encoder_test.cpp
   decoder_test.cpp
