@@ -15,7 +15,9 @@ add_executable(ergc_tests
   decoder_test.cpp
   erg_test.cpp
   formats_test.cpp
+  invariants_test.cpp
   manifest.cpp
+  refinement_test.cpp
   repair_test.cpp
   topology_test.cpp
 )

@@ -83,6 +83,17 @@ TEST(Erg, UprightTorusHasMinTwoSaddlesMaxFourArcs) {
   }
 }
 
+TEST(Erg, UprightTorusHasMinTwoSaddlesMaxAtAnyNumberOfSlices) {
+  const Mesh torus = test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0});
+  for (int slices : {2, 3, 4, 8, 16, 64, 256}) {
+    SCOPED_TRACE(slices);
+    const ReebGraph g = graph_of(torus, along({0, 0, 1}, slices));
+    expect_counts(g, 1, 1, 2, 0, 0, 0, 4);
+    // Two levels both miss the hole (heights -0.65 to 0.65): one is added in it.
+    EXPECT_EQ(g.refinements, slices == 2 ? 1 : 0);
+  }
+}
+
 TEST(Erg, UprightTorusCutThroughItsCentreHasTwoHandleLikeNodes) {
   GraphSettings options;
   options.levels = {0.0};
@@ -93,10 +104,12 @@ TEST(Erg, UprightTorusCutThroughItsCentreHasTwoHandleLikeNodes) {
 }
 
 TEST(Erg, FlatTorusHasTwoDegenerateNodes) {
-  for (int slices : {8, 32, 128}) {
+  for (int slices : {1, 2, 3, 8, 32, 128}) {
+    SCOPED_TRACE(slices);
     const ReebGraph g = graph_of(test::make_torus(), along({0, 0, 1}, slices));
     expect_counts(g, 0, 0, 0, 2, 0, 0, 2);
     EXPECT_EQ(g.loops(), 1);
+    EXPECT_EQ(g.refinements, 0);
   }
 }
 
