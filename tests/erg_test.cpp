@@ -83,6 +83,17 @@ TEST(Erg, UprightTorusHasMinTwoSaddlesMaxFourArcs) {
   }
 }
 
+TEST(Erg, UprightTorusHasMinTwoSaddlesMaxAtAnyNumberOfSlices) {
+  const Mesh torus = test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0});
+  for (int slices : {2, 3, 4, 8, 16, 64, 256}) {
+    SCOPED_TRACE(slices);
+    const ReebGraph g = graph_of(torus, along({0, 0, 1}, slices));
+    expect_counts(g, 1, 1, 2, 0, 0, 0, 4);
+    // Two levels both miss the hole (heights -0.65 to 0.65): one is added in it.
+    EXPECT_EQ(g.refinements, slices == 2 ? 1 : 0);
+  }
+}
+
 TEST(Erg, UprightTorusCutThroughItsCentreHasTwoHandleLikeNodes) {
   GraphSettings options;
   options.levels = {0.0};
@@ -93,10 +104,12 @@ TEST(Erg, UprightTorusCutThroughItsCentreHasTwoHandleLikeNodes) {
 }
 
 TEST(Erg, FlatTorusHasTwoDegenerateNodes) {
-  for (int slices : {8, 32, 128}) {
+  for (int slices : {1, 2, 3, 8, 32, 128}) {
+    SCOPED_TRACE(slices);
     const ReebGraph g = graph_of(test::make_torus(), along({0, 0, 1}, slices));
     expect_counts(g, 0, 0, 0, 2, 0, 0, 2);
     EXPECT_EQ(g.loops(), 1);
+    EXPECT_EQ(g.refinements, 0);
   }
 }
 
@@ -228,6 +241,38 @@ TEST(Erg, FlatComponentIsRefusedAlongItsNormal) {
   const auto across = build_erg(*prepared, along({1, 0, 0}, 8));
   ASSERT_TRUE(across.has_value()) << across.status().message();
   EXPECT_TRUE(across->morse_ok());
+}
+
+TEST(Erg, ErrorsSpeakInLibraryTermsNotCommandLineFlags) {
+  auto sphere = prepare_mesh(test::make_sphere());
+  ASSERT_TRUE(sphere.has_value());
+  const auto no_slice = build_erg(*sphere, along({0, 0, 1}, 0));
+  ASSERT_FALSE(no_slice.has_value());
+  EXPECT_EQ(no_slice.status().code(), StatusCode::kUsage);
+  EXPECT_EQ(no_slice.status().message(), "the number of slices must be at least 1");
+
+  // Only a zero-volume pillow: every vertex at one height.
+  Mesh pillow;
+  pillow.positions = {{0, 0, 0.5}, {1, 0, 0.5}, {0, 1, 0.5}};
+  pillow.triangles = {{0, 1, 2}, {0, 2, 1}};
+  auto flat = prepare_mesh(pillow);
+  ASSERT_TRUE(flat.has_value()) << flat.status().message();
+  const auto along_normal = build_erg(*flat, along({0, 0, 1}, 8));
+  ASSERT_FALSE(along_normal.has_value());
+  EXPECT_EQ(along_normal.status().code(), StatusCode::kTopology);
+  const std::string& message = along_normal.status().message();
+  EXPECT_NE(message.find("the mesh is flat"), std::string::npos) << message;
+  EXPECT_NE(message.find("; choose another direction"), std::string::npos) << message;
+  EXPECT_EQ(message.find("--"), std::string::npos) << message;
+
+  Mesh open = test::make_sphere();
+  open.triangles.pop_back();
+  const auto refused = prepare_mesh(open);
+  ASSERT_FALSE(refused.has_value());
+  const std::string& why = refused.status().message();
+  EXPECT_NE(why.find("(it may be repairable)"), std::string::npos) << why;
+  EXPECT_EQ(why.find("--"), std::string::npos) << why;
+  EXPECT_EQ(why.find("ergc"), std::string::npos) << why;
 }
 
 TEST(Erg, OpenMeshIsRefused) {
