@@ -3,7 +3,6 @@ add_library(ergc_erg
   classification.cpp
   containment.cpp
   contours.cpp
-  graph_counts.cpp
   heights.cpp
   invariants.cpp
   levels.cpp
