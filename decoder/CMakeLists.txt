@@ -8,6 +8,7 @@ add_library(ergc_decoder
   reconstruction.cpp
   smoothing.cpp
   tiling.cpp
+  topology_check.cpp
   untangle.cpp
 )
 add_library(ergc::decoder ALIAS ergc_decoder)

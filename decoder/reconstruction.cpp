@@ -1308,46 +1308,6 @@ Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeSettings& o
   return builder.build(node_loops_of(sketch));
 }
 
-namespace {
-
-std::string describe(long genus, std::size_t components, const std::vector<long>& per) {
-  std::string s = "genus " + std::to_string(genus) + " in " + std::to_string(components) +
-                  (components == 1 ? " component" : " components");
-  if (components > 1) {
-    s += " (";
-    for (std::size_t i = 0; i < per.size(); ++i) {
-      if (i > 0) s += ',';
-      s += std::to_string(per[i]);
-    }
-    s += ")";
-  }
-  return s;
-}
-
-}  // namespace
-
-TopologyCheck check_topology(const Mesh& mesh, const OriginalStats& original) {
-  TopologyCheck check;
-  check.report = measure_topology(mesh);
-  const TopologyReport& r = check.report;
-  std::vector<long> got, want;
-  for (const ComponentTopology& c : r.components) got.push_back(c.genus.value_or(-1));
-  for (std::int32_t g : original.genus_per_component) want.push_back(g);
-  std::sort(got.begin(), got.end());
-  std::sort(want.begin(), want.end());
-  check.ok = r.closed && r.manifold && r.orientable && r.consistently_oriented && got == want;
-  if (!check.ok) {
-    std::string what = "decoded surface has " +
-                       describe(r.genus.value_or(-1), r.components.size(), got) +
-                       ", the original " + describe(original.genus(), original.components(), want);
-    if (!r.closed || !r.manifold || !r.consistently_oriented)
-      what += "; it is " +
-              (r.defects().empty() ? std::string("not consistently oriented") : r.defects());
-    check.message = what;
-  }
-  return check;
-}
-
 Expected<Mesh> decode_surface(const Sketch& sketch, const DecodeSettings& options,
                               DecodeStats* stats, TopologyCheck* check) {
   auto mesh = reconstruct_surface(sketch, options, stats);

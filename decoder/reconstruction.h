@@ -1,6 +1,7 @@
 // Sketch -> closed surface (paper section 6, Fig. 12; DESIGN "Reconstruction"):
 // a tube per arc segment, a genus-0 patch per node, blending, and the check
-// that the result has the original's topology.
+// that the result has the original's topology (decoder/topology_check.h:
+// TopologyCheck and check_topology, available through this header).
 #pragma once
 
 #include <cstddef>
@@ -8,6 +9,7 @@
 
 #include "core/sketch.h"
 #include "core/topology.h"
+#include "decoder/topology_check.h"
 #include "ergc/decode.h"
 #include "ergc/mesh.h"
 #include "ergc/status.h"
@@ -51,18 +53,6 @@ namespace ergc::decoder {
 //! below, a node whose loops do not match its arcs' ends, a non-finite value).
 Expected<Mesh> reconstruct_surface(const Sketch& sketch, const DecodeSettings& options = {},
                                    DecodeStats* stats = nullptr);
-
-//! The decoder's proof: its output measured and compared with the original.
-struct TopologyCheck {
-  TopologyReport report;
-  bool ok = false;  //!< closed, manifold, consistently oriented, same genus per component
-  std::string
-      message;  //!< when not ok: both values, e.g. "genus 3 in 1 component, original 4 in 1"
-};
-
-//! Measures `mesh` and compares it with `original`: components and genus per
-//! component as multisets (component order differs between meshes).
-TopologyCheck check_topology(const Mesh& mesh, const OriginalStats& original);
 
 //! reconstruct_surface, then check_topology: kTopology naming both values when
 //! the check fails. `check` (optional) receives the measurement either way.
