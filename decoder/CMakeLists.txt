@@ -1,12 +1,22 @@
 # Sketch -> surface. CGAL is used privately: the 2D constrained Delaunay
 # triangulation in planar_patch.cpp, triangle intersection in patch_crossing.cpp.
 add_library(ergc_decoder
+  band_choice.cpp
+  blending.cpp
   box_index.cpp
+  corridors.cpp
+  fallback_patches.cpp
+  lifted_patch.cpp
   loop_cuts.cpp
+  patch_acceptance.cpp
   patch_crossing.cpp
+  patch_search.cpp
   planar_patch.cpp
   reconstruction.cpp
+  rings.cpp
   smoothing.cpp
+  split_patch.cpp
+  surface_under_construction.cpp
   tiling.cpp
   topology_check.cpp
   untangle.cpp

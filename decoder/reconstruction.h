@@ -1,7 +1,12 @@
 // Sketch -> closed surface (paper section 6, Fig. 12; DESIGN "Reconstruction"):
 // a tube per arc segment, a genus-0 patch per node, blending, and the check
-// that the result has the original's topology (decoder/topology_check.h:
-// TopologyCheck and check_topology, available through this header).
+// that the result has the original's topology. Each step has its file:
+// decoder/rings.h (the contours as rings), decoder/band_choice.h (a band's
+// tiling), decoder/patch_search.h (each node's patch: lifted_patch.h,
+// split_patch.h with corridors.h, fallback_patches.h, each checked by
+// patch_acceptance.h, built into surface_under_construction.h),
+// decoder/blending.h, and decoder/topology_check.h (TopologyCheck,
+// check_topology, declared there and available through this header).
 #pragma once
 
 #include <cstddef>
