@@ -16,6 +16,14 @@ add_executable(ergc_tests
   manifest.cpp
   repair_test.cpp
   topology_test.cpp
+  # The decoder's units (decoder/), with the helpers they share.
+  decoder_helpers.cpp
+  box_index_test.cpp
+  loop_cuts_test.cpp
+  patch_crossing_test.cpp
+  planar_patch_test.cpp
+  tiling_test.cpp
+  untangle_test.cpp
 )
 target_link_libraries(ergc_tests PRIVATE ergc::core ergc::erg ergc::formats GTest::gtest_main
                       nlohmann_json::nlohmann_json)
