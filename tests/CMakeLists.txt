@@ -22,7 +22,10 @@ add_executable(ergc_tests
   loop_cuts_test.cpp
   patch_crossing_test.cpp
   planar_patch_test.cpp
+  rings_test.cpp
+  surface_under_construction_test.cpp
   tiling_test.cpp
+  topology_check_test.cpp
   untangle_test.cpp
 )
 target_link_libraries(ergc_tests PRIVATE ergc::core ergc::erg ergc::formats GTest::gtest_main
