@@ -18,11 +18,18 @@ add_executable(ergc_tests
   topology_test.cpp
   # The decoder's units (decoder/), with the helpers they share.
   decoder_helpers.cpp
+  band_choice_test.cpp
+  blending_test.cpp
   box_index_test.cpp
+  corridors_test.cpp
+  fallback_patches_test.cpp
+  lifted_patch_test.cpp
   loop_cuts_test.cpp
+  patch_acceptance_test.cpp
   patch_crossing_test.cpp
   planar_patch_test.cpp
   rings_test.cpp
+  split_patch_test.cpp
   surface_under_construction_test.cpp
   tiling_test.cpp
   topology_check_test.cpp

@@ -25,4 +25,18 @@ std::vector<decoder::Point2> circle(decoder::Point2 center, double radius, int c
   return points;
 }
 
+std::uint32_t LaidRings::add_ring(const std::vector<decoder::Point2>& uv, double height) {
+  decoder::Ring ring;
+  ring.uv = uv;
+  ring.height = height;
+  for (const decoder::Point2& p : uv)
+    ring.vertices.push_back(surface.add_vertex(frame.lift(p[0], p[1], height), false));
+  rings.push_back(std::move(ring));
+  return static_cast<std::uint32_t>(rings.size() - 1);
+}
+
+Mesh LaidRings::mesh_of(const std::vector<Triangle>& tris) const {
+  return Mesh{surface.positions(), tris};
+}
+
 }  // namespace ergc::test
