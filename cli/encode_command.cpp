@@ -81,7 +81,7 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   settings.simplify = options.simplify;
   settings.draco = options.draco;
   auto encoded = encode(mesh->mesh, settings);
-  if (!encoded) return fail(encoded.status().with_context(input));
+  if (!encoded) return fail(explain_refusal(encoded.status(), in, *mesh));
   const double seconds = mesh->clock.seconds();
   note_reoriented_faces(input, encoded->graph, quiet);
 

@@ -49,8 +49,9 @@ int run_graph(const GraphOptions& options) {
   auto built = options.output.empty() ? reeb_graph(input->mesh, *settings)
                                       : write_graph(options.output, input->mesh, *settings);
   if (!built) {
-    return report_error(seconds_before_writing ? built.status()
-                                               : built.status().with_context(options.in.input));
+    return report_error(seconds_before_writing
+                            ? built.status()
+                            : explain_refusal(built.status(), options.in, *input));
   }
   const double seconds = seconds_before_writing.value_or(input->clock.seconds());
   const ReebGraph& graph = *built;

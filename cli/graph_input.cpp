@@ -3,6 +3,7 @@
 #include "cli/progress.h"
 #include "core/atomic_file.h"
 #include "ergc/mesh_io.h"
+#include "ergc/topology.h"
 
 namespace ergc::cli {
 
@@ -51,6 +52,14 @@ Expected<InputMesh> read_input_mesh(const GraphInputOptions& options, const std:
     input.repairs = repairs;
   }
   return input;
+}
+
+Status explain_refusal(const Status& refusal, const GraphInputOptions& options,
+                       const InputMesh& input) {
+  const Status named = refusal.with_context(options.input);
+  if (refusal.code() != StatusCode::kTopology || options.repair) return named;
+  if (topology(input.mesh).is_closed_orientable_manifold()) return named;
+  return {named.code(), named.message() + "; hint: ergc repair, or --repair"};
 }
 
 void note_reoriented_faces(const std::string& input, const ReebGraph& graph, bool quiet) {

@@ -41,6 +41,12 @@ struct InputMesh {
 Expected<InputMesh> read_input_mesh(const GraphInputOptions& options, const std::string& output,
                                     bool quiet);
 
+//! `refusal` (an error of reeb_graph or encode on `input`) with the input's
+//! name in front, and, when the mesh is not a closed orientable manifold and
+//! was not repaired, the CLI's way out: `ergc repair` or `--repair`.
+Status explain_refusal(const Status& refusal, const GraphInputOptions& options,
+                       const InputMesh& input);
+
 //! The note that the graph's build reoriented faces, unless quiet or none were.
 void note_reoriented_faces(const std::string& input, const ReebGraph& graph, bool quiet);
 
