@@ -16,6 +16,7 @@ packages=(
   zlib1g-dev        # transparent .gz input
   time              # peak memory in the benchmarks (/usr/bin/time)
   clang libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
+  pybind11-dev python3-dev python3-numpy python3-pytest  # Python module (python/), its tests
 )
 
 missing=()

@@ -1,0 +1,184 @@
+// The Python module `ergc`: the public API (include/ergc) over numpy arrays.
+// Arguments are converted and checked with the GIL held; the library runs
+// without it, so other Python threads keep going meanwhile.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+
+#include "ergc/ergc.h"
+#include "python/arguments.h"
+#include "python/arrays.h"
+#include "python/errors.h"
+#include "python/results.h"
+
+namespace ergc::python {
+namespace {
+
+namespace py = pybind11;
+
+// Runs `work` with the GIL released. It must not touch Python objects.
+template <typename Work>
+auto without_gil(Work&& work) {
+  const py::gil_scoped_release release;
+  return work();
+}
+
+// str, bytes or os.PathLike, as the file name the library opens.
+std::string path_from(py::handle path) {
+  return py::module_::import("os").attr("fsdecode")(path).cast<std::string>();
+}
+
+// A copy: a bytearray could change under a library call that runs without the GIL.
+std::string bytes_from(py::handle data) {
+  if (PyBytes_Check(data.ptr())) return data.cast<std::string>();
+  if (PyByteArray_Check(data.ptr()) || PyMemoryView_Check(data.ptr())) {
+    return py::bytes(py::reinterpret_steal<py::object>(PyBytes_FromObject(data.ptr())))
+        .cast<std::string>();
+  }
+  throw py::type_error("data must be bytes, bytearray or memoryview, not " +
+                       py::str(py::type::handle_of(data).attr("__name__")).cast<std::string>());
+}
+
+py::tuple mesh_tuple(const Mesh& mesh) {
+  return py::make_tuple(point_array(mesh.positions), triangle_array(mesh.triangles));
+}
+
+py::tuple read_mesh_py(py::handle path) {
+  const std::string file = path_from(path);
+  return mesh_tuple(value_or_raise(without_gil([&] { return read_mesh(file); })));
+}
+
+void write_mesh_py(py::handle path, py::handle vertices, py::handle faces, bool draco) {
+  const std::string file = path_from(path);
+  const Mesh mesh = mesh_from_arrays(vertices, faces, "V", "F");
+  WriteSettings settings;
+  settings.draco = draco;
+  const Status written = without_gil([&] { return write_mesh(mesh, file, settings); });
+  if (!written.is_ok()) raise_status(written);
+}
+
+py::dict topology_py(py::handle vertices, py::handle faces) {
+  const Mesh mesh = mesh_from_arrays(vertices, faces, "V", "F");
+  return topology_dict(without_gil([&] { return topology(mesh); }));
+}
+
+py::dict reeb_graph_py(py::handle vertices, py::handle faces, int slices, py::handle direction,
+                       py::handle levels) {
+  const GraphSettings settings = graph_settings_from(slices, direction, levels);
+  const Mesh mesh = mesh_from_arrays(vertices, faces, "V", "F");
+  return graph_dict(value_or_raise(without_gil([&] { return reeb_graph(mesh, settings); })));
+}
+
+py::bytes encode_py(py::handle vertices, py::handle faces, int slices, py::handle direction,
+                    py::handle levels, int sections, double tolerance, int bits, double simplify,
+                    bool draco) {
+  EncodeSettings settings;
+  settings.graph = graph_settings_from(slices, direction, levels);
+  settings.sections.sections_per_arc = sections;
+  settings.sections.tolerance = tolerance;
+  settings.bits = bits;
+  settings.simplify = simplify;
+  settings.draco = draco;
+  const Mesh mesh = mesh_from_arrays(vertices, faces, "V", "F");
+  return py::bytes(value_or_raise(without_gil([&] { return encode(mesh, settings); })).bytes);
+}
+
+py::tuple decode_py(py::handle data, bool allow_topology_change) {
+  const std::string bytes = bytes_from(data);
+  DecodeSettings settings;
+  settings.allow_topology_change = allow_topology_change;
+  const Decoded decoded =
+      value_or_raise(without_gil([&] { return decode(bytes, "data", settings); }));
+  return py::make_tuple(point_array(decoded.mesh.positions), triangle_array(decoded.mesh.triangles),
+                        decode_report_dict(decoded));
+}
+
+py::dict compare_py(py::handle vertices_a, py::handle faces_a, py::handle vertices_b,
+                    py::handle faces_b, std::int64_t samples, int slices, py::handle direction) {
+  if (samples < 0) raise_usage("samples must not be negative");
+  CompareSettings settings;
+  settings.samples_per_mesh = static_cast<std::size_t>(samples);
+  settings.slices = slices;
+  settings.direction = direction_from(direction);
+  const Mesh a = mesh_from_arrays(vertices_a, faces_a, "V1", "F1");
+  const Mesh b = mesh_from_arrays(vertices_b, faces_b, "V2", "F2");
+  return comparison_dict(value_or_raise(without_gil([&] { return compare(a, b, settings); })));
+}
+
+}  // namespace
+}  // namespace ergc::python
+
+PYBIND11_MODULE(ergc, module) {
+  namespace py = pybind11;
+  using namespace pybind11::literals;
+  using namespace ergc::python;
+
+  module.doc() =
+      "Closed triangle meshes to topologically exact shape sketches and back.\n\n"
+      "Meshes are numpy arrays: V, float64 of shape (N, 3), and F, integers of shape (M, 3)\n"
+      "indexing V. Failures raise ergc.Error subclasses whose exit_code is the exit code of\n"
+      "the ergc command line tool for the same failure.";
+  module.attr("__version__") = ergc::version();
+  // Each docstring starts with the signature in Python's terms; pybind11's
+  // own would show every array argument as `handle`.
+  py::options options;
+  options.disable_function_signatures();
+  add_error_classes(module);
+
+  module.def("read_mesh", &read_mesh_py, "path"_a,
+             "read_mesh(path) -> (V, F)\n\n"
+             "Reads an OBJ, OFF, PLY, STL, glTF or GLB file (optionally .gz), chosen by\n"
+             "extension. Polygons are triangulated; STL and glTF vertices are welded.\n"
+             "Raises UnreadableInput for a missing, unreadable or malformed file.");
+  module.def("write_mesh", &write_mesh_py, "path"_a, "V"_a, "F"_a, py::kw_only(), "draco"_a = false,
+             "write_mesh(path, V, F, *, draco=False)\n\n"
+             "Writes .obj, .off, .ply (lossless), .stl or .glb/.gltf (floats) by extension,\n"
+             "atomically. draco: a .glb with KHR_draco_mesh_compression.\n"
+             "Raises UsageError for an unknown extension or an unwritable path.");
+  module.def("topology", &topology_py, "V"_a, "F"_a,
+             "topology(V, F) -> dict\n\n"
+             "The keys of `ergc info --json`: vertices faces edges components boundary_edges\n"
+             "nonmanifold_edges closed manifold orientable euler genus genus_per_component and\n"
+             "more. Any mesh is accepted; an undefined genus is None.");
+  module.def("reeb_graph", &reeb_graph_py, "V"_a, "F"_a, py::kw_only(), "slices"_a = 32,
+             "direction"_a = "z", "levels"_a = py::none(),
+             "reeb_graph(V, F, *, slices=32, direction='z', levels=None) -> dict\n\n"
+             "The extended Reeb graph under the height dot(p, direction): direction is 'x',\n"
+             "'y', 'z' or (x, y, z); levels, when given, are explicit heights instead of\n"
+             "`slices` uniform ones. Returns stats (levels refinements loops euler genus\n"
+             "morse_ok, node counts...), levels (heights), nodes (type 'min' 'max' 'saddle'\n"
+             "'degenerate' 'handle_like' 'macro', representative point, contours), arcs\n"
+             "(lower, upper node; contours lowest first) and contours (level, height, arc,\n"
+             "points: float64 N x 3). Raises TopologyError unless the mesh is a closed\n"
+             "orientable manifold.");
+  module.def("encode", &encode_py, "V"_a, "F"_a, py::kw_only(), "slices"_a = 32,
+             "direction"_a = "z", "levels"_a = py::none(), "sections"_a = 0, "tolerance"_a = 0.0,
+             "bits"_a = 12, "simplify"_a = -1.0, "draco"_a = false,
+             "encode(V, F, *, slices=32, direction='z', levels=None, sections=0,\n"
+             "       tolerance=0.0, bits=12, simplify=-1.0, draco=False) -> bytes\n\n"
+             "The .erg shape sketch of a closed orientable manifold mesh. sections:\n"
+             "intermediate contours kept per arc; tolerance > 0 (relative to the bounding-box\n"
+             "diagonal) chooses them by shape change instead; bits: quantization, 4..24;\n"
+             "simplify: contour simplification relative to the diagonal (< 0: half the level\n"
+             "spacing, 0: none); draco: the point stream through Draco. The same mesh and\n"
+             "settings always give the same bytes. Raises TopologyError for a mesh that is\n"
+             "not a closed orientable manifold, UsageError for settings out of range.");
+  module.def("decode", &decode_py, "data"_a, py::kw_only(), "allow_topology_change"_a = false,
+             "decode(data, *, allow_topology_change=False) -> (V, F, report)\n\n"
+             "Rebuilds a closed surface from .erg bytes. report holds the keys of\n"
+             "`ergc decode --json`: vertices faces closed manifold euler genus components\n"
+             "original_genus original_components topology_ok... Raises UnreadableInput for\n"
+             "corrupt bytes and TopologyError when the surface does not keep the original's\n"
+             "genus per component (unless allow_topology_change: then topology_ok says it).");
+  module.def("compare", &compare_py, "V1"_a, "F1"_a, "V2"_a, "F2"_a, py::kw_only(),
+             "samples"_a = 100000, "slices"_a = 32, "direction"_a = "z",
+             "compare(V1, F1, V2, F2, *, samples=100000, slices=32, direction='z') -> dict\n\n"
+             "Mesh 1 against mesh 2: hausdorff, hausdorff_rel, mean, mean_rel (relative to\n"
+             "mesh 1's bounding-box diagonal), diagonal, self_intersects (of mesh 2; None when\n"
+             "it is not a polygon mesh), same_topology, both topologies (a, b) and graph\n"
+             "summaries at mesh 1's levels (graph_a, graph_b). Distances are sampled with a\n"
+             "fixed seed: reproducible.");
+}
