@@ -41,3 +41,12 @@ set_target_properties(ergc_python PROPERTIES OUTPUT_NAME ergc LIBRARY_OUTPUT_DIR
                                                               ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(ergc_python PRIVATE ergc::api)
 
+if(ERGC_BUILD_TESTS)
+  # Building the test suite builds the module its ctest test imports.
+  add_dependencies(ergc_tests ergc_python)
+  add_test(NAME python_module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                      python/tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_module PROPERTIES
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:ergc_python>;ERGC_BINARY=$<TARGET_FILE:ergc>"
+    TIMEOUT 600)
+endif()
