@@ -7,6 +7,8 @@ PYTHONPATH and the command line tool in ERGC_BINARY.
 import json
 import os
 import pathlib
+import runpy
+import shutil
 import subprocess
 import sys
 import threading
@@ -401,6 +403,19 @@ def test_encode_releases_the_gil():
         sys.setswitchinterval(interval)
     assert ran_during_encode
     assert finished[0] == ergc.encode(V, F)
+
+
+# --- the README example -------------------------------------------------------
+
+
+def test_readme_example_runs(tmp_path, monkeypatch, capsys):
+    (tmp_path / "samples").mkdir()
+    shutil.copy(FERTILITY, tmp_path / "samples")
+    monkeypatch.chdir(tmp_path)
+    runpy.run_path(str(ROOT / "python" / "example.py"), run_name="__main__")
+    assert "genus 4" in capsys.readouterr().out
+    V, F = ergc.read_mesh(tmp_path / "fertility_sketch.glb")
+    assert ergc.topology(V, F)["genus"] == 4
 
 
 def test_version_is_the_libraries():
