@@ -3,8 +3,11 @@
 add_library(ergc_container
   container.cpp
   entropy_coder.cpp
+  framing.cpp
+  grid_snap.cpp
   implied_arcs.cpp
   point_prediction.cpp
+  sketch_check.cpp
 )
 add_library(ergc::container ALIAS ergc_container)
 target_link_libraries(ergc_container PUBLIC ergc::core)

@@ -1,7 +1,5 @@
 #include "container/container.h"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -10,10 +8,13 @@
 
 #include "container/draco_points.h"
 #include "container/entropy_coder.h"
+#include "container/format_bounds.h"
+#include "container/framing.h"
+#include "container/grid_snap.h"
 #include "container/implied_arcs.h"
 #include "container/point_prediction.h"
+#include "container/sketch_check.h"
 #include "core/byte_order.h"
-#include "core/parse_error.h"
 #include "core/plane_frame.h"
 #include "core/quantization_grid.h"
 
@@ -24,10 +25,6 @@ namespace {
 using namespace arc_coding;
 using namespace point_prediction;
 
-constexpr std::size_t kPrefixBytes = 5;  // magic + version
-constexpr char kTagHeader = 'H';
-constexpr char kTagContours = 'C';
-constexpr char kTagGraph = 'G';
 constexpr std::uint8_t kFlagDraco = 1;
 // Version 2: the box is stored as f64 (else f32) because one of its values is
 // not a float; the encoder rounds boxes outward to floats, so only sketches
@@ -40,122 +37,8 @@ constexpr std::uint8_t kFlagBoxF24 = 4;
 // Version 2 keeps the level mode and the direction code in the flags byte.
 constexpr int kLevelModeShift = 3;  // bits 3-4
 constexpr int kDirectionShift = 5;  // bits 5-7
-constexpr int kMinBits = 4;
-constexpr int kMaxBits = 24;
-constexpr int kLevelBits = 24;
-// Every point costs at least two binary decisions of >= 0.0227 bits each, so
-// no valid stream holds more than ~176 points per byte; counts above this
-// bound are corrupt and are refused before anything is allocated.
-constexpr std::uint64_t kMaxPointsPerByte = 180;
-constexpr std::uint64_t kMaxItemsPerByte = 64;  // nodes, arcs, contours per byte
-// Version 2's implied arcs cost nothing of their own: each is bounded by a
-// node's contour entry instead, which costs at least one binary decision.
-constexpr std::uint64_t kMaxImpliedArcsPerByte = 400;
-constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 30;
 
-// ---------------------------------------------------------------------------
-// Plain bytes.
-
-void put_varint(std::string& out, std::uint64_t value) {
-  while (value >= 0x80) {
-    out.push_back(static_cast<char>((value & 0x7f) | 0x80));
-    value >>= 7;
-  }
-  out.push_back(static_cast<char>(value));
-}
-std::uint64_t zigzag(std::int64_t v) {
-  return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
-}
-std::int64_t unzigzag(std::uint64_t v) {
-  return static_cast<std::int64_t>(v >> 1) ^ -static_cast<std::int64_t>(v & 1);
-}
-void put_double(std::string& out, double v) { append_le(out, v); }
-
-//! A cursor over one section's payload; offsets in messages are file offsets.
-class Cursor {
- public:
-  Cursor(std::string_view data, std::size_t base) : data_(data), base_(base) {}
-  std::size_t offset() const { return base_ + position_; }
-  std::size_t remaining() const { return data_.size() - position_; }
-  bool u8(std::uint8_t* v) {
-    if (remaining() < 1) return false;
-    *v = static_cast<std::uint8_t>(data_[position_++]);
-    return true;
-  }
-  bool varint(std::uint64_t* v) {
-    std::uint64_t value = 0;
-    for (int shift = 0; shift < 64; shift += 7) {
-      std::uint8_t byte;
-      if (!u8(&byte)) return false;
-      if (shift == 63 && byte > 1) return false;
-      value |= static_cast<std::uint64_t>(byte & 0x7f) << shift;
-      if ((byte & 0x80) == 0) {
-        // Only the shortest encoding is valid, so that bytes round-trip exactly.
-        if (byte == 0 && shift > 0) return false;
-        *v = value;
-        return true;
-      }
-    }
-    return false;
-  }
-  bool f64(double* v) {
-    if (remaining() < 8) return false;
-    *v = load_le<double>(data_.data() + position_);
-    position_ += 8;
-    return std::isfinite(*v);
-  }
-  //! The top three bytes of an f32 (its low mantissa byte zero).
-  bool f24(double* v) {
-    if (remaining() < 3) return false;
-    std::uint32_t top = 0;
-    for (int k = 0; k < 3; ++k) {
-      top |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(data_[position_ + k])) << (8 * k);
-    }
-    position_ += 3;
-    *v = std::bit_cast<float>(top << 8);
-    return std::isfinite(*v);
-  }
-  bool f32(double* v) {
-    if (remaining() < 4) return false;
-    *v = load_le<float>(data_.data() + position_);
-    position_ += 4;
-    return std::isfinite(*v);
-  }
-  std::string_view take(std::size_t n) {
-    const std::string_view s = data_.substr(position_, n);
-    position_ += n;
-    return s;
-  }
-
- private:
-  std::string_view data_;
-  std::size_t base_;
-  std::size_t position_ = 0;
-};
-
-std::uint32_t crc_of(std::string_view bytes) {
-  return static_cast<std::uint32_t>(
-      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
-}
-
-//! A version 2 section: length, payload, CRC. (Version 1 led with a tag
-//! byte; the order is fixed, so the tag only repeated what the reader knew.)
-void put_section(std::string& out, const std::string& payload) {
-  const std::size_t start = out.size();
-  put_varint(out, payload.size());
-  out += payload;
-  append_le(out, crc_of(std::string_view(out).substr(start)));
-}
-
-constexpr const char* kSectionNames[3] = {"header", "contours", "graph"};
-
-// The quantization grid is core's QuantizationGrid; its levels are counted
-// in 2^kLevelBits steps of the box's extent along the direction.
 using Grid = QuantizationGrid;
-
-double level_step(const Grid& grid) {
-  return (grid.h_max - grid.h_min) / static_cast<double>(1 << kLevelBits);
-}
 
 std::uint8_t direction_code(const Vec3& d) {
   for (int axis = 0; axis < 3; ++axis) {
@@ -182,22 +65,6 @@ Vec3 direction_of_code(std::uint8_t code) {
 //! Modulo 2^64, so that any value round-trips.
 std::uint64_t closed_mesh_faces(const OriginalStats& stats) {
   return 2 * (stats.vertices - static_cast<std::uint64_t>(stats.euler));
-}
-
-//! Quantized levels when they stay distinct on the grid, else empty.
-std::vector<std::int64_t> quantized_levels(const std::vector<double>& levels, const Grid& grid) {
-  std::vector<std::int64_t> q;
-  const double lstep = level_step(grid);
-  if (!(lstep > 0)) return {};
-  constexpr std::int64_t kTopLevel = std::int64_t{1} << kLevelBits;
-  for (double h : levels) {
-    const double t = std::nearbyint((h - grid.h_min) / lstep);
-    if (!(t >= 0) || t > static_cast<double>(kTopLevel)) return {};
-    const auto v = static_cast<std::int64_t>(t);
-    if (!q.empty() && v <= q.back()) return {};
-    q.push_back(v);
-  }
-  return q;
 }
 
 //! The context of a point residual: the bit length of the mean magnitude of
@@ -276,21 +143,6 @@ struct GraphModels {
   }
 };
 
-void encode_tree(RangeEncoder& rc, Probability* probs, int bits, unsigned value) {
-  unsigned node = 1;
-  for (int i = bits - 1; i >= 0; --i) {
-    const int bit = (value >> i) & 1u;
-    rc.encode_bit(probs[node], bit);
-    node = (node << 1) | static_cast<unsigned>(bit);
-  }
-}
-unsigned decode_tree(RangeDecoder& rc, Probability* probs, int bits) {
-  unsigned node = 1;
-  for (int i = 0; i < bits; ++i)
-    node = (node << 1) | static_cast<unsigned>(rc.decode_bit(probs[node]));
-  return node - (1u << bits);
-}
-
 struct ContourModels {
   IntegerModel level, count, shift, first[2], residual[2];
   // Version 2's reference prediction.
@@ -303,93 +155,6 @@ struct ContourModels {
     reference_mode.fill(kProbabilityHalf);
   }
 };
-
-// ---------------------------------------------------------------------------
-// Validation of a sketch handed to the writer.
-
-Status check_sketch(const Sketch& s) {
-  if (s.bits < kMinBits || s.bits > kMaxBits) {
-    return usage_error("quantization bits must be between " + std::to_string(kMinBits) + " and " +
-                       std::to_string(kMaxBits));
-  }
-  const BoundingBox& box = s.original.bounding_box;
-  if (box.empty() || !(box.diagonal() > 0) || !std::isfinite(box.diagonal())) {
-    return internal_error("sketch has an empty or degenerate bounding box");
-  }
-  if (!std::isfinite(s.direction.x) || !std::isfinite(s.direction.y) ||
-      !std::isfinite(s.direction.z) || std::abs(norm(s.direction) - 1) > 1e-9) {
-    return internal_error("sketch direction is not a unit vector");
-  }
-  for (std::size_t i = 0; i < s.levels.size(); ++i) {
-    if (!std::isfinite(s.levels[i]) || (i > 0 && !(s.levels[i] > s.levels[i - 1]))) {
-      return internal_error("sketch levels are not finite and ascending");
-    }
-  }
-  for (const SketchContour& c : s.contours) {
-    if (c.level >= s.levels.size()) return internal_error("contour level out of range");
-    if (c.points.size() < 3) return internal_error("contour with fewer than three points");
-    for (const auto& p : c.points) {
-      if (!std::isfinite(p[0]) || !std::isfinite(p[1])) {
-        return internal_error("non-finite contour point");
-      }
-    }
-  }
-  const std::size_t components = s.original.components();
-  for (const SketchNode& n : s.nodes) {
-    if (static_cast<unsigned>(n.type) > 5 || static_cast<unsigned>(n.extremum) > 2) {
-      return internal_error("bad node type");
-    }
-    if (components > 0 && n.component >= components) {
-      return internal_error("node component out of range");
-    }
-    for (std::uint32_t c : n.contours) {
-      if (c >= s.contours.size()) return internal_error("node contour out of range");
-    }
-  }
-  for (const SketchArc& a : s.arcs) {
-    if (a.lower_node >= s.nodes.size() || a.upper_node >= s.nodes.size()) {
-      return internal_error("arc node out of range");
-    }
-    for (std::uint32_t c : a.contours) {
-      if (c >= s.contours.size()) return internal_error("arc contour out of range");
-    }
-  }
-  if (s.contours.size() >= kMaxCount || s.nodes.size() >= kMaxCount || s.arcs.size() >= kMaxCount) {
-    return internal_error("sketch too large");
-  }
-  return Status::ok();
-}
-
-//! The sketch with every coordinate moved onto the grid (what a reader sees).
-Sketch snap_to_grid(const Sketch& s, const Grid& grid, const std::vector<std::int64_t>& qlevels,
-                    std::vector<QuantizedContour>* quantized) {
-  Sketch out = s;
-  if (!qlevels.empty()) {
-    for (std::size_t i = 0; i < qlevels.size(); ++i) {
-      out.levels[i] = grid.h_min + static_cast<double>(qlevels[i]) * level_step(grid);
-    }
-  }
-  quantized->clear();
-  for (SketchContour& c : out.contours) {
-    QuantizedContour q;
-    q.level = c.level;
-    for (auto& p : c.points) {
-      const std::int64_t x = grid.quantize(p[0], grid.u_min);
-      const std::int64_t y = grid.quantize(p[1], grid.v_min);
-      q.xy.push_back(static_cast<std::int32_t>(x));
-      q.xy.push_back(static_cast<std::int32_t>(y));
-      p = {grid.dequantize(x, grid.u_min), grid.dequantize(y, grid.v_min)};
-    }
-    quantized->push_back(std::move(q));
-  }
-  for (SketchNode& n : out.nodes) {
-    n.representative = {
-        grid.dequantize(grid.quantize(n.representative.x, grid.box_min.x), grid.box_min.x),
-        grid.dequantize(grid.quantize(n.representative.y, grid.box_min.y), grid.box_min.y),
-        grid.dequantize(grid.quantize(n.representative.z, grid.box_min.z), grid.box_min.z)};
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -427,8 +192,7 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
       });
   const std::uint8_t dcode = direction_code(s.direction);
   const std::uint8_t level_mode = s.levels.empty() ? 0 : !qlevels.empty() ? 2 : 1;
-  header.push_back(static_cast<char>((draco ? kFlagDraco : 0) |
-                                     (box_is_float ? 0 : kFlagBoxF64) |
+  header.push_back(static_cast<char>((draco ? kFlagDraco : 0) | (box_is_float ? 0 : kFlagBoxF64) |
                                      (box_is_short ? kFlagBoxF24 : 0) |
                                      (level_mode << kLevelModeShift) | (dcode << kDirectionShift)));
   header.push_back(static_cast<char>(bits));
@@ -445,11 +209,11 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
     } else if (box_is_float) {
       append_le(header, static_cast<float>(v));
     } else {
-      put_double(header, v);
+      put_f64(header, v);
     }
   }
   if (dcode == 6) {
-    for (double v : {s.direction.x, s.direction.y, s.direction.z}) put_double(header, v);
+    for (double v : {s.direction.x, s.direction.y, s.direction.z}) put_f64(header, v);
   }
   put_varint(header, s.levels.size());
   if (level_mode == 2) {
@@ -473,7 +237,7 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
     }
     header += rc.finish();
   } else if (level_mode == 1) {
-    for (double h : s.levels) put_double(header, h);
+    for (double h : s.levels) put_f64(header, h);
   }
   add("header", header);
 
@@ -530,7 +294,7 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
       std::array<std::int64_t, 2> last_residual{0, 0};
       if (referenced) {
         const ReferenceWalk walk{quantized[k - plan.back].xy, shift, plan.mode};
-        encode_tree(points, m.reference_mode.data(), 3, static_cast<unsigned>(plan.mode));
+        encode_bit_tree(points, m.reference_mode, static_cast<unsigned>(plan.mode));
         m.start.encode_unsigned(points, plan.start);
         std::size_t j = plan.start;
         std::array<std::int64_t, 2> offset{0, 0};
@@ -554,7 +318,7 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
         for (int a = 0; a < 2; ++a) previous_first[a] = c.xy[a];
         continue;
       }
-      encode_tree(points, m.predictor.data(), 2, static_cast<unsigned>(predictor));
+      encode_bit_tree(points, m.predictor, static_cast<unsigned>(predictor));
       const PolygonTurn turn(static_cast<std::size_t>(count));
       for (int a = 0; a < 2; ++a) {
         m.first[a].encode(points, w[a] - (previous_first[a] >> shift));
@@ -598,9 +362,9 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
     RangeEncoder rc;
     std::int64_t next_new = 0, previous_component = 0, previous_rep_shift = 0;
     for (const SketchNode& n : s.nodes) {
-      encode_tree(rc, m.type.data(), 3, static_cast<unsigned>(n.type));
-      encode_tree(rc, m.extremum[static_cast<unsigned>(n.type)].data(), 2,
-                  static_cast<unsigned>(n.extremum));
+      encode_bit_tree(rc, m.type, static_cast<unsigned>(n.type));
+      encode_bit_tree(rc, m.extremum[static_cast<unsigned>(n.type)],
+                      static_cast<unsigned>(n.extremum));
       m.component.encode(rc, static_cast<std::int64_t>(n.component) - previous_component);
       previous_component = n.component;
       m.degree.encode_unsigned(rc, n.contours.size());
@@ -685,62 +449,22 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name) 
 
 Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
                                ContainerInfo* info) {
-  const auto fail = [&](std::string_view what, std::size_t byte) {
-    return parse_error_at_byte(name, what, byte);
-  };
-  if (bytes.size() < 4 || !has_erg_magic(bytes)) {
-    return fail(bytes.size() < 4 ? "truncated: no .erg magic" : "not an .erg file (bad magic)", 0);
-  }
-  if (bytes.size() < kPrefixBytes) return fail("truncated: no version", 4);
-  const int version = static_cast<std::uint8_t>(bytes[4]);
-  if (version < 1 || version > kErgVersion) {
-    return fail("unsupported version " + std::to_string(version) + " (this reader accepts 1 to " +
-                    std::to_string(kErgVersion) + ")",
-                4);
-  }
-
-  // Split into the three sections, checking framing and CRCs first.
-  std::size_t position = kPrefixBytes;
-  std::string_view payloads[3];
-  std::size_t payload_offsets[3] = {};
-  std::vector<SectionSize> sizes;
-  const char v1_tags[3] = {kTagHeader, kTagContours, kTagGraph};
-  const std::size_t tag_bytes = version == 1 ? 1 : 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::string section = kSectionNames[k];
-    const std::size_t start = position;
-    if (position >= bytes.size()) {
-      return fail("truncated: missing the " + section + " section", position);
-    }
-    if (version == 1 && bytes[position] != v1_tags[k]) {
-      return fail("expected the " + section + " section", position);
-    }
-    Cursor cursor(bytes.substr(position + tag_bytes), position + tag_bytes);
-    std::uint64_t length = 0;
-    if (!cursor.varint(&length))
-      return fail("truncated or bad section length", position + tag_bytes);
-    if (length + 4 > cursor.remaining()) return fail("truncated " + section + " section", position);
-    const std::size_t payload_start = cursor.offset();
-    const std::size_t end = payload_start + static_cast<std::size_t>(length);
-    const std::uint32_t stored = load_le<std::uint32_t>(bytes.data() + end);
-    // Fuzz builds may skip the checksum so that mutations reach the parsers.
-#ifndef ERGC_FUZZ_SKIP_CRC
-    if (stored != crc_of(bytes.substr(start, end - start))) {
-#else
-    if (false && stored != crc_of(bytes.substr(start, end - start))) {
-#endif
-      return fail("checksum mismatch in the " + section + " section", end);
-    }
-    payloads[k] = bytes.substr(payload_start, static_cast<std::size_t>(length));
-    payload_offsets[k] = payload_start;
-    position = end + 4;
-    sizes.push_back({section, position - start});
-  }
-  if (position != bytes.size()) return fail("trailing bytes after the last section", position);
+  const FailAt fail(name);
+  const auto read_version = read_prefix(bytes, fail);
+  if (!read_version) return read_version.status();
+  const int version = *read_version;
+  // All framing and checksums are checked before any payload is parsed.
+  auto sections = read_sections(bytes, version, fail);
+  if (!sections) return sections.status();
+  const std::string_view payloads[3] = {sections->header.payload, sections->contours.payload,
+                                        sections->graph.payload};
+  const std::size_t payload_offsets[3] = {sections->header.offset, sections->contours.offset,
+                                          sections->graph.offset};
+  std::vector<SectionSize>& sizes = sections->sizes;
 
   Sketch s;
   // Header.
-  Cursor h(payloads[0], payload_offsets[0]);
+  ByteCursor h(payloads[0], payload_offsets[0]);
   std::uint8_t flags = 0, bits = 0;
   if (!h.u8(&flags) || !h.u8(&bits)) return fail("truncated header", h.offset());
   if (version == 1 ? (flags & ~kFlagDraco) != 0
@@ -800,7 +524,6 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
       (level_mode != 2 && level_count > h.remaining())) {
     return fail("bad level count", h.offset());
   }
-  constexpr std::int64_t kTopLevel = std::int64_t{1} << kLevelBits;
   std::uint64_t level_gap = 0;
   if (level_mode == 2 && (!h.varint(&level_gap) || level_gap < 1 ||
                           level_gap > static_cast<std::uint64_t>(kTopLevel))) {
@@ -869,7 +592,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   if (h.remaining() != 0) return fail("unexpected bytes in the header", h.offset());
 
   // Contours.
-  Cursor c(payloads[1], payload_offsets[1]);
+  ByteCursor c(payloads[1], payload_offsets[1]);
   const bool draco = (flags & kFlagDraco) != 0;
   // A v2 range-coded stream may end in up to kTrimmedZeroBytes bytes it omits.
   const std::size_t implicit_zero_bytes = version >= 2 && !draco ? kTrimmedZeroBytes : 0;
@@ -952,7 +675,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
         }
         previous_back = static_cast<std::int64_t>(back);
         if (back > 0) {
-          const int mode = static_cast<int>(decode_tree(points, m.reference_mode.data(), 3));
+          const int mode = static_cast<int>(decode_bit_tree(points, m.reference_mode));
           const ReferenceWalk walk{decoded_xy[static_cast<std::size_t>(k - back)], shift, mode};
           std::uint64_t start = 0;
           if (!m.start.decode_unsigned(points, &start) || start >= walk.size()) {
@@ -995,7 +718,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
         } else {
           const int predictor = version == 1
                                     ? points.decode_bit(m.predictor[1])
-                                    : static_cast<int>(decode_tree(points, m.predictor.data(), 2));
+                                    : static_cast<int>(decode_bit_tree(points, m.predictor));
           const PolygonTurn turn(count);
           for (int a = 0; a < 2; ++a) {
             std::int64_t r = 0;
@@ -1053,7 +776,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
   }
 
   // Graph.
-  Cursor g(payloads[2], payload_offsets[2]);
+  ByteCursor g(payloads[2], payload_offsets[2]);
   std::uint64_t node_count = 0, arc_count = 0;
   if (!g.varint(&node_count) || !g.varint(&arc_count)) return fail("truncated graph", g.offset());
   const std::size_t graph_offset = g.offset();
@@ -1071,9 +794,9 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name,
     s.nodes.reserve(static_cast<std::size_t>(node_count));
     for (std::uint64_t k = 0; k < node_count; ++k) {
       SketchNode n;
-      const unsigned type = decode_tree(rc, m.type.data(), 3);
+      const unsigned type = decode_bit_tree(rc, m.type);
       if (type > 5) return fail("bad node type", at());
-      const unsigned extremum = decode_tree(rc, m.extremum[version == 1 ? 0 : type].data(), 2);
+      const unsigned extremum = decode_bit_tree(rc, m.extremum[version == 1 ? 0 : type]);
       if (extremum > 2) return fail("bad node type", at());
       n.type = static_cast<NodeType>(type);
       n.extremum = static_cast<ExtremumKind>(extremum);

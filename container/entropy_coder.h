@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -89,5 +90,33 @@ class IntegerModel {
   std::array<std::array<Probability, kMaxBits + 1>, kBuckets> length_;
   std::array<std::array<Probability, kMaxBits + 1>, kMaxBits + 1> mantissa_;
 };
+
+//! A value of log2(N) bits, most significant first, each bit with the
+//! adaptive probability of the bits before it (LZMA's bit tree; probs[0] is
+//! unused). Suits small symbols with skewed frequencies (node types,
+//! predictors), which a binarization by bit length would spread thin.
+template <std::size_t N>
+void encode_bit_tree(RangeEncoder& rc, std::array<Probability, N>& probs, unsigned value) {
+  static_assert(N >= 2 && std::has_single_bit(N));
+  constexpr int kBits = std::bit_width(N) - 1;
+  unsigned node = 1;
+  for (int i = kBits - 1; i >= 0; --i) {
+    const int bit = (value >> i) & 1u;
+    rc.encode_bit(probs[node], bit);
+    node = (node << 1) | static_cast<unsigned>(bit);
+  }
+}
+
+//! The value encode_bit_tree coded (always < N, for any input).
+template <std::size_t N>
+unsigned decode_bit_tree(RangeDecoder& rc, std::array<Probability, N>& probs) {
+  static_assert(N >= 2 && std::has_single_bit(N));
+  constexpr int kBits = std::bit_width(N) - 1;
+  unsigned node = 1;
+  for (int i = 0; i < kBits; ++i) {
+    node = (node << 1) | static_cast<unsigned>(rc.decode_bit(probs[node]));
+  }
+  return node - (1u << kBits);
+}
 
 }  // namespace ergc::container
