@@ -2,9 +2,12 @@
 # targets and the WebAssembly decoder link it alone.
 add_library(ergc_container
   container.cpp
+  contour_section.cpp
   entropy_coder.cpp
   framing.cpp
+  graph_section.cpp
   grid_snap.cpp
+  header_section.cpp
   implied_arcs.cpp
   point_prediction.cpp
   sketch_check.cpp
