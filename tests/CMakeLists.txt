@@ -7,13 +7,15 @@ add_executable(ergc_tests
   cli_runner.cpp
   cli_test.cpp
   compare_test.cpp
-  codec_test.cpp
+  container_test.cpp
   corpus_test.cpp
   encoder_test.cpp
   decoder_test.cpp
+  entropy_coder_test.cpp
   erg_test.cpp
   formats_test.cpp
   manifest.cpp
+  point_prediction_test.cpp
   repair_test.cpp
   topology_test.cpp
 )
