@@ -1,4 +1,4 @@
-// The --draco point stream of the .erg container: quantized 2D contour points
+// The Draco point stream of the .erg container: quantized 2D contour points
 // as a Draco point cloud (one 2-component int32 attribute, sequential
 // encoding, so point order is kept and values are exact). The only translation
 // unit that includes Draco: libdraco exports an old tinygltf, so nothing else

@@ -1,6 +1,6 @@
 // The arcs of a format version 2 graph section (docs/FORMAT.md), for the
 // writer (RecordedArcChoices) and the reader (DecodedArcChoices) of
-// container/container.cpp.
+// container/graph_section.cpp.
 #pragma once
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // along the loop (previous point, linear, the previous edge turned by a
 // regular polygon's angle) and, in format version 2, from an earlier contour
 // of about the same shape. Integer arithmetic only, so that the writer and
-// every reader predict the same grid points. Used by container/container.cpp.
+// every reader predict the same grid points. Used by container/contour_section.cpp.
 #pragma once
 
 #include <algorithm>
