@@ -156,7 +156,7 @@ class GraphReader {
 
   std::size_t at() const { return offset_ + rc_.position(); }
 
-  Status type(SketchNode* n) {
+  Status read_type(SketchNode* n) {
     const unsigned type = decode_bit_tree(rc_, m_.type);
     if (type > 5) return fail_("bad node type", at());
     n->type = static_cast<NodeType>(type);
@@ -164,14 +164,14 @@ class GraphReader {
   }
 
   //! The extremum side, coded with extremum tree `tree`.
-  Status extremum(std::size_t tree, SketchNode* n) {
+  Status read_extremum(std::size_t tree, SketchNode* n) {
     const unsigned extremum = decode_bit_tree(rc_, m_.extremum[tree]);
     if (extremum > 2) return fail_("bad node type", at());
     n->extremum = static_cast<ExtremumKind>(extremum);
     return Status::ok();
   }
 
-  Status component(SketchNode* n) {
+  Status read_component(SketchNode* n) {
     std::int64_t delta = 0;
     if (!m_.component.decode(rc_, &delta)) return fail_("truncated graph", at());
     const std::int64_t component = previous_component_ + delta;
@@ -185,7 +185,7 @@ class GraphReader {
     return Status::ok();
   }
 
-  Status contours(SketchNode* n) {
+  Status read_contours(SketchNode* n) {
     std::uint64_t degree = 0;
     if (!m_.degree.decode_unsigned(rc_, &degree) || degree > s_.contours.size()) {
       return fail_("bad node degree", at());
@@ -204,7 +204,7 @@ class GraphReader {
   }
 
   //! v2: the representative's grid shift.
-  Status representative_shift(int* shift) {
+  Status read_representative_shift(int* shift) {
     std::uint64_t value = 0;
     if (!m_.rep_shift.decode_unsigned(rc_, &value,
                                       IntegerModel::bucket_after(previous_rep_shift_)) ||
@@ -217,7 +217,7 @@ class GraphReader {
   }
 
   //! The representative on the grid of 2^shift steps, residuals in `bucket`.
-  Status representative(int shift, int bucket, SketchNode* n) {
+  Status read_representative(int shift, int bucket, SketchNode* n) {
     const auto predicted = representative_prediction(s_, *n, grid_);
     std::int64_t q[3];
     for (int a = 0; a < 3; ++a) {
@@ -234,12 +234,12 @@ class GraphReader {
   }
 
   //! v2: whether the arcs are implied; if so, reads their choices.
-  Status implied_arcs(const std::vector<std::vector<std::int32_t>>& grid_values,
-                      std::uint64_t arc_count) {
+  Status read_implied_arcs(const std::vector<std::vector<std::int32_t>>& grid_values,
+                           std::uint64_t arc_count) {
     if (rc_.decode_bit(m_.implied_arcs) != 1) return Status::ok();
     ImpliedArcModels am;
     DecodedArcChoices choices(rc_, am, s_.contours.size());
-    if (!arc_coding::implied_arcs(s_, contour_places(s_, grid_values), choices, &s_.arcs) ||
+    if (!implied_arcs(s_, contour_places(s_, grid_values), choices, &s_.arcs) ||
         s_.arcs.size() != arc_count) {
       return fail_("bad implied arcs", at());
     }
@@ -247,7 +247,7 @@ class GraphReader {
   }
 
   //! The arcs not implied, up to `arc_count` in all.
-  Status explicit_arcs(std::uint64_t arc_count) {
+  Status read_explicit_arcs(std::uint64_t arc_count) {
     std::int64_t previous_lower = 0;
     s_.arcs.reserve(static_cast<std::size_t>(arc_count));
     for (std::uint64_t k = s_.arcs.size(); k < arc_count; ++k) {
@@ -347,14 +347,14 @@ Status read_graph_v1(const Section& section, const std::vector<std::vector<std::
   sketch->nodes.reserve(static_cast<std::size_t>(counts->nodes));
   for (std::uint64_t k = 0; k < counts->nodes; ++k) {
     SketchNode n;
-    ERGC_RETURN_IF_ERROR(r.type(&n));
-    ERGC_RETURN_IF_ERROR(r.extremum(0, &n));  // one tree for every type
-    ERGC_RETURN_IF_ERROR(r.component(&n));
-    ERGC_RETURN_IF_ERROR(r.contours(&n));
-    ERGC_RETURN_IF_ERROR(r.representative(/*shift=*/0, /*bucket=*/0, &n));
+    ERGC_RETURN_IF_ERROR(r.read_type(&n));
+    ERGC_RETURN_IF_ERROR(r.read_extremum(0, &n));  // one tree for every type
+    ERGC_RETURN_IF_ERROR(r.read_component(&n));
+    ERGC_RETURN_IF_ERROR(r.read_contours(&n));
+    ERGC_RETURN_IF_ERROR(r.read_representative(/*shift=*/0, /*bucket=*/0, &n));
     sketch->nodes.push_back(std::move(n));
   }
-  ERGC_RETURN_IF_ERROR(r.explicit_arcs(counts->arcs));
+  ERGC_RETURN_IF_ERROR(r.read_explicit_arcs(counts->arcs));
   return r.finish();
 }
 
@@ -367,17 +367,17 @@ Status read_graph_v2(const Section& section,
   sketch->nodes.reserve(static_cast<std::size_t>(counts->nodes));
   for (std::uint64_t k = 0; k < counts->nodes; ++k) {
     SketchNode n;
-    ERGC_RETURN_IF_ERROR(r.type(&n));
-    ERGC_RETURN_IF_ERROR(r.extremum(static_cast<std::size_t>(n.type), &n));
-    ERGC_RETURN_IF_ERROR(r.component(&n));
-    ERGC_RETURN_IF_ERROR(r.contours(&n));
+    ERGC_RETURN_IF_ERROR(r.read_type(&n));
+    ERGC_RETURN_IF_ERROR(r.read_extremum(static_cast<std::size_t>(n.type), &n));
+    ERGC_RETURN_IF_ERROR(r.read_component(&n));
+    ERGC_RETURN_IF_ERROR(r.read_contours(&n));
     int shift = 0;
-    ERGC_RETURN_IF_ERROR(r.representative_shift(&shift));
-    ERGC_RETURN_IF_ERROR(r.representative(shift, representative_bucket(n), &n));
+    ERGC_RETURN_IF_ERROR(r.read_representative_shift(&shift));
+    ERGC_RETURN_IF_ERROR(r.read_representative(shift, representative_bucket(n), &n));
     sketch->nodes.push_back(std::move(n));
   }
-  ERGC_RETURN_IF_ERROR(r.implied_arcs(grid_values, counts->arcs));
-  ERGC_RETURN_IF_ERROR(r.explicit_arcs(counts->arcs));
+  ERGC_RETURN_IF_ERROR(r.read_implied_arcs(grid_values, counts->arcs));
+  ERGC_RETURN_IF_ERROR(r.read_explicit_arcs(counts->arcs));
   return r.finish();
 }
 
