@@ -14,6 +14,8 @@ add_library(ergc_container
 )
 add_library(ergc::container ALIAS ergc_container)
 target_link_libraries(ergc_container PUBLIC ergc::core)
+# zlib's crc32 for the section checksums (container/framing.cpp).
+target_link_libraries(ergc_container PRIVATE ZLIB::ZLIB)
 
 # The Draco point stream: Draco is seen by draco_points.cpp only and linked
 # privately (its tinygltf symbols must never meet tinygltf's headers).

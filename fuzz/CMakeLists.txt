@@ -18,7 +18,7 @@ endforeach()
 target_link_libraries(erg_reader_fuzz PRIVATE ergc::container)
 target_sources(erg_payload_fuzz PRIVATE ${ergc_container_sources})
 target_compile_definitions(erg_payload_fuzz PRIVATE ERGC_FUZZ_SKIP_CRC)
-target_link_libraries(erg_payload_fuzz PRIVATE ergc::core ergc_draco_points)
+target_link_libraries(erg_payload_fuzz PRIVATE ergc::core ergc_draco_points ZLIB::ZLIB)
 
 # The mesh readers through the public API, one target per format.
 foreach(format obj off ply stl glb gltf)
