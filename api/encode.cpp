@@ -6,18 +6,17 @@
 
 #include "api/graph_pipeline.h"
 #include "container/container.h"
+#include "container/format_bounds.h"
 #include "encoder/sketch_encoder.h"
 
 namespace ergc {
 namespace {
 
-constexpr int kMinBits = 4;
-constexpr int kMaxBits = 24;
-
 Status check_settings(const EncodeSettings& s) {
-  if (s.bits < kMinBits || s.bits > kMaxBits) {
-    return usage_error("quantization bits must be between " + std::to_string(kMinBits) + " and " +
-                       std::to_string(kMaxBits) + ", not " + std::to_string(s.bits));
+  if (s.bits < container::kMinBits || s.bits > container::kMaxBits) {
+    return usage_error("quantization bits must be between " + std::to_string(container::kMinBits) +
+                       " and " + std::to_string(container::kMaxBits) + ", not " +
+                       std::to_string(s.bits));
   }
   if (s.sections.sections_per_arc < 0) {
     return usage_error("the number of sections per arc must not be negative");
