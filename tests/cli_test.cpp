@@ -322,5 +322,179 @@ TEST(Cli, EncodeIsDeterministicAcrossProcesses) {
   }
 }
 
+// ---------------------------------------------------------------------------
+// encode, decode and compare (moved here so that every CLI test is in one file).
+
+class EncodeCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = (std::filesystem::temp_directory_path() / ("ergc_enc_" + std::to_string(::getpid())))
+               .string();
+    std::filesystem::create_directories(dir_);
+    mesh_ = dir_ + "/torus.off";
+    ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), mesh_).is_ok());
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string dir_, mesh_;
+};
+
+TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
+  const std::string out = dir_ + "/t.erg";
+  const CommandResult run = run_ergc("encode " + mesh_ + " -o " + out + " --slices 12 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key : {"slices", "levels", "refinements", "nodes", "arcs", "loops", "euler",
+                          "genus", "morse_ok", "seconds", "bytes", "sections"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  for (const char* key : {"total", "min", "max", "saddle", "degenerate", "handle_like", "macro"}) {
+    EXPECT_TRUE(json["nodes"].contains(key)) << key;
+  }
+  EXPECT_EQ(json["genus"], 1);
+  EXPECT_EQ(json["bytes"].get<std::size_t>(), std::filesystem::file_size(out));
+  std::size_t sum = 5;
+  for (const auto& [name, bytes] : json["sections"].items()) sum += bytes.get<std::size_t>();
+  EXPECT_EQ(sum, json["bytes"].get<std::size_t>());
+
+  const CommandResult info = run_ergc("info " + out + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto i = nlohmann::json::parse(info.out);
+  EXPECT_EQ(i["genus"], 1);
+  EXPECT_EQ(i["original"]["genus_per_component"], nlohmann::json::array({1}));
+  EXPECT_EQ(i["nodes"]["total"], json["nodes"]["total"]);
+  EXPECT_EQ(i["arcs"], json["arcs"]);
+  EXPECT_EQ(i["version"], 2);
+  EXPECT_EQ(run_ergc("info " + out).exit_code, 0);
+
+  // --draco, --tolerance and --bits produce valid files too.
+  for (const char* extra : {"--draco", "--tolerance 0.01", "--sections 2 --bits 16"}) {
+    const CommandResult other =
+        run_ergc("encode " + mesh_ + " -o " + dir_ + "/o.erg --slices 12 --json " + extra);
+    ASSERT_EQ(other.exit_code, 0) << extra << other.err;
+    EXPECT_EQ(run_ergc("info " + dir_ + "/o.erg --json").exit_code, 0) << extra;
+  }
+  EXPECT_EQ(run_ergc("encode " + mesh_ + " -o x.erg --sections 2 --tolerance 0.1").exit_code, 2);
+  EXPECT_EQ(run_ergc("encode " + mesh_ + " -o x.erg --bits 40").exit_code, 2);
+}
+
+TEST_F(EncodeCli, OpenMeshIsExitFourAndLeavesNoFile) {
+  Mesh open = test::make_sphere();
+  open.triangles.pop_back();
+  const std::string path = dir_ + "/open.off";
+  ASSERT_TRUE(ergc::write_mesh(open, path).is_ok());
+  const std::string out = dir_ + "/open.erg";
+  const CommandResult run = run_ergc("encode " + path + " -o " + out);
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
+}
+
+TEST_F(EncodeCli, NeverOverwritesTheInputAndCorruptSketchIsExitThree) {
+  const auto before = std::filesystem::file_size(mesh_);
+  CommandResult run = run_ergc("encode " + mesh_ + " -o " + mesh_);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(std::filesystem::file_size(mesh_), before);
+
+  const std::string out = dir_ + "/c.erg";
+  ASSERT_EQ(run_ergc("encode " + mesh_ + " -o " + out + " --slices 8").exit_code, 0);
+  std::string bytes;
+  {
+    std::ifstream in(out, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] ^= 0x10;
+  {
+    std::ofstream o(out, std::ios::binary | std::ios::trunc);
+    o << bytes;
+  }
+  run = run_ergc("info " + out);
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
+  EXPECT_NE(run.err.find("c.erg"), std::string::npos);
+  // A truncated sketch without the .erg extension is still recognized by its magic.
+  const std::string renamed = dir_ + "/sketch.bin";
+  {
+    std::ofstream o(renamed, std::ios::binary);
+    o << bytes.substr(0, 20);
+  }
+  EXPECT_EQ(run_ergc("info " + renamed).exit_code, 3);
+}
+
+// The decode and compare verbs through the binary (DESIGN's CLI contract).
+using test::temp_path;
+using CliRun = test::CommandResult;
+
+TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
+  const std::string erg = temp_path("torus.erg");
+  ASSERT_TRUE(test::write_sketch(erg, test::graph_sketch(test::make_torus(), {1, 0, 0}, 32, 4), {})
+                  .is_ok());
+  for (const char* ext : {"glb", "gltf", "obj", "ply", "off", "stl"}) {
+    const std::string out = temp_path(std::string("torus.") + ext);
+    const CliRun run = run_ergc("decode " + erg + " -o " + out + " --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto json = nlohmann::json::parse(run.out);
+    for (const char* key :
+         {"vertices", "faces", "closed", "manifold", "euler", "genus", "components",
+          "original_genus", "original_components", "topology_ok", "seconds"}) {
+      EXPECT_TRUE(json.contains(key)) << key;
+    }
+    EXPECT_EQ(json["genus"], 1);
+    EXPECT_EQ(json["topology_ok"], true);
+    auto back = ergc::read_mesh(out);
+    ASSERT_TRUE(back.has_value()) << ext << ": " << back.status().message();
+    const TopologyReport r = measure_topology(*back);
+    EXPECT_TRUE(r.closed) << ext;
+    EXPECT_EQ(r.genus.value_or(-1), 1) << ext;
+    std::filesystem::remove(out);
+  }
+  const std::string draco = temp_path("torus_draco.glb");
+  EXPECT_EQ(run_ergc("decode " + erg + " -o " + draco + " --draco").exit_code, 0);
+  EXPECT_GT(std::filesystem::file_size(draco), 0u);
+  std::filesystem::remove(draco);
+  EXPECT_EQ(run_ergc("decode " + erg + " -o " + temp_path("x.obj") + " --draco").exit_code, 2);
+  EXPECT_EQ(run_ergc("decode " + erg + " -o " + temp_path("x.xyz")).exit_code, 2);
+  EXPECT_EQ(run_ergc("decode " + temp_path("missing.erg") + " -o " + temp_path("x.glb")).exit_code,
+            3);
+  std::filesystem::remove(erg);
+}
+
+TEST(DecodeCli, TopologyMismatchIsExitFourAndLeavesNoFile) {
+  Sketch s = test::graph_sketch(test::make_torus());
+  s.original.genus_per_component = {3};
+  const std::string erg = temp_path("liar.erg"), out = temp_path("liar.glb");
+  ASSERT_TRUE(test::write_sketch(erg, s, {}).is_ok());
+  const CliRun run = run_ergc("decode " + erg + " -o " + out);
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_NE(run.err.find("genus 1"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("original genus 3"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(erg);
+}
+
+TEST(CompareCli, KeysAndRequireSameTopology) {
+  const std::string a = temp_path("a.off"), b = temp_path("b.off"), c = temp_path("c.off");
+  ASSERT_TRUE(ergc::write_mesh(test::make_torus(), a).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 48, 24), b).is_ok());
+  ASSERT_TRUE(ergc::write_mesh(test::make_sphere(), c).is_ok());
+  CliRun run = run_ergc("compare " + a + " " + b + " --json --require-same-topology");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key : {"topology_equal", "hausdorff", "hausdorff_rel", "mean", "mean_rel",
+                          "diagonal", "self_intersects", "a", "b", "graph_a", "graph_b"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["topology_equal"], true);
+  EXPECT_EQ(json["self_intersects"], false);
+  EXPECT_LT(json["hausdorff_rel"].template get<double>(), 0.01);
+  EXPECT_EQ(json["graph_a"]["loops"], 1);
+  run = run_ergc("compare " + a + " " + c + " --json");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(run.out)["topology_equal"], false);
+  run = run_ergc("compare " + a + " " + c + " --require-same-topology");
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  for (const auto& f : {a, b, c}) std::filesystem::remove(f);
+}
+
 }  // namespace
 }  // namespace ergc

@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <random>
 
 #include "compare/mesh_distance.h"
@@ -18,7 +17,6 @@
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
 #include "ergc/mesh_io.h"
-#include "tests/cli_runner.h"
 #include "tests/decoder_helpers.h"
 #include "tests/helpers.h"
 #include "tests/manifest.h"
@@ -27,18 +25,6 @@ namespace ergc {
 namespace {
 
 using test::crossing_count;
-
-Sketch sketch_of(const Mesh& mesh, Vec3 direction = {0, 0, 1}, int slices = 32,
-                 int sections_per_arc = 0) {
-  auto prepared = erg::prepare_mesh(mesh);
-  EXPECT_TRUE(prepared.has_value()) << prepared.status().message();
-  GraphSettings options;
-  options.direction = direction;
-  options.slices = slices;
-  auto graph = erg::build_erg(*prepared, options);
-  EXPECT_TRUE(graph.has_value()) << graph.status().message();
-  return encoder::build_sketch(*graph, prepared->topology, {sections_per_arc});
-}
 
 decoder::TopologyCheck decode_and_check(const Sketch& sketch, Mesh* out = nullptr,
                                         DecodeStats* stats = nullptr) {
@@ -74,9 +60,9 @@ TEST(Decoder, SphereDecodesToOneOutwardGenusZeroComponent) {
     Mesh out;
     DecodeStats stats;
     // With every section kept the tubes follow the sphere.
-    expect_genus(
-        decode_and_check(sketch_of(test::make_sphere(), {0, 0, 1}, slices, 1000), &out, &stats),
-        {0});
+    expect_genus(decode_and_check(test::graph_sketch(test::make_sphere(), {0, 0, 1}, slices, 1000),
+                                  &out, &stats),
+                 {0});
     EXPECT_GT(signed_volume(out), 0.5 * 4.18879);  // outward, and roughly the ball
     EXPECT_LT(signed_volume(out), 1.05 * 4.18879);
     EXPECT_EQ(stats.planar_patches, 2u);  // both caps by triangulation, no fallback
@@ -89,24 +75,26 @@ TEST(Decoder, TorusStandingAndLyingDecodesToGenusOne) {
     for (int slices : {8, 32, 128}) {
       SCOPED_TRACE(testing::Message() << "axis " << axis.x << " slices " << slices);
       Mesh out;
-      expect_genus(decode_and_check(sketch_of(torus, {0, 0, 1}, slices), &out), {1});
+      expect_genus(decode_and_check(test::graph_sketch(torus, {0, 0, 1}, slices), &out), {1});
       EXPECT_GT(signed_volume(out), 0);
     }
   }
 }
 
 TEST(Decoder, GenusThreePlateAndChainsAndSeveralComponents) {
-  expect_genus(decode_and_check(sketch_of(test::make_plate_with_holes(3), {1, 0, 0})), {3});
-  expect_genus(decode_and_check(sketch_of(test::make_plate_with_holes(3), {0, 0, 1})), {3});
-  expect_genus(decode_and_check(sketch_of(test::make_genus_chain(2), {0, 1, 0})), {2});
+  expect_genus(decode_and_check(test::graph_sketch(test::make_plate_with_holes(3), {1, 0, 0})),
+               {3});
+  expect_genus(decode_and_check(test::graph_sketch(test::make_plate_with_holes(3), {0, 0, 1})),
+               {3});
+  expect_genus(decode_and_check(test::graph_sketch(test::make_genus_chain(2), {0, 1, 0})), {2});
   Mesh two = test::make_sphere();
   test::append(two, test::make_torus(1.0, 0.3, 48, 24, {0, 1, 0}, {4, 0, 0}));
-  expect_genus(decode_and_check(sketch_of(two, {0, 0, 1}, 16)), {0, 1});
+  expect_genus(decode_and_check(test::graph_sketch(two, {0, 0, 1}, 16)), {0, 1});
 }
 
 TEST(Decoder, ContourVerticesAreKeptAndSectionsAreUsed) {
-  const Sketch none = sketch_of(test::make_torus(), {1, 0, 0}, 32, 0);
-  const Sketch all = sketch_of(test::make_torus(), {1, 0, 0}, 32, 1000);
+  const Sketch none = test::graph_sketch(test::make_torus(), {1, 0, 0}, 32, 0);
+  const Sketch all = test::graph_sketch(test::make_torus(), {1, 0, 0}, 32, 1000);
   EXPECT_GT(all.contours.size(), none.contours.size());
   DecodeStats a, b;
   decode_and_check(none, nullptr, &a);
@@ -115,7 +103,7 @@ TEST(Decoder, ContourVerticesAreKeptAndSectionsAreUsed) {
 }
 
 TEST(Decoder, InconsistentSketchIsBadInput) {
-  Sketch s = sketch_of(test::make_sphere());
+  Sketch s = test::graph_sketch(test::make_sphere());
   Sketch broken = s;
   broken.arcs[0].contours.push_back(static_cast<std::uint32_t>(broken.contours.size()));
   EXPECT_EQ(decoder::reconstruct_surface(broken).status().code(), StatusCode::kBadInput);
@@ -131,7 +119,7 @@ TEST(Decoder, InconsistentSketchIsBadInput) {
 }
 
 TEST(Decoder, WrongOriginalGenusIsATopologyError) {
-  Sketch s = sketch_of(test::make_torus());
+  Sketch s = test::graph_sketch(test::make_torus());
   s.original.genus_per_component = {2};
   decoder::TopologyCheck check;
   const auto mesh = decoder::decode_surface(s, {}, nullptr, &check);
@@ -142,7 +130,7 @@ TEST(Decoder, WrongOriginalGenusIsATopologyError) {
 }
 
 TEST(Decoder, CollapsedContoursStillGiveAClosedSurface) {
-  Sketch s = sketch_of(test::make_torus(), {0, 0, 1}, 8);
+  Sketch s = test::graph_sketch(test::make_torus(), {0, 0, 1}, 8);
   for (SketchContour& c : s.contours) {
     for (auto& p : c.points) p = c.points.front();  // quantized to one point
   }
@@ -379,82 +367,6 @@ INSTANTIATE_TEST_SUITE_P(Meshes, DecodeCorpus,
                          testing::ValuesIn(test::manifest_rows({"good", "valid"})),
                          test::ManifestRowName());
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(DecodeCorpus);
-
-// The decode and compare verbs through the binary (DESIGN's CLI contract).
-using test::run_ergc;
-using test::temp_path;
-using CliRun = test::CommandResult;
-
-TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
-  const std::string erg = temp_path("torus.erg");
-  ASSERT_TRUE(test::write_sketch(erg, sketch_of(test::make_torus(), {1, 0, 0}, 32, 4), {}).is_ok());
-  for (const char* ext : {"glb", "gltf", "obj", "ply", "off", "stl"}) {
-    const std::string out = temp_path(std::string("torus.") + ext);
-    const CliRun run = run_ergc("decode " + erg + " -o " + out + " --json");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    const auto json = nlohmann::json::parse(run.out);
-    for (const char* key :
-         {"vertices", "faces", "closed", "manifold", "euler", "genus", "components",
-          "original_genus", "original_components", "topology_ok", "seconds"}) {
-      EXPECT_TRUE(json.contains(key)) << key;
-    }
-    EXPECT_EQ(json["genus"], 1);
-    EXPECT_EQ(json["topology_ok"], true);
-    auto back = ergc::read_mesh(out);
-    ASSERT_TRUE(back.has_value()) << ext << ": " << back.status().message();
-    const TopologyReport r = measure_topology(*back);
-    EXPECT_TRUE(r.closed) << ext;
-    EXPECT_EQ(r.genus.value_or(-1), 1) << ext;
-    std::filesystem::remove(out);
-  }
-  const std::string draco = temp_path("torus_draco.glb");
-  EXPECT_EQ(run_ergc("decode " + erg + " -o " + draco + " --draco").exit_code, 0);
-  EXPECT_GT(std::filesystem::file_size(draco), 0u);
-  std::filesystem::remove(draco);
-  EXPECT_EQ(run_ergc("decode " + erg + " -o " + temp_path("x.obj") + " --draco").exit_code, 2);
-  EXPECT_EQ(run_ergc("decode " + erg + " -o " + temp_path("x.xyz")).exit_code, 2);
-  EXPECT_EQ(run_ergc("decode " + temp_path("missing.erg") + " -o " + temp_path("x.glb")).exit_code,
-            3);
-  std::filesystem::remove(erg);
-}
-
-TEST(DecodeCli, TopologyMismatchIsExitFourAndLeavesNoFile) {
-  Sketch s = sketch_of(test::make_torus());
-  s.original.genus_per_component = {3};
-  const std::string erg = temp_path("liar.erg"), out = temp_path("liar.glb");
-  ASSERT_TRUE(test::write_sketch(erg, s, {}).is_ok());
-  const CliRun run = run_ergc("decode " + erg + " -o " + out);
-  EXPECT_EQ(run.exit_code, 4);
-  EXPECT_NE(run.err.find("genus 1"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("original genus 3"), std::string::npos) << run.err;
-  EXPECT_FALSE(std::filesystem::exists(out));
-  std::filesystem::remove(erg);
-}
-
-TEST(CompareCli, KeysAndRequireSameTopology) {
-  const std::string a = temp_path("a.off"), b = temp_path("b.off"), c = temp_path("c.off");
-  ASSERT_TRUE(ergc::write_mesh(test::make_torus(), a).is_ok());
-  ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 48, 24), b).is_ok());
-  ASSERT_TRUE(ergc::write_mesh(test::make_sphere(), c).is_ok());
-  CliRun run = run_ergc("compare " + a + " " + b + " --json --require-same-topology");
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto json = nlohmann::json::parse(run.out);
-  for (const char* key : {"topology_equal", "hausdorff", "hausdorff_rel", "mean", "mean_rel",
-                          "diagonal", "self_intersects", "a", "b", "graph_a", "graph_b"}) {
-    EXPECT_TRUE(json.contains(key)) << key;
-  }
-  EXPECT_EQ(json["topology_equal"], true);
-  EXPECT_EQ(json["self_intersects"], false);
-  EXPECT_LT(json["hausdorff_rel"].template get<double>(), 0.01);
-  EXPECT_EQ(json["graph_a"]["loops"], 1);
-  run = run_ergc("compare " + a + " " + c + " --json");
-  EXPECT_EQ(run.exit_code, 0);
-  EXPECT_EQ(nlohmann::json::parse(run.out)["topology_equal"], false);
-  run = run_ergc("compare " + a + " " + c + " --require-same-topology");
-  EXPECT_EQ(run.exit_code, 4);
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  for (const auto& f : {a, b, c}) std::filesystem::remove(f);
-}
 
 }  // namespace
 }  // namespace ergc

@@ -1,8 +1,6 @@
 // The encoder pipeline: section selection, grid snapping, topology-preserving
 // simplification, and `ergc encode` / `ergc info FILE.erg` on the command line.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -21,7 +19,6 @@
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
 #include "ergc/mesh_io.h"
-#include "tests/cli_runner.h"
 #include "tests/helpers.h"
 
 namespace ergc {
@@ -368,107 +365,6 @@ TEST(EncodePipeline, KeepsTheGraphAndShrinksTheContours) {
   encoder::SketchReport unsimplified;
   encoder::encode_graph(*graph, prepared->topology, off, &unsimplified);
   EXPECT_EQ(unsimplified.simplification.points_after, unsimplified.simplification.points_before);
-}
-
-// ---------------------------------------------------------------------------
-// The command line.
-
-using test::CommandResult;
-using test::run_ergc;
-
-class EncodeCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = (std::filesystem::temp_directory_path() / ("ergc_enc_" + std::to_string(::getpid())))
-               .string();
-    std::filesystem::create_directories(dir_);
-    mesh_ = dir_ + "/torus.off";
-    ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), mesh_).is_ok());
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string dir_, mesh_;
-};
-
-TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
-  const std::string out = dir_ + "/t.erg";
-  const CommandResult run = run_ergc("encode " + mesh_ + " -o " + out + " --slices 12 --json");
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto json = nlohmann::json::parse(run.out);
-  for (const char* key : {"slices", "levels", "refinements", "nodes", "arcs", "loops", "euler",
-                          "genus", "morse_ok", "seconds", "bytes", "sections"}) {
-    EXPECT_TRUE(json.contains(key)) << key;
-  }
-  for (const char* key : {"total", "min", "max", "saddle", "degenerate", "handle_like", "macro"}) {
-    EXPECT_TRUE(json["nodes"].contains(key)) << key;
-  }
-  EXPECT_EQ(json["genus"], 1);
-  EXPECT_EQ(json["bytes"].get<std::size_t>(), std::filesystem::file_size(out));
-  std::size_t sum = 5;
-  for (const auto& [name, bytes] : json["sections"].items()) sum += bytes.get<std::size_t>();
-  EXPECT_EQ(sum, json["bytes"].get<std::size_t>());
-
-  const CommandResult info = run_ergc("info " + out + " --json");
-  ASSERT_EQ(info.exit_code, 0) << info.err;
-  const auto i = nlohmann::json::parse(info.out);
-  EXPECT_EQ(i["genus"], 1);
-  EXPECT_EQ(i["original"]["genus_per_component"], nlohmann::json::array({1}));
-  EXPECT_EQ(i["nodes"]["total"], json["nodes"]["total"]);
-  EXPECT_EQ(i["arcs"], json["arcs"]);
-  EXPECT_EQ(i["version"], 2);
-  EXPECT_EQ(run_ergc("info " + out).exit_code, 0);
-
-  // --draco, --tolerance and --bits produce valid files too.
-  for (const char* extra : {"--draco", "--tolerance 0.01", "--sections 2 --bits 16"}) {
-    const CommandResult other =
-        run_ergc("encode " + mesh_ + " -o " + dir_ + "/o.erg --slices 12 --json " + extra);
-    ASSERT_EQ(other.exit_code, 0) << extra << other.err;
-    EXPECT_EQ(run_ergc("info " + dir_ + "/o.erg --json").exit_code, 0) << extra;
-  }
-  EXPECT_EQ(run_ergc("encode " + mesh_ + " -o x.erg --sections 2 --tolerance 0.1").exit_code, 2);
-  EXPECT_EQ(run_ergc("encode " + mesh_ + " -o x.erg --bits 40").exit_code, 2);
-}
-
-TEST_F(EncodeCli, OpenMeshIsExitFourAndLeavesNoFile) {
-  Mesh open = test::make_sphere();
-  open.triangles.pop_back();
-  const std::string path = dir_ + "/open.off";
-  ASSERT_TRUE(ergc::write_mesh(open, path).is_ok());
-  const std::string out = dir_ + "/open.erg";
-  const CommandResult run = run_ergc("encode " + path + " -o " + out);
-  EXPECT_EQ(run.exit_code, 4);
-  EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
-}
-
-TEST_F(EncodeCli, NeverOverwritesTheInputAndCorruptSketchIsExitThree) {
-  const auto before = std::filesystem::file_size(mesh_);
-  CommandResult run = run_ergc("encode " + mesh_ + " -o " + mesh_);
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_EQ(std::filesystem::file_size(mesh_), before);
-
-  const std::string out = dir_ + "/c.erg";
-  ASSERT_EQ(run_ergc("encode " + mesh_ + " -o " + out + " --slices 8").exit_code, 0);
-  std::string bytes;
-  {
-    std::ifstream in(out, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  bytes[bytes.size() / 2] ^= 0x10;
-  {
-    std::ofstream o(out, std::ios::binary | std::ios::trunc);
-    o << bytes;
-  }
-  run = run_ergc("info " + out);
-  EXPECT_EQ(run.exit_code, 3);
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
-  EXPECT_NE(run.err.find("c.erg"), std::string::npos);
-  // A truncated sketch without the .erg extension is still recognized by its magic.
-  const std::string renamed = dir_ + "/sketch.bin";
-  {
-    std::ofstream o(renamed, std::ios::binary);
-    o << bytes.substr(0, 20);
-  }
-  EXPECT_EQ(run_ergc("info " + renamed).exit_code, 3);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "tests/helpers.h"
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -7,6 +9,9 @@
 #include <unordered_map>
 
 #include "container/container.h"
+#include "encoder/sketch_builder.h"
+#include "erg/prepared_mesh.h"
+#include "erg/reeb_graph.h"
 #include "ergc/files.h"
 
 namespace ergc::test {
@@ -271,6 +276,17 @@ void append(Mesh& mesh, const Mesh& other) {
 std::string shared_mesh(const std::string& relative) {
   const std::filesystem::path path = std::filesystem::path(ERGC_SHARED_MESHES) / relative;
   return std::filesystem::exists(path) ? path.string() : std::string();
+}
+
+Sketch graph_sketch(const Mesh& mesh, Vec3 direction, int slices, int sections_per_arc) {
+  auto prepared = erg::prepare_mesh(mesh);
+  EXPECT_TRUE(prepared.has_value()) << prepared.status().message();
+  GraphSettings options;
+  options.direction = direction;
+  options.slices = slices;
+  auto graph = erg::build_erg(*prepared, options);
+  EXPECT_TRUE(graph.has_value()) << graph.status().message();
+  return encoder::build_sketch(*graph, prepared->topology, {sections_per_arc});
 }
 
 Status write_sketch(const std::string& path, const Sketch& sketch, bool draco) {

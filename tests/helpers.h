@@ -58,6 +58,12 @@ void append(Mesh& mesh, const Mesh& other);
 //! The path of a file in ../shared/meshes, or empty when the corpus is absent.
 std::string shared_mesh(const std::string& relative);
 
+//! The sketch of `mesh`'s graph at `slices` along `direction`, with
+//! `sections_per_arc` even sections, points as the graph has them (no
+//! simplification, no quantization): what the decoder is tested on.
+Sketch graph_sketch(const Mesh& mesh, Vec3 direction = {0, 0, 1}, int slices = 32,
+                    int sections_per_arc = 0);
+
 //! The container bytes of `sketch` written atomically to `path`.
 Status write_sketch(const std::string& path, const Sketch& sketch, bool draco = false);
 //! The Sketch in the container at `path`.
