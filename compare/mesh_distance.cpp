@@ -4,6 +4,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
@@ -42,16 +43,18 @@ std::vector<Triangle3> triangles_of(const Mesh& m) {
   return out;
 }
 
-// Every referenced vertex, then `count` points uniform by area.
-std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris,
-                              std::size_t count) {
+// Every referenced vertex (every `vertex_stride`-th of them), then `count`
+// points uniform by area.
+std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris, std::size_t count,
+                              std::size_t vertex_stride = 1) {
   std::vector<Point> out;
   std::vector<char> used(m.positions.size(), 0);
   for (const Triangle& t : m.triangles) {
     for (VertexIndex v : t) used[v] = 1;
   }
+  std::size_t seen = 0;
   for (std::size_t v = 0; v < m.positions.size(); ++v) {
-    if (used[v]) out.push_back(to_point(m.positions[v]));
+    if (used[v] && seen++ % vertex_stride == 0) out.push_back(to_point(m.positions[v]));
   }
   std::vector<double> cumulative;
   cumulative.reserve(tris.size());
@@ -166,6 +169,10 @@ struct Frame {
     return out;
   }
   double length_back(double length) const { return std::ldexp(length, exponent); }
+  Vec3 point_back(const Vec3& p) const {
+    return center +
+           Vec3{std::ldexp(p.x, exponent), std::ldexp(p.y, exponent), std::ldexp(p.z, exponent)};
+  }
 };
 
 Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
@@ -205,7 +212,121 @@ Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
   return r;
 }
 
+// The distance of every point of `points` to `tree`, on `threads` workers.
+std::vector<double> distances(const std::vector<Point>& points, const Tree& tree,
+                              unsigned threads) {
+  std::vector<double> out(points.size());
+  constexpr std::size_t kChunk = 1024;
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t begin = kChunk * next++; begin < points.size(); begin = kChunk * next++) {
+      const std::size_t end = std::min(points.size(), begin + kChunk);
+      for (std::size_t i = begin; i < end; ++i)
+        out[i] = std::sqrt(tree.squared_distance(points[i]));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+void build_tree(Tree& tree, const std::vector<Triangle3>& tris) {
+  tree.insert(tris.begin(), tris.end());
+  tree.build();
+  tree.accelerate_distance_queries();
+}
+
 }  // namespace
+
+struct ReferenceMeter::State {
+  Frame frame;
+  std::vector<Triangle3> triangles;  // the tree points into these
+  Tree tree;
+  std::vector<Point> samples;
+  std::size_t area_samples = 0;
+  std::size_t max_vertex_samples = 0;
+  explicit State(const BoundingBox& box) : frame(box) {}
+};
+
+ReferenceMeter::ReferenceMeter(std::unique_ptr<State> state) : state_(std::move(state)) {}
+ReferenceMeter::ReferenceMeter(ReferenceMeter&&) noexcept = default;
+ReferenceMeter& ReferenceMeter::operator=(ReferenceMeter&&) noexcept = default;
+ReferenceMeter::~ReferenceMeter() = default;
+
+Expected<ReferenceMeter> ReferenceMeter::build(const Mesh& reference, std::size_t area_samples,
+                                               std::size_t max_vertex_samples) {
+  auto state = std::make_unique<State>(reference.bounding_box());
+  const Mesh framed = state->frame.apply(reference);
+  state->triangles = triangles_of(framed);
+  if (state->triangles.empty()) {
+    return usage_error("compare: the reference needs a triangle of non-zero area");
+  }
+  build_tree(state->tree, state->triangles);
+  const std::size_t vertices = std::max<std::size_t>(framed.positions.size(), 1);
+  const std::size_t stride =
+      max_vertex_samples == 0 ? vertices : (vertices + max_vertex_samples - 1) / max_vertex_samples;
+  state->samples =
+      samples_of(framed, state->triangles, area_samples, std::max<std::size_t>(stride, 1));
+  state->area_samples = area_samples;
+  state->max_vertex_samples = max_vertex_samples;
+  return ReferenceMeter(std::move(state));
+}
+
+Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold,
+                                              std::size_t max_far) const {
+  const State& s = *state_;
+  const Mesh framed = s.frame.apply(mesh);
+  const std::vector<Triangle3> tris = triangles_of(framed);
+  if (tris.empty()) return usage_error("compare: the mesh needs a triangle of non-zero area");
+  Tree tree;
+  build_tree(tree, tris);
+  const std::vector<Point> own = samples_of(
+      framed, tris, s.area_samples,
+      s.max_vertex_samples == 0
+          ? 1
+          : std::max<std::size_t>(
+                1, (framed.positions.size() + s.max_vertex_samples - 1) / s.max_vertex_samples));
+  const std::vector<double> to_mesh = distances(s.samples, tree, worker_count());
+  const std::vector<double> to_reference = distances(own, s.tree, worker_count());
+
+  Measurement m;
+  const double scaled_threshold = std::ldexp(threshold, -s.frame.exponent);
+  double sum = 0;
+  const auto collect = [&](const std::vector<Point>& points, const std::vector<double>& d,
+                           bool on_reference, double* largest) {
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      *largest = std::max(*largest, d[i]);
+      sum += d[i];
+      if (d[i] > scaled_threshold) {
+        const Point& p = points[i];
+        m.far.push_back({Vec3{p.x(), p.y(), p.z()}, d[i], on_reference});
+      }
+    }
+  };
+  collect(s.samples, to_mesh, true, &m.reference_to_mesh);
+  collect(own, to_reference, false, &m.mesh_to_reference);
+  const std::size_t count = s.samples.size() + own.size();
+  m.mean = s.frame.length_back(count > 0 ? sum / static_cast<double>(count) : 0);
+  m.reference_to_mesh = s.frame.length_back(m.reference_to_mesh);
+  m.mesh_to_reference = s.frame.length_back(m.mesh_to_reference);
+  const auto farther = [](const FarSample& a, const FarSample& b) {
+    return a.distance > b.distance;
+  };
+  if (m.far.size() > max_far) {
+    std::partial_sort(m.far.begin(), m.far.begin() + static_cast<std::ptrdiff_t>(max_far),
+                      m.far.end(), farther);
+    m.far.resize(max_far);
+  } else {
+    std::sort(m.far.begin(), m.far.end(), farther);
+  }
+  for (FarSample& f : m.far) {
+    f.distance = s.frame.length_back(f.distance);
+    f.point = s.frame.point_back(f.point);
+  }
+  return m;
+}
 
 Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh,
                                        const std::function<void(double)>& on_progress) {
@@ -219,6 +340,41 @@ Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t
     *length = frame.length_back(*length);
   }
   return r;
+}
+
+namespace {
+
+//! `mesh` as a CGAL surface mesh, in `frame`; empty when it is not a polygon mesh.
+std::optional<CGAL::Surface_mesh<Point>> surface_mesh_of(const Mesh& mesh, const Frame& frame) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const Mesh framed = frame.apply(mesh);
+  std::vector<Point> points;
+  points.reserve(framed.positions.size());
+  for (const Vec3& p : framed.positions) points.push_back(to_point(p));
+  std::vector<std::array<std::size_t, 3>> faces;
+  faces.reserve(mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) faces.push_back({t[0], t[1], t[2]});
+  if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) return std::nullopt;
+  CGAL::Surface_mesh<Point> sm;
+  PMP::polygon_soup_to_polygon_mesh(points, faces, sm);
+  return sm;
+}
+
+}  // namespace
+
+Expected<double> bounded_hausdorff(const Mesh& a, const Mesh& b, double error_bound) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  BoundingBox both = a.bounding_box();
+  both.cover(b.bounding_box());
+  const Frame frame(both);
+  const auto sa = surface_mesh_of(a, frame), sb = surface_mesh_of(b, frame);
+  if (!sa || !sb || sa->is_empty() || sb->is_empty()) {
+    return usage_error("compare: the bounded Hausdorff distance needs two polygon meshes");
+  }
+  const double scaled_bound = std::ldexp(error_bound, -frame.exponent);
+  const double d =
+      PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(*sa, *sb, scaled_bound);
+  return frame.length_back(d);
 }
 
 std::optional<bool> self_intersects(const Mesh& mesh) {

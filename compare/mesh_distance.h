@@ -2,9 +2,12 @@
 // geometric half of `ergc compare` (the topological half is core/topology.h).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "ergc/mesh.h"
 #include "ergc/status.h"
@@ -33,6 +36,57 @@ struct DistanceReport {
 Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b,
                                        std::size_t samples_per_mesh = 100000,
                                        const std::function<void(double)>& on_progress = {});
+
+//! The symmetric Hausdorff distance between the surfaces of `a` and `b`
+//! within `error_bound` (absolute) of the true value, by CGAL's
+//! bounded_error_symmetric_Hausdorff_distance: a subdivision of the
+//! triangles with upper and lower bounds, sharing nothing with
+//! mesh_distance's sampling, so it can check it. Slow on large meshes.
+//! kUsage when a mesh is not a polygon mesh CGAL can build.
+Expected<double> bounded_hausdorff(const Mesh& a, const Mesh& b, double error_bound);
+
+//! A sample of one surface farther than asked from the other.
+struct FarSample {
+  Vec3 point;
+  double distance = 0;
+  bool on_reference = false;  //!< a sample of the reference (else of the measured mesh)
+};
+
+//! What ReferenceMeter::measure found.
+struct Measurement {
+  double reference_to_mesh = 0;  //!< largest distance from a reference sample to the mesh
+  double mesh_to_reference = 0;
+  double mean = 0;  //!< over the samples of both sides
+  double hausdorff() const { return std::max(reference_to_mesh, mesh_to_reference); }
+  //! Every sample farther than the threshold, farthest first, at most the cap.
+  std::vector<FarSample> far;
+};
+
+//! mesh_distance against one fixed reference surface measured many times
+//! (the error-bounded encoder's loop): the reference's tree and samples are
+//! built once. Samples are as mesh_distance's, but at most about
+//! `max_vertex_samples` of each mesh's vertices are used (every k-th by
+//! index; 0: all), so that a huge mesh does not make every measurement slow.
+//! Not the meter of a reported value: that is mesh_distance.
+class ReferenceMeter {
+ public:
+  //! kUsage when `reference` has no non-degenerate triangle.
+  static Expected<ReferenceMeter> build(const Mesh& reference, std::size_t area_samples,
+                                        std::size_t max_vertex_samples);
+  ReferenceMeter(ReferenceMeter&&) noexcept;
+  ReferenceMeter& operator=(ReferenceMeter&&) noexcept;
+  ~ReferenceMeter();
+
+  //! Distances between the reference and `mesh` both ways, with the samples
+  //! farther than `threshold` (at most `max_far` of them, the farthest).
+  Expected<Measurement> measure(const Mesh& mesh, double threshold,
+                                std::size_t max_far = 4096) const;
+
+ private:
+  struct State;
+  explicit ReferenceMeter(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
 
 //! Whether two non-adjacent triangles of `mesh` intersect (CGAL
 //! Polygon_mesh_processing::does_self_intersect; triangles sharing a vertex or
