@@ -26,6 +26,7 @@ struct VersionReaders {
 constexpr VersionReaders kReaders[kErgVersion] = {
     {read_header_v1, read_contours_v1, read_graph_v1},
     {read_header_v2, read_contours_v2, read_graph_v2},
+    {read_header_v3, read_contours_v2, read_graph_v2},
 };
 
 //! The name ContainerInfo gives the point stream.

@@ -22,7 +22,7 @@
 namespace ergc::container {
 
 //! The container version this build writes; readers accept 1..kErgVersion.
-inline constexpr std::uint8_t kErgVersion = 2;
+inline constexpr std::uint8_t kErgVersion = 3;
 //! The four magic bytes every .erg file starts with: "ERG" 0x1A.
 inline constexpr char kErgMagic[4] = {'E', 'R', 'G', '\x1a'};
 

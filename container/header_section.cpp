@@ -1,6 +1,7 @@
 #include "container/header_section.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 
@@ -8,6 +9,7 @@
 #include "container/format_bounds.h"
 #include "container/grid_snap.h"
 #include "core/byte_order.h"
+#include "core/octahedral.h"
 #include "core/quantization_grid.h"
 
 namespace ergc::container {
@@ -30,6 +32,9 @@ enum LevelMode : std::uint8_t { kQuantizedLevels = 0, kF64Levels = 1, kGapCodedL
 enum class BoxFormat { kF64, kF32, kF24 };
 // The direction code of an axis not in the table: three f64 follow.
 constexpr std::uint8_t kExplicitDirection = 6;
+// Version 3: a direction on the octahedral grid (core/octahedral.h, the ones
+// `--direction auto` chooses): two u16 follow.
+constexpr std::uint8_t kOctahedralDirection = 7;
 
 std::uint8_t direction_code(const Vec3& d) {
   for (int axis = 0; axis < 3; ++axis) {
@@ -56,6 +61,43 @@ Vec3 direction_of_code(std::uint8_t code) {
 //! Modulo 2^64, so that any value round-trips.
 std::uint64_t closed_mesh_faces(const OriginalStats& stats) {
   return 2 * (stats.vertices - static_cast<std::uint64_t>(stats.euler));
+}
+
+// Version 3: the error record's values are stored in units of 1e-5 of the
+// diagonal; the distances rounded up, so that a stored bound is never lower
+// than the measured one.
+constexpr double kErrorUnitsPerOne = 1e5;              // divided by, so 1976 reads as 0.01976
+constexpr std::uint64_t kMaxErrorUnits = 100000;       // max_error < 1
+constexpr std::uint64_t kMaxDistanceUnits = 1u << 30;  // 10^4 diagonals
+
+std::uint64_t error_units(double value, bool round_up) {
+  const double units = value * kErrorUnitsPerOne;
+  // A value read back is units / kErrorUnitsPerOne, which may land a hair above the
+  // integer: that must give the same integer again.
+  const double rounded = round_up ? std::ceil(units - 1e-6) : std::round(units);
+  return static_cast<std::uint64_t>(std::clamp(rounded, 0.0, double(kMaxDistanceUnits)));
+}
+
+void put_error_record(std::string& out, const ErrorRecord& e) {
+  const std::uint64_t target = error_units(e.max_error, false);
+  put_varint(out, target);
+  if (target == 0) return;
+  put_varint(out, error_units(e.hausdorff_rel, true));
+  put_varint(out, error_units(e.mean_rel, true));
+}
+
+Status read_error_record(ByteCursor& h, const FailAt& fail, ErrorRecord* e) {
+  std::uint64_t target = 0, hausdorff = 0, mean = 0;
+  if (!h.varint(&target) || target >= kMaxErrorUnits) return fail("bad error bound", h.offset());
+  if (target == 0) return Status::ok();
+  if (!h.varint(&hausdorff) || hausdorff > kMaxDistanceUnits || !h.varint(&mean) ||
+      mean > hausdorff) {
+    return fail("bad measured error", h.offset());
+  }
+  e->max_error = static_cast<double>(target) / kErrorUnitsPerOne;
+  e->hausdorff_rel = static_cast<double>(hausdorff) / kErrorUnitsPerOne;
+  e->mean_rel = static_cast<double>(mean) / kErrorUnitsPerOne;
+  return Status::ok();
 }
 
 //! Levels mode 2: the quantized levels as (multiple, remainder) of their most
@@ -146,7 +188,17 @@ Status read_box(ByteCursor& h, BoxFormat format, const FailAt& fail, BoundingBox
   return Status::ok();
 }
 
-Status read_direction(ByteCursor& h, std::uint8_t code, const FailAt& fail, Vec3* direction) {
+Status read_direction(ByteCursor& h, std::uint8_t code, bool octahedral, const FailAt& fail,
+                      Vec3* direction) {
+  if (code == kOctahedralDirection && octahedral) {
+    std::uint8_t b[4] = {};
+    for (std::uint8_t& v : b) {
+      if (!h.u8(&v)) return fail("bad direction", h.offset());
+    }
+    *direction = octahedral_direction({static_cast<std::uint16_t>(b[0] | (b[1] << 8)),
+                                       static_cast<std::uint16_t>(b[2] | (b[3] << 8))});
+    return Status::ok();
+  }
   if (code > kExplicitDirection) return fail("bad direction", h.offset());
   if (code != kExplicitDirection) {
     *direction = direction_of_code(code);
@@ -299,7 +351,11 @@ std::string write_header(const Sketch& s, const std::vector<std::int64_t>& level
       box_is_float && std::all_of(std::begin(box_values), std::end(box_values), [](double v) {
         return (std::bit_cast<std::uint32_t>(static_cast<float>(v)) & 0xffu) == 0;
       });
-  const std::uint8_t dcode = direction_code(s.direction);
+  std::uint8_t dcode = direction_code(s.direction);
+  const std::array<std::uint16_t, 2> octahedral = octahedral_code(s.direction);
+  if (dcode == kExplicitDirection && octahedral_direction(octahedral) == s.direction) {
+    dcode = kOctahedralDirection;
+  }
   const std::uint8_t level_mode = s.levels.empty()          ? kQuantizedLevels
                                   : !levels_on_grid.empty() ? kGapCodedLevels
                                                             : kF64Levels;
@@ -308,6 +364,7 @@ std::string write_header(const Sketch& s, const std::vector<std::int64_t>& level
                                      (box_is_short ? kFlagBoxF24 : 0) |
                                      (level_mode << kLevelModeShift) | (dcode << kDirectionShift)));
   header.push_back(static_cast<char>(s.bits));
+  put_error_record(header, s.error);
   put_varint(header, s.original.vertices);
   put_varint(header, zigzag(s.original.euler));
   put_varint(header,
@@ -326,6 +383,8 @@ std::string write_header(const Sketch& s, const std::vector<std::int64_t>& level
   }
   if (dcode == kExplicitDirection) {
     for (double v : {s.direction.x, s.direction.y, s.direction.z}) put_f64(header, v);
+  } else if (dcode == kOctahedralDirection) {
+    for (std::uint16_t v : octahedral) append_le(header, v);
   }
   put_varint(header, s.levels.size());
   if (level_mode == kGapCodedLevels) {
@@ -351,7 +410,7 @@ Expected<Header> read_header_v1(const Section& section, const FailAt& fail, Sket
   ERGC_RETURN_IF_ERROR(read_box(h, BoxFormat::kF64, fail, &s->original.bounding_box));
   std::uint8_t direction = 0;
   if (!h.u8(&direction)) return fail("bad direction", h.offset());
-  ERGC_RETURN_IF_ERROR(read_direction(h, direction, fail, &s->direction));
+  ERGC_RETURN_IF_ERROR(read_direction(h, direction, false, fail, &s->direction));
   s->bits = bits;
   std::uint64_t level_count = 0;
   std::uint8_t level_mode = 0;
@@ -364,7 +423,12 @@ Expected<Header> read_header_v1(const Section& section, const FailAt& fail, Sket
   return Header{(flags & kFlagDraco) != 0};
 }
 
-Expected<Header> read_header_v2(const Section& section, const FailAt& fail, Sketch* s) {
+namespace {
+
+//! Versions 2 and 3, which differ by the error record after the bits and the
+//! octahedral direction code.
+Expected<Header> read_header_v2_or_v3(const Section& section, const FailAt& fail, bool version3,
+                                      Sketch* s) {
   ByteCursor h = section.cursor();
   std::uint8_t flags = 0, bits = 0;
   if (!h.u8(&flags) || !h.u8(&bits)) return fail("truncated header", h.offset());
@@ -372,6 +436,7 @@ Expected<Header> read_header_v2(const Section& section, const FailAt& fail, Sket
     return fail("unknown flags", h.base());
   }
   ERGC_RETURN_IF_ERROR(check_bits(bits, h, fail));
+  if (version3) ERGC_RETURN_IF_ERROR(read_error_record(h, fail, &s->error));
   std::uint64_t euler = 0, face_excess = 0;
   if (!h.varint(&s->original.vertices) || !h.varint(&euler) || !h.varint(&face_excess)) {
     return fail("bad mesh statistics", h.offset());
@@ -384,8 +449,8 @@ Expected<Header> read_header_v2(const Section& section, const FailAt& fail, Sket
                                : (flags & kFlagBoxF64) != 0 ? BoxFormat::kF64
                                                             : BoxFormat::kF32;
   ERGC_RETURN_IF_ERROR(read_box(h, box_format, fail, &s->original.bounding_box));
-  ERGC_RETURN_IF_ERROR(
-      read_direction(h, static_cast<std::uint8_t>(flags >> kDirectionShift), fail, &s->direction));
+  ERGC_RETURN_IF_ERROR(read_direction(h, static_cast<std::uint8_t>(flags >> kDirectionShift),
+                                      version3, fail, &s->direction));
   s->bits = bits;
   std::uint64_t level_count = 0;
   const auto level_mode = static_cast<std::uint8_t>((flags >> kLevelModeShift) & 3u);
@@ -396,6 +461,16 @@ Expected<Header> read_header_v2(const Section& section, const FailAt& fail, Sket
   ERGC_RETURN_IF_ERROR(read_levels(h, level_count, level_mode, *s,
                                    {StreamEnd::kTrimmed, read_first_level_v2}, fail, &s->levels));
   return Header{(flags & kFlagDraco) != 0};
+}
+
+}  // namespace
+
+Expected<Header> read_header_v2(const Section& section, const FailAt& fail, Sketch* s) {
+  return read_header_v2_or_v3(section, fail, false, s);
+}
+
+Expected<Header> read_header_v3(const Section& section, const FailAt& fail, Sketch* s) {
+  return read_header_v2_or_v3(section, fail, true, s);
 }
 
 }  // namespace ergc::container

@@ -19,7 +19,7 @@ struct Header {
   bool draco_points = false;  //!< the point stream is a Draco point cloud
 };
 
-//! The version 2 header payload of `sketch` (on the grid already).
+//! The version 3 header payload of `sketch` (on the grid already).
 //! `levels_on_grid` are its levels as quantized_levels gives them; when
 //! empty, the levels are stored as f64.
 std::string write_header(const Sketch& sketch, const std::vector<std::int64_t>& levels_on_grid,
@@ -34,5 +34,8 @@ Expected<Header> read_header_v1(const Section& section, const FailAt& fail, Sket
 //! and the level mode are in the flags, the face count is stored as its
 //! difference from a closed mesh's.
 Expected<Header> read_header_v2(const Section& section, const FailAt& fail, Sketch* sketch);
+//! The same for version 3: the error record (target, measured distances)
+//! follows the bits.
+Expected<Header> read_header_v3(const Section& section, const FailAt& fail, Sketch* sketch);
 
 }  // namespace ergc::container

@@ -12,6 +12,12 @@ Status check_sketch(const Sketch& s) {
     return usage_error("quantization bits must be between " + std::to_string(kMinBits) + " and " +
                        std::to_string(kMaxBits));
   }
+  const ErrorRecord& e = s.error;
+  if (!(e.max_error >= 0 && e.max_error < 1 && e.hausdorff_rel >= 0 && e.mean_rel >= 0 &&
+        e.mean_rel <= e.hausdorff_rel && e.hausdorff_rel < 1e4) ||
+      (e.max_error == 0 && (e.hausdorff_rel != 0 || e.mean_rel != 0))) {
+    return internal_error("sketch error record out of range");
+  }
   const BoundingBox& box = s.original.bounding_box;
   if (box.empty() || !(box.diagonal() > 0) || !std::isfinite(box.diagonal())) {
     return internal_error("sketch has an empty or degenerate bounding box");

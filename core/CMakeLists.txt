@@ -6,6 +6,7 @@ add_library(ergc_core
   memory.cpp
   mesh.cpp
   node_type.cpp
+  octahedral.cpp
   orientation.cpp
   quantization_grid.cpp
   sketch_validation.cpp

@@ -38,8 +38,17 @@ struct SketchArc {
   std::vector<std::uint32_t> contours;
 };
 
+//! What the error-bounded encoder aimed at and achieved, relative to the
+//! original's bounding-box diagonal; all 0 for a sketch of fixed slicing.
+struct ErrorRecord {
+  double max_error = 0;      //!< the target
+  double hausdorff_rel = 0;  //!< the decoded surface's symmetric Hausdorff distance
+  double mean_rel = 0;       //!< and mean distance
+};
+
 struct Sketch {
   OriginalStats original;
+  ErrorRecord error;
   Vec3 direction{0, 0, 1};     //!< unit height direction
   std::vector<double> levels;  //!< heights along `direction`, ascending
   std::vector<SketchContour> contours;

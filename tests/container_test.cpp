@@ -5,6 +5,7 @@
 // versions, absurd counts, forged payloads with valid checksums), with the
 // exact messages and byte offsets readers give.
 #include "container/container.h"
+#include "core/octahedral.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -60,7 +61,8 @@ std::string golden(const std::string& file) {
 //! The golden files of every version, Draco and range coded.
 const char* const kGoldenFiles[] = {
     "sphere_v1.erg", "torus_v1.erg", "fertility_v1.erg", "fertility_draco_v1.erg",
-    "sphere_v2.erg", "torus_v2.erg", "fertility_v2.erg", "fertility_draco_v2.erg"};
+    "sphere_v2.erg", "torus_v2.erg", "fertility_v2.erg", "fertility_draco_v2.erg",
+    "sphere_v3.erg", "torus_v3.erg", "fertility_v3.erg", "fertility_draco_v3.erg"};
 
 void expect_same_sketch(const Sketch& a, const Sketch& b, const std::string& what) {
   EXPECT_EQ(a.bits, b.bits) << what;
@@ -192,10 +194,10 @@ TEST(Framing, PrefixErrorsNameTheByte) {
   EXPECT_EQ(message_of(container::read_prefix("ERG\x1a", fail)),
             "p.erg: truncated: no version (byte 4)");
   EXPECT_EQ(message_of(container::read_prefix(std::string("ERG\x1a\x00", 5), fail)),
-            "p.erg: unsupported version 0 (this reader accepts 1 to 2) (byte 4)");
-  EXPECT_EQ(message_of(container::read_prefix("ERG\x1a\x03", fail)),
-            "p.erg: unsupported version 3 (this reader accepts 1 to 2) (byte 4)");
-  for (int version : {1, 2}) {
+            "p.erg: unsupported version 0 (this reader accepts 1 to 3) (byte 4)");
+  EXPECT_EQ(message_of(container::read_prefix("ERG\x1a\x04", fail)),
+            "p.erg: unsupported version 4 (this reader accepts 1 to 3) (byte 4)");
+  for (int version : {1, 2, 3}) {
     const auto read =
         container::read_prefix(std::string("ERG\x1a") + static_cast<char>(version), fail);
     ASSERT_TRUE(read.has_value());
@@ -295,10 +297,10 @@ Expected<container::Header> header_round_trip(const Sketch& s, bool draco, Sketc
   const Sketch snapped = container::snap_to_grid(s, grid, levels, &quantized);
   const std::string payload = container::write_header(snapped, levels, draco);
   const std::string name = "h.erg";
-  return container::read_header_v2(Section{payload, 6}, FailAt(name), back);
+  return container::read_header_v3(Section{payload, 6}, FailAt(name), back);
 }
 
-TEST(HeaderSection, Version2RoundTripsEveryBoxDirectionAndLevelForm) {
+TEST(HeaderSection, Version3RoundTripsEveryBoxDirectionAndLevelForm) {
   Sketch base;
   base.original.vertices = 100;
   base.original.euler = 0;
@@ -320,6 +322,12 @@ TEST(HeaderSection, Version2RoundTripsEveryBoxDirectionAndLevelForm) {
   s = base;
   s.direction = Vec3{0.6, 0, 0.8};
   variants.push_back({"explicit direction", s});
+  s = base;
+  s.direction = octahedral_direction({12345, 54321});
+  variants.push_back({"octahedral direction", s});
+  s = base;
+  s.error = {0.02, 0.01234, 0.00321};
+  variants.push_back({"error record", s});
   s = base;
   s.levels = {-1.0, -1.0 + 1e-12, 0.5};  // too close for the level grid
   variants.push_back({"f64 levels", s});
@@ -346,6 +354,9 @@ TEST(HeaderSection, Version2RoundTripsEveryBoxDirectionAndLevelForm) {
       EXPECT_EQ(back.original.bounding_box.min, sketch.original.bounding_box.min) << what;
       EXPECT_EQ(back.original.bounding_box.max, sketch.original.bounding_box.max) << what;
       EXPECT_EQ(back.direction, sketch.direction) << what;
+      EXPECT_EQ(back.error.max_error, sketch.error.max_error) << what;
+      EXPECT_EQ(back.error.hausdorff_rel, sketch.error.hausdorff_rel) << what;
+      EXPECT_EQ(back.error.mean_rel, sketch.error.mean_rel) << what;
       ASSERT_EQ(back.levels.size(), sketch.levels.size()) << what;
       for (std::size_t i = 0; i < back.levels.size(); ++i) {
         EXPECT_NEAR(back.levels[i], sketch.levels[i], 1e-6) << what;
@@ -362,8 +373,21 @@ TEST(HeaderSection, ErrorsNameTheField) {
   sketch.original.bounding_box.max = {1, 1, 1};
   sketch.levels = {0.25, 0.5, 0.75};
   const QuantizationGrid grid(sketch.original.bounding_box, sketch.direction, sketch.bits);
-  const std::string good =
+  const std::string v3 =
       container::write_header(sketch, container::quantized_levels(sketch.levels, grid), false);
+  // Version 2 is version 3 without the error record (here its empty target).
+  std::string good = v3;
+  good.erase(2, 1);
+  const auto read_v3 = [&](const std::string& payload) {
+    Sketch s;
+    return message_of(container::read_header_v3(Section{payload, 10}, fail, &s));
+  };
+  EXPECT_EQ(read_v3(v3), "ok");
+  std::string q = v3.substr(0, 2) + '\x7f';  // a target but no measured values
+  EXPECT_EQ(read_v3(q), "h.erg: bad measured error (byte 13)");
+  q = v3.substr(0, 25);  // up to the end of the box
+  q[0] |= 7 << 5;        // direction code 7: four bytes of octahedral code
+  EXPECT_EQ(read_v3(q), "h.erg: bad direction (byte 35)");
   const auto read_v2 = [&](const std::string& payload) {
     Sketch s;
     return message_of(container::read_header_v2(Section{payload, 10}, fail, &s));
@@ -392,8 +416,8 @@ TEST(HeaderSection, ErrorsNameTheField) {
   EXPECT_EQ(read_v2(p), "h.erg: bad level count (byte 35)");
   Sketch no_levels = sketch;
   no_levels.levels.clear();
-  EXPECT_EQ(read_v2(container::write_header(no_levels, {}, false) + '\0'),
-            "h.erg: unexpected bytes in the header (byte 35)");
+  EXPECT_EQ(read_v3(container::write_header(no_levels, {}, false) + '\0'),
+            "h.erg: unexpected bytes in the header (byte 36)");
   // v1 has no flags but Draco's, and stores the direction and level mode
   // in bytes of their own.
   EXPECT_EQ(read_v1(good), "h.erg: unknown flags (byte 10)");
@@ -553,9 +577,13 @@ TEST(SectionReaders, EachVersionsReadersRebuildTheGoldenSketches) {
       const Section&, const Sketch&, const container::Header&, const FailAt&);
   using GraphReader = Status (*)(const Section&, const std::vector<std::vector<std::int32_t>>&,
                                  const FailAt&, Sketch*);
-  const HeaderReader headers[2] = {container::read_header_v1, container::read_header_v2};
-  const ContourReader contours[2] = {container::read_contours_v1, container::read_contours_v2};
-  const GraphReader graphs[2] = {container::read_graph_v1, container::read_graph_v2};
+  const HeaderReader headers[3] = {container::read_header_v1, container::read_header_v2,
+                                   container::read_header_v3};
+  // Version 3 changed the header only.
+  const ContourReader contours[3] = {container::read_contours_v1, container::read_contours_v2,
+                                     container::read_contours_v2};
+  const GraphReader graphs[3] = {container::read_graph_v1, container::read_graph_v2,
+                                 container::read_graph_v2};
   for (const char* file : kGoldenFiles) {
     const std::string bytes = golden(file);
     const std::string name = file;
@@ -830,7 +858,9 @@ TEST(GoldenFiles, Version1FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) 
   }
 }
 
-TEST(GoldenFiles, Version2FilesDecodeAndReencodeByteExactly) {
+// Version 2 files carry over to version 3 as version 1 files do: the same
+// sketch, no error record, one byte more (the record's empty target).
+TEST(GoldenFiles, Version2FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) {
   const Golden goldens[] = {{"sphere_v2.erg", 2, 1, 0, false},
                             {"torus_v2.erg", 4, 4, 1, false},
                             {"fertility_v2.erg", 11, 14, 4, false},
@@ -839,9 +869,69 @@ TEST(GoldenFiles, Version2FilesDecodeAndReencodeByteExactly) {
     std::string bytes;
     ContainerInfo info;
     const Sketch sketch = decode_golden(g, 2, &bytes, &info);
+    EXPECT_EQ(sketch.error.max_error, 0) << g.file;
+    auto current = container::encode_sketch(sketch, info.draco);
+    ASSERT_TRUE(current.has_value()) << g.file;
+    EXPECT_EQ((*current)[4], container::kErgVersion);
+    EXPECT_EQ(current->size(), bytes.size() + 1) << g.file;
+    auto back = container::decode_sketch(*current, g.file);
+    ASSERT_TRUE(back.has_value()) << back.status().message();
+    expect_same_sketch(*back, sketch, g.file);
+    auto again = container::encode_sketch(*back, info.draco);
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(*again, *current) << g.file;
+  }
+}
+
+// Written by `ergc encode` at its default (--max-error 0.02): the error
+// record holds the target and the measured distances.
+TEST(GoldenFiles, Version3FilesDecodeAndReencodeByteExactly) {
+  const Golden goldens[] = {{"sphere_v3.erg", 2, 1, 0, false},
+                            {"torus_v3.erg", 2, 2, 1, false},
+                            {"fertility_v3.erg", 14, 17, 4, false},
+                            {"fertility_draco_v3.erg", 14, 17, 4, true}};
+  for (const Golden& g : goldens) {
+    std::string bytes;
+    ContainerInfo info;
+    const Sketch sketch = decode_golden(g, 3, &bytes, &info);
+    EXPECT_DOUBLE_EQ(sketch.error.max_error, 0.02) << g.file;
+    EXPECT_GT(sketch.error.hausdorff_rel, 0) << g.file;
+    EXPECT_LE(sketch.error.hausdorff_rel, 0.02) << g.file;
+    EXPECT_LT(sketch.error.mean_rel, sketch.error.hausdorff_rel) << g.file;
     auto again = container::encode_sketch(sketch, info.draco);
     ASSERT_TRUE(again.has_value());
     EXPECT_EQ(*again, bytes) << g.file;
+  }
+}
+
+TEST(ErrorRecord, RoundsTheDistancesUpAndRoundTrips) {
+  Sketch sketch = sketch_of(test::make_sphere(), 6);
+  sketch.error = {0.02, 0.0183, 0.00412};
+  auto bytes = container::encode_sketch(sketch, false);
+  ASSERT_TRUE(bytes.has_value());
+  auto back = container::decode_sketch(*bytes, "s.erg");
+  ASSERT_TRUE(back.has_value()) << back.status().message();
+  EXPECT_DOUBLE_EQ(back->error.max_error, 0.02);
+  EXPECT_DOUBLE_EQ(back->error.hausdorff_rel, 0.0183);
+  EXPECT_DOUBLE_EQ(back->error.mean_rel, 0.00412);
+  auto again = container::encode_sketch(*back, false);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(*again, *bytes);
+
+  // A measured value between two units is stored as the next one up.
+  sketch.error = {0.05, 0.0123401, 0.0000001};
+  bytes = container::encode_sketch(sketch, false);
+  ASSERT_TRUE(bytes.has_value());
+  back = container::decode_sketch(*bytes, "s.erg");
+  ASSERT_TRUE(back.has_value());
+  EXPECT_DOUBLE_EQ(back->error.hausdorff_rel, 0.01235);
+  EXPECT_DOUBLE_EQ(back->error.mean_rel, 0.00001);
+
+  // What no encoder measures is not written.
+  for (const ErrorRecord& bad : {ErrorRecord{0.02, 0.01, 0.02}, ErrorRecord{1.5, 0.1, 0.01},
+                                 ErrorRecord{0, 0.1, 0.01}, ErrorRecord{0.02, std::nan(""), 0}}) {
+    sketch.error = bad;
+    EXPECT_FALSE(container::encode_sketch(sketch, false).has_value());
   }
 }
 
@@ -912,7 +1002,9 @@ TEST_P(CorruptInput, WrongMagicAndFutureVersion) {
     ASSERT_FALSE(decoded.has_value());
     EXPECT_EQ(decoded.status().code(), StatusCode::kBadInput);
     EXPECT_EQ(decoded.status().message(), "v.erg: unsupported version " + std::to_string(version) +
-                                              " (this reader accepts 1 to 2) (byte 4)");
+                                              " (this reader accepts 1 to " +
+                                              std::to_string(container::kErgVersion) +
+                                              ") (byte 4)");
   }
 }
 
@@ -956,6 +1048,7 @@ TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
   std::string header;
   header.push_back(0);
   header.push_back(12);
+  if (version >= 3) header.push_back(0);  // no error record
   container::put_varint(header, 10);
   container::put_varint(header, 10);
   container::put_varint(header, 4);
@@ -966,8 +1059,9 @@ TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
                              section(version, 'G', std::string(2, '\0'));
   auto decoded = container::decode_sketch(forged, "forged.erg");
   ASSERT_FALSE(decoded.has_value());
-  EXPECT_EQ(decoded.status().message(), "forged.erg: bad component count (byte " +
-                                            std::to_string(5 + (version == 1) + 1 + 13) + ")");
+  EXPECT_EQ(decoded.status().message(),
+            "forged.erg: bad component count (byte " +
+                std::to_string(5 + (version == 1) + 1 + 13 + (version >= 3)) + ")");
 }
 
 // Every bit of every golden file, flipped on its own, makes the file bad
@@ -1121,6 +1215,8 @@ TEST(CorruptInput, MessagesKeepTheirTextAndByteOffset) {
       {"sphere_v2.erg", 69, 3, "arc contour out of range (byte 75)"},
       {"torus_v2.erg", 49, 2, "bad reference advance (byte 70)"},
       {"torus_v2.erg", 49, 4, "bad reference vertex (byte 71)"},
+      {"fertility_v3.erg", 9, 7, "bad error bound (byte 12)"},
+      {"fertility_v3.erg", 13, 4, "bad measured error (byte 14)"},
   };
   for (const Case& c : cases) {
     const std::string bytes = golden(c.file);
