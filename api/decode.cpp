@@ -53,6 +53,9 @@ Expected<SketchInfo> inspect(std::string_view bytes, const std::string& name) {
   for (const SketchNode& n : sketch->nodes) ++info.node_counts[static_cast<int>(n.type)];
   info.nodes = sketch->nodes.size();
   info.arcs = sketch->arcs.size();
+  info.max_error = sketch->error.max_error;
+  info.hausdorff_rel = sketch->error.hausdorff_rel;
+  info.mean_rel = sketch->error.mean_rel;
   return info;
 }
 

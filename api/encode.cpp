@@ -2,11 +2,18 @@
 #include "ergc/encode.h"
 
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "api/graph_pipeline.h"
+#include "compare/mesh_distance.h"
 #include "container/container.h"
 #include "container/format_bounds.h"
+#include "decoder/reconstruction.h"
+#include "encoder/direction_choice.h"
+#include "encoder/error_bounded.h"
 #include "encoder/sketch_encoder.h"
 
 namespace ergc {
@@ -30,13 +37,158 @@ Status check_settings(const EncodeSettings& s) {
   if (!(std::isfinite(s.grid_fraction) && s.grid_fraction >= 0)) {
     return usage_error("the grid fraction must be a finite number >= 0");
   }
+  if (!(std::isfinite(s.max_error) &&
+        (s.max_error == 0 || (s.max_error >= 1e-5 && s.max_error < 1)))) {
+    return usage_error("the error bound must be 0 (off) or a number in [1e-5, 1)");
+  }
+  if (s.max_error > 0 && !s.graph.levels.empty()) {
+    return usage_error("an error bound chooses the levels itself: give no explicit levels");
+  }
   return Status::ok();
+}
+
+// The loop's meter: a sample of the mesh, so that each candidate costs
+// little; a candidate it finds within the target is measured again with
+// ergc::compare's meter itself (mesh_distance: every vertex and 100,000 area
+// samples of both) before the loop may take it, so that `ergc compare` of
+// the original and the decoded sketch reports exactly what the sketch says.
+constexpr std::size_t kLoopAreaSamples = 10000;
+constexpr std::size_t kLoopVertexSamples = 10000;
+constexpr std::size_t kReportSamples = 100000;
+// Far points are collected from this fraction of the target, so that a
+// candidate the full sampling rejects still says where it is far.
+constexpr double kFarFraction = 0.9;
+// Contours are simplified within this fraction of the target.
+constexpr double kSimplifyFraction = 0.5;
+
+//! `original` is the mesh as the caller gave it, so that the distances are
+//! those ergc::compare measures on it (prepare_mesh may flip triangles).
+Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
+                                      const EncodeSettings& settings) {
+  const TopologyReport& topology = run.prepared.topology;
+  const double diagonal = topology.bounding_box.diagonal();
+  const double target = settings.max_error * diagonal;
+  auto meter = mesh_compare::ReferenceMeter::build(original, kLoopAreaSamples, kLoopVertexSamples);
+  if (!meter) return meter.status();
+  auto direction = api::unit_direction(settings.graph.direction);
+  if (!direction) return direction.status();
+  GraphSettings graph_settings = settings.graph;
+  graph_settings.direction = *direction;
+  graph_settings.on_stage = {};
+
+  const int first = encoder::slice_ladder().front();
+  const encoder::GraphAtSlices graph_at = [&](int slices) -> Expected<ReebGraph> {
+    if (slices == first) return std::move(run.graph);
+    graph_settings.slices = slices;
+    return erg::build_erg(run.prepared, graph_settings);
+  };
+  const encoder::SketchMeter measure = [&](const Sketch& sketch, bool decode,
+                                           double far_from) -> Expected<encoder::SketchTrial> {
+    encoder::SketchTrial trial;
+    auto bytes = container::encode_sketch(sketch, settings.draco);
+    if (!bytes) return bytes.status();
+    trial.bytes = bytes->size();
+    if (!decode) return trial;
+    auto stored = container::decode_sketch(*bytes, "sketch");
+    if (!stored) return stored.status();
+    auto mesh = decoder::decode_surface(*stored);
+    if (!mesh) return trial;  // decoded stays false
+    trial.decoded = true;
+    auto m = meter->measure(*mesh, kFarFraction * far_from);
+    if (!m) return m.status();
+    trial.hausdorff = m->hausdorff();
+    trial.mean = m->mean;
+    if (trial.hausdorff <= far_from) {
+      auto full = mesh_compare::mesh_distance(original, *mesh, kReportSamples);
+      if (!full) return full.status();
+      trial.hausdorff = full->hausdorff;
+      trial.mean = full->mean;
+    }
+    for (const mesh_compare::FarSample& f : m->far) trial.far.push_back({f.point, f.distance});
+    return trial;
+  };
+  if (settings.graph.on_stage) settings.graph.on_stage("choosing the slicing and the sections");
+  auto bounded =
+      encoder::encode_within(target, kSimplifyFraction, topology, settings, graph_at, measure);
+  if (!bounded) return bounded.status();
+
+  if (!bounded->met) {
+    // The loop measured the closest sketch with its own sample only: the
+    // reported distance is the full one, as ergc::compare gives it.
+    auto trial = measure(bounded->sketch, true, std::numeric_limits<double>::infinity());
+    if (!trial) return trial.status();
+    bounded->trial = std::move(*trial);
+  }
+  Sketch& sketch = bounded->sketch;
+  sketch.error.max_error = settings.max_error;
+  sketch.error.hausdorff_rel = bounded->trial.hausdorff / diagonal;
+  sketch.error.mean_rel = bounded->trial.mean / diagonal;
+  Encoded encoded;
+  auto bytes = container::encode_sketch(sketch, settings.draco, &encoded.report.container);
+  if (!bytes) return bytes.status();
+  encoded.bytes = std::move(*bytes);
+  EncodeReport& report = encoded.report;
+  report.points_before_simplification = bounded->report.simplification.points_before;
+  report.simplify_tolerance = bounded->report.tolerance;
+  report.max_error = settings.max_error;
+  report.hausdorff_rel = sketch.error.hausdorff_rel;
+  report.mean_rel = sketch.error.mean_rel;
+  report.error_met = bounded->met;
+  report.slices = bounded->slices;
+  report.sections = bounded->sections;
+  report.trials = bounded->trials;
+  encoded.graph = std::move(bounded->graph);
+  encoded.graph.reoriented_faces = run.prepared.orientation.flipped_faces;
+  report.direction = encoded.graph.direction;
+  return encoded;
+}
+
+//! Whether `a` is a better outcome than `b` for the same settings.
+bool better(const EncodeReport& a, std::size_t a_bytes, const EncodeReport& b,
+            std::size_t b_bytes) {
+  if (a.max_error == 0 || a.error_met != b.error_met) {
+    return a.max_error == 0 ? a_bytes < b_bytes : a.error_met;
+  }
+  return a.error_met ? a_bytes < b_bytes : a.hausdorff_rel < b.hausdorff_rel;
+}
+
+Expected<Encoded> encode_along_candidates(const Mesh& mesh, const EncodeSettings& settings) {
+  std::optional<Encoded> best;
+  std::optional<Status> first_error;
+  const std::vector<Vec3> candidates = encoder::candidate_directions(mesh);
+  for (const Vec3& direction : candidates) {
+    EncodeSettings one = settings;
+    one.auto_direction = false;
+    one.graph.direction = direction;
+    auto encoded = encode(mesh, one);
+    if (!encoded) {
+      // A direction may not work (a component flat in its level planes);
+      // the others still may.
+      if (encoded.status().code() == StatusCode::kInternal) return encoded.status();
+      if (!first_error) first_error = encoded.status();
+      continue;
+    }
+    if (!best || better(encoded->report, encoded->bytes.size(), best->report, best->bytes.size())) {
+      best = std::move(*encoded);
+    }
+  }
+  if (!best) return *first_error;
+  best->report.directions_tried = candidates.size();
+  return std::move(*best);
 }
 
 }  // namespace
 
 Expected<Encoded> encode(const Mesh& mesh, const EncodeSettings& settings) {
   ERGC_RETURN_IF_ERROR(check_settings(settings));
+  if (settings.auto_direction) return encode_along_candidates(mesh, settings);
+  if (settings.max_error > 0) {
+    GraphSettings first = settings.graph;
+    first.slices = encoder::slice_ladder().front();
+    auto run = api::run_graph(mesh, first, false);
+    if (!run) return run.status();
+    return encode_within_error(mesh, std::move(*run), settings);
+  }
   auto run = api::run_graph(mesh, settings.graph, false);
   if (!run) return run.status();
   if (settings.graph.on_stage)
@@ -51,6 +203,8 @@ Expected<Encoded> encode(const Mesh& mesh, const EncodeSettings& settings) {
   encoded.graph = std::move(run->graph);
   encoded.report.points_before_simplification = sketch_report.simplification.points_before;
   encoded.report.simplify_tolerance = sketch_report.tolerance;
+  encoded.report.slices = encoded.graph.requested_levels;
+  encoded.report.direction = encoded.graph.direction;
   return encoded;
 }
 

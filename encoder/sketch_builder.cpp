@@ -8,8 +8,26 @@
 
 namespace ergc::encoder {
 
+ArcSections chosen_sections(const ReebGraph& graph, const TopologyReport& topology,
+                            const SectionSettings& options) {
+  ArcSections sections;
+  sections.reserve(graph.arcs.size());
+  for (const Arc& arc : graph.arcs) {
+    sections.push_back(options.tolerance > 0
+                           ? shape_sections(graph, arc.contours,
+                                            options.tolerance * topology.bounding_box.diagonal())
+                           : even_sections(arc.contours.size(), options.sections_per_arc));
+  }
+  return sections;
+}
+
 Sketch build_sketch(const ReebGraph& graph, const TopologyReport& topology,
                     const SectionSettings& options) {
+  return build_sketch_with(graph, topology, chosen_sections(graph, topology, options));
+}
+
+Sketch build_sketch_with(const ReebGraph& graph, const TopologyReport& topology,
+                         const ArcSections& sections) {
   Sketch sketch;
   sketch.direction = graph.direction;
   sketch.original.vertices = topology.vertices;
@@ -37,17 +55,18 @@ Sketch build_sketch(const ReebGraph& graph, const TopologyReport& topology,
     for (std::uint32_t c : node.contours) out.contours.push_back(keep(c));
     sketch.nodes.push_back(std::move(out));
   }
-  for (const Arc& arc : graph.arcs) {
+  for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
+    const Arc& arc = graph.arcs[a];
     SketchArc out;
     out.lower_node = arc.lower_node;
     out.upper_node = arc.upper_node;
     const std::size_t n = arc.contours.size();
     out.contours.push_back(keep(arc.contours.front()));
-    const std::vector<std::size_t> middle =
-        options.tolerance > 0 ? shape_sections(graph, arc.contours,
-                                               options.tolerance * topology.bounding_box.diagonal())
-                              : even_sections(n, options.sections_per_arc);
-    for (std::size_t i : middle) out.contours.push_back(keep(arc.contours[i]));
+    if (a < sections.size()) {
+      for (std::size_t i : sections[a]) {
+        if (i > 0 && i + 1 < n) out.contours.push_back(keep(arc.contours[i]));
+      }
+    }
     if (n > 1) out.contours.push_back(keep(arc.contours.back()));
     out.contours.erase(std::unique(out.contours.begin(), out.contours.end()), out.contours.end());
     sketch.arcs.push_back(std::move(out));

@@ -6,7 +6,14 @@ namespace ergc::encoder {
 
 Sketch encode_graph(const ReebGraph& graph, const TopologyReport& topology,
                     const EncodeSettings& options, SketchReport* report) {
-  Sketch sketch = build_sketch(graph, topology, options.sections);
+  return encode_graph(graph, topology, chosen_sections(graph, topology, options.sections), options,
+                      report);
+}
+
+Sketch encode_graph(const ReebGraph& graph, const TopologyReport& topology,
+                    const ArcSections& sections, const EncodeSettings& options,
+                    SketchReport* report) {
+  Sketch sketch = build_sketch_with(graph, topology, sections);
   SketchReport local;
   const double diagonal = topology.bounding_box.diagonal();
   if (options.simplify >= 0) {

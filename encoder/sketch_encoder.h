@@ -28,5 +28,10 @@ struct SketchReport {
 //! topology. settings.graph and settings.draco are not used here.
 Sketch encode_graph(const ReebGraph& graph, const TopologyReport& topology,
                     const EncodeSettings& settings, SketchReport* report = nullptr);
+//! encode_graph with the given intermediate sections (settings.sections is
+//! not used).
+Sketch encode_graph(const ReebGraph& graph, const TopologyReport& topology,
+                    const ArcSections& sections, const EncodeSettings& settings,
+                    SketchReport* report = nullptr);
 
 }  // namespace ergc::encoder

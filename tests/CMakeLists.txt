@@ -12,6 +12,7 @@ add_executable(ergc_tests
   container_test.cpp
   corpus_test.cpp
   encoder_test.cpp
+  error_bounded_test.cpp
   decoder_test.cpp
   entropy_coder_test.cpp
   erg_test.cpp

@@ -39,6 +39,12 @@ struct SketchInfo {
   std::size_t node_counts[kNodeTypes] = {};  //!< indexed by NodeType
   std::size_t nodes = 0;
   std::size_t arcs = 0;
+  //! What an error-bounded encode aimed at and achieved (format version 3),
+  //! relative to the original's bounding-box diagonal; all 0 for a sketch of
+  //! fixed slicing or an older file. The distances are rounded up to 1e-5.
+  double max_error = 0;
+  double hausdorff_rel = 0;
+  double mean_rel = 0;
   //! Independent cycles of the stored graph: arcs - nodes + components.
   long loops() const;
 };

@@ -1,0 +1,156 @@
+// The error-bounded encoder (`ergc encode --max-error`, encoder/error_bounded.h):
+// every sketch it calls within the target decodes within it, by the meter
+// ergc::compare uses and by an independent one; what it stores in the
+// header is what it measured.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "compare/mesh_distance.h"
+#include "ergc/compare.h"
+#include "ergc/decode.h"
+#include "ergc/encode.h"
+#include "ergc/sketch_info.h"
+#include "tests/helpers.h"
+
+namespace ergc {
+namespace {
+
+struct Shape {
+  const char* name;
+  Mesh mesh;
+  std::size_t nodes, minima, maxima, saddles, arcs;
+  long genus;
+};
+
+std::vector<Shape> analytic_shapes() {
+  return {
+      {"sphere", test::make_sphere(1.0, 24, 48), 2, 1, 1, 0, 1, 0},
+      // Standing on its rim: minimum, two saddles, maximum, four tubes.
+      {"standing torus", test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0}), 4, 1, 1, 2, 4, 1},
+  };
+}
+
+EncodeSettings within(double max_error) {
+  EncodeSettings settings;
+  settings.max_error = max_error;
+  return settings;
+}
+
+TEST(ErrorBounded, AnalyticShapesLandWithinTheTargetByTwoMeters) {
+  for (const Shape& shape : analytic_shapes()) {
+    // The sanitized build checks one target: the loop decodes many sketches.
+    for (double target :
+         test::kSanitizedBuild ? std::vector<double>{0.05} : std::vector<double>{0.05, 0.02}) {
+      SCOPED_TRACE(std::string(shape.name) + " at " + std::to_string(target));
+      auto encoded = encode(shape.mesh, within(target));
+      ASSERT_TRUE(encoded.has_value()) << encoded.status().message();
+      const EncodeReport& report = encoded->report;
+      EXPECT_TRUE(report.error_met);
+      EXPECT_LE(report.hausdorff_rel, target);
+      EXPECT_GT(report.hausdorff_rel, 0);
+      EXPECT_LT(report.mean_rel, report.hausdorff_rel);
+      EXPECT_GE(report.trials, 1u);
+
+      // The graph at the chosen slicing is the shape's own.
+      const NodeCounts counts = encoded->graph.node_counts();
+      EXPECT_EQ(counts.total, shape.nodes);
+      EXPECT_EQ(counts.min, shape.minima);
+      EXPECT_EQ(counts.max, shape.maxima);
+      EXPECT_EQ(counts.saddle, shape.saddles);
+      EXPECT_EQ(encoded->graph.arcs.size(), shape.arcs);
+      EXPECT_EQ(encoded->graph.genus(), shape.genus);
+      EXPECT_EQ(encoded->graph.requested_levels, report.slices);
+
+      auto decoded = decode(encoded->bytes, shape.name);
+      ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+      EXPECT_TRUE(decoded->topology_ok);
+      EXPECT_EQ(decoded->topology.genus, shape.genus);
+
+      // ergc compare reports what the encoder reported.
+      CompareSettings compare_settings;
+      compare_settings.slices = 8;
+      auto comparison = compare(shape.mesh, decoded->mesh, compare_settings);
+      ASSERT_TRUE(comparison.has_value());
+      EXPECT_NEAR(comparison->hausdorff_rel(), report.hausdorff_rel, 1e-9);
+      EXPECT_NEAR(comparison->mean_rel(), report.mean_rel, 1e-9);
+
+      // An independent meter (CGAL's bounded-error Hausdorff distance, no
+      // sampling) agrees within 5 %.
+      const double diagonal = shape.mesh.bounding_box().diagonal();
+      auto exact = mesh_compare::bounded_hausdorff(shape.mesh, decoded->mesh,
+                                                   0.005 * report.hausdorff_rel * diagonal);
+      ASSERT_TRUE(exact.has_value()) << exact.status().message();
+      EXPECT_NEAR(*exact / diagonal, report.hausdorff_rel, 0.05 * report.hausdorff_rel);
+
+      // The header holds the target and the measured values, rounded up.
+      auto info = inspect(encoded->bytes, shape.name);
+      ASSERT_TRUE(info.has_value());
+      EXPECT_EQ(info->container.version, 3);
+      EXPECT_DOUBLE_EQ(info->max_error, target);
+      EXPECT_GE(info->hausdorff_rel, report.hausdorff_rel);
+      EXPECT_LE(info->hausdorff_rel, report.hausdorff_rel + 1e-5);
+      EXPECT_GE(info->mean_rel, report.mean_rel);
+      EXPECT_LE(info->mean_rel, report.mean_rel + 1e-5);
+    }
+  }
+}
+
+TEST(ErrorBounded, TheSameMeshAndTargetGiveTheSameBytes) {
+  const Mesh torus = test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0});
+  auto first = encode(torus, within(0.03));
+  auto second = encode(torus, within(0.03));
+  ASSERT_TRUE(first.has_value() && second.has_value());
+  EXPECT_EQ(first->bytes, second->bytes);
+}
+
+TEST(ErrorBounded, AnUnreachableTargetGivesTheClosestSketchAndSaysSo) {
+  if (test::kSanitizedBuild) GTEST_SKIP() << "climbs every slicing: run in the Release suite";
+  const Mesh sphere = test::make_sphere(1.0, 8, 16);
+  auto encoded = encode(sphere, within(1e-4));
+  ASSERT_TRUE(encoded.has_value()) << encoded.status().message();
+  EXPECT_FALSE(encoded->report.error_met);
+  EXPECT_GT(encoded->report.hausdorff_rel, 1e-4);
+  EXPECT_LT(encoded->report.hausdorff_rel, 0.05);
+  auto decoded = decode(encoded->bytes, "sphere");
+  ASSERT_TRUE(decoded.has_value());
+  auto comparison = compare(sphere, decoded->mesh);
+  ASSERT_TRUE(comparison.has_value());
+  EXPECT_NEAR(comparison->hausdorff_rel(), encoded->report.hausdorff_rel, 1e-9);
+  auto info = inspect(encoded->bytes, "sphere");
+  ASSERT_TRUE(info.has_value());
+  EXPECT_DOUBLE_EQ(info->max_error, 1e-4);
+  EXPECT_GT(info->hausdorff_rel, 1e-4);
+}
+
+TEST(ErrorBounded, FixedSlicingStoresNoErrorRecord) {
+  EncodeSettings fixed = within(0);
+  fixed.graph.slices = 12;
+  auto encoded = encode(test::make_sphere(), fixed);
+  ASSERT_TRUE(encoded.has_value());
+  EXPECT_EQ(encoded->report.max_error, 0);
+  EXPECT_EQ(encoded->report.slices, 12);
+  auto info = inspect(encoded->bytes, "sphere");
+  ASSERT_TRUE(info.has_value());
+  EXPECT_EQ(info->max_error, 0);
+  EXPECT_EQ(info->hausdorff_rel, 0);
+}
+
+TEST(ErrorBounded, SettingsOutOfRangeAreRefused) {
+  const Mesh sphere = test::make_sphere(1.0, 8, 16);
+  for (double bad : {-0.01, 1.0, 1e-6, std::nan("")}) {
+    auto encoded = encode(sphere, within(bad));
+    ASSERT_FALSE(encoded.has_value()) << bad;
+    EXPECT_EQ(encoded.status().code(), StatusCode::kUsage);
+  }
+  EncodeSettings with_levels = within(0.02);
+  with_levels.graph.levels = {-0.5, 0.0, 0.5};
+  auto encoded = encode(sphere, with_levels);
+  ASSERT_FALSE(encoded.has_value());
+  EXPECT_EQ(encoded.status().code(), StatusCode::kUsage);
+}
+
+}  // namespace
+}  // namespace ergc
