@@ -35,6 +35,19 @@ void print_encode_text(const EncodeResult& r) {
               r.info.contours, r.info.points, r.points_before, r.tolerance);
   std::printf("graph       %zu nodes, %zu arcs, genus %ld, invariants %s\n", r.nodes, r.arcs,
               r.genus, r.morse_ok ? "ok" : "VIOLATED");
+  if (r.report.max_error > 0) {
+    std::printf(
+        "error       %.2f%% of the diagonal (%s %g%%; mean %.3f%%), %d slices, %zu "
+        "intermediate sections, %zu trials\n",
+        100 * r.report.hausdorff_rel, r.report.error_met ? "within" : "NOT within",
+        100 * r.report.max_error, 100 * r.report.mean_rel, r.report.slices, r.report.sections,
+        r.report.trials);
+  }
+  if (r.report.directions_tried > 1) {
+    const Vec3& d = r.report.direction;
+    std::printf("direction   %.4f, %.4f, %.4f (the best of %zu tried)\n", d.x, d.y, d.z,
+                r.report.directions_tried);
+  }
   std::printf("time        %.3f s\n", r.seconds);
   std::printf("written     %s\n", r.output.c_str());
 }
@@ -68,6 +81,8 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   };
   GraphInputOptions in = options.in;
   in.input = input;
+  const bool auto_direction = in.direction == "auto";
+  if (auto_direction) in.direction = "z";
   auto graph = graph_settings(in);
   if (!graph) return fail(graph.status());
   auto mesh = read_input_mesh(in, output, quiet);
@@ -77,6 +92,8 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   settings.graph = std::move(*graph);
   settings.sections.sections_per_arc = options.sections;
   settings.sections.tolerance = options.tolerance;
+  settings.max_error = options.max_error;
+  settings.auto_direction = auto_direction;
   settings.bits = options.bits;
   settings.simplify = options.simplify;
   settings.draco = options.draco;
@@ -84,6 +101,16 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   if (!encoded) return fail(explain_refusal(encoded.status(), in, *mesh));
   const double seconds = mesh->clock.seconds();
   note_reoriented_faces(input, encoded->graph, quiet);
+
+  const EncodeReport& bound = encoded->report;
+  if (bound.max_error > 0 && !bound.error_met) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "no sketch found within %g of the diagonal; the closest is at %.4g",
+                  bound.max_error, bound.hausdorff_rel);
+    if (options.require_error) return fail(topology_error(input + ": " + text));
+    if (!quiet) std::fprintf(stderr, "ergc: %s: %s\n", input.c_str(), text);
+  }
 
   // The batch's interrupt check: once a signal has arrived, abandon the file
   // rather than start writing it.
@@ -108,6 +135,7 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   result.arcs = g.arcs.size();
   result.genus = g.genus();
   result.morse_ok = g.morse_ok();
+  result.report = report;
   result.exit_code = result.morse_ok ? 0 : 1;
 
   nlohmann::json json = nlohmann::json::parse(graph_summary_json(g));
@@ -119,6 +147,16 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   json["points_before_simplification"] = report.points_before_simplification;
   json["simplify_tolerance"] = report.simplify_tolerance;
   json["bits"] = options.bits;
+  json["max_error"] = report.max_error;
+  json["hausdorff_rel"] = report.hausdorff_rel;
+  json["mean_rel"] = report.mean_rel;
+  if (report.max_error > 0) {
+    json["error_met"] = report.error_met;
+    json["intermediate_sections"] = report.sections;
+    json["trials"] = report.trials;
+  }
+  json["direction"] = {g.direction.x, g.direction.y, g.direction.z};
+  json["directions_tried"] = report.directions_tried;
   json["draco"] = options.draco;
   json["output"] = output;
   if (mesh->repairs) json["repair"] = repair_json(*mesh->repairs);
@@ -179,6 +217,9 @@ int run_sketch_info(const std::string& path, bool json) {
     j["genus"] = s.original.genus();
     j["euler"] = s.original.euler;
     j["components"] = s.original.components();
+    j["max_error"] = s.max_error;
+    j["hausdorff_rel"] = s.hausdorff_rel;
+    j["mean_rel"] = s.mean_rel;
     j["seconds"] = seconds;
     print_json(j);
     return 0;
@@ -220,6 +261,11 @@ int run_sketch_info(const std::string& path, bool json) {
   row("nodes", nodes);
   row("arcs", std::to_string(s.arcs));
   row("contours / points", std::to_string(info.contours) + " / " + std::to_string(info.points));
+  if (s.max_error > 0) {
+    std::snprintf(text, sizeof text, "%.3f%% of the diagonal (target %g%%; mean %.3f%%)",
+                  100 * s.hausdorff_rel, 100 * s.max_error, 100 * s.mean_rel);
+    row("decoded distance", text);
+  }
   return 0;
 }
 
@@ -247,6 +293,18 @@ void add_encode_command(CLI::App& app, int& exit_code) {
           ->check(finite_number())
           ->check(CLI::PositiveNumber);
   sections->excludes(tolerance);
+  auto* max_error =
+      verb->add_option("--max-error", options->max_error,
+                       "error-bounded encoding (the default, at 0.02): choose the slicing and "
+                       "sections until the decoded surface is within E of the original "
+                       "(symmetric Hausdorff distance relative to the bounding-box diagonal)")
+          ->check(finite_number())
+          ->check(CLI::Range(1e-5, 0.99));
+  max_error->excludes(sections)->excludes(tolerance)->excludes(options->in.slices_option);
+  max_error->excludes(options->in.levels_option);
+  verb->add_flag("--require-error", options->require_error,
+                 "exit 4 and write nothing when no sketch within --max-error is found (else "
+                 "the closest is written, exit 0, with the achieved distance reported)");
   verb->add_option("--bits", options->bits, "quantization bits (4..24, default 12)")
       ->check(CLI::Range(4, 24));
   verb->add_flag("--draco", options->draco, "store the contour points through Draco");
@@ -264,7 +322,11 @@ void add_encode_command(CLI::App& app, int& exit_code) {
                    "batch: encode only share I of N (0 <= I < N): the inputs whose index in "
                    "the sorted list of relative paths is I modulo N");
   verb->footer(std::string(kBatchHelp));
-  verb->callback([options, &exit_code] {
+  verb->callback([options, sections, tolerance, &exit_code] {
+    if (options->in.slices_option->count() > 0 || options->in.levels_option->count() > 0 ||
+        sections->count() > 0 || tolerance->count() > 0) {
+      options->max_error = 0;  // the paper's fixed slicing
+    }
     if (is_batch(*options)) {
       exit_code = run_batch_encode(*options);
     } else {

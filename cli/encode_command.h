@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/graph_input.h"
+#include "ergc/encode.h"
 #include "ergc/sketch_info.h"
 #include "ergc/status.h"
 
@@ -23,6 +24,10 @@ struct EncodeCliOptions {
   std::string output;
   int sections = 0;
   double tolerance = 0;
+  //! The error bound; 0 when a fixed slicing was asked for (--slices,
+  //! --levels, --sections or --tolerance), else --max-error or its default.
+  double max_error = kDefaultMaxError;
+  bool require_error = false;  //!< exit 4 when max_error is not reached
   int bits = 12;
   bool draco = false;
   double simplify = -1;
@@ -49,6 +54,7 @@ struct EncodeResult {
   std::size_t nodes = 0, arcs = 0;
   long genus = 0;
   bool morse_ok = false;
+  EncodeReport report;
 };
 
 //! Reads `input`, builds its ERG and sketch with `options` and writes the .erg

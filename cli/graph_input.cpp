@@ -9,11 +9,13 @@ namespace ergc::cli {
 
 void add_graph_input_options(CLI::App* verb, GraphInputOptions& options) {
   verb->add_option("MESH", options.input, "closed orientable manifold mesh")->required();
-  auto* slices = verb->add_option("--slices", options.slices, "number of uniform levels")
-                     ->check(CLI::Range(1, 1 << 20));
+  options.slices_option = verb->add_option("--slices", options.slices, "number of uniform levels")
+                              ->check(CLI::Range(1, 1 << 20));
   options.levels_option = verb->add_option("--levels", options.levels, "explicit heights a,b,c");
-  slices->excludes(options.levels_option);
-  verb->add_option("--direction", options.direction, "height direction: x, y, z or X,Y,Z");
+  options.slices_option->excludes(options.levels_option);
+  verb->add_option("--direction", options.direction,
+                   "height direction: x, y, z or X,Y,Z (encode: also auto, the best of z and "
+                   "the principal axes)");
   verb->add_flag("--repair", options.repair, "repair the mesh first (see ergc repair)");
 }
 

@@ -19,6 +19,7 @@ struct GraphInputOptions {
   std::string direction = "z";
   bool repair = false;
   CLI::Option* levels_option = nullptr;  //!< set by add_graph_input_options
+  CLI::Option* slices_option = nullptr;  //!< set by add_graph_input_options
 };
 
 //! Adds MESH, --slices | --levels, --direction and --repair to `verb`.

@@ -3,7 +3,7 @@ import ergc
 
 V, F = ergc.read_mesh("samples/fertility.off")   # numpy: float64 (N, 3), int64 (M, 3)
 print("genus", ergc.topology(V, F)["genus"])      # 4
-sketch = ergc.encode(V, F, slices=32)             # the .erg bytes
+sketch = ergc.encode(V, F)                        # the .erg bytes, within 2 % of the diagonal
 V2, F2, report = ergc.decode(sketch)              # a closed surface again
 assert report["genus"] == report["original_genus"] == 4
 error = ergc.compare(V, F, V2, F2, samples=20000)["hausdorff_rel"]

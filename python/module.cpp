@@ -72,13 +72,28 @@ py::dict reeb_graph_py(py::handle vertices, py::handle faces, int slices, py::ha
   return graph_dict(value_or_raise(without_gil([&] { return reeb_graph(mesh, settings); })));
 }
 
-py::bytes encode_py(py::handle vertices, py::handle faces, int slices, py::handle direction,
-                    py::handle levels, int sections, double tolerance, int bits, double simplify,
-                    bool draco) {
+py::bytes encode_py(py::handle vertices, py::handle faces, py::handle max_error, py::handle slices,
+                    py::handle direction, py::handle levels, py::handle sections,
+                    py::handle tolerance, int bits, double simplify, bool draco) {
+  // As on the command line: asking for a fixed slicing turns the error bound off.
+  const bool fixed =
+      !slices.is_none() || !levels.is_none() || !sections.is_none() || !tolerance.is_none();
+  if (fixed && !max_error.is_none()) {
+    throw py::value_error(
+        "max_error chooses the slicing: give it or slices/levels/sections/"
+        "tolerance, not both");
+  }
   EncodeSettings settings;
-  settings.graph = graph_settings_from(slices, direction, levels);
-  settings.sections.sections_per_arc = sections;
-  settings.sections.tolerance = tolerance;
+  const bool auto_direction =
+      py::isinstance<py::str>(direction) && direction.cast<std::string>() == "auto";
+  settings.graph = graph_settings_from(slices.is_none() ? 32 : slices.cast<int>(),
+                                       auto_direction ? py::str("z") : direction, levels);
+  settings.auto_direction = auto_direction;
+  settings.max_error = fixed                 ? 0
+                       : max_error.is_none() ? kDefaultMaxError
+                                             : max_error.cast<double>();
+  settings.sections.sections_per_arc = sections.is_none() ? 0 : sections.cast<int>();
+  settings.sections.tolerance = tolerance.is_none() ? 0.0 : tolerance.cast<double>();
   settings.bits = bits;
   settings.simplify = simplify;
   settings.draco = draco;
@@ -154,18 +169,24 @@ PYBIND11_MODULE(ergc, module) {
              "(lower, upper node; contours lowest first) and contours (level, height, arc,\n"
              "points: float64 N x 3). Raises TopologyError unless the mesh is a closed\n"
              "orientable manifold.");
-  module.def("encode", &encode_py, "V"_a, "F"_a, py::kw_only(), "slices"_a = 32,
-             "direction"_a = "z", "levels"_a = py::none(), "sections"_a = 0, "tolerance"_a = 0.0,
-             "bits"_a = 12, "simplify"_a = -1.0, "draco"_a = false,
-             "encode(V, F, *, slices=32, direction='z', levels=None, sections=0,\n"
-             "       tolerance=0.0, bits=12, simplify=-1.0, draco=False) -> bytes\n\n"
-             "The .erg shape sketch of a closed orientable manifold mesh. sections:\n"
-             "intermediate contours kept per arc; tolerance > 0 (relative to the bounding-box\n"
-             "diagonal) chooses them by shape change instead; bits: quantization, 4..24;\n"
-             "simplify: contour simplification relative to the diagonal (< 0: half the level\n"
-             "spacing, 0: none); draco: the point stream through Draco. The same mesh and\n"
-             "settings always give the same bytes. Raises TopologyError for a mesh that is\n"
-             "not a closed orientable manifold, UsageError for settings out of range.");
+  module.def(
+      "encode", &encode_py, "V"_a, "F"_a, py::kw_only(), "max_error"_a = py::none(),
+      "slices"_a = py::none(), "direction"_a = "z", "levels"_a = py::none(),
+      "sections"_a = py::none(), "tolerance"_a = py::none(), "bits"_a = 12, "simplify"_a = -1.0,
+      "draco"_a = false,
+      "encode(V, F, *, max_error=None, slices=None, direction='z', levels=None,\n"
+      "       sections=None, tolerance=None, bits=12, simplify=-1.0, draco=False) -> bytes\n\n"
+      "The .erg shape sketch of a closed orientable manifold mesh, as `ergc encode`\n"
+      "makes it: by default error-bounded (max_error=0.02 of the bounding-box\n"
+      "diagonal: the slicing and sections are chosen until the decoded surface is\n"
+      "within it); slices, levels, sections or tolerance ask for the paper's fixed\n"
+      "slicing instead. direction='auto' tries z and the principal axes. sections:\n"
+      "intermediate contours kept per arc; tolerance > 0 (relative to the bounding-box\n"
+      "diagonal) chooses them by shape change instead; bits: quantization, 4..24;\n"
+      "simplify: contour simplification relative to the diagonal (< 0: half the level\n"
+      "spacing, 0: none); draco: the point stream through Draco. The same mesh and\n"
+      "settings always give the same bytes. Raises TopologyError for a mesh that is\n"
+      "not a closed orientable manifold, UsageError for settings out of range.");
   module.def("decode", &decode_py, "data"_a, py::kw_only(), "allow_topology_change"_a = false,
              "decode(data, *, allow_topology_change=False) -> (V, F, report)\n\n"
              "Rebuilds a closed surface from .erg bytes. report holds the keys of\n"

@@ -14,7 +14,7 @@ mkdir -p "$out"
 name=$(basename "${sample%%.*}")
 
 "$ergc" info "$sample"
-"$ergc" encode "$sample" -o "$out/$name.erg" --slices 64 --sections 4
+"$ergc" encode "$sample" -o "$out/$name.erg"   # error-bounded: within 2 % of the diagonal
 report=$("$ergc" decode "$out/$name.erg" -o "$out/$name.glb" --json)
 status=$?
 python3 - "$report" <<'PY'

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Prints a hash list of what ergc writes: for every closed corpus mesh up to
-# 100k triangles (good/ and valid/), the .erg of a default encode, the .erg of
-# a Draco encode and the binary PLY of the default decode; for every golden
-# .erg in tests/data, its decode. Two builds that print the same list produce
+# 100k triangles (good/ and valid/), the .erg of an encode at the paper's
+# fixed slicing (--slices 32), the same with --draco and the binary PLY of
+# its default decode; for every golden .erg in tests/data, its decode. (The
+# error-bounded default decodes many candidates per mesh: too slow for a
+# list to diff after every step.) Two builds that print the same list produce
 # the same bytes (issue 17 keeps one in tests/data/output_hashes.tsv).
 #
 #   scripts/output-hashes.sh BUILD_DIR [MESHES_DIR] > hashes.tsv
@@ -19,8 +21,8 @@ one_mesh() {
   local rel=$1 name out
   name=${rel//\//_}
   out=$work/$name
-  "$ergc" encode "$meshes/$rel" -o "$out.erg" >/dev/null 2>&1 || true
-  "$ergc" encode "$meshes/$rel" -o "$out.draco.erg" --draco >/dev/null 2>&1 || true
+  "$ergc" encode "$meshes/$rel" -o "$out.erg" --slices 32 >/dev/null 2>&1 || true
+  "$ergc" encode "$meshes/$rel" -o "$out.draco.erg" --slices 32 --draco >/dev/null 2>&1 || true
   [[ -f $out.erg ]] && { "$ergc" decode "$out.erg" -o "$out.ply" >/dev/null 2>&1 || true; }
   printf '%s\t%s\t%s\t%s\n' "$rel" "$(hash_of "$out.erg")" "$(hash_of "$out.draco.erg")" \
     "$(hash_of "$out.ply")"

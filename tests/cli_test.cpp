@@ -363,7 +363,9 @@ TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
   EXPECT_EQ(i["original"]["genus_per_component"], nlohmann::json::array({1}));
   EXPECT_EQ(i["nodes"]["total"], json["nodes"]["total"]);
   EXPECT_EQ(i["arcs"], json["arcs"]);
-  EXPECT_EQ(i["version"], 2);
+  EXPECT_EQ(i["version"], 3);
+  EXPECT_EQ(i["max_error"], 0);  // fixed slicing: no error record
+  EXPECT_EQ(json["max_error"], 0);
   EXPECT_EQ(run_ergc("info " + out).exit_code, 0);
 
   // --draco, --tolerance and --bits produce valid files too.
@@ -375,6 +377,70 @@ TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
   }
   EXPECT_EQ(run_ergc("encode " + mesh_ + " -o x.erg --sections 2 --tolerance 0.1").exit_code, 2);
   EXPECT_EQ(run_ergc("encode " + mesh_ + " -o x.erg --bits 40").exit_code, 2);
+}
+
+// The default is the error-bounded encoder at 0.02; what it reports, the
+// file says, and `ergc compare` of the decoded file measures the same.
+TEST_F(EncodeCli, DefaultIsErrorBoundedAndReportsWhatCompareMeasures) {
+  const std::string out = dir_ + "/t.erg", decoded = dir_ + "/t.ply";
+  const CommandResult run = run_ergc("encode " + mesh_ + " -o " + out + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key : {"bytes", "max_error", "hausdorff_rel", "mean_rel", "direction", "slices",
+                          "error_met", "intermediate_sections", "trials"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["max_error"], 0.02);
+  EXPECT_TRUE(json["error_met"].get<bool>());
+  EXPECT_LE(json["hausdorff_rel"].get<double>(), 0.02);
+  EXPECT_EQ(json["direction"], nlohmann::json::array({0.0, 0.0, 1.0}));
+  EXPECT_EQ(json["nodes"]["total"], 4);
+  EXPECT_EQ(json["loops"], 1);
+
+  const CommandResult info = run_ergc("info " + out + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto i = nlohmann::json::parse(info.out);
+  EXPECT_EQ(i["max_error"], 0.02);
+  EXPECT_NEAR(i["hausdorff_rel"].get<double>(), json["hausdorff_rel"].get<double>(), 1e-5);
+  EXPECT_NEAR(i["mean_rel"].get<double>(), json["mean_rel"].get<double>(), 1e-5);
+
+  ASSERT_EQ(run_ergc("decode " + out + " -o " + decoded).exit_code, 0);
+  const CommandResult compared = run_ergc("compare " + mesh_ + " " + decoded + " --json");
+  ASSERT_EQ(compared.exit_code, 0) << compared.err;
+  const auto c = nlohmann::json::parse(compared.out);
+  EXPECT_NEAR(c["hausdorff_rel"].get<double>(), json["hausdorff_rel"].get<double>(), 1e-9);
+}
+
+TEST_F(EncodeCli, MaxErrorExcludesAFixedSlicingAndRequireErrorIsExitFour) {
+  const std::string out = dir_ + "/t.erg";
+  for (const char* fixed : {"--slices 8", "--sections 2", "--tolerance 0.01", "--levels 0,0.1"}) {
+    const CommandResult run =
+        run_ergc("encode " + mesh_ + " -o " + out + " --max-error 0.02 " + fixed);
+    EXPECT_EQ(run.exit_code, 2) << fixed;
+  }
+  for (const char* bad : {"0", "-0.1", "1", "nan"}) {
+    EXPECT_EQ(run_ergc("encode " + mesh_ + " -o " + out + " --max-error " + bad).exit_code, 2)
+        << bad;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  // Out of reach: the closest sketch is written and reported, exit 0; under
+  // --require-error exit 4 and nothing is written. (The loop climbs every
+  // slicing for this: too slow for the sanitized build.)
+  if (test::kSanitizedBuild) GTEST_SKIP() << "the unreachable target runs in the Release suite";
+  Mesh coarse = test::make_sphere(1.0, 6, 12);
+  const std::string sphere = dir_ + "/sphere.off";
+  ASSERT_TRUE(ergc::write_mesh(coarse, sphere).is_ok());
+  CommandResult run = run_ergc("encode " + sphere + " -o " + out + " --max-error 0.0002 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto json = nlohmann::json::parse(run.out);
+  EXPECT_FALSE(json["error_met"].get<bool>());
+  EXPECT_GT(json["hausdorff_rel"].get<double>(), 0.0002);
+  std::filesystem::remove(out);
+  run = run_ergc("encode " + sphere + " -o " + out + " --max-error 0.0002 --require-error");
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_NE(run.err.find("no sketch found within 0.0002"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST_F(EncodeCli, OpenMeshIsExitFourAndLeavesNoFile) {

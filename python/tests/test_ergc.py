@@ -223,12 +223,24 @@ def test_encode_and_decode_give_the_bytes_of_the_command_line_tool(tmp_path):
     assert np.array_equal(V2, V3) and np.array_equal(F2, F3)
 
 
+def test_encode_is_error_bounded_by_default():
+    V, F = torus()
+    sketch = ergc.encode(V, F)
+    V2, F2, report = ergc.decode(sketch)
+    assert report["genus"] == 1
+    assert ergc.compare(V, F, V2, F2)["hausdorff_rel"] <= 0.02
+    assert ergc.encode(V, F, max_error=0.02) == sketch
+    assert len(ergc.encode(V, F, max_error=0.05)) < len(sketch)
+    with pytest.raises(ValueError):
+        ergc.encode(V, F, max_error=0.02, slices=12)
+
+
 def test_encode_settings_change_the_bytes():
     V, F = torus()
-    base = ergc.encode(V, F)
-    assert len(ergc.encode(V, F, bits=16)) > len(base)
+    base = ergc.encode(V, F, slices=32)
+    assert len(ergc.encode(V, F, slices=32, bits=16)) > len(base)
     assert ergc.encode(V, F, sections=2) != base
-    assert ergc.encode(V, F, draco=True) != base
+    assert ergc.encode(V, F, slices=32, draco=True) != base
     for sketch in (ergc.encode(V, F, draco=True), ergc.encode(V, F, direction="x", slices=12)):
         assert ergc.decode(sketch)[2]["genus"] == 1
     with pytest.raises(ergc.UsageError):
