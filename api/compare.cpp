@@ -13,19 +13,6 @@
 namespace ergc {
 namespace {
 
-std::vector<long> sorted_genus(const TopologyReport& r) {
-  std::vector<long> g;
-  for (const ComponentTopology& c : r.components) g.push_back(c.genus.value_or(-1));
-  std::sort(g.begin(), g.end());
-  return g;
-}
-
-bool same_topology(const TopologyReport& a, const TopologyReport& b) {
-  return a.closed == b.closed && a.manifold == b.manifold && a.orientable == b.orientable &&
-         a.boundary_loops == b.boundary_loops && a.euler == b.euler &&
-         sorted_genus(a) == sorted_genus(b);
-}
-
 // The graph of `mesh` at `levels`, or why there is none.
 std::optional<ReebGraph> graph_at(const Mesh& mesh, const GraphSettings& settings,
                                   std::string& error) {

@@ -1,6 +1,5 @@
 #include "cli/compare_command.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -9,6 +8,7 @@
 #include "ergc/compare.h"
 #include "ergc/graph_export.h"
 #include "ergc/mesh_io.h"
+#include "ergc/topology.h"
 
 namespace ergc::cli {
 namespace {
@@ -21,13 +21,6 @@ struct CompareOptions {
   bool json = false;
   bool require_same_topology = false;
 };
-
-std::vector<long> sorted_genus(const TopologyReport& r) {
-  std::vector<long> g;
-  for (const ComponentTopology& c : r.components) g.push_back(c.genus.value_or(-1));
-  std::sort(g.begin(), g.end());
-  return g;
-}
 
 // The graph's one-line summary for the text report, or why there is none.
 std::string graph_line(const std::optional<ReebGraph>& graph, const std::string& error) {

@@ -28,6 +28,26 @@ std::string TopologyReport::defects() const {
   return out.str();
 }
 
+std::vector<long> sorted_genus(const TopologyReport& report) {
+  std::vector<long> genus;
+  genus.reserve(report.components.size());
+  for (const ComponentTopology& c : report.components) genus.push_back(c.genus.value_or(-1));
+  std::sort(genus.begin(), genus.end());
+  return genus;
+}
+
+std::vector<long> sorted_genus(const OriginalStats& original) {
+  std::vector<long> genus(original.genus_per_component.begin(), original.genus_per_component.end());
+  std::sort(genus.begin(), genus.end());
+  return genus;
+}
+
+bool same_topology(const TopologyReport& a, const TopologyReport& b) {
+  return a.closed == b.closed && a.manifold == b.manifold && a.orientable == b.orientable &&
+         a.boundary_loops == b.boundary_loops && a.euler == b.euler &&
+         sorted_genus(a) == sorted_genus(b);
+}
+
 TopologyReport measure_topology(const Mesh& mesh) {
   return measure_topology(mesh, build_edges(mesh));
 }

@@ -1,7 +1,5 @@
 #include "decoder/topology_check.h"
 
-#include <algorithm>
-#include <cstdint>
 #include <vector>
 
 #include "core/topology.h"
@@ -29,11 +27,8 @@ TopologyCheck check_topology(const Mesh& mesh, const OriginalStats& original) {
   TopologyCheck check;
   check.report = measure_topology(mesh);
   const TopologyReport& r = check.report;
-  std::vector<long> got, want;
-  for (const ComponentTopology& c : r.components) got.push_back(c.genus.value_or(-1));
-  for (std::int32_t g : original.genus_per_component) want.push_back(g);
-  std::sort(got.begin(), got.end());
-  std::sort(want.begin(), want.end());
+  const std::vector<long> got = sorted_genus(r);
+  const std::vector<long> want = sorted_genus(original);
   check.ok = r.closed && r.manifold && r.orientable && r.consistently_oriented && got == want;
   if (!check.ok) {
     std::string what = "decoded surface has " +

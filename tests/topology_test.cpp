@@ -71,6 +71,36 @@ TEST(Topology, ComponentsAreCountedAndNamedInOrder) {
   EXPECT_EQ(report.euler, 2 + 0 - 2);
 }
 
+TEST(Topology, SameTopologyComparesGenusAsAMultiset) {
+  Mesh sphere_then_torus = test::make_sphere(1.0, 8, 16);
+  test::append(sphere_then_torus, test::make_torus(1.0, 0.3, 24, 12, {0, 0, 1}, {5, 0, 0}));
+  Mesh torus_then_sphere = test::make_torus(1.0, 0.3, 24, 12);
+  test::append(torus_then_sphere, test::make_sphere(1.0, 8, 16, {5, 0, 0}));
+  const TopologyReport a = measure_topology(sphere_then_torus);
+  const TopologyReport b = measure_topology(torus_then_sphere);
+  EXPECT_EQ(sorted_genus(a), (std::vector<long>{0, 1}));
+  EXPECT_EQ(sorted_genus(b), (std::vector<long>{0, 1}));
+  EXPECT_TRUE(same_topology(a, b));
+  EXPECT_FALSE(same_topology(a, measure_topology(test::make_genus_chain(1, 40))));
+  Mesh open = test::make_sphere(1.0, 8, 16);
+  open.triangles.pop_back();
+  EXPECT_FALSE(
+      same_topology(measure_topology(test::make_sphere(1.0, 8, 16)), measure_topology(open)));
+
+  OriginalStats original;
+  original.genus_per_component = {3, 0, 1};
+  EXPECT_EQ(sorted_genus(original), (std::vector<long>{0, 1, 3}));
+}
+
+TEST(Topology, UndefinedGenusSortsFirst) {
+  TopologyReport report;
+  report.components.resize(3);
+  report.components[0].genus = 1;
+  report.components[1].genus.reset();  // a non-manifold component
+  report.components[2].genus = 0;
+  EXPECT_EQ(sorted_genus(report), (std::vector<long>{-1, 0, 1}));
+}
+
 TEST(Topology, RemovedFaceOpensOneLoop) {
   Mesh mesh = test::make_sphere();
   mesh.triangles.erase(mesh.triangles.begin() + 10);

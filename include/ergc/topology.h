@@ -62,6 +62,17 @@ struct TopologyReport {
 //! refused).
 TopologyReport topology(const Mesh& mesh);
 
+//! The genus of each component in ascending order, -1 where it is undefined
+//! (a non-manifold or non-orientable component): the multiset two meshes of
+//! the same topology share whatever order their components come in.
+std::vector<long> sorted_genus(const TopologyReport& report);
+
+//! Whether two measured meshes have the same topology: closedness,
+//! manifoldness, orientability, boundary loops, Euler characteristic and the
+//! genus per component as multisets (sorted_genus). What `ergc compare`
+//! calls equal (Comparison::same_topology).
+bool same_topology(const TopologyReport& a, const TopologyReport& b);
+
 //! What a sketch stores of the mesh it was made from, so that a decoder can
 //! prove its output keeps it.
 struct OriginalStats {
@@ -78,5 +89,9 @@ struct OriginalStats {
     return sum;
   }
 };
+
+//! The stored genus of each component in ascending order, comparable with
+//! sorted_genus of a measured mesh.
+std::vector<long> sorted_genus(const OriginalStats& original);
 
 }  // namespace ergc
