@@ -2,9 +2,6 @@
 // refuses empty meshes, and keeps every exception inside the module.
 #include "formats/mesh_io.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <new>
 
 #include "core/atomic_file.h"
@@ -88,36 +85,8 @@ Expected<Mesh> read_bytes(std::string_view bytes, const std::string& name, const
     return parse_error(name, "no faces: the mesh is empty (" +
                                  std::to_string(mesh->positions.size()) + " vertices, 0 faces)");
   }
-  // One pass for the box; the offending vertex is looked for only when it
-  // lies outside the range.
-  const BoundingBox box = mesh->bounding_box();
-  const BoundingBox range{{-kMaxCoordinate, -kMaxCoordinate, -kMaxCoordinate},
-                          {kMaxCoordinate, kMaxCoordinate, kMaxCoordinate}};
-  if (!range.contains(box)) {
-    for (std::size_t v = 0; v < mesh->positions.size(); ++v) {
-      const Vec3& p = mesh->positions[v];
-      for (const double coordinate : {p.x, p.y, p.z}) {
-        if (std::fabs(coordinate) > kMaxCoordinate) {
-          char text[160];
-          std::snprintf(text, sizeof text,
-                        "vertex %zu (counting from 0) has coordinate %.6g, beyond the range ergc "
-                        "accepts (magnitude at most 1e38)",
-                        v, coordinate);
-          return parse_error(name, text);
-        }
-      }
-    }
-  }
-  const Vec3 side = box.max - box.min;
-  const double extent = std::max({side.x, side.y, side.z});
-  if (extent > 0 && extent < kMinExtent) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "the mesh spans only %.6g (the largest side of its bounding box), below the "
-                  "smallest size ergc accepts (1e-50)",
-                  extent);
-    return parse_error(name, text);
-  }
+  const Status in_range = check_mesh(*mesh);
+  if (!in_range.is_ok()) return in_range.with_context(name);
   return mesh;
 }
 

@@ -1,7 +1,5 @@
 #include "python/arrays.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -56,20 +54,27 @@ std::vector<Vec3> positions_from(py::handle object, const char* name) {
   if (!array) raise_usage(std::string(name) + ": cannot convert to float64");
   const auto values = array.unchecked<2>();
   std::vector<Vec3> positions(static_cast<std::size_t>(values.shape(0)));
-  for (py::ssize_t row = 0; row < values.shape(0); ++row) {
-    for (py::ssize_t axis = 0; axis < 3; ++axis) {
-      const double coordinate = values(row, axis);
-      if (std::isfinite(coordinate) && std::fabs(coordinate) <= kMaxCoordinate) continue;
-      char text[200];
-      std::snprintf(text, sizeof text, "%s[%zd, %zd] is %.6g: %s", name, row, axis, coordinate,
-                    std::isfinite(coordinate)
-                        ? "beyond the range ergc accepts (magnitude at most 1e38)"
-                        : "coordinates must be finite");
-      raise_usage(text);
-    }
+  for (py::ssize_t row = 0; row < values.shape(0); ++row)
     positions[static_cast<std::size_t>(row)] = {values(row, 0), values(row, 1), values(row, 2)};
-  }
   return positions;
+}
+
+// check_mesh's finding in the module's words: the argument and the element.
+[[noreturn]] void raise_defect(const MeshDefect& defect, const char* vertices_name) {
+  char text[200];
+  if (defect.kind == MeshDefect::Kind::kTooSmall) {
+    std::snprintf(text, sizeof text,
+                  "%s spans only %.6g (the largest side of its bounding box), below the "
+                  "smallest size ergc accepts (1e-50)",
+                  vertices_name, defect.value);
+  } else {
+    std::snprintf(text, sizeof text, "%s[%zu, %d] is %.6g: %s", vertices_name, defect.element,
+                  defect.axis, defect.value,
+                  defect.kind == MeshDefect::Kind::kCoordinateOutOfRange
+                      ? "beyond the range ergc accepts (magnitude at most 1e38)"
+                      : "coordinates must be finite");
+  }
+  raise_usage(text);
 }
 
 template <typename Index>
@@ -117,20 +122,14 @@ Mesh mesh_from_arrays(py::handle vertices, py::handle faces, const char* vertice
                       const char* faces_name) {
   Mesh mesh;
   mesh.positions = positions_from(vertices, vertices_name);
+  // Without triangles yet, check_mesh sees the coordinates and the extent:
+  // coordinates are reported before the faces are converted (and their
+  // indices checked), the extent after, as the module always has.
+  MeshDefect defect;
+  if (!check_mesh(mesh, &defect).is_ok() && defect.kind != MeshDefect::Kind::kTooSmall)
+    raise_defect(defect, vertices_name);
   mesh.triangles = triangles_from(faces, mesh.positions.size(), faces_name, vertices_name);
-  const BoundingBox box = mesh.bounding_box();
-  if (!box.empty()) {
-    const Vec3 side = box.max - box.min;
-    const double extent = std::max({side.x, side.y, side.z});
-    if (extent > 0 && extent < kMinExtent) {
-      char text[200];
-      std::snprintf(text, sizeof text,
-                    "%s spans only %.6g (the largest side of its bounding box), below the "
-                    "smallest size ergc accepts (1e-50)",
-                    vertices_name, extent);
-      raise_usage(text);
-    }
-  }
+  if (defect.kind == MeshDefect::Kind::kTooSmall) raise_defect(defect, vertices_name);
   return mesh;
 }
 

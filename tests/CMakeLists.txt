@@ -18,6 +18,7 @@ add_executable(ergc_tests
   formats_test.cpp
   invariants_test.cpp
   manifest.cpp
+  mesh_test.cpp
   point_prediction_test.cpp
   refinement_test.cpp
   repair_test.cpp

@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "ergc/status.h"
+
 namespace ergc {
 
 struct Vec3 {
@@ -37,6 +39,8 @@ struct BoundingBox {
   Vec3 max{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
 
   bool empty() const { return min.x > max.x; }
+  //! The largest side; 0 for an empty box or a single point.
+  double extent() const;
   //! The length of the diagonal, also where its square would underflow.
   double diagonal() const;
   void extend(const Vec3& p);
@@ -76,6 +80,33 @@ struct Mesh {
   std::size_t triangle_count() const { return triangles.size(); }
   BoundingBox bounding_box() const;
 };
+
+//! Where a mesh breaks the invariant of Mesh (check_mesh fills it), for
+//! callers that word their own message.
+struct MeshDefect {
+  enum class Kind : std::uint8_t {
+    kNone,
+    kNonFiniteCoordinate,   //!< positions[element][axis] is NaN or infinite
+    kCoordinateOutOfRange,  //!< |positions[element][axis]| > kMaxCoordinate
+    kIndexOutOfRange,       //!< triangles[element][axis] >= vertex_count()
+    kTooSmall,              //!< the extent `value` is > 0 and < kMinExtent
+  };
+  Kind kind = Kind::kNone;
+  std::size_t element = 0;  //!< the vertex, or the triangle holding a bad index
+  int axis = 0;             //!< the coordinate (0 x, 1 y, 2 z), or the triangle's corner
+  double value = 0;         //!< the coordinate, the index or the extent
+};
+
+//! Checks the invariant of Mesh that every reader keeps and every other
+//! function relies on; call it on a mesh built from arrays of your own.
+//! Vertices are checked first, in order, then triangles, then the extent;
+//! the first breach is reported. Errors: kBadInput with a message such as
+//! "vertex 7 (counting from 0) has coordinate 1e+39, beyond the range ergc
+//! accepts (magnitude at most 1e38)" or "the mesh spans only 1e-60 (the
+//! largest side of its bounding box), below the smallest size ergc accepts
+//! (1e-50)"; `defect`, when given, receives where (Kind::kNone when the mesh
+//! is fine).
+Status check_mesh(const Mesh& mesh, MeshDefect* defect = nullptr);
 
 //! The box of the corners of `triangles` (vertex indices into `positions`).
 BoundingBox bounding_box(const std::vector<Vec3>& positions, std::span<const Triangle> triangles);
