@@ -6,6 +6,7 @@ set(ergc_api_sources
   encode.cpp
   files.cpp
   graph_pipeline.cpp
+  json_reports.cpp
   mesh_io.cpp
   reeb_graph.cpp
   version.cpp
@@ -15,7 +16,7 @@ set(ergc_modules ergc::erg ergc::encoder ergc::container ergc::decoder ergc::com
 # Static, for the ergc program, the tests and the benchmarks.
 add_library(ergc_api ${ergc_api_sources})
 add_library(ergc::api ALIAS ergc_api)
-target_link_libraries(ergc_api PUBLIC ergc::core PRIVATE ${ergc_modules})
+target_link_libraries(ergc_api PUBLIC ergc::core PRIVATE ${ergc_modules} nlohmann_json::nlohmann_json)
 
 # libergc: the public API (include/ergc) as one shared library, the form a
 # program or the Python module links. Every module is a static library linked
@@ -28,7 +29,7 @@ get_target_property(ergc_core_sources ergc_core SOURCES)
 list(TRANSFORM ergc_core_sources PREPEND ${PROJECT_SOURCE_DIR}/core/)
 add_library(ergc_shared SHARED ${ergc_api_sources} ${ergc_core_sources})
 add_library(ergc::ergc ALIAS ergc_shared)
-target_link_libraries(ergc_shared PRIVATE ergc_options ${ergc_modules})
+target_link_libraries(ergc_shared PRIVATE ergc_options ${ergc_modules} nlohmann_json::nlohmann_json)
 target_include_directories(ergc_shared INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

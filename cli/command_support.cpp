@@ -101,35 +101,4 @@ Expected<std::vector<double>> parse_levels(const std::string& text) {
 
 void print_json(const nlohmann::json& json) { std::cout << json.dump() << std::endl; }
 
-nlohmann::json topology_json(const TopologyReport& r) {
-  nlohmann::json genus_per_component = nlohmann::json::array();
-  for (const ComponentTopology& c : r.components) {
-    genus_per_component.push_back(c.genus ? nlohmann::json(*c.genus) : nlohmann::json());
-  }
-  const auto box = [&](const Vec3& p) { return nlohmann::json::array({p.x, p.y, p.z}); };
-  return {
-      {"vertices", r.vertices},
-      {"faces", r.faces},
-      {"edges", r.edges},
-      {"components", r.components.size()},
-      {"boundary_edges", r.boundary_edges},
-      {"boundary_loops", r.boundary_loops},
-      {"nonmanifold_edges", r.nonmanifold_edges},
-      {"nonmanifold_vertices", r.nonmanifold_vertices},
-      {"degenerate_faces", r.degenerate_faces},
-      {"unreferenced_vertices", r.unreferenced_vertices},
-      {"closed", r.closed},
-      {"manifold", r.manifold},
-      {"orientable", r.orientable},
-      {"consistently_oriented", r.consistently_oriented},
-      {"inconsistent_edges", r.inconsistent_edges},
-      {"euler", r.euler},
-      {"genus", r.genus ? nlohmann::json(*r.genus) : nlohmann::json()},
-      {"genus_per_component", genus_per_component},
-      {"bbox", r.bounding_box.empty() ? nlohmann::json()
-                                      : nlohmann::json{{"min", box(r.bounding_box.min)},
-                                                       {"max", box(r.bounding_box.max)},
-                                                       {"diagonal", r.bounding_box.diagonal()}}}};
-}
-
 }  // namespace ergc::cli

@@ -40,9 +40,6 @@ Expected<std::vector<double>> parse_levels(const std::string& text);
 //! Prints `json` on stdout as one line.
 void print_json(const nlohmann::json& json);
 
-//! The keys of DESIGN.md's info contract and the rest of the report.
-nlohmann::json topology_json(const TopologyReport& report);
-
 class Stopwatch {
  public:
   Stopwatch() : start_(std::chrono::steady_clock::now()) {}

@@ -87,8 +87,8 @@ int run_compare(const CompareOptions& options) {
          {"diagonal", c.diagonal},
          {"samples", c.samples},
          {"self_intersects", intersects ? nlohmann::json(*intersects) : nlohmann::json(nullptr)},
-         {"a", topology_json(ta)},
-         {"b", topology_json(tb)},
+         {"a", nlohmann::json::parse(topology_json(ta))},
+         {"b", nlohmann::json::parse(topology_json(tb))},
          {"graph_a", graph_json(c.graph_a)},
          {"graph_b", graph_json(c.graph_b)},
          {"seconds", seconds}});

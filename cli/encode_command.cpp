@@ -151,34 +151,9 @@ int run_sketch_info(const std::string& path, bool json) {
   const std::size_t* counts = s.node_counts;
   const BoundingBox& box = s.original.bounding_box;
   if (json) {
-    nlohmann::json j;
+    nlohmann::json j = nlohmann::json::parse(sketch_info_json(s));
     j["file"] = path;
     j["format"] = "erg";
-    j["version"] = info.version;
-    j["bytes"] = info.total_bytes;
-    j["bits"] = info.bits;
-    j["draco"] = info.draco;
-    j["sections"] = sections_json(info);
-    j["original"] = {{"vertices", s.original.vertices},
-                     {"faces", s.original.faces},
-                     {"euler", s.original.euler},
-                     {"components", s.original.components()},
-                     {"genus", s.original.genus()},
-                     {"genus_per_component", s.original.genus_per_component},
-                     {"bbox_min", {box.min.x, box.min.y, box.min.z}},
-                     {"bbox_max", {box.max.x, box.max.y, box.max.z}}};
-    j["direction"] = {s.direction.x, s.direction.y, s.direction.z};
-    j["levels"] = s.levels;
-    j["nodes"] = {{"total", s.nodes},    {"min", counts[0]},        {"max", counts[1]},
-                  {"saddle", counts[2]}, {"degenerate", counts[3]}, {"handle_like", counts[4]},
-                  {"macro", counts[5]}};
-    j["arcs"] = s.arcs;
-    j["loops"] = s.loops();
-    j["contours"] = info.contours;
-    j["points"] = info.points;
-    j["genus"] = s.original.genus();
-    j["euler"] = s.original.euler;
-    j["components"] = s.original.components();
     j["seconds"] = seconds;
     print_json(j);
     return 0;

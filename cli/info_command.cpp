@@ -80,7 +80,7 @@ int run_info(const InfoOptions& options) {
   const double seconds = clock.seconds();
   progress.clear();
   if (options.json) {
-    nlohmann::json json = topology_json(report);
+    nlohmann::json json = nlohmann::json::parse(topology_json(report));
     json["file"] = options.input;
     json["format"] = read.format;
     json["polygons"] = read.polygons;

@@ -7,6 +7,7 @@
 #include "cli/progress.h"
 #include "core/atomic_file.h"
 #include "ergc/mesh_io.h"
+#include "ergc/repair.h"
 
 namespace ergc::cli {
 namespace {
@@ -37,7 +38,7 @@ int run_repair(const RepairOptions& options) {
   progress.clear();
   if (options.json) {
     nlohmann::json json = repair_json(report);
-    json["topology"] = topology_json(measured);
+    json["topology"] = nlohmann::json::parse(topology_json(measured));
     json["seconds"] = seconds;
     print_json(json);
   } else {
@@ -54,15 +55,7 @@ int run_repair(const RepairOptions& options) {
 }  // namespace
 
 nlohmann::json repair_json(const ergc::RepairReport& r) {
-  return {{"welded_vertices", r.welded_vertices},
-          {"degenerate_faces_removed", r.degenerate_faces_removed},
-          {"duplicate_faces_removed", r.duplicate_faces_removed},
-          {"isolated_vertices_removed", r.isolated_vertices_removed},
-          {"flipped_faces", r.flipped_faces},
-          {"nonmanifold_vertices_split", r.nonmanifold_vertices_split},
-          {"holes_filled", r.holes_filled},
-          {"hole_faces_added", r.hole_faces_added},
-          {"holes_unfaired", r.holes_unfaired}};
+  return nlohmann::json::parse(repair_report_json(r));
 }
 
 void add_repair_command(CLI::App& app, int& exit_code) {

@@ -24,44 +24,33 @@ py::list index_list(const std::vector<Index>& indices) {
   return list;
 }
 
-// graph_summary_json is the one definition of the summary's keys; parsing it
-// keeps the module's stats and the tool's --json the same.
-py::object graph_summary(const ReebGraph& graph) {
-  return py::module_::import("json").attr("loads")(graph_summary_json(graph));
+// The library's JSON objects (graph_summary_json, topology_json, ...) are
+// the one definition of the tool's --json keys; parsing them keeps the
+// module's dicts and the tool's output the same.
+py::object json_object(const std::string& json) {
+  return py::module_::import("json").attr("loads")(json);
 }
+
+py::object graph_summary(const ReebGraph& graph) { return json_object(graph_summary_json(graph)); }
 
 }  // namespace
 
 py::dict topology_dict(const TopologyReport& r) {
-  py::list genus_per_component;
-  for (const ComponentTopology& c : r.components)
-    genus_per_component.append(optional_value(c.genus));
-  py::object bbox = py::none();
-  if (!r.bounding_box.empty()) {
-    bbox = py::dict(py::arg("min") = point_tuple(r.bounding_box.min),
-                    py::arg("max") = point_tuple(r.bounding_box.max),
-                    py::arg("diagonal") = r.bounding_box.diagonal());
+  py::dict d = json_object(topology_json(r));
+  // Points are tuples in the module (as graph_dict's direction is), lists in JSON.
+  if (!d["bbox"].is_none()) {
+    py::dict bbox = d["bbox"].cast<py::dict>();
+    bbox["min"] = point_tuple(r.bounding_box.min);
+    bbox["max"] = point_tuple(r.bounding_box.max);
   }
-  py::dict d;
-  d["vertices"] = r.vertices;
-  d["faces"] = r.faces;
-  d["edges"] = r.edges;
-  d["components"] = r.components.size();
-  d["boundary_edges"] = r.boundary_edges;
-  d["boundary_loops"] = r.boundary_loops;
-  d["nonmanifold_edges"] = r.nonmanifold_edges;
-  d["nonmanifold_vertices"] = r.nonmanifold_vertices;
-  d["degenerate_faces"] = r.degenerate_faces;
-  d["unreferenced_vertices"] = r.unreferenced_vertices;
-  d["closed"] = r.closed;
-  d["manifold"] = r.manifold;
-  d["orientable"] = r.orientable;
-  d["consistently_oriented"] = r.consistently_oriented;
-  d["inconsistent_edges"] = r.inconsistent_edges;
-  d["euler"] = r.euler;
-  d["genus"] = optional_value(r.genus);
-  d["genus_per_component"] = genus_per_component;
-  d["bbox"] = bbox;
+  return d;
+}
+
+py::dict sketch_info_dict(const SketchInfo& info) { return json_object(sketch_info_json(info)); }
+
+py::dict repair_report_dict(const RepairReport& report) {
+  py::dict d = json_object(repair_report_json(report));
+  d["summary"] = report.summary();
   return d;
 }
 

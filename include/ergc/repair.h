@@ -35,4 +35,8 @@ struct RepairReport {
 //! boundary). The result is closed and manifold, or an error says why not.
 Expected<Mesh> repair_mesh(const Mesh& mesh, RepairReport* report = nullptr);
 
+//! The counts as the JSON object `ergc repair --json` prints (and encode and
+//! graph under "repair"), less the topology and seconds the tool adds.
+std::string repair_report_json(const RepairReport& report);
+
 }  // namespace ergc

@@ -49,6 +49,12 @@ struct SketchInfo {
 //! any corruption or an inconsistent sketch.
 Expected<SketchInfo> inspect(std::string_view bytes, const std::string& name);
 
+//! The counts as the JSON object `ergc info FILE.erg --json` prints, less
+//! what the tool adds (file, format, seconds): version bytes bits draco
+//! sections{NAME: bytes} original{...} direction levels nodes{total,min,...}
+//! arcs loops contours points genus euler components.
+std::string sketch_info_json(const SketchInfo& info);
+
 //! True when `bytes` starts with the container's magic ("ERG" 0x1A).
 bool is_sketch(std::string_view bytes);
 

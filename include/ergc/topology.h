@@ -73,6 +73,13 @@ std::vector<long> sorted_genus(const TopologyReport& report);
 //! calls equal (Comparison::same_topology).
 bool same_topology(const TopologyReport& a, const TopologyReport& b);
 
+//! The report as the JSON object `ergc info --json` prints for a mesh, less
+//! what the tool adds (file, format, polygons, triangulated_polygons,
+//! seconds): vertices faces edges components boundary_edges ... euler genus
+//! genus_per_component bbox{min,max,diagonal}; an undefined genus is null.
+//! One definition of those keys for the tool and the Python module.
+std::string topology_json(const TopologyReport& report);
+
 //! What a sketch stores of the mesh it was made from, so that a decoder can
 //! prove its output keeps it.
 struct OriginalStats {

@@ -78,6 +78,15 @@ def node_types(graph):
     return sorted(node["type"] for node in graph["nodes"])
 
 
+def run_json(*args):
+    """The JSON object the command line tool prints for `args` (ctest sets ERGC_BINARY)."""
+    out = subprocess.run(
+        [os.environ["ERGC_BINARY"], *map(str, args), "--json"],
+        check=True, capture_output=True, text=True,
+    ).stdout
+    return json.loads(out)
+
+
 # --- topology -----------------------------------------------------------------
 
 
@@ -242,6 +251,18 @@ def test_golden_containers_decode_to_their_genus():
         assert report["genus"] == report["original_genus"] == genus, name
 
 
+@pytest.mark.skipif("ERGC_BINARY" not in os.environ, reason="ctest sets ERGC_BINARY")
+def test_decode_report_has_the_keys_and_values_of_ergc_decode_json(tmp_path):
+    V, F = torus()
+    sketch = ergc.encode(V, F)
+    (tmp_path / "torus.erg").write_bytes(sketch)
+    cli = run_json("decode", tmp_path / "torus.erg", "-o", tmp_path / "decoded.ply")
+    _, _, report = ergc.decode(sketch)
+    del cli["seconds"]
+    assert report.pop("topology_message") == ""
+    assert report == cli
+
+
 # --- errors -------------------------------------------------------------------
 
 
@@ -374,6 +395,26 @@ def test_compare_a_mesh_with_itself_and_with_a_moved_copy():
     sphere_vs_torus = ergc.compare(V, F, *sphere(), samples=2000)
     assert not sphere_vs_torus["same_topology"]
     assert sphere_vs_torus["graph_b"]["loops"] == 0 and sphere_vs_torus["graph_a"]["loops"] == 1
+
+
+@pytest.mark.skipif("ERGC_BINARY" not in os.environ, reason="ctest sets ERGC_BINARY")
+def test_compare_has_the_keys_of_ergc_compare_json(tmp_path):
+    V, F = torus()
+    V2, F2 = sphere()
+    ergc.write_mesh(tmp_path / "a.ply", V, F)  # binary double PLY: lossless
+    ergc.write_mesh(tmp_path / "b.ply", V2, F2)
+    cli = run_json("compare", tmp_path / "a.ply", tmp_path / "b.ply", "--samples", "500")
+    ours = ergc.compare(V, F, V2, F2, samples=500)
+    # The module's names for the tool's topology_equal, and why a graph is missing.
+    assert set(ours) - {"same_topology", "graph_a_error", "graph_b_error"} == set(cli) - {
+        "topology_equal", "seconds"}
+    assert ours["same_topology"] == cli["topology_equal"] is False
+    for side in ("a", "b"):
+        assert set(ours[side]) == set(cli[side])
+        assert set(ours["graph_" + side]) == set(cli["graph_" + side])
+        assert ours["graph_" + side] == cli["graph_" + side]
+    for key in ("hausdorff", "mean", "diagonal", "samples", "self_intersects"):
+        assert ours[key] == cli[key], key
 
 
 # --- threads ------------------------------------------------------------------
