@@ -42,6 +42,26 @@ std::string bytes_from(py::handle data) {
                        py::str(py::type::handle_of(data).attr("__name__")).cast<std::string>());
 }
 
+// `progress` (None or a callable taking the stage name) as the library's
+// StageCallback. The library calls it on this thread without the GIL; the
+// callback takes the GIL for the call. What the callable raises leaves the
+// library call as error_already_set, which pybind11 raises again in Python.
+// The callback holds the callable without a reference: it is copied where
+// there is no GIL, and the caller's argument keeps the callable alive.
+StageCallback stage_callback(py::handle progress) {
+  if (progress.is_none()) return {};
+  if (!PyCallable_Check(progress.ptr())) {
+    throw py::type_error(
+        "progress must be callable or None, not " +
+        py::str(py::type::handle_of(progress).attr("__name__")).cast<std::string>());
+  }
+  return [callable = progress.ptr()](const std::string& stage) {
+    const py::gil_scoped_acquire gil;
+    const py::handle function(callable);
+    function(stage);
+  };
+}
+
 py::tuple mesh_tuple(const Mesh& mesh) {
   return py::make_tuple(point_array(mesh.positions), triangle_array(mesh.triangles));
 }
@@ -66,17 +86,28 @@ py::dict topology_py(py::handle vertices, py::handle faces) {
 }
 
 py::dict reeb_graph_py(py::handle vertices, py::handle faces, int slices, py::handle direction,
-                       py::handle levels) {
-  const GraphSettings settings = graph_settings_from(slices, direction, levels);
+                       py::handle levels, py::handle progress) {
+  GraphSettings settings = graph_settings_from(slices, direction, levels);
+  settings.on_stage = stage_callback(progress);
   const Mesh mesh = mesh_from_arrays(vertices, faces, "V", "F");
   return graph_dict(value_or_raise(without_gil([&] { return reeb_graph(mesh, settings); })));
 }
 
+py::dict write_graph_py(py::handle path, py::handle vertices, py::handle faces, int slices,
+                        py::handle direction, py::handle levels, py::handle progress) {
+  const std::string file = path_from(path);
+  GraphSettings settings = graph_settings_from(slices, direction, levels);
+  settings.on_stage = stage_callback(progress);
+  const Mesh mesh = mesh_from_arrays(vertices, faces, "V", "F");
+  return graph_dict(value_or_raise(without_gil([&] { return write_graph(file, mesh, settings); })));
+}
+
 py::bytes encode_py(py::handle vertices, py::handle faces, int slices, py::handle direction,
                     py::handle levels, int sections, double tolerance, int bits, double simplify,
-                    bool draco) {
+                    bool draco, py::handle progress) {
   EncodeSettings settings;
   settings.graph = graph_settings_from(slices, direction, levels);
+  settings.graph.on_stage = stage_callback(progress);
   settings.sections.sections_per_arc = sections;
   settings.sections.tolerance = tolerance;
   settings.bits = bits;
@@ -86,14 +117,28 @@ py::bytes encode_py(py::handle vertices, py::handle faces, int slices, py::handl
   return py::bytes(value_or_raise(without_gil([&] { return encode(mesh, settings); })).bytes);
 }
 
-py::tuple decode_py(py::handle data, bool allow_topology_change) {
+py::tuple decode_py(py::handle data, bool allow_topology_change, py::handle progress) {
   const std::string bytes = bytes_from(data);
   DecodeSettings settings;
   settings.allow_topology_change = allow_topology_change;
+  settings.on_stage = stage_callback(progress);
   const Decoded decoded =
       value_or_raise(without_gil([&] { return decode(bytes, "data", settings); }));
   return py::make_tuple(point_array(decoded.mesh.positions), triangle_array(decoded.mesh.triangles),
                         decode_report_dict(decoded));
+}
+
+py::dict inspect_py(py::handle data) {
+  const std::string bytes = bytes_from(data);
+  return sketch_info_dict(value_or_raise(without_gil([&] { return inspect(bytes, "data"); })));
+}
+
+py::tuple repair_mesh_py(py::handle vertices, py::handle faces) {
+  const Mesh mesh = mesh_from_arrays(vertices, faces, "V", "F");
+  RepairReport report;
+  const Mesh repaired = value_or_raise(without_gil([&] { return repair_mesh(mesh, &report); }));
+  return py::make_tuple(point_array(repaired.positions), triangle_array(repaired.triangles),
+                        repair_report_dict(report));
 }
 
 py::dict compare_py(py::handle vertices_a, py::handle faces_a, py::handle vertices_b,
@@ -144,35 +189,63 @@ PYBIND11_MODULE(ergc, module) {
              "nonmanifold_edges closed manifold orientable euler genus genus_per_component and\n"
              "more. Any mesh is accepted; an undefined genus is None.");
   module.def("reeb_graph", &reeb_graph_py, "V"_a, "F"_a, py::kw_only(), "slices"_a = 32,
-             "direction"_a = "z", "levels"_a = py::none(),
-             "reeb_graph(V, F, *, slices=32, direction='z', levels=None) -> dict\n\n"
+             "direction"_a = "z", "levels"_a = py::none(), "progress"_a = py::none(),
+             "reeb_graph(V, F, *, slices=32, direction='z', levels=None, progress=None) -> dict\n\n"
              "The extended Reeb graph under the height dot(p, direction): direction is 'x',\n"
              "'y', 'z' or (x, y, z); levels, when given, are explicit heights instead of\n"
              "`slices` uniform ones. Returns stats (levels refinements loops euler genus\n"
              "morse_ok, node counts...), levels (heights), nodes (type 'min' 'max' 'saddle'\n"
              "'degenerate' 'handle_like' 'macro', representative point, contours), arcs\n"
              "(lower, upper node; contours lowest first) and contours (level, height, arc,\n"
-             "points: float64 N x 3). Raises TopologyError unless the mesh is a closed\n"
-             "orientable manifold.");
-  module.def("encode", &encode_py, "V"_a, "F"_a, py::kw_only(), "slices"_a = 32,
-             "direction"_a = "z", "levels"_a = py::none(), "sections"_a = 0, "tolerance"_a = 0.0,
-             "bits"_a = 12, "simplify"_a = -1.0, "draco"_a = false,
-             "encode(V, F, *, slices=32, direction='z', levels=None, sections=0,\n"
-             "       tolerance=0.0, bits=12, simplify=-1.0, draco=False) -> bytes\n\n"
-             "The .erg shape sketch of a closed orientable manifold mesh. sections:\n"
-             "intermediate contours kept per arc; tolerance > 0 (relative to the bounding-box\n"
-             "diagonal) chooses them by shape change instead; bits: quantization, 4..24;\n"
-             "simplify: contour simplification relative to the diagonal (< 0: half the level\n"
-             "spacing, 0: none); draco: the point stream through Draco. The same mesh and\n"
-             "settings always give the same bytes. Raises TopologyError for a mesh that is\n"
-             "not a closed orientable manifold, UsageError for settings out of range.");
+             "points: float64 N x 3). progress, when given, is called with the name of each\n"
+             "step as it starts; what it raises ends the call. Raises TopologyError unless\n"
+             "the mesh is a closed orientable manifold.");
+  module.def("write_graph", &write_graph_py, "path"_a, "V"_a, "F"_a, py::kw_only(), "slices"_a = 32,
+             "direction"_a = "z", "levels"_a = py::none(), "progress"_a = py::none(),
+             "write_graph(path, V, F, *, slices=32, direction='z', levels=None, progress=None)\n"
+             "    -> dict\n\n"
+             "Builds the graph as reeb_graph does and writes it by extension, atomically:\n"
+             ".json (nodes, arcs, contours, stats), .dot (Graphviz) or .glb (the retiled\n"
+             "surface coloured by region, contours and graph), as `ergc graph -o` does.\n"
+             "Returns the graph as reeb_graph does. Raises UsageError for an unknown\n"
+             "extension or an unwritable path.");
+  module.def(
+      "encode", &encode_py, "V"_a, "F"_a, py::kw_only(), "slices"_a = 32, "direction"_a = "z",
+      "levels"_a = py::none(), "sections"_a = 0, "tolerance"_a = 0.0, "bits"_a = 12,
+      "simplify"_a = -1.0, "draco"_a = false, "progress"_a = py::none(),
+      "encode(V, F, *, slices=32, direction='z', levels=None, sections=0,\n"
+      "       tolerance=0.0, bits=12, simplify=-1.0, draco=False, progress=None) -> bytes\n\n"
+      "The .erg shape sketch of a closed orientable manifold mesh. sections:\n"
+      "intermediate contours kept per arc; tolerance > 0 (relative to the bounding-box\n"
+      "diagonal) chooses them by shape change instead; bits: quantization, 4..24;\n"
+      "simplify: contour simplification relative to the diagonal (< 0: half the level\n"
+      "spacing, 0: none); draco: the point stream through Draco; progress: as in\n"
+      "reeb_graph. The same mesh and settings always give the same bytes. Raises\n"
+      "TopologyError for a mesh that is not a closed orientable manifold, UsageError\n"
+      "for settings out of range.");
   module.def("decode", &decode_py, "data"_a, py::kw_only(), "allow_topology_change"_a = false,
-             "decode(data, *, allow_topology_change=False) -> (V, F, report)\n\n"
+             "progress"_a = py::none(),
+             "decode(data, *, allow_topology_change=False, progress=None) -> (V, F, report)\n\n"
              "Rebuilds a closed surface from .erg bytes. report holds the keys of\n"
              "`ergc decode --json`: vertices faces closed manifold euler genus components\n"
              "original_genus original_components topology_ok... Raises UnreadableInput for\n"
              "corrupt bytes and TopologyError when the surface does not keep the original's\n"
-             "genus per component (unless allow_topology_change: then topology_ok says it).");
+             "genus per component (unless allow_topology_change: then topology_ok says it).\n"
+             "progress: as in reeb_graph.");
+  module.def("inspect", &inspect_py, "data"_a,
+             "inspect(data) -> dict\n\n"
+             "What .erg bytes hold, without rebuilding a surface: the keys of\n"
+             "`ergc info FILE.erg --json` (version bytes bits draco sections original\n"
+             "direction levels nodes arcs loops contours points genus euler components).\n"
+             "The bytes are checked as decode checks them: raises UnreadableInput for\n"
+             "corrupt bytes or an inconsistent sketch.");
+  module.def("repair_mesh", &repair_mesh_py, "V"_a, "F"_a,
+             "repair_mesh(V, F) -> (V, F, report)\n\n"
+             "Welds duplicate vertices, drops degenerate and duplicate faces, orients\n"
+             "consistently, splits non-manifold vertices and fills holes, as `ergc repair`\n"
+             "does. report holds its counts (the keys of `ergc repair --json`: welded_vertices\n"
+             "holes_filled hole_faces_added...) and a one-line summary. Raises TopologyError\n"
+             "for what cannot be repaired into a surface (a Moebius band, a triangle soup).");
   module.def("compare", &compare_py, "V1"_a, "F1"_a, "V2"_a, "F2"_a, py::kw_only(),
              "samples"_a = 100000, "slices"_a = 32, "direction"_a = "z",
              "compare(V1, F1, V2, F2, *, samples=100000, slices=32, direction='z') -> dict\n\n"

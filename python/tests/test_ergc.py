@@ -87,6 +87,13 @@ def run_json(*args):
     return json.loads(out)
 
 
+def holed_torus():
+    """The torus without the two triangles of one quad: one hole of four edges."""
+    V, F = torus()
+    quad = [0, len(F) // 2]  # (a, b, c) and (a, c, d) of the first quad
+    return V, np.delete(F, quad, axis=0)
+
+
 # --- topology -----------------------------------------------------------------
 
 
@@ -261,6 +268,206 @@ def test_decode_report_has_the_keys_and_values_of_ergc_decode_json(tmp_path):
     del cli["seconds"]
     assert report.pop("topology_message") == ""
     assert report == cli
+
+
+# --- inspect ------------------------------------------------------------------
+
+
+def test_inspect_a_sketch():
+    V, F = torus()
+    sketch = ergc.encode(V, F, slices=20)
+    info = ergc.inspect(sketch)
+    assert info["bytes"] == len(sketch)
+    assert info["genus"] == 1 and info["euler"] == 0 and info["components"] == 1
+    assert info["original"]["vertices"] == len(V) and info["original"]["faces"] == len(F)
+    assert info["original"]["genus_per_component"] == [1]
+    assert info["loops"] == 1 and info["nodes"]["saddle"] == 2
+    assert info["nodes"]["total"] == sum(v for k, v in info["nodes"].items() if k != "total")
+    assert sum(info["sections"].values()) < info["bytes"]
+    assert ergc.inspect(bytearray(sketch)) == info
+    assert ergc.inspect(ergc.encode(V, F, draco=True))["draco"] is True
+
+
+def test_inspect_refuses_what_decode_refuses():
+    V, F = torus()
+    sketch = ergc.encode(V, F)
+    for data in (b"not a sketch", sketch[: len(sketch) // 2], b""):
+        with pytest.raises(ergc.UnreadableInput):
+            ergc.inspect(data)
+    with pytest.raises(TypeError):
+        ergc.inspect("a str is not bytes")
+
+
+@pytest.mark.skipif("ERGC_BINARY" not in os.environ, reason="ctest sets ERGC_BINARY")
+def test_inspect_has_the_values_of_ergc_info_json_on_the_file():
+    for name, genus in (("torus_v2.erg", 1), ("fertility_v1.erg", 4)):
+        path = GOLDEN / name
+        cli = run_json("info", path)
+        ours = ergc.inspect(path.read_bytes())
+        assert ours["bytes"] == cli["bytes"] == path.stat().st_size, name
+        assert ours["genus"] == cli["genus"] == genus, name
+        for key in ("file", "format", "seconds"):
+            del cli[key]
+        assert ours == cli, name
+
+
+# --- repair -------------------------------------------------------------------
+
+
+def test_repair_closes_a_hole():
+    V, F = holed_torus()
+    assert ergc.topology(V, F)["boundary_loops"] == 1
+    V2, F2, report = ergc.repair_mesh(V, F)
+    t = ergc.topology(V2, F2)
+    assert t["closed"] and t["manifold"] and t["genus"] == 1 and t["boundary_edges"] == 0
+    assert report["holes_filled"] == 1 and report["hole_faces_added"] >= 2
+    assert len(F2) == len(F) + report["hole_faces_added"]
+    assert "filled holes 1" in report["summary"]
+    # The result is what the ERG accepts.
+    assert ergc.reeb_graph(V2, F2)["stats"]["genus"] == 1
+
+
+def test_repair_of_a_closed_mesh_changes_nothing_and_a_moebius_band_is_refused():
+    V, F = torus()
+    V2, F2, report = ergc.repair_mesh(V, F)
+    assert report["summary"] == "nothing to repair"
+    assert len(V2) == len(V) and len(F2) == len(F)
+    # A Moebius band: a strip of quads whose ends are joined with a half twist.
+    n = 24
+    u = 2 * np.pi * np.arange(n) / n
+    V = np.concatenate([
+        np.stack([np.cos(u) * (1 + w * np.cos(u / 2)), np.sin(u) * (1 + w * np.cos(u / 2)),
+                  w * np.sin(u / 2)], -1)
+        for w in (-0.3, 0.3)
+    ])
+    i = np.arange(n)
+    j = (i + 1) % n
+    # At the seam the two sides swap: bottom i meets top j and the other way round.
+    bottom_j = np.where(j == 0, n + j, j)
+    top_j = np.where(j == 0, j, n + j)
+    F = np.concatenate([np.stack([i, bottom_j, top_j], -1), np.stack([i, top_j, n + i], -1)])
+    assert not ergc.topology(V, F)["orientable"]
+    with pytest.raises(ergc.TopologyError):
+        ergc.repair_mesh(V, F)
+
+
+@pytest.mark.skipif("ERGC_BINARY" not in os.environ, reason="ctest sets ERGC_BINARY")
+def test_repair_report_has_the_keys_and_values_of_ergc_repair_json(tmp_path):
+    V, F = holed_torus()
+    ergc.write_mesh(tmp_path / "holed.ply", V, F)
+    cli = run_json("repair", tmp_path / "holed.ply", "-o", tmp_path / "closed.ply")
+    V2, F2, report = ergc.repair_mesh(V, F)
+    assert report.pop("summary")
+    topology = cli.pop("topology")
+    del cli["seconds"]
+    assert report == cli
+    V3, F3 = ergc.read_mesh(tmp_path / "closed.ply")
+    assert np.array_equal(V2, V3) and np.array_equal(F2, F3)
+    assert topology["closed"] and topology["genus"] == 1
+
+
+# --- write_graph --------------------------------------------------------------
+
+
+def test_write_graph_writes_each_format(tmp_path):
+    V, F = torus()
+    graph = ergc.reeb_graph(V, F, slices=16)
+    for name in ("torus.json", "torus.dot", "torus.glb"):
+        written = ergc.write_graph(tmp_path / name, V, F, slices=16)
+        assert written["stats"] == graph["stats"], name
+        assert (tmp_path / name).stat().st_size > 0, name
+    stored = json.loads((tmp_path / "torus.json").read_text())
+    assert stored["stats"]["loops"] == 1 and len(stored["nodes"]) == len(graph["nodes"])
+    assert "\ngraph erg {\n" in (tmp_path / "torus.dot").read_text()
+    assert (tmp_path / "torus.glb").read_bytes()[:4] == b"glTF"
+    with pytest.raises(ergc.UsageError, match="torus.txt"):
+        ergc.write_graph(tmp_path / "torus.txt", V, F)
+    assert not (tmp_path / "torus.txt").exists()
+
+
+@pytest.mark.skipif("ERGC_BINARY" not in os.environ, reason="ctest sets ERGC_BINARY")
+def test_write_graph_writes_the_file_of_ergc_graph(tmp_path):
+    V, F = torus()
+    ergc.write_mesh(tmp_path / "torus.ply", V, F)
+    subprocess.run(
+        [os.environ["ERGC_BINARY"], "graph", tmp_path / "torus.ply", "--slices", "12",
+         "--direction", "x", "-o", tmp_path / "cli.json"],
+        check=True, capture_output=True,
+    )
+    ergc.write_graph(tmp_path / "module.json", V, F, slices=12, direction="x")
+    assert (tmp_path / "module.json").read_bytes() == (tmp_path / "cli.json").read_bytes()
+
+
+# --- progress -----------------------------------------------------------------
+
+
+GRAPH_STAGES = ["checking topology and orientation", "building the Reeb graph"]
+
+
+def test_progress_names_each_stage():
+    V, F = torus()
+    stages = []
+    sketch = ergc.encode(V, F, progress=stages.append)
+    assert stages == GRAPH_STAGES + ["choosing, simplifying and coding the sections"]
+    assert sketch == ergc.encode(V, F)
+    stages.clear()
+    ergc.decode(sketch, progress=stages.append)
+    assert stages == ["reading the sketch", "rebuilding the surface", "checking its topology"]
+    stages.clear()
+    ergc.reeb_graph(V, F, progress=stages.append)
+    assert stages == GRAPH_STAGES
+    stages.clear()
+    ergc.encode(V, F, progress=None)
+    assert stages == []
+
+
+def test_progress_runs_on_the_calling_thread_with_the_gil(tmp_path):
+    V, F = torus()
+    seen = []
+
+    def progress(stage):
+        # Python objects, allocation and the thread's identity: only with the GIL.
+        seen.append((threading.get_ident(), stage, np.arange(3).sum()))
+
+    ergc.write_graph(tmp_path / "torus.json", V, F, progress=progress)
+    assert [s for _, s, _ in seen] == GRAPH_STAGES + ["writing " + str(tmp_path / "torus.json")]
+    assert {t for t, _, _ in seen} == {threading.get_ident()}
+    assert all(total == 3 for _, _, total in seen)
+
+
+def test_an_exception_in_progress_propagates():
+    V, F = torus()
+    sketch = ergc.encode(V, F)
+
+    class Stop(Exception):
+        pass
+
+    def stop_at(name):
+        def progress(stage):
+            if stage == name:
+                raise Stop(stage)
+        return progress
+
+    with pytest.raises(Stop, match="building the Reeb graph"):
+        ergc.encode(V, F, progress=stop_at("building the Reeb graph"))
+    with pytest.raises(Stop, match="choosing"):
+        ergc.encode(V, F, progress=stop_at("choosing, simplifying and coding the sections"))
+    with pytest.raises(Stop, match="rebuilding"):
+        ergc.decode(sketch, progress=stop_at("rebuilding the surface"))
+    def interrupt(stage):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        ergc.reeb_graph(V, F, progress=interrupt)
+    # Nothing is left half done: the module works as before.
+    assert ergc.encode(V, F) == sketch
+    assert ergc.decode(sketch)[2]["genus"] == 1
+
+
+def test_progress_must_be_callable():
+    V, F = torus()
+    with pytest.raises(TypeError, match="progress must be callable or None, not int"):
+        ergc.encode(V, F, progress=3)
 
 
 # --- errors -------------------------------------------------------------------
