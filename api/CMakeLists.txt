@@ -30,6 +30,18 @@ list(TRANSFORM ergc_core_sources PREPEND ${PROJECT_SOURCE_DIR}/core/)
 add_library(ergc_shared SHARED ${ergc_api_sources} ${ergc_core_sources})
 add_library(ergc::ergc ALIAS ergc_shared)
 target_link_libraries(ergc_shared PRIVATE ergc_options ${ergc_modules} nlohmann_json::nlohmann_json)
+# Only the public API is exported: everything compiled into the library is
+# hidden unless include/ergc marks it ERGC_API (ergc/export.h, generated
+# below and installed with the headers), and nothing the module archives
+# bring in (erg, decoder, CGAL, Boost, tinygltf...) is exported at all. The
+# static modules themselves keep their default flags: ergc_api, the program
+# and the tests link them directly.
+set_target_properties(ergc_shared PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                             VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(ergc_shared PRIVATE LINKER:--exclude-libs,ALL)
+include(GenerateExportHeader)
+generate_export_header(ergc_shared BASE_NAME ergc EXPORT_MACRO_NAME ERGC_API
+                       EXPORT_FILE_NAME ${PROJECT_BINARY_DIR}/include/ergc/export.h)
 target_include_directories(ergc_shared INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -17,6 +17,24 @@ for f in include/ergc/ergc.h include/ergc/version.h bin/ergc lib/cmake/ergc/ergc
   [[ -e $prefix/$f ]] || { echo "FAIL: $f not installed"; exit 1; }
 done
 ls "$prefix"/lib/libergc.so* >/dev/null
+# libergc exports the public API and nothing else (ERGC_API, api/CMakeLists.txt):
+# every defined dynamic symbol is a function in namespace ergc or a member of
+# one of its types (CamelCase; the internal namespaces are lower case), or one
+# the C++ runtime shares (std::).
+symbols=$(nm -D --defined-only -C "$(readlink -f "$prefix/lib/libergc.so")" | cut -d' ' -f3-)
+public='^(ergc::[a-z_]+(\[abi:cxx11\])?\(|ergc::[A-Z][A-Za-z]*::)'
+runtime='^(std::|__gnu_cxx::|(typeinfo( name)?|vtable) for std::)'
+unexpected=$(grep -vE "$public|$runtime" <<<"$symbols" || true)
+if [[ -n $unexpected ]]; then
+  echo "FAIL: libergc.so exports $(wc -l <<<"$unexpected") symbols outside the public API:"
+  head -20 <<<"$unexpected"
+  exit 1
+fi
+for name in 'ergc::encode(' 'ergc::decode(' 'ergc::check_mesh(' 'ergc::BoundingBox::diagonal() const' \
+  'ergc::TopologyReport::defects' 'ergc::version()'; do
+  grep -qF "$name" <<<"$symbols" || { echo "FAIL: libergc.so does not export $name"; exit 1; }
+done
+echo "libergc.so exports $(wc -l <<<"$symbols") symbols, all public"
 # Only ergc's own headers are installed: no module header, no dependency.
 if find "$prefix/include" -type f ! -path "$prefix/include/ergc/*" | grep -q .; then
   echo "FAIL: headers outside include/ergc installed"; exit 1

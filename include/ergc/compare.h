@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/progress.h"
 #include "ergc/reeb_graph.h"
@@ -52,6 +53,7 @@ struct Comparison {
 //! B's self-intersection, and both Reeb graphs. Errors: kUsage when a mesh
 //! has no non-degenerate triangle or the direction is not a finite non-zero
 //! vector.
-Expected<Comparison> compare(const Mesh& a, const Mesh& b, const CompareSettings& settings = {});
+ERGC_API Expected<Comparison> compare(const Mesh& a, const Mesh& b,
+                                      const CompareSettings& settings = {});
 
 }  // namespace ergc

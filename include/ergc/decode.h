@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/progress.h"
 #include "ergc/status.h"
@@ -62,7 +63,7 @@ struct Decoded {
 //! `name` names the input in messages. Errors: kBadInput for corrupt bytes
 //! or an inconsistent sketch; kTopology when the surface does not keep the
 //! original's topology (unless settings.allow_topology_change).
-Expected<Decoded> decode(std::string_view bytes, const std::string& name,
-                         const DecodeSettings& settings = {});
+ERGC_API Expected<Decoded> decode(std::string_view bytes, const std::string& name,
+                                  const DecodeSettings& settings = {});
 
 }  // namespace ergc

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/reeb_graph.h"
 #include "ergc/sketch_info.h"
@@ -64,6 +65,6 @@ struct Encoded {
 //! simplified without changing the topology, as container bytes. The same
 //! mesh and settings always give the same bytes. Errors: those of
 //! reeb_graph, and kUsage for settings out of range.
-Expected<Encoded> encode(const Mesh& mesh, const EncodeSettings& settings = {});
+ERGC_API Expected<Encoded> encode(const Mesh& mesh, const EncodeSettings& settings = {});
 
 }  // namespace ergc

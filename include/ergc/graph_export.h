@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/reeb_graph.h"
 #include "ergc/status.h"
@@ -16,14 +17,14 @@ namespace ergc {
 //! excluded: the caller adds it): slices levels refinements nodes{...} arcs
 //! loops euler genus morse_ok, plus direction, nudged_levels and
 //! per-component invariants.
-std::string graph_summary_json(const ReebGraph& graph);
+ERGC_API std::string graph_summary_json(const ReebGraph& graph);
 
 //! Builds the graph of `mesh` (as reeb_graph does) and writes it to `path`
 //! by extension: .json, .dot or .glb, atomically. Errors: those of
 //! reeb_graph; kUsage for an unknown extension or an unwritable path. The
 //! stage "writing PATH" is reported through settings.on_stage just before the
 //! file is written.
-Expected<ReebGraph> write_graph(const std::string& path, const Mesh& mesh,
-                                const GraphSettings& settings);
+ERGC_API Expected<ReebGraph> write_graph(const std::string& path, const Mesh& mesh,
+                                         const GraphSettings& settings);
 
 }  // namespace ergc

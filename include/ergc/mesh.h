@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "ergc/export.h"
 #include "ergc/status.h"
 
 namespace ergc {
@@ -34,7 +35,7 @@ using VertexIndex = std::uint32_t;
 using Triangle = std::array<VertexIndex, 3>;
 
 //! Axis-aligned bounding box; empty when min > max.
-struct BoundingBox {
+struct ERGC_API BoundingBox {
   Vec3 min{HUGE_VAL, HUGE_VAL, HUGE_VAL};
   Vec3 max{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
 
@@ -72,7 +73,7 @@ inline constexpr double kMinExtent = 1e-50;
 //! coordinate is finite and at most kMaxCoordinate in magnitude, and the
 //! extent is 0 or at least kMinExtent. Nothing else (closedness,
 //! manifoldness) is implied.
-struct Mesh {
+struct ERGC_API Mesh {
   std::vector<Vec3> positions;
   std::vector<Triangle> triangles;
 
@@ -106,9 +107,10 @@ struct MeshDefect {
 //! largest side of its bounding box), below the smallest size ergc accepts
 //! (1e-50)"; `defect`, when given, receives where (Kind::kNone when the mesh
 //! is fine).
-Status check_mesh(const Mesh& mesh, MeshDefect* defect = nullptr);
+ERGC_API Status check_mesh(const Mesh& mesh, MeshDefect* defect = nullptr);
 
 //! The box of the corners of `triangles` (vertex indices into `positions`).
-BoundingBox bounding_box(const std::vector<Vec3>& positions, std::span<const Triangle> triangles);
+ERGC_API BoundingBox bounding_box(const std::vector<Vec3>& positions,
+                                  std::span<const Triangle> triangles);
 
 }  // namespace ergc

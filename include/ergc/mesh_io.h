@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/status.h"
 
@@ -31,12 +32,12 @@ struct MeshReadInfo {
 //! extension, corrupt gzip, malformed or truncated content, a non-finite
 //! coordinate or one beyond kMaxCoordinate (core/mesh.h), an index out of range, counts the file
 //! cannot hold, or a mesh without faces. No exception escapes.
-Expected<Mesh> read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
+ERGC_API Expected<Mesh> read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
 
 //! Reads a mesh held in memory; `name` picks the format by extension and names
 //! the input in messages. For tests and fuzzing.
-Expected<Mesh> read_mesh_from_memory(std::string_view bytes, const std::string& name,
-                                     MeshReadInfo* info = nullptr);
+ERGC_API Expected<Mesh> read_mesh_from_memory(std::string_view bytes, const std::string& name,
+                                              MeshReadInfo* info = nullptr);
 
 //! How write_mesh encodes what the extension leaves open.
 struct WriteSettings {
@@ -51,6 +52,7 @@ struct WriteSettings {
 //! (binary, double) are lossless; STL and glTF store floats.
 //! Errors: kUsage for an unknown extension or an unwritable path, kInternal
 //! for a mesh breaking its invariant or a failed write.
-Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings& settings = {});
+ERGC_API Status write_mesh(const Mesh& mesh, const std::string& path,
+                           const WriteSettings& settings = {});
 
 }  // namespace ergc

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "ergc/export.h"
+
 namespace ergc {
 
 //! Every node has exactly one type; degenerate and handle-like areas are
@@ -25,6 +27,6 @@ enum class ExtremumKind : std::uint8_t { kNone = 0, kMinimum = 1, kMaximum = 2 }
 
 //! "min", "max", "saddle", "degenerate", "handle_like", "macro": the names of
 //! the JSON contract (DESIGN.md), also used in text reports.
-const char* node_type_name(NodeType type);
+ERGC_API const char* node_type_name(NodeType type);
 
 }  // namespace ergc

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/node_type.h"
 #include "ergc/progress.h"
@@ -55,7 +56,7 @@ struct NodeCounts {
   std::size_t total = 0, min = 0, max = 0, saddle = 0, degenerate = 0, handle_like = 0, macro = 0;
 };
 
-struct ReebGraph {
+struct ERGC_API ReebGraph {
   Vec3 direction{0, 0, 1};
   std::vector<double> levels;        //!< final level heights, ascending
   int requested_levels = 0;          //!< slices or explicit levels asked for
@@ -97,6 +98,6 @@ struct GraphSettings {
 //! is not a finite non-zero vector, no level inside the height range, or
 //! levels crossing the mesh's edges so often that slicing would need more
 //! than settings.memory_limit); kInternal when refinement does not converge.
-Expected<ReebGraph> reeb_graph(const Mesh& mesh, const GraphSettings& settings);
+ERGC_API Expected<ReebGraph> reeb_graph(const Mesh& mesh, const GraphSettings& settings);
 
 }  // namespace ergc

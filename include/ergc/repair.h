@@ -5,13 +5,14 @@
 #include <cstddef>
 #include <string>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/status.h"
 
 namespace ergc {
 
 //! What repair_mesh changed, in counts.
-struct RepairReport {
+struct ERGC_API RepairReport {
   std::size_t welded_vertices = 0;           //!< duplicates of an earlier position merged
   std::size_t degenerate_faces_removed = 0;  //!< a repeated vertex (after welding)
   std::size_t duplicate_faces_removed = 0;   //!< same vertex set as another face
@@ -33,10 +34,10 @@ struct RepairReport {
 //! fair). Refuses with kTopology what cannot be repaired into a surface: a
 //! non-orientable one (a Moebius band) and a triangle soup (most edges on the
 //! boundary). The result is closed and manifold, or an error says why not.
-Expected<Mesh> repair_mesh(const Mesh& mesh, RepairReport* report = nullptr);
+ERGC_API Expected<Mesh> repair_mesh(const Mesh& mesh, RepairReport* report = nullptr);
 
 //! The counts as the JSON object `ergc repair --json` prints (and encode and
 //! graph under "repair"), less the topology and seconds the tool adds.
-std::string repair_report_json(const RepairReport& report);
+ERGC_API std::string repair_report_json(const RepairReport& report);
 
 }  // namespace ergc

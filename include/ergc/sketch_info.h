@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/node_type.h"
 #include "ergc/status.h"
@@ -31,7 +32,7 @@ struct ContainerInfo {
 };
 
 //! A container's contents in counts: what `ergc info FILE.erg` prints.
-struct SketchInfo {
+struct ERGC_API SketchInfo {
   ContainerInfo container;
   OriginalStats original;
   Vec3 direction{0, 0, 1};
@@ -47,15 +48,15 @@ struct SketchInfo {
 //! builds anything, so a file one refuses the other refuses too. `name`
 //! names the input in messages. Errors: kBadInput "NAME: what (byte N)" for
 //! any corruption or an inconsistent sketch.
-Expected<SketchInfo> inspect(std::string_view bytes, const std::string& name);
+ERGC_API Expected<SketchInfo> inspect(std::string_view bytes, const std::string& name);
 
 //! The counts as the JSON object `ergc info FILE.erg --json` prints, less
 //! what the tool adds (file, format, seconds): version bytes bits draco
 //! sections{NAME: bytes} original{...} direction levels nodes{total,min,...}
 //! arcs loops contours points genus euler components.
-std::string sketch_info_json(const SketchInfo& info);
+ERGC_API std::string sketch_info_json(const SketchInfo& info);
 
 //! True when `bytes` starts with the container's magic ("ERG" 0x1A).
-bool is_sketch(std::string_view bytes);
+ERGC_API bool is_sketch(std::string_view bytes);
 
 }  // namespace ergc

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 
 namespace ergc {
@@ -28,7 +29,7 @@ struct ComponentTopology {
   std::size_t first_face = 0;
 };
 
-struct TopologyReport {
+struct ERGC_API TopologyReport {
   std::size_t vertices = 0;  //!< all positions, referenced or not
   std::size_t unreferenced_vertices = 0;
   std::size_t faces = 0;
@@ -60,25 +61,25 @@ struct TopologyReport {
 //! non-manifold defects, orientability, Euler characteristic and genus.
 //! Linear in the mesh size; any mesh is accepted (defects are reported, not
 //! refused).
-TopologyReport topology(const Mesh& mesh);
+ERGC_API TopologyReport topology(const Mesh& mesh);
 
 //! The genus of each component in ascending order, -1 where it is undefined
 //! (a non-manifold or non-orientable component): the multiset two meshes of
 //! the same topology share whatever order their components come in.
-std::vector<long> sorted_genus(const TopologyReport& report);
+ERGC_API std::vector<long> sorted_genus(const TopologyReport& report);
 
 //! Whether two measured meshes have the same topology: closedness,
 //! manifoldness, orientability, boundary loops, Euler characteristic and the
 //! genus per component as multisets (sorted_genus). What `ergc compare`
 //! calls equal (Comparison::same_topology).
-bool same_topology(const TopologyReport& a, const TopologyReport& b);
+ERGC_API bool same_topology(const TopologyReport& a, const TopologyReport& b);
 
 //! The report as the JSON object `ergc info --json` prints for a mesh, less
 //! what the tool adds (file, format, polygons, triangulated_polygons,
 //! seconds): vertices faces edges components boundary_edges ... euler genus
 //! genus_per_component bbox{min,max,diagonal}; an undefined genus is null.
 //! One definition of those keys for the tool and the Python module.
-std::string topology_json(const TopologyReport& report);
+ERGC_API std::string topology_json(const TopologyReport& report);
 
 //! What a sketch stores of the mesh it was made from, so that a decoder can
 //! prove its output keeps it.
@@ -99,6 +100,6 @@ struct OriginalStats {
 
 //! The stored genus of each component in ascending order, comparable with
 //! sorted_genus of a measured mesh.
-std::vector<long> sorted_genus(const OriginalStats& original);
+ERGC_API std::vector<long> sorted_genus(const OriginalStats& original);
 
 }  // namespace ergc

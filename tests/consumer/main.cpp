@@ -15,6 +15,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", mesh.status().message().c_str());
     return static_cast<int>(mesh.status().code());
   }
+  // What a reader guarantees, as a caller with arrays of its own checks it.
+  if (const ergc::Status valid = ergc::check_mesh(*mesh); !valid.is_ok()) {
+    std::fprintf(stderr, "%s\n", valid.message().c_str());
+    return static_cast<int>(valid.code());
+  }
   const ergc::TopologyReport original = ergc::topology(*mesh);
   auto encoded = ergc::encode(*mesh);
   if (!encoded) {
