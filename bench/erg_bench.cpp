@@ -3,6 +3,8 @@
 // slice count: best of R runs, in ms and million input triangles per second.
 //
 //   ergc_erg_bench [--repeat R] [--slices 32,128] MESH...
+// A component bench: it times erg/ stages the public API does not separate,
+// so it calls the module directly (the product benches use include/ergc only).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

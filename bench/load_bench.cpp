@@ -5,6 +5,8 @@
 // (parsing alone; .gz inflation included), and the CPU time of the latter.
 //
 //   ergc_load_bench [-n N] MESH...
+// A component bench: it may use formats/ internals (the raw file bytes)
+// where the public API has no such step; the product benches use include/ergc only.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "formats/gzip_input.h"
 #include "ergc/mesh_io.h"
+#include "formats/gzip_input.h"
 
 namespace {
 

@@ -26,7 +26,7 @@ foreach(format obj off ply stl glb gltf)
   target_compile_definitions(mesh_${format}_fuzz PRIVATE ERGC_FUZZ_EXT=".${format}")
   target_compile_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
   target_link_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
-  target_link_libraries(mesh_${format}_fuzz PRIVATE ergc::formats)
+  target_link_libraries(mesh_${format}_fuzz PRIVATE ergc::api)
 endforeach()
 
 # Polygon triangulation on its own: ear clipping and, past its bound, the
