@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 
+#include "ergc/export.h"
 #include "ergc/mesh.h"
 #include "ergc/reeb_graph.h"
 #include "ergc/sketch_info.h"
@@ -95,6 +96,6 @@ struct Encoded {
 //! achieved distances are stored in the sketch. The same mesh and settings
 //! always give the same bytes. Errors: those of reeb_graph, and kUsage for
 //! settings out of range.
-Expected<Encoded> encode(const Mesh& mesh, const EncodeSettings& settings = {});
+ERGC_API Expected<Encoded> encode(const Mesh& mesh, const EncodeSettings& settings = {});
 
 }  // namespace ergc
