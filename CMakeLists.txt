@@ -31,6 +31,7 @@ find_package(ZLIB REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)  # Debian's config has no version file
 find_package(CGAL CONFIG REQUIRED)
 find_package(draco CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)  # EXT_meshopt_compression input
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 

@@ -19,11 +19,11 @@ target_link_libraries(ergc_api PUBLIC ergc::core PRIVATE ${ergc_modules})
 
 # libergc: the public API (include/ergc) as one shared library, the form a
 # program or the Python module links. Every module is a static library linked
-# in privately, so CGAL, Draco, tinygltf and zlib stay inside: a consumer's
-# include path and link line hold ergc alone. The facade and ergc_core (where
-# the public types' methods live) are compiled into it, so every public symbol
-# is in it whether the facade uses it or not; the archives then supply only
-# what the facade calls.
+# in privately, so CGAL, Draco, meshoptimizer, tinygltf and zlib stay inside:
+# a consumer's include path and link line hold ergc alone. The facade and
+# ergc_core (where the public types' methods live) are compiled into it, so
+# every public symbol is in it whether the facade uses it or not; the archives
+# then supply only what the facade calls.
 get_target_property(ergc_core_sources ergc_core SOURCES)
 list(TRANSFORM ergc_core_sources PREPEND ${PROJECT_SOURCE_DIR}/core/)
 add_library(ergc_shared SHARED ${ergc_api_sources} ${ergc_core_sources})

@@ -11,12 +11,14 @@ packages=(
   libeigen3-dev     # CGAL hole fairing (sparse solver)
   libdraco-dev draco  # Draco library and draco_encoder (benchmarks)
   libtinygltf-dev nlohmann-json3-dev  # glTF/GLB I/O and JSON output
+  libmeshoptimizer-dev  # EXT_meshopt_compression glTF input (gltfpack -c/-cc): its own decoders
   libcli11-dev      # command line parsing
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   zlib1g-dev        # transparent .gz input
   time              # peak memory in the benchmarks (/usr/bin/time)
   clang libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
   pybind11-dev python3-dev python3-numpy python3-pytest  # Python module (python/), its tests
+  python3-matplotlib  # bench/plot_rate_distortion.py (the rate-distortion SVG)
 )
 
 missing=()
@@ -26,13 +28,14 @@ for pkg in "${packages[@]}"; do
   fi
 done
 
-# The Khronos glTF validator for the test suite (npm package gltf-validator,
-# pinned by tests/package-lock.json); skipped when node_modules is present or
-# npm is missing (the test then reports itself skipped).
+# From npm, pinned by tests/package-lock.json: the Khronos glTF validator for
+# the test suite and gltfpack for the peer benchmark (bench/rate_distortion.sh)
+# and the meshopt test files; skipped when both are in node_modules or npm is
+# missing (the validator test then reports itself skipped).
 tests_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests"
-if [[ ! -d "$tests_dir/node_modules/gltf-validator" ]]; then
+if [[ ! -d "$tests_dir/node_modules/gltf-validator" || ! -d "$tests_dir/node_modules/gltfpack" ]]; then
   if command -v npm >/dev/null 2>&1; then
-    echo "install-deps: npm ci in tests/ (gltf-validator)"
+    echo "install-deps: npm ci in tests/ (gltf-validator, gltfpack)"
     (cd "$tests_dir" && npm ci --no-audit --no-fund --loglevel=error)
   else
     echo "install-deps: npm not found; the glTF validator test will be skipped"
