@@ -7,6 +7,7 @@ add_library(ergc_formats
   json_nesting.cpp
   mesh_io.cpp
   mesh_writers.cpp
+  meshopt_buffers.cpp
   obj_reader.cpp
   off_reader.cpp
   ply_reader.cpp
@@ -15,7 +16,8 @@ add_library(ergc_formats
   vertex_welding.cpp
 )
 add_library(ergc::formats ALIAS ergc_formats)
-target_link_libraries(ergc_formats PUBLIC ergc::core PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json CGAL::CGAL)
+target_link_libraries(ergc_formats PUBLIC ergc::core PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json CGAL::CGAL
+                      meshoptimizer::meshoptimizer)
 
 # GLB with KHR_draco_mesh_compression for `ergc decode --draco`: Draco only,
 # never tinygltf, in this translation unit.

@@ -26,18 +26,21 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <new>
 #include <optional>
 #include <sstream>
 
 #include "core/byte_order.h"
 #include "core/huge_pages.h"
+#include "core/memory.h"
 #include "core/parse_error.h"
 #include "ergc/version.h"
 #include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
 #include "formats/json_nesting.h"
+#include "formats/meshopt_buffers.h"
 #include "formats/vertex_welding.h"
 
 namespace ergc::formats {
@@ -47,6 +50,14 @@ namespace gltf = ::ergc_tinygltf;
 
 //! Where the JSON rewrite below keeps a Draco primitive's index accessor.
 constexpr const char* kDracoIndicesKey = "ergc_indices";
+
+//! The extension object the JSON rewrite below puts on a meshopt fallback
+//! buffer, whose data it replaces by a single byte.
+constexpr const char* kMeshoptPlaceholderKey = "ERGC_meshopt_placeholder";
+
+//! The two names of the meshopt buffer view compression, same layout.
+constexpr std::array<const char*, 2> kMeshoptExtensions = {"EXT_meshopt_compression",
+                                                           "KHR_meshopt_compression"};
 
 //! A scene may instance its meshes many times; refuse to build more than this.
 constexpr std::size_t kMaxSceneTriangles = std::size_t{1} << 27;
@@ -262,25 +273,17 @@ class AccessorReader {
       return error(what + " refers to buffer view " + std::to_string(view) + " of " +
                    std::to_string(model_.bufferViews.size()));
     }
-    const gltf::BufferView& bv = model_.bufferViews[static_cast<std::size_t>(view)];
-    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model_.buffers.size()) {
-      return error("buffer view " + std::to_string(view) + " refers to buffer " +
-                   std::to_string(bv.buffer) + " of " + std::to_string(model_.buffers.size()));
-    }
-    const gltf::Buffer& buffer = model_.buffers[static_cast<std::size_t>(bv.buffer)];
-    if (bv.byteOffset > buffer.data.size() || bv.byteLength > buffer.data.size() - bv.byteOffset) {
-      return error("buffer view " + std::to_string(view) + " overruns buffer " +
-                   std::to_string(bv.buffer) + " (" + std::to_string(buffer.data.size()) +
-                   " bytes)");
-    }
-    if (offset > bv.byteLength || size > bv.byteLength - offset) {
+    Expected<std::string_view> data = view_data(static_cast<std::size_t>(view));
+    if (!data) return data.status();
+    if (offset > data->size() || size > data->size() - offset) {
       return error(what + " overruns buffer view " + std::to_string(view) + " (" +
-                   std::to_string(bv.byteLength) + " bytes)");
+                   std::to_string(data->size()) + " bytes)");
     }
-    if (view_stride != nullptr) *view_stride = bv.byteStride;
-    return buffer.data.data() + bv.byteOffset + offset;
+    if (view_stride != nullptr) {
+      *view_stride = model_.bufferViews[static_cast<std::size_t>(view)].byteStride;
+    }
+    return reinterpret_cast<const unsigned char*>(data->data()) + offset;
   }
-
   // Calls visit(i, values) for each element i of accessor `index`, `values`
   // pointing at its `components` components as doubles. Dense data is read in
   // place; a sparse accessor is materialised first.
@@ -365,6 +368,126 @@ class AccessorReader {
   Status error(const std::string& what) const { return parse_error(name_, what); }
 
  private:
+  // The bytes of buffer view `view`: a range of its buffer, or what its
+  // meshopt extension decodes to (decoded on first use, then kept, so that
+  // views no triangle needs are never decoded).
+  Expected<std::string_view> view_data(std::size_t view) {
+    const gltf::BufferView& bv = model_.bufferViews[view];
+    for (const char* extension : kMeshoptExtensions) {
+      const auto found = bv.extensions.find(extension);
+      if (found == bv.extensions.end()) continue;
+      auto decoded = decoded_views_.find(view);
+      if (decoded == decoded_views_.end()) {
+        Expected<std::vector<unsigned char>> bytes = decode_meshopt(view, extension, found->second);
+        if (!bytes) return bytes.status();
+        decoded = decoded_views_.emplace(view, std::move(*bytes)).first;
+      }
+      return std::string_view(reinterpret_cast<const char*>(decoded->second.data()),
+                              decoded->second.size());
+    }
+    const std::string what = "buffer view " + std::to_string(view);
+    Expected<std::string_view> buffer = buffer_data(bv.buffer, what);
+    if (!buffer) return buffer.status();
+    if (bv.byteOffset > buffer->size() || bv.byteLength > buffer->size() - bv.byteOffset) {
+      return error(what + " overruns buffer " + std::to_string(bv.buffer) + " (" +
+                   std::to_string(buffer->size()) + " bytes)");
+    }
+    return buffer->substr(bv.byteOffset, bv.byteLength);
+  }
+
+  // The bytes of buffer `index`, which `what` refers to; a meshopt fallback
+  // buffer has none to give.
+  Expected<std::string_view> buffer_data(int index, const std::string& what) const {
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.buffers.size()) {
+      return error(what + " refers to buffer " + std::to_string(index) + " of " +
+                   std::to_string(model_.buffers.size()));
+    }
+    const gltf::Buffer& buffer = model_.buffers[static_cast<std::size_t>(index)];
+    if (buffer.extensions.count(kMeshoptPlaceholderKey) != 0) {
+      return error(what + " refers to buffer " + std::to_string(index) +
+                   ", a meshopt fallback buffer that holds no data");
+    }
+    return std::string_view(reinterpret_cast<const char*>(buffer.data.data()), buffer.data.size());
+  }
+
+  // Buffer view `view` decoded from its `extension` object (EXT_ or
+  // KHR_meshopt_compression), after checking the object against the view and
+  // its source range against the buffer.
+  Expected<std::vector<unsigned char>> decode_meshopt(std::size_t view, const char* extension,
+                                                      const gltf::Value& object) {
+    const gltf::BufferView& bv = model_.bufferViews[view];
+    const std::string what = "buffer view " + std::to_string(view) + " (" + extension + ")";
+    if (!object.IsObject()) return error(what + " is not an object");
+    // A non-negative integer property, or nothing (absent or malformed).
+    const auto size_property = [&object](const char* key) -> std::optional<std::size_t> {
+      if (!object.Has(key) || !object.Get(key).IsNumber()) return std::nullopt;
+      const double value = object.Get(key).GetNumberAsDouble();
+      if (!(value >= 0 && value <= 9007199254740992.0) || value != std::floor(value)) {
+        return std::nullopt;
+      }
+      return static_cast<std::size_t>(value);
+    };
+    const auto string_property = [&object](const char* key, const char* otherwise) {
+      if (!object.Has(key)) return std::optional<std::string>(otherwise);
+      if (!object.Get(key).IsString()) return std::optional<std::string>();
+      return std::optional<std::string>(object.Get(key).Get<std::string>());
+    };
+    const std::optional<std::size_t> buffer = size_property("buffer");
+    const std::optional<std::size_t> byte_offset =
+        object.Has("byteOffset") ? size_property("byteOffset") : std::optional<std::size_t>(0);
+    const std::optional<std::size_t> byte_length = size_property("byteLength");
+    const std::optional<std::size_t> byte_stride = size_property("byteStride");
+    const std::optional<std::size_t> count = size_property("count");
+    for (const auto& [key, value] :
+         {std::pair{"buffer", buffer}, std::pair{"byteOffset", byte_offset},
+          std::pair{"byteLength", byte_length}, std::pair{"byteStride", byte_stride},
+          std::pair{"count", count}}) {
+      if (!value.has_value()) return error(what + " has no valid " + key);
+    }
+    const std::optional<std::string> mode_text = string_property("mode", "");
+    const std::optional<std::string> filter_text = string_property("filter", "NONE");
+    const std::optional<MeshoptMode> mode =
+        mode_text ? meshopt_mode(*mode_text) : std::optional<MeshoptMode>();
+    if (!mode) {
+      return error(what + " has mode " + ergc::quoted(mode_text.value_or("(not a string)")) +
+                   ", which ergc cannot read (ATTRIBUTES, TRIANGLES or INDICES)");
+    }
+    const std::optional<MeshoptFilter> filter =
+        filter_text ? meshopt_filter(*filter_text) : std::optional<MeshoptFilter>();
+    if (!filter) {
+      return error(what + " has filter " + ergc::quoted(filter_text.value_or("(not a string)")) +
+                   ", which ergc cannot read (NONE, OCTAHEDRAL, QUATERNION or EXPONENTIAL)");
+    }
+    if (*buffer > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+      return error(what + " refers to buffer " + std::to_string(*buffer) + " of " +
+                   std::to_string(model_.buffers.size()));
+    }
+    Expected<std::string_view> source = buffer_data(static_cast<int>(*buffer), what);
+    if (!source) return source.status();
+    if (*byte_offset > source->size() || *byte_length > source->size() - *byte_offset) {
+      return error(what + " overruns buffer " + std::to_string(*buffer) + " (" +
+                   std::to_string(source->size()) + " bytes)");
+    }
+    // The spec's consistency rules, which also keep the accessors' reading of
+    // the view within what is decoded.
+    if (bv.byteStride != 0 && bv.byteStride != *byte_stride) {
+      return error(what + " has byteStride " + std::to_string(*byte_stride) +
+                   " but its buffer view " + std::to_string(bv.byteStride));
+    }
+    if (*byte_stride != 0 &&
+        (bv.byteLength % *byte_stride != 0 || bv.byteLength / *byte_stride != *count)) {
+      return error(what + " decodes " + std::to_string(*count) + " elements of " +
+                   std::to_string(*byte_stride) + " bytes but its buffer view holds " +
+                   std::to_string(bv.byteLength) + " bytes");
+    }
+    const MeshoptView compressed{source->substr(*byte_offset, *byte_length), *count, *byte_stride,
+                                 *mode, *filter};
+    Expected<std::vector<unsigned char>> decoded =
+        decode_meshopt_view(compressed, available_memory_bytes() / 2);
+    if (!decoded) return error(what + ": " + decoded.status().message());
+    return decoded;
+  }
+
   Status apply_sparse(const gltf::Accessor& accessor, const std::string& what, int components,
                       std::vector<double>* values) {
     const int sparse_count = accessor.sparse.count;
@@ -411,6 +534,7 @@ class AccessorReader {
 
   const gltf::Model& model_;
   const std::string& name_;
+  std::map<std::size_t, std::vector<unsigned char>> decoded_views_;
 };
 
 // ---------------------------------------------------------------------------
@@ -757,10 +881,25 @@ class SceneCollector {
   std::vector<VertexIndex> indices_;
 };
 
+// Whether ergc reads a file that requires `extension` correctly: the ones
+// that store geometry it decodes, and those that touch only materials,
+// textures, lights or metadata. Any other (EXT_mesh_gpu_instancing, a vendor
+// extension) may change the triangles, so a file requiring it is refused.
+bool readable_required_extension(const std::string& extension) {
+  static const std::array<const char*, 12> kReadable = {
+      "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_meshopt_compression",
+      "KHR_mesh_quantization",      "KHR_texture_transform",   "KHR_texture_basisu",
+      "EXT_texture_webp",           "EXT_texture_avif",        "KHR_lights_punctual",
+      "KHR_materials_variants",     "KHR_xmp_json_ld",         "KHR_animation_pointer"};
+  if (extension.rfind("KHR_materials_", 0) == 0) return true;
+  return std::find(kReadable.begin(), kReadable.end(), extension) != kReadable.end();
+}
+
 Expected<Mesh> collect(const gltf::Model& model, const std::string& name, MeshReadInfo& info) {
   for (const std::string& extension : model.extensionsRequired) {
-    if (extension == "EXT_meshopt_compression" || extension == "KHR_meshopt_compression") {
-      return parse_error(name, "requires extension " + extension + ", which is not supported");
+    if (!readable_required_extension(extension)) {
+      return parse_error(name,
+                         "requires extension " + one_line(extension) + ", which ergc cannot read");
     }
   }
   SceneCollector collector(model, name, info);
@@ -932,6 +1071,35 @@ std::optional<std::string> with_draco_indices_moved(std::string_view json) {
   return document.dump();
 }
 
+// tinygltf loads every buffer: in a GLB a buffer without a uri is taken to
+// be the BIN chunk, and one longer than the chunk fails ("Invalid
+// `byteLength'"); in a .gltf it fails for want of a file. A meshopt fallback
+// buffer is exactly that, a byteLength and no data (which lie in the
+// compressed views). So before tinygltf parses the JSON, every buffer without
+// a uri (but a GLB's first) gets a one-byte data URI and the
+// kMeshoptPlaceholderKey extension, which the accessor reader honours.
+// Nothing when the document names no meshopt extension or has no such buffer.
+std::optional<std::string> with_meshopt_placeholders(std::string_view json, bool glb) {
+  if (json.find("meshopt_compression") == std::string_view::npos) return std::nullopt;
+  nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
+  if (document.is_discarded() || !document.is_object()) return std::nullopt;
+  const auto buffers = document.find("buffers");
+  if (buffers == document.end() || !buffers->is_array()) return std::nullopt;
+  bool changed = false;
+  for (std::size_t i = glb ? 1 : 0; i < buffers->size(); ++i) {
+    nlohmann::json& buffer = (*buffers)[i];
+    if (!buffer.is_object() || buffer.contains("uri")) continue;
+    const auto extensions = buffer.find("extensions");
+    if (extensions != buffer.end() && !extensions->is_object()) continue;
+    buffer["uri"] = "data:application/octet-stream;base64,AA==";
+    buffer["byteLength"] = 1;
+    buffer["extensions"][kMeshoptPlaceholderKey] = nlohmann::json::object();
+    changed = true;
+  }
+  if (!changed) return std::nullopt;
+  return document.dump();
+}
+
 // The GLB `bytes` (of declared `length`) with its JSON chunk replaced.
 std::optional<std::string> glb_with_json(std::string_view bytes, std::size_t length,
                                          std::string json) {
@@ -960,7 +1128,11 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
     if (!length) return length.status();
     std::string rewritten;
     const std::uint32_t json_length = load_le<std::uint32_t>(bytes.data() + 12);
-    const auto json = with_draco_indices_moved(bytes.substr(20, json_length));
+    std::optional<std::string> json = with_draco_indices_moved(bytes.substr(20, json_length));
+    if (auto placeholders =
+            with_meshopt_placeholders(json ? *json : bytes.substr(20, json_length), true)) {
+      json = std::move(placeholders);
+    }
     if (auto glb = json ? glb_with_json(bytes, *length, *json) : std::nullopt) {
       rewritten = std::move(*glb);
       bytes = rewritten;
@@ -979,6 +1151,8 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
     ERGC_RETURN_IF_ERROR(check_json_nesting(bytes, name));
     const std::optional<std::string> rewritten = with_draco_indices_moved(bytes);
     if (rewritten) bytes = *rewritten;
+    const std::optional<std::string> placeholders = with_meshopt_placeholders(bytes, false);
+    if (placeholders) bytes = *placeholders;
     const std::optional<std::string> glb = embedded_buffer_as_glb(bytes);
     if (glb.has_value()) {
       loaded = loader.LoadBinaryFromMemory(&model, &error, &warning,

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "ergc/mesh.h"
-#include "ergc/status.h"
 #include "ergc/mesh_io.h"
+#include "ergc/status.h"
 
 namespace ergc::formats {
 
@@ -53,10 +53,17 @@ bool is_glb(std::string_view bytes);
 //! (matrix or TRS) composed down the hierarchy and applied to the positions;
 //! primitives under a mirroring transform have their winding flipped. Vertices
 //! are welded by exact position (info.welded_vertices). Point and line
-//! primitives are skipped. Fails with kBadInput on malformed JSON or GLB
-//! chunks, out-of-range indices or accessors that overrun their buffers,
-//! non-finite positions, cyclic node hierarchies, required extensions that
-//! change geometry (Draco, meshopt), or scenes too large to instantiate.
+//! primitives are skipped. Positions may be quantized (KHR_mesh_quantization:
+//! normalized or integer components, dequantized by the node transform),
+//! primitives Draco-compressed (KHR_draco_mesh_compression) and buffer views
+//! meshopt-compressed (EXT_ or KHR_meshopt_compression, decoded by
+//! formats/meshopt_buffers.h only when a triangle needs them; fallback buffers
+//! without data are never loaded). Fails with kBadInput on malformed JSON or
+//! GLB chunks, out-of-range indices or accessors that overrun their buffers,
+//! compressed views that are corrupt or claim more than their bytes can hold,
+//! non-finite positions, cyclic node hierarchies, a required extension ergc
+//! cannot read (named in the message: one that may change the triangles,
+//! such as EXT_mesh_gpu_instancing), or scenes too large to instantiate.
 Expected<Mesh> read_gltf(std::string_view bytes, const std::string& name, MeshReadInfo& info);
 
 //! The GLB bytes of `scene`: positions as float VEC3 with min/max, indices as

@@ -18,6 +18,7 @@ add_executable(ergc_tests
   formats_test.cpp
   invariants_test.cpp
   manifest.cpp
+  meshopt_buffers_test.cpp
   point_prediction_test.cpp
   refinement_test.cpp
   repair_test.cpp
@@ -49,7 +50,7 @@ target_compile_definitions(ergc_tests PRIVATE
   ERGC_BINARY="$<TARGET_FILE:ergc>"
   $<$<BOOL:${ERGC_SANITIZE}>:ERGC_SANITIZED_BUILD>)
 add_dependencies(ergc_tests ergc)
-target_link_libraries(ergc_tests PRIVATE ergc::encoder ZLIB::ZLIB)
+target_link_libraries(ergc_tests PRIVATE ergc::encoder ZLIB::ZLIB meshoptimizer::meshoptimizer)
 target_link_libraries(ergc_tests PRIVATE ergc::decoder ergc::encoder ergc::compare)
 target_link_libraries(ergc_tests PRIVATE ergc::repair ergc::container ergc::graph_export ergc::api)
 gtest_discover_tests(ergc_tests DISCOVERY_TIMEOUT 60)

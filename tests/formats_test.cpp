@@ -22,11 +22,11 @@
 #include "core/atomic_file.h"
 #include "core/topology.h"
 #include "ergc/mesh.h"
+#include "ergc/mesh_io.h"
 #include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
 #include "formats/json_nesting.h"
-#include "ergc/mesh_io.h"
 #include "formats/mesh_writers.h"
 #include "formats/ply_reader.h"
 #include "formats/polygon_triangulation.h"
@@ -1107,11 +1107,18 @@ TEST(Gltf, MalformedFilesAreRejected) {
                                         "nodes":[{"children":[1],"mesh":0},{"children":[0]}])"),
                          "cycle.glb"),
                    "cycle.glb");
-  expect_bad_input(parse(triangle_glb(R"("extensionsUsed":["EXT_meshopt_compression"],
-                                        "extensionsRequired":["EXT_meshopt_compression"],)" +
+  expect_bad_input(parse(triangle_glb(R"("extensionsUsed":["EXT_mesh_gpu_instancing"],
+                                        "extensionsRequired":["EXT_mesh_gpu_instancing"],)" +
                                       scene),
-                         "meshopt.glb"),
-                   "meshopt.glb", "requires extension EXT_meshopt_compression");
+                         "instancing.glb"),
+                   "instancing.glb",
+                   "requires extension EXT_mesh_gpu_instancing, which ergc cannot read");
+  // A required meshopt extension with nothing compressed is read as it is.
+  EXPECT_TRUE(parse(triangle_glb(R"("extensionsUsed":["EXT_meshopt_compression"],
+                                    "extensionsRequired":["EXT_meshopt_compression"],)" +
+                                 scene),
+                    "meshopt.glb")
+                  .has_value());
   expect_bad_input(
       parse(triangle_glb(R"("scenes":[{"nodes":[0]}],"nodes":[{"mesh":7}])"), "mesh.glb"),
       "mesh.glb");
