@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "container/container.h"
 #include "encoder/sketch_encoder.h"
@@ -494,6 +496,43 @@ TEST(CompareCli, KeysAndRequireSameTopology) {
   EXPECT_EQ(run.exit_code, 4);
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   for (const auto& f : {a, b, c}) std::filesystem::remove(f);
+}
+
+TEST(CompareCli, GuardsAGltfpackPipeline) {
+  // Issue 19: gltfpack's -cc output was refused ("Invalid `byteLength'"), so
+  // the guard a pipeline puts around gltfpack could not run.
+  const std::string dir = std::string(ERGC_TEST_DATA) + "/meshopt/";
+  CliRun run = run_ergc("compare " + dir + "eight.off " + dir + "eight_cc.glb --json " +
+                        "--require-same-topology");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["topology_equal"], true);
+  EXPECT_EQ(json["b"]["faces"], 634);
+  EXPECT_LT(json["hausdorff_rel"].get<double>(), 1e-4);
+  // -si 0.2 -sa opens the surface: the guard stops the pipeline.
+  run = run_ergc("compare " + dir + "eight.off " + dir + "eight_cc_si0.2_sa.glb " +
+                 "--require-same-topology");
+  EXPECT_EQ(run.exit_code, 4) << run.err;
+  // A required extension ergc cannot read: one line naming it and the file.
+  const std::string glb = temp_path("vendor.glb");
+  {
+    std::ifstream in(dir + "eight_cc.glb", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // A name of the same length, so that the GLB's chunk lengths still hold.
+    const std::string required = "\"extensionsRequired\":[\"KHR_mesh_quantization\"";
+    const std::size_t at = bytes.find(required);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at + required.size() - 22, 21, "VENDOR_mesh_geometry1");
+    std::ofstream(glb, std::ios::binary) << bytes;
+  }
+  run = run_ergc("compare " + dir + "eight.off " + glb + " --require-same-topology");
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_NE(
+      run.err.find(glb + ": requires extension VENDOR_mesh_geometry1, which ergc cannot read"),
+      std::string::npos)
+      << run.err;
+  std::filesystem::remove(glb);
 }
 
 }  // namespace
