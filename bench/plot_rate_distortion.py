@@ -16,6 +16,7 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "ergc"  # the same TSV gives the same SVG
 import matplotlib.pyplot as plt  # noqa: E402 (after the backend is chosen)
 
 COLOURS = {"ergc": "#d62728", "draco": "#1f77b4", "gltfpack": "#2ca02c"}
@@ -46,10 +47,10 @@ def main():
         colour = COLOURS[c]
         kept = [r for r in mine if r["kept"]]
         lost = [r for r in mine if not r["kept"]]
-        left.scatter([r["h"] for r in kept], [r["bytes"] for r in kept], s=6, alpha=0.18,
-                     color=colour, linewidths=0)
+        left.scatter([r["h"] for r in kept], [r["bytes"] for r in kept], s=7, alpha=0.3,
+                     color=colour, linewidths=0, rasterized=True)
         left.scatter([r["h"] for r in lost], [r["bytes"] for r in lost], s=10, alpha=0.35,
-                     color=colour, marker="x", linewidths=0.6)
+                     color=colour, marker="x", linewidths=0.6, rasterized=True)
         medians, shares = [], []
         for t in grid:
             best = []
@@ -85,7 +86,9 @@ def main():
         axis.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}%"))
         axis.grid(True, which="major", color="0.92")
     fig.tight_layout()
-    fig.savefig(sys.argv[2], metadata={"Date": None} if sys.argv[2].endswith(".svg") else None)
+    # No date in an SVG, so that the same TSV gives the same file.
+    fig.savefig(sys.argv[2], dpi=110,
+                metadata={"Date": None} if sys.argv[2].endswith(".svg") else None)
 
 
 if __name__ == "__main__":
