@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(ergc VERSION 0.3.0 DESCRIPTION "Extended Reeb graph shape sketches" LANGUAGES C CXX)
+project(ergc VERSION 0.4.0 DESCRIPTION "Extended Reeb graph shape sketches" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -420,8 +420,11 @@ def test_progress_names_each_stage():
     V, F = torus()
     stages = []
     sketch = ergc.encode(V, F, progress=stages.append)
-    assert stages == GRAPH_STAGES + ["choosing, simplifying and coding the sections"]
+    assert stages == GRAPH_STAGES + ["choosing the slicing and the sections"]
     assert sketch == ergc.encode(V, F)
+    stages.clear()
+    ergc.encode(V, F, slices=32, progress=stages.append)
+    assert stages == GRAPH_STAGES + ["choosing, simplifying and coding the sections"]
     stages.clear()
     ergc.decode(sketch, progress=stages.append)
     assert stages == ["reading the sketch", "rebuilding the surface", "checking its topology"]
@@ -463,7 +466,10 @@ def test_an_exception_in_progress_propagates():
     with pytest.raises(Stop, match="building the Reeb graph"):
         ergc.encode(V, F, progress=stop_at("building the Reeb graph"))
     with pytest.raises(Stop, match="choosing"):
-        ergc.encode(V, F, progress=stop_at("choosing, simplifying and coding the sections"))
+        ergc.encode(V, F, progress=stop_at("choosing the slicing and the sections"))
+    with pytest.raises(Stop, match="choosing"):
+        ergc.encode(V, F, slices=32,
+                    progress=stop_at("choosing, simplifying and coding the sections"))
     with pytest.raises(Stop, match="rebuilding"):
         ergc.decode(sketch, progress=stop_at("rebuilding the surface"))
     def interrupt(stage):

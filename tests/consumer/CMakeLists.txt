@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.22)
 project(ergc_consumer LANGUAGES CXX)
 
-find_package(ergc 0.3 CONFIG REQUIRED)
+find_package(ergc 0.4 CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE ergc::ergc)
 
