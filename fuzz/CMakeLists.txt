@@ -26,7 +26,10 @@ foreach(format obj off ply stl glb gltf)
   target_compile_definitions(mesh_${format}_fuzz PRIVATE ERGC_FUZZ_EXT=".${format}")
   target_compile_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
   target_link_options(mesh_${format}_fuzz PRIVATE ${ergc_fuzz_flags})
-  target_link_libraries(mesh_${format}_fuzz PRIVATE ergc::api)
+  # The readers themselves: ergc::read_mesh_from_memory forwards to them, and
+  # linking ergc::api would compile every module (CGAL's among them) under
+  # the fuzzer's instrumentation, a quarter of an hour more on 2 cores.
+  target_link_libraries(mesh_${format}_fuzz PRIVATE ergc::formats)
 endforeach()
 
 # Polygon triangulation on its own: ear clipping and, past its bound, the

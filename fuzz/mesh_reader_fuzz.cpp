@@ -2,20 +2,21 @@
 // (".obj", ".off", ".ply", ".stl", ".glb", ".gltf"): any bytes must give a
 // mesh that keeps the Mesh invariant (indices in range, finite coordinates)
 // or a kBadInput status; never a crash, a hang or an outsized allocation.
-// The public read_mesh_from_memory forwards to the readers, so the coverage
-// is theirs; the invariant is checked here by hand, not by check_mesh, which
-// the readers themselves call.
+// It calls the readers behind the public ergc::read_mesh_from_memory (which
+// only forwards to them) so that the fuzz build compiles formats alone; the
+// invariant is checked here by hand, not by check_mesh, which the readers
+// themselves call.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
 
-#include "ergc/mesh_io.h"
+#include "formats/mesh_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  const auto mesh = ergc::read_mesh_from_memory(bytes, "fuzz" ERGC_FUZZ_EXT);
+  const auto mesh = ergc::formats::read_mesh_from_memory(bytes, "fuzz" ERGC_FUZZ_EXT);
   if (!mesh) {
     if (mesh.status().code() != ergc::StatusCode::kBadInput) std::abort();
     return 0;
