@@ -21,6 +21,11 @@ void add_graph_input_options(CLI::App* verb, GraphInputOptions& options) {
 
 Expected<GraphSettings> graph_settings(const GraphInputOptions& options) {
   GraphSettings settings;
+  if (options.direction == "auto") {
+    return usage_error(
+        "--direction auto picks the direction with the smallest sketch: only "
+        "encode takes it");
+  }
   auto direction = parse_direction(options.direction);
   if (!direction) return direction.status();
   settings.direction = *direction;

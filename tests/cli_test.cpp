@@ -445,6 +445,28 @@ TEST_F(EncodeCli, MaxErrorExcludesAFixedSlicingAndRequireErrorIsExitFour) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// z is one of the candidates, so the chosen sketch is never larger than z's.
+TEST_F(EncodeCli, DirectionAutoKeepsTheSmallestSketchAmongZAndThePrincipalAxes) {
+  const std::string out = dir_ + "/t.erg";
+  CommandResult run = run_ergc("encode " + mesh_ + " -o " + out + " --max-error 0.05 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto along_z = nlohmann::json::parse(run.out);
+  run = run_ergc("encode " + mesh_ + " -o " + out + " --max-error 0.05 --direction auto --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto best = nlohmann::json::parse(run.out);
+  EXPECT_GE(best["directions_tried"].get<int>(), 2);
+  EXPECT_LE(best["directions_tried"].get<int>(), 4);
+  EXPECT_TRUE(best["error_met"].get<bool>());
+  EXPECT_LE(best["bytes"].get<std::size_t>(), along_z["bytes"].get<std::size_t>());
+  EXPECT_EQ(best["loops"], 1);
+  const auto d = best["direction"];
+  EXPECT_NEAR(std::hypot(d[0].get<double>(), d[1].get<double>(), d[2].get<double>()), 1, 1e-12);
+  // The file stores the direction it was sliced along.
+  const auto info = nlohmann::json::parse(run_ergc("info " + out + " --json").out);
+  EXPECT_EQ(info["direction"], d);
+  EXPECT_EQ(run_ergc("graph " + mesh_ + " --direction auto").exit_code, 2);
+}
+
 TEST_F(EncodeCli, OpenMeshIsExitFourAndLeavesNoFile) {
   Mesh open = test::make_sphere();
   open.triangles.pop_back();
