@@ -57,7 +57,8 @@ python=/usr/bin/python3 # Debian's, with python3-matplotlib (install-deps.sh)
 max_triangles=300000
 draco_qp=(4 5 6 7 8 9 10 11)
 gltfpack_si=(0.5 0.35 0.25 0.18 0.12 0.08 0.05 0.035 0.02 0.01 0.005)
-ergc_max_error=(0.01 0.02 0.05)
+# The ergc targets; ERGC_MAX_ERRORS="0.02" runs one (each encode decodes many candidates).
+read -r -a ergc_max_error <<<"${ERGC_MAX_ERRORS:-0.01 0.02 0.05}"
 
 [[ -x "$ergc" ]] || { echo "rate_distortion: no $ergc (build first)" >&2; exit 2; }
 [[ -f "$meshes/MANIFEST.tsv" ]] || { echo "rate_distortion: no corpus at $meshes" >&2; exit 2; }
