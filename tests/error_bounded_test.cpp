@@ -12,6 +12,7 @@
 #include "ergc/compare.h"
 #include "ergc/decode.h"
 #include "ergc/encode.h"
+#include "ergc/mesh_io.h"
 #include "ergc/sketch_info.h"
 #include "tests/helpers.h"
 
@@ -95,6 +96,29 @@ TEST(ErrorBounded, AnalyticShapesLandWithinTheTargetByTwoMeters) {
       EXPECT_GE(info->mean_rel, report.mean_rel);
       EXPECT_LE(info->mean_rel, report.mean_rel + 1e-5);
     }
+  }
+}
+
+// Real meshes, not only analytic ones: the stored distance of the default
+// sketch agrees with CGAL's bounded-error Hausdorff distance within 5 %.
+TEST(ErrorBounded, CorpusSketchesAgreeWithTheIndependentMeter) {
+  if (test::kSanitizedBuild) GTEST_SKIP() << "the loop and the exact meter: Release suite";
+  for (const char* name : {"good/unit_sphere.STL", "good/round.stl", "good/eight.off"}) {
+    const std::string path = test::shared_mesh(name);
+    if (path.empty()) GTEST_SKIP() << "no corpus at " << ERGC_SHARED_MESHES;
+    SCOPED_TRACE(name);
+    auto mesh = read_mesh(path);
+    ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
+    auto encoded = encode(*mesh);
+    ASSERT_TRUE(encoded.has_value()) << encoded.status().message();
+    EXPECT_TRUE(encoded->report.error_met);
+    auto decoded = decode(encoded->bytes, name);
+    ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+    const double diagonal = mesh->bounding_box().diagonal();
+    const double reported = encoded->report.hausdorff_rel;
+    auto exact = mesh_compare::bounded_hausdorff(*mesh, decoded->mesh, 0.005 * reported * diagonal);
+    ASSERT_TRUE(exact.has_value()) << exact.status().message();
+    EXPECT_NEAR(*exact / diagonal, reported, 0.05 * reported);
   }
 }
 
