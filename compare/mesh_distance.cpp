@@ -175,6 +175,19 @@ struct Frame {
   }
 };
 
+void build_tree(Tree& tree, const std::vector<Triangle3>& tris) {
+  tree.insert(tris.begin(), tris.end());
+  tree.build();
+  tree.accelerate_distance_queries();
+}
+
+//! Every k-th vertex so that about `max_samples` of `vertices` are sampled
+//! (0: every one).
+std::size_t vertex_stride(std::size_t vertices, std::size_t max_samples) {
+  return max_samples == 0 ? 1
+                          : std::max<std::size_t>(1, (vertices + max_samples - 1) / max_samples);
+}
+
 Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
                                            std::size_t samples_per_mesh,
                                            const std::function<void(double)>& on_progress) {
@@ -185,18 +198,13 @@ Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
   // The trees are independent: build them side by side (the larger mesh's
   // tree is most of the time spent before the queries).
   Tree tree_a, tree_b;
-  const auto build = [](Tree& tree, const std::vector<Triangle3>& tris) {
-    tree.insert(tris.begin(), tris.end());
-    tree.build();
-    tree.accelerate_distance_queries();
-  };
   if (worker_count() > 1) {
-    std::thread other([&] { build(tree_b, tb); });
-    build(tree_a, ta);
+    std::thread other([&] { build_tree(tree_b, tb); });
+    build_tree(tree_a, ta);
     other.join();
   } else {
-    build(tree_a, ta);
-    build(tree_b, tb);
+    build_tree(tree_a, ta);
+    build_tree(tree_b, tb);
   }
   const std::vector<Point> sa = samples_of(a, ta, samples_per_mesh);
   const std::vector<Point> sb = samples_of(b, tb, samples_per_mesh);
@@ -232,12 +240,6 @@ std::vector<double> distances(const std::vector<Point>& points, const Tree& tree
   return out;
 }
 
-void build_tree(Tree& tree, const std::vector<Triangle3>& tris) {
-  tree.insert(tris.begin(), tris.end());
-  tree.build();
-  tree.accelerate_distance_queries();
-}
-
 }  // namespace
 
 struct ReferenceMeter::State {
@@ -264,11 +266,8 @@ Expected<ReferenceMeter> ReferenceMeter::build(const Mesh& reference, std::size_
     return usage_error("compare: the reference needs a triangle of non-zero area");
   }
   build_tree(state->tree, state->triangles);
-  const std::size_t vertices = std::max<std::size_t>(framed.positions.size(), 1);
-  const std::size_t stride =
-      max_vertex_samples == 0 ? vertices : (vertices + max_vertex_samples - 1) / max_vertex_samples;
-  state->samples =
-      samples_of(framed, state->triangles, area_samples, std::max<std::size_t>(stride, 1));
+  state->samples = samples_of(framed, state->triangles, area_samples,
+                              vertex_stride(framed.positions.size(), max_vertex_samples));
   state->area_samples = area_samples;
   state->max_vertex_samples = max_vertex_samples;
   return ReferenceMeter(std::move(state));
@@ -283,11 +282,7 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
   Tree tree;
   build_tree(tree, tris);
   const std::vector<Point> own = samples_of(
-      framed, tris, s.area_samples,
-      s.max_vertex_samples == 0
-          ? 1
-          : std::max<std::size_t>(
-                1, (framed.positions.size() + s.max_vertex_samples - 1) / s.max_vertex_samples));
+      framed, tris, s.area_samples, vertex_stride(framed.positions.size(), s.max_vertex_samples));
   const std::vector<double> to_mesh = distances(s.samples, tree, worker_count());
   const std::vector<double> to_reference = distances(own, s.tree, worker_count());
 
@@ -380,17 +375,9 @@ Expected<double> bounded_hausdorff(const Mesh& a, const Mesh& b, double error_bo
 std::optional<bool> self_intersects(const Mesh& mesh) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   try {
-    const Mesh framed = Frame(mesh.bounding_box(), false).apply(mesh);
-    std::vector<Point> points;
-    points.reserve(framed.positions.size());
-    for (const Vec3& p : framed.positions) points.push_back(to_point(p));
-    std::vector<std::array<std::size_t, 3>> faces;
-    faces.reserve(mesh.triangles.size());
-    for (const Triangle& t : mesh.triangles) faces.push_back({t[0], t[1], t[2]});
-    if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) return std::nullopt;
-    CGAL::Surface_mesh<Point> sm;
-    PMP::polygon_soup_to_polygon_mesh(points, faces, sm);
-    return PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(sm);
+    const auto sm = surface_mesh_of(mesh, Frame(mesh.bounding_box(), false));
+    if (!sm) return std::nullopt;
+    return PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(*sm);
   } catch (const std::exception&) {
     return std::nullopt;
   }

@@ -125,16 +125,9 @@ std::vector<std::pair<std::size_t, std::size_t>> sections_for(const std::vector<
 //! The simplification tolerance (absolute) for a graph: `fraction` of the
 //! target, at most half the level spacing the slicing asked for.
 double simplify_tolerance(const ReebGraph& graph, double target, double fraction) {
-  double tolerance = fraction * target;
-  if (graph.levels.size() >= 2) {
-    const std::size_t asked = graph.requested_levels >= 2
-                                  ? static_cast<std::size_t>(graph.requested_levels)
-                                  : graph.levels.size();
-    const double spacing =
-        (graph.levels.back() - graph.levels.front()) / static_cast<double>(asked - 1);
-    tolerance = std::min(tolerance, kDefaultSimplifyFraction * spacing);
-  }
-  return tolerance;
+  const double tolerance = fraction * target;
+  if (graph.levels.size() < 2) return tolerance;
+  return std::min(tolerance, kDefaultSimplifyFraction * requested_level_spacing(graph));
 }
 
 }  // namespace

@@ -4,6 +4,14 @@
 
 namespace ergc::encoder {
 
+double requested_level_spacing(const ReebGraph& graph) {
+  if (graph.levels.size() < 2) return 0;
+  const std::size_t asked = graph.requested_levels >= 2
+                                ? static_cast<std::size_t>(graph.requested_levels)
+                                : graph.levels.size();
+  return (graph.levels.back() - graph.levels.front()) / static_cast<double>(asked - 1);
+}
+
 Sketch encode_graph(const ReebGraph& graph, const TopologyReport& topology,
                     const EncodeSettings& options, SketchReport* report) {
   return encode_graph(graph, topology, chosen_sections(graph, topology, options.sections), options,
@@ -19,14 +27,7 @@ Sketch encode_graph(const ReebGraph& graph, const TopologyReport& topology,
   if (options.simplify >= 0) {
     local.tolerance = options.simplify * diagonal;
   } else if (graph.levels.size() >= 2) {
-    // The spacing the user asked for: refinement levels squeezed in between
-    // would otherwise shrink it.
-    const std::size_t asked = graph.requested_levels >= 2
-                                  ? static_cast<std::size_t>(graph.requested_levels)
-                                  : graph.levels.size();
-    const double spacing =
-        (graph.levels.back() - graph.levels.front()) / static_cast<double>(asked - 1);
-    local.tolerance = kDefaultSimplifyFraction * spacing;
+    local.tolerance = kDefaultSimplifyFraction * requested_level_spacing(graph);
   } else {
     local.tolerance = kDefaultSimplifyFraction * diagonal / 32;
   }

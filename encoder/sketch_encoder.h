@@ -22,6 +22,10 @@ struct SketchReport {
   SimplificationReport simplification;
 };
 
+//! The level spacing the slicing of `graph` asked for (refinement levels
+//! squeezed in between would otherwise shrink it); 0 with fewer than two levels.
+double requested_level_spacing(const ReebGraph& graph);
+
 //! The sketch of `graph` (built on the mesh `topology` describes), ready for
 //! the container: sections chosen, points on the grid of `settings.bits`
 //! (recorded as Sketch::bits), contours simplified without changing the

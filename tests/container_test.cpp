@@ -834,6 +834,26 @@ Sketch decode_golden(const Golden& g, int version, std::string* bytes, Container
   return *sketch;
 }
 
+//! Writes `sketch` (read from an older file) in the current version and
+//! checks that it decodes to the same sketch and re-encodes to the same
+//! bytes; returns those bytes (empty after a failure).
+std::string expect_carries_over(const Sketch& sketch, bool draco, const std::string& file) {
+  auto current = container::encode_sketch(sketch, draco);
+  EXPECT_TRUE(current.has_value()) << file;
+  if (!current) return {};
+  EXPECT_EQ((*current)[4], container::kErgVersion) << file;
+  auto back = container::decode_sketch(*current, file);
+  EXPECT_TRUE(back.has_value()) << back.status().message();
+  if (!back) return {};
+  expect_same_sketch(*back, sketch, file);
+  auto again = container::encode_sketch(*back, draco);
+  EXPECT_TRUE(again.has_value()) << file;
+  if (again) {
+    EXPECT_EQ(*again, *current) << file;
+  }
+  return *current;
+}
+
 // Version 1 is no longer written, but its files keep decoding, and the
 // current writer carries their sketch over without loss (the f64 box flag),
 // writing bytes that re-encode exactly.
@@ -846,15 +866,7 @@ TEST(GoldenFiles, Version1FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) 
     std::string bytes;
     ContainerInfo info;
     const Sketch sketch = decode_golden(g, 1, &bytes, &info);
-    auto current = container::encode_sketch(sketch, info.draco);
-    ASSERT_TRUE(current.has_value()) << g.file;
-    EXPECT_EQ((*current)[4], container::kErgVersion);
-    auto back = container::decode_sketch(*current, g.file);
-    ASSERT_TRUE(back.has_value()) << back.status().message();
-    expect_same_sketch(*back, sketch, g.file);
-    auto again = container::encode_sketch(*back, info.draco);
-    ASSERT_TRUE(again.has_value());
-    EXPECT_EQ(*again, *current) << g.file;
+    expect_carries_over(sketch, info.draco, g.file);
   }
 }
 
@@ -870,16 +882,7 @@ TEST(GoldenFiles, Version2FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) 
     ContainerInfo info;
     const Sketch sketch = decode_golden(g, 2, &bytes, &info);
     EXPECT_EQ(sketch.error.max_error, 0) << g.file;
-    auto current = container::encode_sketch(sketch, info.draco);
-    ASSERT_TRUE(current.has_value()) << g.file;
-    EXPECT_EQ((*current)[4], container::kErgVersion);
-    EXPECT_EQ(current->size(), bytes.size() + 1) << g.file;
-    auto back = container::decode_sketch(*current, g.file);
-    ASSERT_TRUE(back.has_value()) << back.status().message();
-    expect_same_sketch(*back, sketch, g.file);
-    auto again = container::encode_sketch(*back, info.draco);
-    ASSERT_TRUE(again.has_value());
-    EXPECT_EQ(*again, *current) << g.file;
+    EXPECT_EQ(expect_carries_over(sketch, info.draco, g.file).size(), bytes.size() + 1) << g.file;
   }
 }
 
