@@ -11,9 +11,34 @@ double nearest_distance(const Point2& x, const std::vector<Point2>& to) {
   return std::sqrt(nearest);
 }
 
+PointsByU::PointsByU(const std::vector<Point2>& points) : sorted_(points) {
+  std::sort(sorted_.begin(), sorted_.end());
+}
+
+double PointsByU::nearest_squared(const Point2& x) const {
+  double nearest = HUGE_VAL;
+  // Outward from x's place in the order, each way until the first
+  // coordinate alone is as far as the nearest point found: the rest are
+  // farther still (rounding keeps du * du + dv * dv >= du * du).
+  const auto start = std::lower_bound(sorted_.begin(), sorted_.end(), x);
+  for (auto it = start; it != sorted_.end(); ++it) {
+    const double du = (*it)[0] - x[0];
+    if (du * du >= nearest) break;
+    nearest = std::min(nearest, squared_distance(x, *it));
+  }
+  for (auto it = start; it != sorted_.begin();) {
+    --it;
+    const double du = (*it)[0] - x[0];
+    if (du * du >= nearest) break;
+    nearest = std::min(nearest, squared_distance(x, *it));
+  }
+  return nearest;
+}
+
 double nearest_sum(const std::vector<Point2>& from, const std::vector<Point2>& to) {
+  const PointsByU index(to);
   double sum = 0;
-  for (const Point2& x : from) sum += nearest_distance(x, to);
+  for (const Point2& x : from) sum += std::sqrt(index.nearest_squared(x));
   return sum;
 }
 
@@ -35,9 +60,10 @@ std::vector<std::pair<std::size_t, std::size_t>> cut_candidates(const std::vecto
   constexpr std::size_t kCandidates = 8;
   const std::size_t n = loop.size();
   std::vector<double> to_a(n + 1, 0), to_b(n + 1, 0);  // prefix sums of the distances
+  const PointsByU index_a(a), index_b(b);
   for (std::size_t i = 0; i < n; ++i) {
-    to_a[i + 1] = to_a[i] + nearest_distance(loop[i], a);
-    to_b[i + 1] = to_b[i] + nearest_distance(loop[i], b);
+    to_a[i + 1] = to_a[i] + std::sqrt(index_a.nearest_squared(loop[i]));
+    to_b[i + 1] = to_b[i] + std::sqrt(index_b.nearest_squared(loop[i]));
   }
   struct Cut {
     double cost;

@@ -19,6 +19,20 @@ inline double squared_distance(const Point2& a, const Point2& b) {
   return dx * dx + dy * dy;
 }
 
+//! Points of the plane ordered by their first coordinate, for nearest-point
+//! queries that give exactly what a scan of every point gives (the same
+//! squared distances, the least of them) while looking only at the points
+//! whose first coordinate is close enough to matter.
+class PointsByU {
+ public:
+  explicit PointsByU(const std::vector<Point2>& points);
+  //! The squared distance from `x` to the nearest point (infinite when none).
+  double nearest_squared(const Point2& x) const;
+
+ private:
+  std::vector<Point2> sorted_;
+};
+
 //! The distance from `x` to the nearest point of `to` (infinite when empty).
 double nearest_distance(const Point2& x, const std::vector<Point2>& to);
 
