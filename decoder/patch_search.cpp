@@ -17,12 +17,10 @@ namespace {
 //! a patch that crosses the surface around it (of which only those whose
 //! cost is within kCutSlack of the best).
 constexpr std::size_t kCutChoices = 8;
-//! How many ranked cuts, at any cost, are smoothed on their own for a node
-//! whose every patch crossed the surface around it ...
+//! How many ranked cuts, at any cost, are smoothed and untangled on their
+//! own for a node whose every patch crossed the surface around it ...
 constexpr std::size_t kFallbackChoices = 16;
-//! ... how many of those that cross least are then untangled ...
-constexpr std::size_t kFallbackUntangled = 3;
-//! ... with how many edits.
+//! ... with how many edits each.
 constexpr std::size_t kFallbackUntangleBudget = 400;
 
 }  // namespace
@@ -122,58 +120,34 @@ bool PatchSearch::commit_first_patch(const SketchNode& node, const std::vector<N
 // For a node whose every patch crossed the surface around it before
 // blending, which undoes many such crossings, and untangling more. The
 // candidates (the lifted patch, and the first kFallbackChoices ranked cuts
-// at any cost of the split and of the merges from either side) are each
-// smoothed with `around` alone; the best-ranked, then the
-// kFallbackUntangled others that cross least then, are also untangled, in
-// that order, and the first that crosses nothing is committed. When none
-// does, nothing is: the best-ranked patch keeps the shape.
+// at any cost of the split and of the merges from either side), in that
+// order, are each smoothed with `around` alone and untangled, and the first
+// that crosses nothing then is committed. When none does, nothing is: the
+// best-ranked patch keeps the shape. (Untangling every one in rank order
+// finds a clean patch sooner than smoothing them all first and untangling
+// those that cross least: bull.off's sketch, 2.7 G instructions against 3.2 G.)
 bool PatchSearch::commit_clean_after_blending(const SketchNode& node,
                                               const std::vector<NodeLoop>& loops,
                                               const std::vector<Triangle>& around) {
   const VertexIndex first_new = context_.surface.vertex_count();
   std::vector<Triangle> tris;
-  const auto commit_candidate = [&](PatchKind kind) {
-    commit_patch(kind, tris);
-    ++stats_.blended_choices;
-    return true;
-  };
-  const auto crossings_once_blended = [&](std::size_t untangle_budget) {
-    return blend_candidate(context_.surface, tris, first_new, around, contour_edges_,
-                           smoothing_iterations_, untangle_budget);
-  };
-  struct Candidate {
-    PatchKind kind = PatchKind::kLifted;
-    std::size_t choice = 0, crossing = 0;
-  };
-  std::vector<Candidate> candidates;
   // Bands tiled the default way; any cut will do, however much costlier.
   const SplitMode mode{false, false, HUGE_VAL};
   for (const PatchKind kind :
        {PatchKind::kLifted, PatchKind::kSplit, PatchKind::kMergeLower, PatchKind::kMergeUpper}) {
     for (std::size_t choice = 0; choice < kFallbackChoices; ++choice) {
       const bool built = build_patch(kind, choice, node, loops, mode, tris);
-      if (built && acceptable_patch(context_.surface, context_.rings, tris, loops, first_new)) {
-        // The best-ranked is untangled at once; after it, one already
-        // clean once smoothed is the first that would be committed.
-        const bool first = candidates.empty();
-        const CandidateCrossings blended =
-            crossings_once_blended(first ? kFallbackUntangleBudget : 0);
-        if (blended.untangled == 0) return commit_candidate(kind);
-        if (!first) candidates.push_back({kind, choice, blended.smoothed});
+      if (built && acceptable_patch(context_.surface, context_.rings, tris, loops, first_new) &&
+          blend_candidate(context_.surface, tris, first_new, around, contour_edges_,
+                          smoothing_iterations_, kFallbackUntangleBudget)
+                  .untangled == 0) {
+        commit_patch(kind, tris);
+        ++stats_.blended_choices;
+        return true;
       }
       context_.surface.rollback(first_new);
       if (!built) break;
     }
-  }
-  // The others that cross least once smoothed, untangled in that order.
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.crossing < b.crossing; });
-  candidates.resize(std::min(candidates.size(), kFallbackUntangled));
-  for (const Candidate& c : candidates) {
-    build_patch(c.kind, c.choice, node, loops, mode, tris);
-    if (crossings_once_blended(kFallbackUntangleBudget).untangled == 0)
-      return commit_candidate(c.kind);
-    context_.surface.rollback(first_new);
   }
   return false;
 }
