@@ -14,3 +14,7 @@ add_executable(ergc_decode_fidelity decode_fidelity.cpp)
 target_link_libraries(ergc_decode_fidelity PRIVATE ergc::api ergc::encoder ergc::decoder ergc::compare
                       ergc::formats)
 set_target_properties(ergc_decode_fidelity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(ergc_encode_breakdown encode_breakdown.cpp)
+target_link_libraries(ergc_encode_breakdown PRIVATE ergc::api ergc::erg ergc::decoder ergc::container
+                      ergc::compare)
+set_target_properties(ergc_encode_breakdown PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
