@@ -77,9 +77,15 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
   graph_settings.on_stage = {};
 
   const int first = encoder::slice_ladder().front();
-  const encoder::GraphAtSlices graph_at = [&](int slices) -> Expected<ReebGraph> {
-    if (slices == first) return std::move(run.graph);
+  bool first_taken = false;  // run.graph, built at the first slice count, is handed over once
+  const encoder::GraphAtSlices graph_at =
+      [&](int slices, const std::vector<double>& levels) -> Expected<ReebGraph> {
+    if (slices == first && levels.empty() && !first_taken) {
+      first_taken = true;
+      return std::move(run.graph);
+    }
     graph_settings.slices = slices;
+    graph_settings.levels = levels;
     return erg::build_erg(run.prepared, graph_settings);
   };
   const encoder::SketchMeter measure = [&](const Sketch& sketch, bool decode,
@@ -136,6 +142,7 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
   report.error_met = bounded->met;
   report.slices = bounded->slices;
   report.sections = bounded->sections;
+  report.added_levels = bounded->added_levels;
   report.trials = bounded->trials;
   encoded.graph = std::move(bounded->graph);
   encoded.graph.reoriented_faces = run.prepared.orientation.flipped_faces;

@@ -37,11 +37,11 @@ void print_encode_text(const EncodeResult& r) {
               r.genus, r.morse_ok ? "ok" : "VIOLATED");
   if (r.report.max_error > 0) {
     std::printf(
-        "error       %.2f%% of the diagonal (%s %g%%; mean %.3f%%), %d slices, %zu "
-        "intermediate sections, %zu trials\n",
+        "error       %.2f%% of the diagonal (%s %g%%; mean %.3f%%), %d slices + %zu added "
+        "levels, %zu intermediate sections, %zu trials\n",
         100 * r.report.hausdorff_rel, r.report.error_met ? "within" : "NOT within",
-        100 * r.report.max_error, 100 * r.report.mean_rel, r.report.slices, r.report.sections,
-        r.report.trials);
+        100 * r.report.max_error, 100 * r.report.mean_rel, r.report.slices, r.report.added_levels,
+        r.report.sections, r.report.trials);
   }
   if (r.report.directions_tried > 1) {
     const Vec3& d = r.report.direction;
@@ -153,6 +153,7 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   if (report.max_error > 0) {
     json["error_met"] = report.error_met;
     json["intermediate_sections"] = report.sections;
+    json["added_levels"] = report.added_levels;
     json["trials"] = report.trials;
   }
   json["direction"] = {g.direction.x, g.direction.y, g.direction.z};

@@ -122,6 +122,54 @@ std::vector<std::pair<std::size_t, std::size_t>> sections_for(const std::vector<
   return added;
 }
 
+//! A point on each of `sections` (its first), to find them again in a
+//! graph with more levels.
+std::vector<Vec3> points_of(const ReebGraph& graph,
+                            const std::vector<std::pair<std::size_t, std::size_t>>& sections) {
+  std::vector<Vec3> points;
+  for (const auto& [arc, position] : sections)
+    points.push_back(graph.contours[graph.arcs[arc].contours[position]].points.front());
+  return points;
+}
+
+//! The intermediate places of `graph` whose contours are nearest `points`:
+//! the same contours where a level was added elsewhere.
+std::vector<std::pair<std::size_t, std::size_t>> places_of(const std::vector<Vec3>& points,
+                                                           const ContourLocator& locator) {
+  std::vector<std::pair<std::size_t, std::size_t>> places;
+  for (const Vec3& p : points) {
+    const std::optional<ChainPlace> place = locator.nearest(p);
+    if (place && place->interior) places.emplace_back(place->arc, place->position);
+  }
+  return places;
+}
+
+//! New levels through far points that no intermediate section can reach:
+//! those whose nearest contour bounds a node. A level at such a point's
+//! height gives the node a boundary contour there, so its region, which only
+//! a finer slicing shrank before, ends at the far point. At most one per
+//! node (its farthest point), none within a quarter of `spacing` of a level.
+std::vector<double> levels_for(const std::vector<FarPoint>& far, const ContourLocator& locator,
+                               const ReebGraph& graph, double spacing) {
+  std::vector<double> added;
+  std::set<std::uint32_t> claimed;
+  const std::size_t n = std::min(far.size(), kFarPointsPerRound);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::optional<ChainPlace> place = locator.nearest(far[k].point);
+    if (!place || place->interior) continue;
+    const Arc& arc = graph.arcs[place->arc];
+    const std::uint32_t node = place->position == 0 ? arc.lower_node : arc.upper_node;
+    if (!claimed.insert(node).second) continue;
+    const double h = dot(far[k].point, graph.direction);
+    const auto near_level = [&](double level) { return std::abs(level - h) < 0.25 * spacing; };
+    if (std::any_of(graph.levels.begin(), graph.levels.end(), near_level) ||
+        std::any_of(added.begin(), added.end(), near_level))
+      continue;
+    added.push_back(h);
+  }
+  return added;
+}
+
 //! The simplification tolerance (absolute) for a graph: `fraction` of the
 //! target, at most half the level spacing the slicing asked for.
 double simplify_tolerance(const ReebGraph& graph, double target, double fraction) {
@@ -146,19 +194,22 @@ Expected<BoundedSketch> encode_within(double target, double simplify_fraction,
   std::size_t trials = 0;
   int since_closer = 0;
   for (int slices : slice_ladder()) {
-    auto graph = graph_at(slices);
+    auto graph = graph_at(slices, {});
     if (!graph) return graph.status();
     EncodeSettings at = settings;
     if (settings.simplify < 0) {
       at.simplify = simplify_tolerance(*graph, target, simplify_fraction) / diagonal;
     }
+    const double spacing = requested_level_spacing(*graph);
     std::vector<std::pair<std::size_t, std::size_t>> last_added;
     SectionState state;
     state.kept.resize(graph->arcs.size());
     state.banned.resize(graph->arcs.size());
-    const ContourLocator locator(*graph);
+    std::optional<ContourLocator> locator(std::in_place, *graph);
 
     std::optional<BoundedSketch> here;  // the last decodable sketch at this slicing
+    ReebGraph here_graph;               // the graph it was made from
+    std::size_t added_levels = 0;       // through node regions, so far
     std::vector<double> distances;      // per decoded round
     bool stop_climbing = false;
     for (int round = 0; round < kMaxRounds; ++round) {
@@ -191,19 +242,45 @@ Expected<BoundedSketch> encode_within(double target, double simplify_fraction,
       candidate.trial = std::move(*trial);
       candidate.slices = slices;
       candidate.sections = state.count();
+      candidate.added_levels = added_levels;
       candidate.met = candidate.trial.hausdorff <= target;
       const std::vector<FarPoint> far = std::move(candidate.trial.far);
       candidate.trial.far.clear();
       distances.push_back(candidate.trial.hausdorff);
       here = std::move(candidate);
+      here_graph = *graph;
       if (here->met) break;
       // Sections stopped helping: what is left lies in the node regions,
       // which only a finer slicing shrinks.
       const std::size_t r = distances.size();
       if (r >= 3 && distances[r - 1] > kPlateau * distances[r - 3]) break;
-      last_added = sections_for(far, locator, state);
-      if (last_added.empty()) break;
+      last_added = sections_for(far, *locator, state);
       for (const auto& [arc, position] : last_added) state.kept[arc].insert(position);
+      const std::vector<double> new_levels = levels_for(far, *locator, *graph, spacing);
+      if (!new_levels.empty()) {
+        std::vector<double> levels = graph->levels;
+        levels.insert(levels.end(), new_levels.begin(), new_levels.end());
+        std::sort(levels.begin(), levels.end());
+        // A slicing the graph cannot be built at leaves the levels as they were.
+        if (auto finer = graph_at(slices, levels)) {
+          std::vector<std::pair<std::size_t, std::size_t>> kept;
+          for (std::size_t a = 0; a < state.kept.size(); ++a)
+            for (const std::size_t position : state.kept[a]) kept.emplace_back(a, position);
+          const std::vector<Vec3> kept_points = points_of(*graph, kept);
+          const std::vector<Vec3> added_points = points_of(*graph, last_added);
+          *graph = std::move(*finer);
+          added_levels += new_levels.size();
+          locator.emplace(*graph);
+          state = SectionState{};
+          state.kept.resize(graph->arcs.size());
+          state.banned.resize(graph->arcs.size());
+          for (const auto& [arc, position] : places_of(kept_points, *locator))
+            state.kept[arc].insert(position);
+          last_added = places_of(added_points, *locator);
+          continue;
+        }
+      }
+      if (last_added.empty()) break;
     }
     if (stop_climbing) break;
     const int patience = best && best->met ? kPatienceWithin : kPatienceOutside;
@@ -211,7 +288,7 @@ Expected<BoundedSketch> encode_within(double target, double simplify_fraction,
       if (++since_closer >= patience && best) break;
       continue;
     }
-    here->graph = std::move(*graph);
+    here->graph = std::move(here_graph);
     const bool better = !best ||
                         (here->met && (!best->met || here->trial.bytes < best->trial.bytes)) ||
                         (!here->met && !best->met && here->trial.hausdorff < best->trial.hausdorff);

@@ -39,8 +39,10 @@ struct SketchTrial {
   std::vector<FarPoint> far;
 };
 
-//! The graph of the mesh at `slices` uniform levels.
-using GraphAtSlices = std::function<Expected<ReebGraph>(int slices)>;
+//! The graph of the mesh at `slices` uniform levels, or when `levels` is not
+//! empty at those heights (ascending).
+using GraphAtSlices =
+    std::function<Expected<ReebGraph>(int slices, const std::vector<double>& levels)>;
 //! The bytes of `sketch`, and when `decode` is set its decoded surface
 //! measured against the original with far points beyond `target`.
 using SketchMeter =
@@ -51,9 +53,10 @@ struct BoundedSketch {
   ReebGraph graph;  //!< the graph it was made from
   int slices = 0;   //!< the slice count the loop chose
   std::size_t sections = 0;
-  std::size_t trials = 0;  //!< sketches decoded and measured
-  SketchTrial trial;       //!< the chosen sketch's own measurement
-  bool met = false;        //!< trial.hausdorff <= the target
+  std::size_t added_levels = 0;  //!< levels added through node regions
+  std::size_t trials = 0;        //!< sketches decoded and measured
+  SketchTrial trial;             //!< the chosen sketch's own measurement
+  bool met = false;              //!< trial.hausdorff <= the target
   SketchReport report;
 };
 
@@ -65,7 +68,9 @@ const std::vector<int>& slice_ladder();
 //! it (met false). For each slice count of the ladder, coarse first: the
 //! critical sections alone, then while the distance exceeds the target, on
 //! every arc and between every two of its kept sections where a far point
-//! lies, the contour nearest the farthest of them; finer slicings are tried
+//! lies, the contour nearest the farthest of them, and for every node with a
+//! far point that no section can reach (its nearest contour bounds the node)
+//! a level at the farthest one's height (levels_for); finer slicings are tried
 //! while their critical sections alone are smaller than the best sketch
 //! found. Contours are simplified within `simplify_fraction` of the target
 //! (at most half a level spacing). `settings` gives bits and grid.

@@ -63,7 +63,12 @@ TEST(ErrorBounded, AnalyticShapesLandWithinTheTargetByTwoMeters) {
       EXPECT_EQ(counts.saddle, shape.saddles);
       EXPECT_EQ(encoded->graph.arcs.size(), shape.arcs);
       EXPECT_EQ(encoded->graph.genus(), shape.genus);
-      EXPECT_EQ(encoded->graph.requested_levels, report.slices);
+      // Uniform levels unless the loop added some through node regions.
+      if (report.added_levels == 0) {
+        EXPECT_EQ(encoded->graph.requested_levels, report.slices);
+      } else {
+        EXPECT_GE(encoded->graph.levels.size(), report.slices + report.added_levels);
+      }
 
       auto decoded = decode(encoded->bytes, shape.name);
       ASSERT_TRUE(decoded.has_value()) << decoded.status().message();

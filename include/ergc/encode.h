@@ -77,8 +77,11 @@ struct EncodeReport {
   bool error_met = false;    //!< hausdorff_rel <= max_error
   int slices = 0;            //!< the slice count chosen
   std::size_t sections = 0;  //!< intermediate sections kept
-  std::size_t trials = 0;    //!< candidate sketches decoded and measured
-  Vec3 direction;            //!< the unit height direction used
+  //! Levels the loop added at the height of far points in node regions,
+  //! beyond the slices and the graph's own refinements.
+  std::size_t added_levels = 0;
+  std::size_t trials = 0;  //!< candidate sketches decoded and measured
+  Vec3 direction;          //!< the unit height direction used
   std::size_t directions_tried = 1;
 };
 
