@@ -60,6 +60,7 @@ Expected<Comparison> compare(const Mesh& a, const Mesh& b, const CompareSettings
   c.b_to_a = distance->b_to_a;
   c.mean = distance->mean;
   c.samples = distance->samples;
+  c.normal_deviation_deg = distance->normal_deviation_deg;
   c.diagonal = c.a.bounding_box.diagonal();
   stage("self-intersection of B");
   c.b_self_intersects = mesh_compare::self_intersects(b);

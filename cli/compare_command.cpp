@@ -86,6 +86,7 @@ int run_compare(const CompareOptions& options) {
          {"mean_rel", c.mean_rel()},
          {"diagonal", c.diagonal},
          {"samples", c.samples},
+         {"normal_deviation_deg", c.normal_deviation_deg},
          {"self_intersects", intersects ? nlohmann::json(*intersects) : nlohmann::json(nullptr)},
          {"a", nlohmann::json::parse(topology_json(ta))},
          {"b", nlohmann::json::parse(topology_json(tb))},
@@ -101,6 +102,7 @@ int run_compare(const CompareOptions& options) {
     std::printf("hausdorff   %.6g (%.4f%% of A's diagonal %.6g; A->B %.6g, B->A %.6g)\n",
                 c.hausdorff, 100 * c.hausdorff_rel(), c.diagonal, c.a_to_b, c.b_to_a);
     std::printf("mean        %.6g (%.4f%%)\n", c.mean, 100 * c.mean_rel());
+    std::printf("normals     %.3g degrees apart on average\n", c.normal_deviation_deg);
     std::printf("B self-intersects  %s\n",
                 intersects ? (*intersects ? "yes" : "no") : "unknown (not a polygon mesh)");
     std::printf("time        %.3f s\n", seconds);

@@ -30,7 +30,20 @@ using Triangle3 = K::Triangle_3;
 using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<Triangle3>::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
+using Vector = K::Vector_3;
+
 Point to_point(const Vec3& p) { return {p.x, p.y, p.z}; }
+
+// Of a non-degenerate triangle.
+Vector unit_normal(const Triangle3& t) {
+  const Vector n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+  return n / std::sqrt(n.squared_length());
+}
+
+// The angle between two unit vectors, in degrees.
+double angle_deg(const Vector& u, const Vector& v) {
+  return std::acos(std::clamp(u * v, -1.0, 1.0)) * (180.0 / 3.14159265358979323846);
+}
 
 std::vector<Triangle3> triangles_of(const Mesh& m) {
   std::vector<Triangle3> out;
@@ -44,9 +57,12 @@ std::vector<Triangle3> triangles_of(const Mesh& m) {
 }
 
 // Every referenced vertex (every `vertex_stride`-th of them), then `count`
-// points uniform by area.
+// points uniform by area. `area_normals`, when given, receives the unit
+// normal of the triangle of each area sample (the vertices come first and
+// have none: they are not counted in the normal deviation).
 std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris, std::size_t count,
-                              std::size_t vertex_stride = 1) {
+                              std::size_t vertex_stride = 1,
+                              std::vector<Vector>* area_normals = nullptr) {
   std::vector<Point> out;
   std::vector<char> used(m.positions.size(), 0);
   for (const Triangle& t : m.triangles) {
@@ -71,22 +87,34 @@ std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris,
     if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
     const Triangle3& t = tris[i];
     out.push_back(t[0] + (t[1] - t[0]) * r1 + (t[2] - t[0]) * r2);
+    if (area_normals != nullptr) area_normals->push_back(unit_normal(t));
   }
   return out;
 }
 
-// One batch of distance queries: `points` against `tree`.
+// One batch of distance queries: `points` against `tree`. The last `normals->size()` points are
+// area samples with those normals, whose angle to the nearest triangle's is summed too.
 struct QuerySet {
   const std::vector<Point>* points;
   const Tree* tree;
+  const std::vector<Vector>* normals;
 };
 
-// Largest and summed distance of each query set's points to its tree,
+// What answer() sums over one query set.
+struct Answers {
+  double largest = 0;
+  double sum = 0;
+  double angle_sum = 0;  // degrees, over the area samples
+};
+
+// Largest and summed distance of each query set's points to its tree, and
+// the summed angle between each area sample's normal and the nearest
+// triangle's,
 // answered by `threads` workers taking fixed chunks in turn. Each chunk's sum
 // is kept and the chunks are added in order, so the result is the same for
 // any number of threads. The calling thread reports progress meanwhile.
-std::vector<std::array<double, 2>> answer(const std::vector<QuerySet>& sets, unsigned threads,
-                                          const std::function<void(double)>& on_progress) {
+std::vector<Answers> answer(const std::vector<QuerySet>& sets, unsigned threads,
+                            const std::function<void(double)>& on_progress) {
   constexpr std::size_t kChunk = 4096;
   struct Chunk {
     std::size_t set, begin, end;
@@ -98,7 +126,7 @@ std::vector<std::array<double, 2>> answer(const std::vector<QuerySet>& sets, uns
     for (std::size_t i = 0; i < n; i += kChunk) chunks.push_back({s, i, std::min(n, i + kChunk)});
     total += n;
   }
-  std::vector<std::array<double, 2>> per_chunk(chunks.size(), {0.0, 0.0});
+  std::vector<Answers> per_chunk(chunks.size());
   std::atomic<std::size_t> next{0}, answered{0};
   std::mutex mutex;
   std::condition_variable all_done;
@@ -107,13 +135,19 @@ std::vector<std::array<double, 2>> answer(const std::vector<QuerySet>& sets, uns
     for (std::size_t c = next++; c < chunks.size(); c = next++) {
       const Chunk& chunk = chunks[c];
       const QuerySet& set = sets[chunk.set];
-      double largest = 0, sum = 0;
+      const std::size_t first_area_sample = set.points->size() - set.normals->size();
+      Answers a;
       for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
-        const double d = std::sqrt(set.tree->squared_distance((*set.points)[i]));
-        largest = std::max(largest, d);
-        sum += d;
+        const Point& p = (*set.points)[i];
+        const auto [nearest, primitive] = set.tree->closest_point_and_primitive(p);
+        const double d = std::sqrt(CGAL::squared_distance(p, nearest));
+        a.largest = std::max(a.largest, d);
+        a.sum += d;
+        if (i >= first_area_sample) {
+          a.angle_sum += angle_deg((*set.normals)[i - first_area_sample], unit_normal(*primitive));
+        }
       }
-      per_chunk[c] = {largest, sum};
+      per_chunk[c] = a;
       answered += chunk.end - chunk.begin;
     }
     std::lock_guard lock(mutex);
@@ -129,11 +163,12 @@ std::vector<std::array<double, 2>> answer(const std::vector<QuerySet>& sets, uns
     }
   }
   for (std::thread& t : pool) t.join();
-  std::vector<std::array<double, 2>> out(sets.size(), {0.0, 0.0});
+  std::vector<Answers> out(sets.size());
   for (std::size_t c = 0; c < chunks.size(); ++c) {
-    auto& o = out[chunks[c].set];
-    o[0] = std::max(o[0], per_chunk[c][0]);
-    o[1] += per_chunk[c][1];
+    Answers& o = out[chunks[c].set];
+    o.largest = std::max(o.largest, per_chunk[c].largest);
+    o.sum += per_chunk[c].sum;
+    o.angle_sum += per_chunk[c].angle_sum;
   }
   return out;
 }
@@ -206,17 +241,23 @@ Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
     build_tree(tree_a, ta);
     build_tree(tree_b, tb);
   }
-  const std::vector<Point> sa = samples_of(a, ta, samples_per_mesh);
-  const std::vector<Point> sb = samples_of(b, tb, samples_per_mesh);
-  const auto sides = answer({{&sa, &tree_b}, {&sb, &tree_a}}, worker_count(), on_progress);
-  const auto& ab = sides[0];
-  const auto& ba = sides[1];
+  std::vector<Vector> na, nb;
+  const std::vector<Point> sa = samples_of(a, ta, samples_per_mesh, 1, &na);
+  const std::vector<Point> sb = samples_of(b, tb, samples_per_mesh, 1, &nb);
+  const auto sides =
+      answer({{&sa, &tree_b, &na}, {&sb, &tree_a, &nb}}, worker_count(), on_progress);
+  const Answers& ab = sides[0];
+  const Answers& ba = sides[1];
   DistanceReport r;
-  r.a_to_b = ab[0];
-  r.b_to_a = ba[0];
-  r.hausdorff = std::max(ab[0], ba[0]);
+  r.a_to_b = ab.largest;
+  r.b_to_a = ba.largest;
+  r.hausdorff = std::max(ab.largest, ba.largest);
   r.samples = sa.size() + sb.size();
-  r.mean = (ab[1] + ba[1]) / static_cast<double>(r.samples);
+  r.mean = (ab.sum + ba.sum) / static_cast<double>(r.samples);
+  if (!na.empty() && !nb.empty()) {
+    r.normal_deviation_deg = 0.5 * (ab.angle_sum / static_cast<double>(na.size()) +
+                                    ba.angle_sum / static_cast<double>(nb.size()));
+  }
   return r;
 }
 

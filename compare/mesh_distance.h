@@ -20,13 +20,19 @@ struct DistanceReport {
   double b_to_a = 0;
   double mean = 0;  //!< mean over the samples of both sides
   std::size_t samples = 0;
+  //! The area-weighted mean angle, in degrees, between each surface's normal
+  //! and the other's at the nearest point (the face normal of the nearest
+  //! triangle), averaged over both directions: over the area samples, which
+  //! are uniform by area. 0 when there are no area samples.
+  double normal_deviation_deg = 0;
 };
 
 //! Symmetric Hausdorff and mean distance between the surfaces of `a` and `b`,
 //! sampled: every vertex of each mesh plus `samples_per_mesh` points spread
 //! uniformly by area over its triangles (a fixed seed, so the result is
 //! reproducible), each measured to the nearest point of the other surface
-//! through a CGAL AABB tree of its triangles. Both meshes need at least one
+//! through a CGAL AABB tree of its triangles; the same queries give the
+//! normal deviation. Both meshes need at least one
 //! non-degenerate triangle (else kUsage).
 //!
 //! The two trees are built and the queries answered on all cores; the result

@@ -130,6 +130,7 @@ py::dict comparison_dict(const Comparison& c) {
   d["mean_rel"] = c.mean_rel();
   d["diagonal"] = c.diagonal;
   d["samples"] = c.samples;
+  d["normal_deviation_deg"] = c.normal_deviation_deg;
   d["self_intersects"] =
       c.b_self_intersects ? py::object(py::bool_(*c.b_self_intersects)) : py::object(py::none());
   d["a"] = topology_dict(c.a);

@@ -70,9 +70,48 @@ TEST(Compare, IdenticalMeshesAreAtDistanceZero) {
   EXPECT_NEAR(d->mean, 0.0, 1e-12);
 }
 
+TEST(Compare, NormalDeviationIsZeroAgainstItselfAndHalfATurnReversed) {
+  const Mesh s = test::make_sphere();
+  const auto same = mesh_compare::mesh_distance(s, s, 5000);
+  ASSERT_TRUE(same.has_value());
+  EXPECT_NEAR(same->normal_deviation_deg, 0.0, 1e-5);
+  Mesh reversed = s;
+  for (Triangle& t : reversed.triangles) std::swap(t[1], t[2]);
+  const auto flipped = mesh_compare::mesh_distance(s, reversed, 5000);
+  ASSERT_TRUE(flipped.has_value());
+  EXPECT_NEAR(flipped->normal_deviation_deg, 180.0, 1e-5);
+}
+
+// A unit square and the same square turned by 30 degrees about its middle
+// line: every nearest point lies on a triangle of the other plane, so every
+// sample's angle is exactly 30 degrees, both ways.
+TEST(Compare, NormalDeviationOfATiltedPlaneIsItsAngle) {
+  Mesh flat;
+  flat.positions = {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}};
+  flat.triangles = {{0, 1, 2}, {0, 2, 3}};
+  Mesh tilted = flat;
+  const double angle = 30 * M_PI / 180;
+  for (Vec3& p : tilted.positions) p = {p.x, p.y * std::cos(angle), p.y * std::sin(angle)};
+  const auto d = mesh_compare::mesh_distance(flat, tilted, 5000);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(d->normal_deviation_deg, 30.0, 1e-6);
+}
+
+// A sphere against its faceted version: the finer the facets, the smaller
+// the angle, and it stays below the angle one facet spans.
+TEST(Compare, NormalDeviationShrinksAsFacetsGetFiner) {
+  const Mesh fine = test::make_sphere(1.0, 96, 192);
+  const auto coarse = mesh_compare::mesh_distance(fine, test::make_sphere(1.0, 12, 24), 20000);
+  const auto finer = mesh_compare::mesh_distance(fine, test::make_sphere(1.0, 24, 48), 20000);
+  ASSERT_TRUE(coarse && finer);
+  EXPECT_GT(coarse->normal_deviation_deg, 1.5 * finer->normal_deviation_deg);
+  EXPECT_LT(coarse->normal_deviation_deg, 15.0);  // one of 12 rings spans 15 degrees
+  EXPECT_GT(finer->normal_deviation_deg, 0.5);
+}
+
 TEST(Compare, ConcentricSpheresAreTheirRadiiApart) {
-  const auto d =
-      mesh_compare::mesh_distance(test::make_sphere(1.0, 48, 96), test::make_sphere(1.5, 48, 96), 20000);
+  const auto d = mesh_compare::mesh_distance(test::make_sphere(1.0, 48, 96),
+                                             test::make_sphere(1.5, 48, 96), 20000);
   ASSERT_TRUE(d.has_value());
   EXPECT_NEAR(d->hausdorff, 0.5, 0.01);
   EXPECT_NEAR(d->mean, 0.5, 0.01);

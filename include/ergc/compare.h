@@ -37,6 +37,10 @@ struct Comparison {
   double b_to_a = 0;
   double mean = 0;  //!< over the samples of both sides
   std::size_t samples = 0;
+  //! Area-weighted mean angle (degrees) between each surface's normal and
+  //! the other's at the nearest point, the mean of both directions: 0 for a
+  //! surface against itself, how far shading differs otherwise.
+  double normal_deviation_deg = 0;
   double diagonal = 0;  //!< of A's bounding box: the scale of the _rel values
   double hausdorff_rel() const { return diagonal > 0 ? hausdorff / diagonal : 0; }
   double mean_rel() const { return diagonal > 0 ? mean / diagonal : 0; }
