@@ -1,10 +1,12 @@
 # Sketch -> surface. CGAL is used privately: the 2D constrained Delaunay
-# triangulation in planar_patch.cpp, triangle intersection in patch_crossing.cpp.
+# triangulation in planar_patch.cpp, triangle intersection in patch_crossing.cpp;
+# OpenMesh's Decimater in decimation.cpp.
 add_library(ergc_decoder
   band_choice.cpp
   blending.cpp
   box_index.cpp
   corridors.cpp
+  decimation.cpp
   fallback_patches.cpp
   lifted_patch.cpp
   loop_cuts.cpp
@@ -22,4 +24,4 @@ add_library(ergc_decoder
   untangle.cpp
 )
 add_library(ergc::decoder ALIAS ergc_decoder)
-target_link_libraries(ergc_decoder PUBLIC ergc::core PRIVATE CGAL::CGAL)
+target_link_libraries(ergc_decoder PUBLIC ergc::core PRIVATE CGAL::CGAL OpenMeshCore OpenMeshTools)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -13,6 +14,11 @@
 #include "ergc/topology.h"
 
 namespace ergc {
+
+//! The decimation error (relative) of a sketch that records no encoding
+//! error (fixed slicing, format 1 and 2): a quarter of encode's default
+//! --max-error 0.02, as for a default sketch.
+inline constexpr double kDefaultDecimationError = 0.005;
 
 struct DecodeSettings {
   //! Contours are resampled by arc length to this spacing when they hold more
@@ -27,6 +33,15 @@ struct DecodeSettings {
   //! original's is an error (kTopology); when true it is returned with
   //! Decoded::topology_ok false, for reports that show both.
   bool allow_topology_change = false;
+  //! Decimation after blending (decoder/decimation.h): the extra distance
+  //! allowed between the blended surface and the output, relative to the
+  //! original's bounding-box diagonal as the container stores it. Empty: a
+  //! quarter of the error the sketch was encoded for (its error record), or
+  //! kDefaultDecimationError for a sketch without one. 0 keeps every triangle.
+  std::optional<double> max_error;
+  //! A hard budget: at most this many triangles, whatever the distance; 0:
+  //! none. When set, max_error is not applied.
+  std::size_t max_triangles = 0;
   StageCallback on_stage;  //!< told each step as it starts
 };
 
@@ -56,13 +71,20 @@ struct Decoded {
   bool topology_ok = false;
   std::string topology_message;  //!< when not ok: both values, e.g. "genus 3 in 1 component, ..."
   DecodeStats stats;
+  std::size_t triangles_before_decimation = 0;  //!< the blended surface's
+  //! The distance decimation added, relative to the original's diagonal, as
+  //! compare's sampled symmetric Hausdorff distance measures it (0 when
+  //! nothing was collapsed).
+  double decimation_error = 0;
 };
 
 //! Rebuilds a closed surface from container bytes alone: a tube per arc
-//! segment, a genus-0 patch per node, blending, then the topology check.
+//! segment, a genus-0 patch per node, blending, decimation within
+//! settings.max_error or settings.max_triangles, then the topology check.
 //! `name` names the input in messages. Errors: kBadInput for corrupt bytes
 //! or an inconsistent sketch; kTopology when the surface does not keep the
-//! original's topology (unless settings.allow_topology_change).
+//! original's topology (unless settings.allow_topology_change); kUsage for a
+//! negative or non-finite max_error or a max_triangles decimation cannot reach.
 ERGC_API Expected<Decoded> decode(std::string_view bytes, const std::string& name,
                                   const DecodeSettings& settings = {});
 
