@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/command_support.h"
 #include "cli/progress.h"
@@ -15,11 +16,23 @@
 namespace ergc::cli {
 namespace {
 
+// Of a compact GLB's positions: within 1/16383 of the largest side, far below
+// a sketch's error, and what the meshopt codec packs well (docs/glb.md).
+constexpr int kDefaultPositionBits = 14;
+
 struct DecodeCliOptions {
   std::string input;
   std::string output;
   bool draco = false;
   bool json = false;
+  std::optional<double> max_error;
+  std::size_t triangles = 0;
+  std::string compress;  // empty: meshopt for a .glb
+  bool no_normals = false;
+  int position_bits = kDefaultPositionBits;
+  CLI::Option* compress_option = nullptr;
+  CLI::Option* no_normals_option = nullptr;
+  CLI::Option* bits_option = nullptr;
 };
 
 std::string extension_of(const std::string& path) {
@@ -51,6 +64,8 @@ nlohmann::json decode_json(const Decoded& decoded, double seconds) {
           {"original_components", original.components()},
           {"original_genus_per_component", original.genus_per_component},
           {"topology_ok", decoded.topology_ok},
+          {"triangles_before_decimation", decoded.triangles_before_decimation},
+          {"decimation_error", decoded.decimation_error},
           {"seconds", seconds}};
 }
 
@@ -64,6 +79,12 @@ int run_decode(const DecodeCliOptions& options) {
   if (options.draco && ext != "glb") {
     return report_error(usage_error(options.output + ": --draco needs a .glb output"));
   }
+  if (ext != "glb" &&
+      (options.compress_option->count() > 0 || options.no_normals_option->count() > 0 ||
+       options.bits_option->count() > 0)) {
+    return report_error(usage_error(
+        options.output + ": --compress, --no-normals and --position-bits need a .glb output"));
+  }
   const Status same = ergc::refuse_to_overwrite_input(options.input, options.output);
   if (!same.is_ok()) return report_error(same);
 
@@ -74,6 +95,8 @@ int run_decode(const DecodeCliOptions& options) {
   const Stopwatch clock;
   DecodeSettings settings;
   settings.allow_topology_change = true;  // reported below, then refused
+  settings.max_error = options.max_error;
+  settings.max_triangles = options.triangles;
   settings.on_stage = [](const std::string& stage) { show_stage(stage); };
   auto decoded = decode(*bytes, options.input, settings);
   if (!decoded) return report_error(decoded.status());
@@ -86,7 +109,13 @@ int run_decode(const DecodeCliOptions& options) {
         topology_error(options.input + ": topology not preserved: " + decoded->topology_message));
   }
   WriteSettings write;
-  write.draco = options.draco;
+  if (ext == "glb") {
+    write.compression = options.draco || options.compress == "draco" ? GlbCompression::kDraco
+                        : options.compress == "none"                 ? GlbCompression::kNone
+                                                                     : GlbCompression::kMeshopt;
+    write.normals = !options.no_normals;
+    write.position_bits = options.position_bits;
+  }
   progress.stage(std::string("writing ").append(options.output));
   const Status written = write_mesh(decoded->mesh, options.output, write);
   if (!written.is_ok()) return report_error(written);
@@ -96,6 +125,10 @@ int run_decode(const DecodeCliOptions& options) {
     const DecodeStats& stats = decoded->stats;
     std::printf("surface     %zu vertices, %zu triangles, %zu component%s\n", r.vertices, r.faces,
                 r.components.size(), r.components.size() == 1 ? "" : "s");
+    if (decoded->triangles_before_decimation != r.faces) {
+      std::printf("decimated   from %zu triangles, %.3g %% of the diagonal from them\n",
+                  decoded->triangles_before_decimation, 100 * decoded->decimation_error);
+    }
     std::printf(
         "patches     %zu tubes; nodes: %zu triangulated, %zu bridged saddles, %zu fan caps, %zu "
         "hubs\n",
@@ -116,7 +149,31 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   verb->add_option("FILE", options->input, ".erg sketch")->required();
   verb->add_option("-o,--output", options->output, "output mesh: .glb .gltf .obj .ply .off .stl")
       ->required();
-  verb->add_flag("--draco", options->draco, "compress the GLB with KHR_draco_mesh_compression");
+  CLI::Option* draco = verb->add_flag("--draco", options->draco, "the same as --compress draco");
+  options->compress_option =
+      verb->add_option("--compress", options->compress,
+                       "GLB buffers: meshopt (EXT_meshopt_compression, the default), draco "
+                       "(KHR_draco_mesh_compression) or none")
+          ->check(CLI::IsMember({"meshopt", "draco", "none"}));
+  draco->excludes(options->compress_option);
+  options->no_normals_option =
+      verb->add_flag("--no-normals", options->no_normals, "write no vertex normals in the GLB");
+  options->bits_option =
+      verb->add_option("--position-bits", options->position_bits,
+                       "bits per GLB position coordinate, 1-16 (default 14); 0: float")
+          ->check(CLI::Range(0, 16));
+  CLI::Option* max_error =
+      verb->add_option("--max-error", options->max_error,
+                       "decimation: extra distance allowed over the decoded surface, relative to "
+                       "the diagonal (default: a quarter of the sketch's error, else 0.005; 0: "
+                       "keep every triangle)")
+          ->check(finite_number())
+          ->check(CLI::Range(0.0, 1.0));
+  CLI::Option* triangles =
+      verb->add_option("--triangles", options->triangles,
+                       "decimation: at most N triangles, whatever the distance")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 31));
+  max_error->excludes(triangles);
   verb->add_flag("--json", options->json, "print one JSON object on stdout");
   verb->callback([options, &exit_code] { exit_code = run_decode(*options); });
 }

@@ -2,6 +2,7 @@
 # renamed namespace: Debian's libdraco exports its own older tinygltf, and
 # linking TinyGLTF::TinyGLTF next to it crashes.
 add_library(ergc_formats
+  compact_glb.cpp
   gltf_io.cpp
   gzip_input.cpp
   json_nesting.cpp
@@ -20,7 +21,8 @@ target_link_libraries(ergc_formats PUBLIC ergc::core PRIVATE ZLIB::ZLIB nlohmann
                       meshoptimizer::meshoptimizer)
 
 # GLB with KHR_draco_mesh_compression for `ergc decode --draco`: Draco only,
-# never tinygltf, in this translation unit.
-add_library(ergc_draco_glb STATIC draco_glb.cpp)
+# never tinygltf, in this translation unit; with it the vertex normals that
+# compact_glb.cpp uses too.
+add_library(ergc_draco_glb STATIC draco_glb.cpp vertex_normals.cpp)
 target_link_libraries(ergc_draco_glb PUBLIC ergc::core PRIVATE draco::draco nlohmann_json::nlohmann_json)
 target_link_libraries(ergc_formats PRIVATE ergc_draco_glb)

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ergc/version.h"
+#include "formats/vertex_normals.h"
 
 namespace ergc::formats {
 namespace {
@@ -21,7 +22,7 @@ void append_u32(std::string& out, std::uint32_t v) {
 
 }  // namespace
 
-Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits) {
+Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool normals) {
   const std::size_t n = mesh.positions.size();
   if (n == 0 || mesh.triangles.empty() || n > std::numeric_limits<std::uint32_t>::max()) {
     return internal_error("draco glb: the mesh is empty or too large");
@@ -46,6 +47,22 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits) {
     dm.attribute(attribute)->SetAttributeValue(
         draco::AttributeValueIndex(static_cast<std::uint32_t>(i)), xyz);
   }
+  int normal_attribute = -1;
+  if (normals) {
+    draco::GeometryAttribute normal;
+    normal.Init(draco::GeometryAttribute::NORMAL, nullptr, 3, draco::DT_FLOAT32, false,
+                sizeof(float) * 3, 0);
+    normal_attribute = dm.AddAttribute(normal, true, static_cast<std::uint32_t>(n));
+    if (normal_attribute < 0) return internal_error("draco glb: cannot add the normal attribute");
+    const std::vector<Vec3> vertex_normals = area_weighted_vertex_normals(mesh);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& v = vertex_normals[i];
+      const float xyz[3] = {static_cast<float>(v.x), static_cast<float>(v.y),
+                            static_cast<float>(v.z)};
+      dm.attribute(normal_attribute)
+          ->SetAttributeValue(draco::AttributeValueIndex(static_cast<std::uint32_t>(i)), xyz);
+    }
+  }
   for (const Triangle& t : mesh.triangles) {
     draco::Mesh::Face face;
     for (int c = 0; c < 3; ++c) {
@@ -56,6 +73,7 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits) {
   }
   draco::Encoder encoder;
   encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, position_bits);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, kDracoNormalBits);
   encoder.SetSpeedOptions(5, 5);
   draco::EncoderBuffer buffer;
   const draco::Status status = encoder.EncodeMeshToBuffer(dm, &buffer);
@@ -68,14 +86,18 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits) {
   gltf["scene"] = 0;
   gltf["scenes"] = {{{"nodes", {0}}}};
   gltf["nodes"] = {{{"mesh", 0}, {"name", "mesh"}}};
+  nlohmann::json attributes = {{"POSITION", 0}};
+  nlohmann::json draco_attributes = {{"POSITION", dm.attribute(attribute)->unique_id()}};
+  if (normals) {
+    attributes["NORMAL"] = 2;
+    draco_attributes["NORMAL"] = dm.attribute(normal_attribute)->unique_id();
+  }
   nlohmann::json primitive = {
-      {"attributes", {{"POSITION", 0}}},
+      {"attributes", attributes},
       {"indices", 1},
       {"mode", 4},
       {"extensions",
-       {{"KHR_draco_mesh_compression",
-         {{"bufferView", 0},
-          {"attributes", {{"POSITION", dm.attribute(attribute)->unique_id()}}}}}}}};
+       {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", draco_attributes}}}}}};
   gltf["meshes"] = {{{"name", "mesh"}, {"primitives", {primitive}}}};
   gltf["accessors"] = {
       {{"componentType", 5126},
@@ -84,6 +106,8 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits) {
        {"min", {lo[0], lo[1], lo[2]}},
        {"max", {hi[0], hi[1], hi[2]}}},
       {{"componentType", 5125}, {"count", 3 * mesh.triangles.size()}, {"type", "SCALAR"}}};
+  if (normals)
+    gltf["accessors"].push_back({{"componentType", 5126}, {"count", n}, {"type", "VEC3"}});
   gltf["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", buffer.size()}}};
   gltf["buffers"] = {{{"byteLength", buffer.size()}}};
 

@@ -17,9 +17,15 @@ namespace ergc::formats {
 //! positions quantized to `position_bits` bits (Draco's default 11 is coarse
 //! for sketches; 14 keeps them within 1/16384 of the box), the POSITION and
 //! index accessors declared without buffer views as the extension requires,
-//! and the extension both used and required. Fails with kInternal when Draco
-//! fails or the mesh breaks its invariant.
-Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits = 14);
+//! and the extension both used and required. With `normals`, the smooth
+//! vertex normals of formats/vertex_normals.h as a NORMAL attribute
+//! (Draco's octahedral coding at kDracoNormalBits). Fails with kInternal when
+//! Draco fails or the mesh breaks its invariant.
+Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits = 14,
+                                      bool normals = false);
+
+//! Bits of Draco's quantized normals: about 0.2 degrees apart.
+inline constexpr int kDracoNormalBits = 10;
 
 //! One triangle primitive as a KHR_draco_mesh_compression buffer holds it.
 struct DracoPrimitive {

@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/parse_error.h"
+#include "formats/compact_glb.h"
 #include "formats/draco_glb.h"
 #include "formats/gltf_io.h"
 #include "formats/gzip_input.h"
@@ -157,8 +158,15 @@ Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings
   try {
     const PathFormat format = classify(path);
     if (format.gzip) return usage_error(path + ": compressed (.gz) output is not supported");
-    if (settings.draco && format.format != Format::kGlb) {
+    const bool draco = settings.draco || settings.compression == GlbCompression::kDraco;
+    if (draco && format.format != Format::kGlb) {
       return usage_error(path + ": Draco compression needs a .glb output");
+    }
+    if (!settings.is_plain() && format.format != Format::kGlb) {
+      return usage_error(path + ": compression, quantization and normals need a .glb output");
+    }
+    if (settings.position_bits < 0 || settings.position_bits > 16) {
+      return usage_error(path + ": position bits must be 0 (float) to 16");
     }
     Expected<std::string> bytes = Status(StatusCode::kInternal, "no writer");
     switch (format.format) {
@@ -175,7 +183,15 @@ Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings
         bytes = write_stl_bytes(mesh);
         break;
       case Format::kGlb:
-        bytes = settings.draco ? write_draco_glb(mesh) : write_glb(mesh);
+        if (draco) {
+          bytes = write_draco_glb(mesh, settings.position_bits > 0 ? settings.position_bits : 14,
+                                  settings.normals);
+        } else if (settings.is_plain()) {
+          bytes = write_glb(mesh);
+        } else {
+          bytes = write_compact_glb(mesh, {settings.position_bits, settings.normals,
+                                           settings.compression == GlbCompression::kMeshopt});
+        }
         break;
       case Format::kGltf:
         bytes = write_gltf_embedded(mesh);

@@ -8,12 +8,14 @@ add_executable(ergc_tests
   classification_test.cpp
   cli_test.cpp
   compare_test.cpp
+  compact_glb_test.cpp
   containment_test.cpp
   container_test.cpp
   corpus_test.cpp
   encoder_test.cpp
   error_bounded_test.cpp
   decoder_test.cpp
+  decimation_test.cpp
   entropy_coder_test.cpp
   erg_test.cpp
   formats_test.cpp
@@ -61,7 +63,7 @@ gtest_discover_tests(ergc_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME gltf_validator
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh $<TARGET_FILE:ergc>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # `cmake --install` into a fresh prefix, then a consumer project built with
 # find_package(ergc) and with pkg-config, run on a bundled mesh.

@@ -548,6 +548,40 @@ TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
   std::filesystem::remove(erg);
 }
 
+TEST(DecodeCli, DecimationAndCompressionOptions) {
+  const std::string erg = temp_path("budget.erg");
+  ASSERT_TRUE(test::write_sketch(erg, test::graph_sketch(test::make_torus())).is_ok());
+  const std::string glb = temp_path("budget.glb");
+  const CliRun budget = run_ergc("decode " + erg + " -o " + glb + " --triangles 300 --json");
+  ASSERT_EQ(budget.exit_code, 0) << budget.err;
+  const auto json = nlohmann::json::parse(budget.out);
+  EXPECT_LE(json["faces"].get<int>(), 300);
+  EXPECT_GT(json["triangles_before_decimation"].get<int>(), 300);
+  EXPECT_EQ(json["genus"], 1);
+  auto back = ergc::read_mesh(glb);  // meshopt, quantized, with normals: read back
+  ASSERT_TRUE(back.has_value()) << back.status().message();
+  EXPECT_EQ(back->triangle_count(), json["faces"].get<std::size_t>());
+  const CliRun full = run_ergc("decode " + erg + " -o " + glb + " --max-error 0 --json");
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const auto full_json = nlohmann::json::parse(full.out);
+  EXPECT_EQ(full_json["faces"], full_json["triangles_before_decimation"]);
+  for (const char* bad :
+       {" --max-error 0.01 --triangles 100", " --compress brotli", " --draco --compress none",
+        " --position-bits 17", " --max-error -1", " --triangles 0"}) {
+    EXPECT_EQ(run_ergc("decode " + erg + " -o " + glb + bad).exit_code, 2) << bad;
+  }
+  EXPECT_EQ(
+      run_ergc("decode " + erg + " -o " + temp_path("x.obj") + " --compress meshopt").exit_code, 2);
+  EXPECT_EQ(run_ergc("decode " + erg + " -o " + temp_path("x.ply") + " --no-normals").exit_code, 2);
+  // A budget no genus-1 surface can meet is refused, and nothing is written.
+  std::filesystem::remove(glb);
+  const CliRun tiny = run_ergc("decode " + erg + " -o " + glb + " --triangles 4");
+  EXPECT_EQ(tiny.exit_code, 2);
+  EXPECT_NE(tiny.err.find("without changing the topology"), std::string::npos) << tiny.err;
+  EXPECT_FALSE(std::filesystem::exists(glb));
+  std::filesystem::remove(erg);
+}
+
 TEST(DecodeCli, TopologyMismatchIsExitFourAndLeavesNoFile) {
   Sketch s = test::graph_sketch(test::make_torus());
   s.original.genus_per_component = {3};

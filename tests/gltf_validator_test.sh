@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# ctest: decodes sketches to GLB (plain and Draco) and glTF and runs the Khronos
-# glTF validator on them, expecting 0 errors. Skips (exit 77) without node or
+# ctest: decodes sketches to every GLB variant (meshopt, quantized, float,
+# Draco, each with and without normals) and glTF and runs the Khronos glTF
+# validator on them, expecting 0 errors; ergc reads each GLB back with the
+# triangle count decode reported. Skips (exit 77) without node or
 # without the validator package (scripts/install-deps.sh runs `npm ci` in tests/).
 set -euo pipefail
 ergc=$1
@@ -20,8 +22,39 @@ for sample in "$source_dir/samples/fertility.off" "$source_dir/../shared/meshes/
   [[ -f "$sample" ]] || continue
   name=$(basename "${sample%%.*}")
   "$ergc" encode "$sample" -o "$work/$name.erg" --slices 32 --sections 4 >/dev/null
-  "$ergc" decode "$work/$name.erg" -o "$work/$name.glb" >/dev/null
-  "$ergc" decode "$work/$name.erg" -o "$work/$name.draco.glb" --draco >/dev/null
+  faces=$("$ergc" decode "$work/$name.erg" -o "$work/$name.glb" --json |
+    node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>console.log(JSON.parse(s).faces))')
+  declare -A variants=(
+    [meshopt_flat]="--no-normals"
+    [quantized]="--compress none"
+    [quantized_flat]="--compress none --no-normals"
+    [float]="--compress none --position-bits 0"
+    [plain]="--compress none --position-bits 0 --no-normals"
+    [meshopt_float]="--position-bits 0"
+    [draco]="--draco"
+    [draco_flat]="--compress draco --no-normals"
+    [draco16]="--compress draco --position-bits 16"
+  )
+  for variant in "${!variants[@]}"; do
+    # The writers are under test here, not decimation: the variants are of
+    # the undecimated surface, which decodes in a fraction of the time.
+    # shellcheck disable=SC2086
+    "$ergc" decode "$work/$name.erg" -o "$work/$name.$variant.glb" --max-error 0 \
+      ${variants[$variant]} >/dev/null
+  done
+  full_faces=$("$ergc" decode "$work/$name.erg" -o "$work/$name.full.glb" --max-error 0 --json |
+    node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>console.log(JSON.parse(s).faces))')
+  for glb in "$work/$name".*glb; do
+    [[ $glb == *.graph.glb ]] && continue
+    expected=$full_faces
+    [[ $glb == "$work/$name.glb" ]] && expected=$faces
+    read_back=$("$ergc" info "$glb" --json |
+      node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>console.log(JSON.parse(s).faces))')
+    if [[ $read_back != "$expected" ]]; then
+      echo "FAIL: $glb reads back with $read_back triangles, decode wrote $expected"
+      exit 1
+    fi
+  done
   "$ergc" decode "$work/$name.erg" -o "$work/$name.gltf" >/dev/null
   "$ergc" graph "$sample" -o "$work/$name.graph.glb" >/dev/null
 done

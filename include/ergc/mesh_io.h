@@ -39,18 +39,40 @@ ERGC_API Expected<Mesh> read_mesh(const std::string& path, MeshReadInfo* info = 
 ERGC_API Expected<Mesh> read_mesh_from_memory(std::string_view bytes, const std::string& name,
                                               MeshReadInfo* info = nullptr);
 
-//! How write_mesh encodes what the extension leaves open.
+//! How a .glb's buffers are compressed.
+enum class GlbCompression {
+  kNone,     //!< stored as they are
+  kMeshopt,  //!< EXT_meshopt_compression (meshoptimizer's vertex and index codecs)
+  kDraco,    //!< KHR_draco_mesh_compression
+};
+
+//! How write_mesh encodes what the extension leaves open. The defaults write
+//! the plain GLB of ergc 0.4 (float positions, no normals); `ergc decode`
+//! asks for the compact one (docs/glb.md). Any setting other than the
+//! defaults needs a .glb output (else kUsage).
 struct WriteSettings {
-  //! A .glb with KHR_draco_mesh_compression (14-bit positions); any other
-  //! extension with it set is kUsage.
+  //! The same as compression = kDraco (the spelling of ergc 0.4).
   bool draco = false;
+  GlbCompression compression = GlbCompression::kNone;
+  //! Bits per quantized position coordinate, 1 to 16 (KHR_mesh_quantization
+  //! for none and meshopt, Draco's own for Draco, which takes 14 for 0);
+  //! 0 keeps float positions.
+  int position_bits = 0;
+  //! Smooth (area-weighted) vertex normals as normalized signed bytes
+  //! (Draco: its 10-bit octahedral normals).
+  bool normals = false;
+  bool is_plain() const {
+    return !draco && compression == GlbCompression::kNone && position_bits == 0 && !normals;
+  }
 };
 
 //! Writes `mesh` to `path` by extension (.obj .off .ply .stl .glb, and .gltf
 //! with its buffer embedded), atomically: a temporary file beside it, then a
 //! rename; on failure nothing is left (formats/atomic_file.h). OBJ, OFF and PLY
 //! (binary, double) are lossless; STL and glTF store floats.
-//! Errors: kUsage for an unknown extension or an unwritable path, kInternal
+//! Errors: kUsage for an unknown extension, an unwritable path, or settings
+//! a format cannot hold (position_bits outside 0 to 16, compression or
+//! normals for a format other than .glb), kInternal
 //! for a mesh breaking its invariant or a failed write.
 ERGC_API Status write_mesh(const Mesh& mesh, const std::string& path,
                            const WriteSettings& settings = {});

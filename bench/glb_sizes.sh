@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# The GLB table of docs/glb.md: for each named closed corpus mesh (default:
+# ten with >= 5,000 triangles), the default sketch (`ergc encode M -o M.erg`)
+# decoded to the default GLB (meshopt, normals, decimated) and to
+# `--compress draco`, with the triangles before and after decimation, and
+# `ergc compare original M.glb`: Hausdorff distance and normal deviation to
+# the original, and whether the topology is equal. Prints a Markdown table
+# and the medians.
+#   bench/glb_sizes.sh [BUILD_DIR] [MESH...]      (default: build; meshes relative to ../shared/meshes)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build}"
+shift || true
+ergc="$build/bin/ergc"
+meshes="${ERGC_MESHES:-../shared/meshes}"
+list=("$@")
+if [[ ${#list[@]} -eq 0 ]]; then
+  list=(good/3holes.off good/bull.off good/bunny.off good/cow.off good/elephant.off
+        good/fandisk.off good/fertility.off good/homer.obj good/rocker-arm.obj good/spot.obj
+        good/torus.STL good/turbine.off)
+fi
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+for rel in "${list[@]}"; do
+  mesh="$meshes/$rel"
+  name=$(basename "${rel%%.*}")
+  "$ergc" encode "$mesh" -o "$work/$name.erg" >/dev/null 2>&1 || { echo "skip $rel" >&2; continue; }
+  "$ergc" decode "$work/$name.erg" -o "$work/$name.glb" --json >"$work/$name.decode.json"
+  "$ergc" decode "$work/$name.erg" -o "$work/$name.draco.glb" --compress draco >/dev/null
+  "$ergc" compare "$mesh" "$work/$name.glb" --json >"$work/$name.compare.json"
+  "$ergc" info "$work/$name.erg" --json >"$work/$name.info.json"
+  python3 - "$rel" "$work/$name" <<'PY'
+import json, os, sys
+rel, base = sys.argv[1], sys.argv[2]
+d = json.load(open(base + ".decode.json"))
+c = json.load(open(base + ".compare.json"))
+i = json.load(open(base + ".info.json"))
+print(json.dumps({"mesh": rel, "triangles": i["original"]["faces"], "genus": i["genus"],
+                  "erg": os.path.getsize(base + ".erg"), "glb": os.path.getsize(base + ".glb"),
+                  "draco": os.path.getsize(base + ".draco.glb"),
+                  "before": d["triangles_before_decimation"], "after": d["faces"],
+                  "sketch_hausdorff": i["hausdorff_rel"], "hausdorff": c["hausdorff_rel"],
+                  "normals": c["normal_deviation_deg"], "genus_kept": c["topology_equal"]}))
+PY
+done >"$work/rows.jsonl"
+python3 - "$work/rows.jsonl" <<'PY'
+import json, statistics, sys
+rows = [json.loads(l) for l in open(sys.argv[1])]
+print("| mesh | triangles | genus | .erg B | GLB B (meshopt) | GLB / .erg | GLB B (draco) | triangles decoded → decimated | Hausdorff, sketch | Hausdorff, GLB | normal deviation | genus kept |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+for r in rows:
+    print(f"| {r['mesh']} | {r['triangles']} | {r['genus']} | {r['erg']} | {r['glb']} | {r['glb']/r['erg']:.2f} | "
+          f"{r['draco']} | {r['before']} → {r['after']} | {100*r['sketch_hausdorff']:.2f} % | "
+          f"{100*r['hausdorff']:.2f} % | {r['normals']:.1f}° | {'yes' if r['genus_kept'] else 'NO'} |")
+med = lambda k: statistics.median(r[k] for r in rows)
+print()
+print(f"medians over {len(rows)} meshes: .erg {med('erg'):.0f} B, GLB {med('glb'):.0f} B "
+      f"(GLB/.erg {statistics.median(r['glb']/r['erg'] for r in rows):.2f}), draco GLB {med('draco'):.0f} B, "
+      f"Hausdorff {100*med('hausdorff'):.2f} %, normal deviation {med('normals'):.1f}°; "
+      f"genus kept on {sum(r['genus_kept'] for r in rows)} of {len(rows)}")
+PY

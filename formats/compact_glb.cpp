@@ -1,0 +1,259 @@
+#include "formats/compact_glb.h"
+
+#include <meshoptimizer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "ergc/version.h"
+#include "formats/mesh_writers.h"
+#include "formats/vertex_normals.h"
+
+namespace ergc::formats {
+namespace {
+
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+constexpr int kByte = 5120, kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
+
+void append_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+void pad_to_4(std::string& bytes, char fill) {
+  while (bytes.size() % 4 != 0) bytes.push_back(fill);
+}
+
+// One buffer view's decoded bytes and how the file describes them.
+struct Stream {
+  std::string bytes;
+  std::size_t count = 0;   // elements (indices for the index stream)
+  std::size_t stride = 0;  // bytes per element; 0 for indices
+  int target = kArrayBuffer;
+  std::size_t index_size = 0;  // 2 or 4 for the index stream
+};
+
+template <typename T>
+void append_raw(std::string& out, const T& value) {
+  const auto* p = reinterpret_cast<const char*>(&value);
+  out.append(p, p + sizeof(T));
+}
+
+// The stream's bytes as EXT_meshopt_compression stores them.
+std::string meshopt_encoded(const Stream& stream) {
+  std::vector<unsigned char> out;
+  std::size_t size = 0;
+  if (stream.index_size == 0) {
+    out.resize(meshopt_encodeVertexBufferBound(stream.count, stream.stride));
+    size = meshopt_encodeVertexBuffer(out.data(), out.size(), stream.bytes.data(), stream.count,
+                                      stream.stride);
+  } else {
+    std::vector<unsigned int> indices(stream.count);
+    for (std::size_t i = 0; i < stream.count; ++i) {
+      if (stream.index_size == 2) {
+        std::uint16_t v;
+        std::memcpy(&v, stream.bytes.data() + 2 * i, 2);
+        indices[i] = v;
+      } else {
+        std::memcpy(&indices[i], stream.bytes.data() + 4 * i, 4);
+      }
+    }
+    const std::size_t vertices =
+        indices.empty() ? 0 : *std::max_element(indices.begin(), indices.end()) + 1;
+    out.resize(meshopt_encodeIndexBufferBound(stream.count, vertices));
+    size = meshopt_encodeIndexBuffer(out.data(), out.size(), indices.data(), stream.count);
+  }
+  return std::string(reinterpret_cast<const char*>(out.data()), size);
+}
+
+}  // namespace
+
+Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptions& options) {
+  if (Status ok = check_mesh_invariant(input); !ok.is_ok()) return ok;
+  if (input.triangles.empty() ||
+      input.positions.size() > std::numeric_limits<std::uint32_t>::max()) {
+    return internal_error("compact glb: the mesh is empty or too large");
+  }
+  if (options.position_bits < 0 || options.position_bits > 16) {
+    return internal_error("compact glb: position bits must be 0 to 16");
+  }
+
+  // Cache order for the triangles, then fetch order for the vertices: both
+  // also help the meshopt codecs, which predict from what came just before.
+  std::vector<unsigned int> indices(3 * input.triangles.size());
+  for (std::size_t t = 0; t < input.triangles.size(); ++t) {
+    for (int c = 0; c < 3; ++c) indices[3 * t + c] = input.triangles[t][c];
+  }
+  meshopt_optimizeVertexCache(indices.data(), indices.data(), indices.size(),
+                              input.positions.size());
+  std::vector<unsigned int> remap(input.positions.size());
+  const std::size_t vertex_count = meshopt_optimizeVertexFetchRemap(
+      remap.data(), indices.data(), indices.size(), input.positions.size());
+  meshopt_remapIndexBuffer(indices.data(), indices.data(), indices.size(), remap.data());
+  std::vector<Vec3> positions(vertex_count);
+  for (std::size_t v = 0; v < input.positions.size(); ++v) {
+    if (remap[v] != ~0u) positions[remap[v]] = input.positions[v];
+  }
+  std::vector<Vec3> normals;
+  if (options.normals) {
+    const std::vector<Vec3> by_input = area_weighted_vertex_normals(input);
+    normals.resize(vertex_count);
+    for (std::size_t v = 0; v < input.positions.size(); ++v) {
+      if (remap[v] != ~0u) normals[remap[v]] = by_input[v];
+    }
+  }
+
+  BoundingBox box;
+  for (const Vec3& p : positions) box.extend(p);
+  nlohmann::json position_accessor = {{"count", vertex_count}, {"type", "VEC3"}};
+  nlohmann::json node = {{"mesh", 0}};
+  Stream position_stream;
+  position_stream.count = vertex_count;
+  if (options.position_bits > 0) {
+    // One step for the three axes: a uniform node scale keeps normals valid.
+    const double levels = std::ldexp(1.0, options.position_bits) - 1;
+    const double extent = box.extent();
+    const double step = extent > 0 ? extent / levels : 1.0;
+    position_stream.stride = 8;  // three shorts and a pad: 4-byte aligned
+    std::uint16_t lo[3] = {0xffff, 0xffff, 0xffff}, hi[3] = {0, 0, 0};
+    for (const Vec3& p : positions) {
+      std::uint16_t q[4] = {0, 0, 0, 0};
+      for (int c = 0; c < 3; ++c) {
+        q[c] = static_cast<std::uint16_t>(
+            std::clamp(std::lround((p[c] - box.min[c]) / step), 0L, static_cast<long>(levels)));
+        lo[c] = std::min(lo[c], q[c]);
+        hi[c] = std::max(hi[c], q[c]);
+      }
+      append_raw(position_stream.bytes, q);
+    }
+    position_accessor["componentType"] = kUnsignedShort;
+    position_accessor["min"] = {lo[0], lo[1], lo[2]};
+    position_accessor["max"] = {hi[0], hi[1], hi[2]};
+    node["translation"] = {box.min.x, box.min.y, box.min.z};
+    node["scale"] = {step, step, step};
+  } else {
+    position_stream.stride = 12;
+    float lo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF}, hi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
+    for (const Vec3& p : positions) {
+      const float xyz[3] = {static_cast<float>(p.x), static_cast<float>(p.y),
+                            static_cast<float>(p.z)};
+      for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], xyz[c]), hi[c] = std::max(hi[c], xyz[c]);
+      append_raw(position_stream.bytes, xyz);
+    }
+    position_accessor["componentType"] = kFloat;
+    position_accessor["min"] = {lo[0], lo[1], lo[2]};
+    position_accessor["max"] = {hi[0], hi[1], hi[2]};
+  }
+
+  std::vector<Stream> streams;
+  streams.push_back(std::move(position_stream));
+  nlohmann::json accessors = {position_accessor};
+  nlohmann::json attributes = {{"POSITION", 0}};
+  if (options.normals) {
+    Stream normal_stream;
+    normal_stream.count = vertex_count;
+    normal_stream.stride = 4;
+    for (const Vec3& n : normals) append_raw(normal_stream.bytes, normal_as_bytes(n));
+    streams.push_back(std::move(normal_stream));
+    accessors.push_back({{"bufferView", 1},
+                         {"componentType", kByte},
+                         {"normalized", true},
+                         {"count", vertex_count},
+                         {"type", "VEC3"}});
+    attributes["NORMAL"] = 1;
+  }
+  // 0xffff is the primitive restart value, which glTF indices must not hold.
+  Stream index_stream;
+  index_stream.count = indices.size();
+  index_stream.target = kElementArrayBuffer;
+  index_stream.index_size = vertex_count < 0xffff ? 2 : 4;
+  for (unsigned int i : indices) {
+    if (index_stream.index_size == 2) {
+      append_raw(index_stream.bytes, static_cast<std::uint16_t>(i));
+    } else {
+      append_raw(index_stream.bytes, static_cast<std::uint32_t>(i));
+    }
+  }
+  const std::size_t index_view = streams.size();
+  streams.push_back(std::move(index_stream));
+  accessors.push_back(
+      {{"bufferView", index_view},
+       {"componentType", streams.back().index_size == 2 ? kUnsignedShort : kUnsignedInt},
+       {"count", indices.size()},
+       {"type", "SCALAR"}});
+  accessors[0]["bufferView"] = 0;
+
+  // The binary chunk holds each view (compressed or not), 4-byte aligned;
+  // with meshopt the views' own offsets are into the fallback buffer.
+  std::string bin;
+  nlohmann::json views = nlohmann::json::array();
+  std::size_t decoded_offset = 0;
+  for (const Stream& s : streams) {
+    nlohmann::json view = {{"buffer", 0}, {"byteLength", s.bytes.size()}, {"target", s.target}};
+    if (s.stride > 0) view["byteStride"] = s.stride;
+    if (options.meshopt) {
+      const std::string encoded = meshopt_encoded(s);
+      view["buffer"] = 1;
+      view["byteOffset"] = decoded_offset;
+      decoded_offset += s.bytes.size();
+      while (decoded_offset % 4 != 0) ++decoded_offset;
+      nlohmann::json extension = {{"buffer", 0},
+                                  {"byteOffset", bin.size()},
+                                  {"byteLength", encoded.size()},
+                                  {"byteStride", s.stride > 0 ? s.stride : s.index_size},
+                                  {"count", s.count},
+                                  {"mode", s.stride > 0 ? "ATTRIBUTES" : "TRIANGLES"}};
+      view["extensions"] = {{"EXT_meshopt_compression", extension}};
+      bin += encoded;
+    } else {
+      view["byteOffset"] = bin.size();
+      bin += s.bytes;
+    }
+    pad_to_4(bin, '\0');
+    views.push_back(view);
+  }
+
+  nlohmann::json gltf;
+  gltf["asset"] = {{"version", "2.0"}, {"generator", "ergc " ERGC_VERSION_STRING}};
+  nlohmann::json used = nlohmann::json::array();
+  if (options.meshopt) used.push_back("EXT_meshopt_compression");
+  if (options.position_bits > 0 || options.normals) used.push_back("KHR_mesh_quantization");
+  if (!used.empty()) {
+    gltf["extensionsUsed"] = used;
+    gltf["extensionsRequired"] = used;
+  }
+  gltf["scene"] = 0;
+  gltf["scenes"] = {{{"nodes", {0}}}};
+  gltf["nodes"] = {node};
+  gltf["meshes"] = {
+      {{"primitives", {{{"attributes", attributes}, {"indices", index_view}, {"mode", 4}}}}}};
+  gltf["accessors"] = accessors;
+  gltf["bufferViews"] = views;
+  gltf["buffers"] = {{{"byteLength", bin.size()}}};
+  if (options.meshopt) {
+    gltf["buffers"].push_back(
+        {{"byteLength", decoded_offset},
+         {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+  }
+
+  std::string json = gltf.dump();
+  pad_to_4(json, ' ');
+  std::string glb;
+  glb.reserve(28 + json.size() + bin.size());
+  glb += "glTF";
+  append_u32(glb, 2);
+  append_u32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  append_u32(glb, static_cast<std::uint32_t>(json.size()));
+  append_u32(glb, 0x4E4F534A);  // JSON
+  glb += json;
+  append_u32(glb, static_cast<std::uint32_t>(bin.size()));
+  append_u32(glb, 0x004E4942);  // BIN
+  glb += bin;
+  return glb;
+}
+
+}  // namespace ergc::formats
