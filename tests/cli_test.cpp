@@ -406,7 +406,9 @@ TEST_F(EncodeCli, DefaultIsErrorBoundedAndReportsWhatCompareMeasures) {
   EXPECT_NEAR(i["hausdorff_rel"].get<double>(), json["hausdorff_rel"].get<double>(), 1e-5);
   EXPECT_NEAR(i["mean_rel"].get<double>(), json["mean_rel"].get<double>(), 1e-5);
 
-  ASSERT_EQ(run_ergc("decode " + out + " -o " + decoded).exit_code, 0);
+  // The encoder measures the undecimated surface (decimation adds its own
+  // bounded distance on top, tests/decimation_test.cpp).
+  ASSERT_EQ(run_ergc("decode " + out + " -o " + decoded + " --max-error 0").exit_code, 0);
   const CommandResult compared = run_ergc("compare " + mesh_ + " " + decoded + " --json");
   ASSERT_EQ(compared.exit_code, 0) << compared.err;
   const auto c = nlohmann::json::parse(compared.out);
