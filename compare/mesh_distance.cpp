@@ -34,7 +34,20 @@ using Triangle3 = K::Triangle_3;
 using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<Triangle3>::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
+using Vector = K::Vector_3;
+
 Point to_point(const Vec3& p) { return {p.x, p.y, p.z}; }
+
+// Of a non-degenerate triangle.
+Vector unit_normal(const Triangle3& t) {
+  const Vector n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+  return n / std::sqrt(n.squared_length());
+}
+
+// The angle between two unit vectors, in degrees.
+double angle_deg(const Vector& u, const Vector& v) {
+  return std::acos(std::clamp(u * v, -1.0, 1.0)) * (180.0 / 3.14159265358979323846);
+}
 
 std::vector<Triangle3> triangles_of(const Mesh& m) {
   std::vector<Triangle3> out;
@@ -48,9 +61,12 @@ std::vector<Triangle3> triangles_of(const Mesh& m) {
 }
 
 // Every referenced vertex (every `vertex_stride`-th of them), then `count`
-// points uniform by area.
+// points uniform by area. `area_normals`, when given, receives the unit
+// normal of the triangle of each area sample (the vertices come first and
+// have none: they are not counted in the normal deviation).
 std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris, std::size_t count,
-                              std::size_t vertex_stride = 1) {
+                              std::size_t vertex_stride = 1,
+                              std::vector<Vector>* area_normals = nullptr) {
   std::vector<Point> out;
   std::vector<char> used(m.positions.size(), 0);
   for (const Triangle& t : m.triangles) {
@@ -75,14 +91,24 @@ std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris,
     if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
     const Triangle3& t = tris[i];
     out.push_back(t[0] + (t[1] - t[0]) * r1 + (t[2] - t[0]) * r2);
+    if (area_normals != nullptr) area_normals->push_back(unit_normal(t));
   }
   return out;
 }
 
-// One batch of distance queries: `points` against `tree`.
+// One batch of distance queries: `points` against `tree`. When `normals` is
+// set, the last normals->size() points are area samples with those unit
+// normals, and the angle to the nearest triangle's normal is found for each.
 struct QuerySet {
   const std::vector<Point>* points;
   const Tree* tree;
+  const std::vector<Vector>* normals = nullptr;
+};
+
+// What distances() finds for one query set, per point in index order.
+struct Answers {
+  std::vector<double> distance;
+  std::vector<double> angle_deg;  // per area sample, when the set has normals
 };
 
 // The indices of `points` along a Hilbert curve through them (CGAL's
@@ -105,20 +131,22 @@ std::vector<std::size_t> hilbert_order(const std::vector<Point>& points) {
 // (the nearest point does not depend on where the search starts). Chunks
 // start afresh, so the result is the same for any number of threads. The
 // calling thread reports progress meanwhile.
-std::vector<std::vector<double>> distances(const std::vector<QuerySet>& sets, unsigned threads,
-                                           const std::function<void(double)>& on_progress) {
+std::vector<Answers> distances(const std::vector<QuerySet>& sets, unsigned threads,
+                               const std::function<void(double)>& on_progress) {
   constexpr std::size_t kChunk = 1024;
   struct Chunk {
     std::size_t set, begin, end;
   };
   std::vector<std::vector<std::size_t>> orders;
-  std::vector<std::vector<double>> out;
+  std::vector<Answers> out;
   std::vector<Chunk> chunks;
   std::size_t total = 0;
   for (std::size_t s = 0; s < sets.size(); ++s) {
     orders.push_back(hilbert_order(*sets[s].points));
     const std::size_t n = sets[s].points->size();
-    out.emplace_back(n, 0.0);
+    Answers& answers = out.emplace_back();
+    answers.distance.assign(n, 0.0);
+    if (sets[s].normals != nullptr) answers.angle_deg.assign(sets[s].normals->size(), 0.0);
     for (std::size_t i = 0; i < n; i += kChunk) chunks.push_back({s, i, std::min(n, i + kChunk)});
     total += n;
   }
@@ -132,11 +160,19 @@ std::vector<std::vector<double>> distances(const std::vector<QuerySet>& sets, un
       const std::vector<Point>& points = *sets[chunk.set].points;
       const std::vector<std::size_t>& order = orders[chunk.set];
       const Tree& tree = *sets[chunk.set].tree;
+      const std::vector<Vector>* normals = sets[chunk.set].normals;
+      const std::size_t first_area_sample = normals ? points.size() - normals->size() : 0;
+      Answers& answers = out[chunk.set];
       auto nearest = tree.closest_point_and_primitive(points[order[chunk.begin]]);
       for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
-        const Point& p = points[order[i]];
+        const std::size_t k = order[i];
+        const Point& p = points[k];
         nearest = tree.closest_point_and_primitive(p, nearest);
-        out[chunk.set][order[i]] = std::sqrt(CGAL::squared_distance(p, nearest.first));
+        answers.distance[k] = std::sqrt(CGAL::squared_distance(p, nearest.first));
+        if (normals && k >= first_area_sample) {
+          answers.angle_deg[k - first_area_sample] =
+              angle_deg((*normals)[k - first_area_sample], unit_normal(*nearest.second));
+        }
       }
       answered += chunk.end - chunk.begin;
     }
@@ -156,9 +192,9 @@ std::vector<std::vector<double>> distances(const std::vector<QuerySet>& sets, un
   return out;
 }
 
-// Largest and summed distance, the sum taken per fixed chunk of 4,096
-// points in index order and the chunks added in order (as ergc 0.4 did, so
-// that compare's mean keeps its last digits).
+// Largest and summed value, the sum taken per fixed chunk of 4,096 values
+// in index order and the chunks added in order (as ergc 0.4 did, so that
+// compare's mean keeps its last digits).
 std::array<double, 2> largest_and_sum(const std::vector<double>& d) {
   constexpr std::size_t kSumChunk = 4096;
   double largest = 0, total = 0;
@@ -241,16 +277,24 @@ Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
     build_tree(tree_a, ta);
     build_tree(tree_b, tb);
   }
-  const std::vector<Point> sa = samples_of(a, ta, samples_per_mesh);
-  const std::vector<Point> sb = samples_of(b, tb, samples_per_mesh);
-  const auto sides = distances({{&sa, &tree_b}, {&sb, &tree_a}}, worker_count(), on_progress);
-  const std::array<double, 2> ab = largest_and_sum(sides[0]), ba = largest_and_sum(sides[1]);
+  std::vector<Vector> na, nb;
+  const std::vector<Point> sa = samples_of(a, ta, samples_per_mesh, 1, &na);
+  const std::vector<Point> sb = samples_of(b, tb, samples_per_mesh, 1, &nb);
+  const std::vector<Answers> sides =
+      distances({{&sa, &tree_b, &na}, {&sb, &tree_a, &nb}}, worker_count(), on_progress);
+  const std::array<double, 2> ab = largest_and_sum(sides[0].distance);
+  const std::array<double, 2> ba = largest_and_sum(sides[1].distance);
   DistanceReport r;
   r.a_to_b = ab[0];
   r.b_to_a = ba[0];
   r.hausdorff = std::max(ab[0], ba[0]);
   r.samples = sa.size() + sb.size();
   r.mean = (ab[1] + ba[1]) / static_cast<double>(r.samples);
+  if (!na.empty() && !nb.empty()) {
+    r.normal_deviation_deg =
+        0.5 * (largest_and_sum(sides[0].angle_deg)[1] / static_cast<double>(na.size()) +
+               largest_and_sum(sides[1].angle_deg)[1] / static_cast<double>(nb.size()));
+  }
   return r;
 }
 
@@ -297,9 +341,10 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
   build_tree(tree, tris);
   const std::vector<Point> own = samples_of(
       framed, tris, s.area_samples, vertex_stride(framed.positions.size(), s.max_vertex_samples));
-  const auto sides = distances({{&s.samples, &tree}, {&own, &s.tree}}, worker_count(), {});
-  const std::vector<double>& to_mesh = sides[0];
-  const std::vector<double>& to_reference = sides[1];
+  const std::vector<Answers> sides =
+      distances({{&s.samples, &tree}, {&own, &s.tree}}, worker_count(), {});
+  const std::vector<double>& to_mesh = sides[0].distance;
+  const std::vector<double>& to_reference = sides[1].distance;
 
   Measurement m;
   const double scaled_threshold = std::ldexp(threshold, -s.frame.exponent);
