@@ -1,6 +1,7 @@
 # Sketch <-> .erg bytes (docs/FORMAT.md). Depends on core only, so the fuzz
 # targets and the WebAssembly decoder link it alone.
 add_library(ergc_container
+  chunks.cpp
   container.cpp
   contour_section.cpp
   entropy_coder.cpp

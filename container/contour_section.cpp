@@ -18,30 +18,6 @@ int residual_bucket(const std::array<std::int64_t, 2>& last) {
   return IntegerModel::bucket_after((std::abs(last[0]) + std::abs(last[1]) + 1) / 2);
 }
 
-struct ContourModels {
-  IntegerModel level, count, shift, first[2], residual[2];
-  // Version 2's reference prediction.
-  IntegerModel reference, start, advance;
-  std::array<Probability, kReferenceModes> reference_mode{};
-  //! Version 1 reads predictor[1] as one bit; version 2 a 2-bit tree.
-  std::array<Probability, kPredictorsV2> predictor{};
-  ContourModels() {
-    predictor.fill(kProbabilityHalf);
-    reference_mode.fill(kProbabilityHalf);
-  }
-};
-
-//! What a contour's values are coded against: those of the contour before.
-struct PreviousContour {
-  std::int64_t level = 0;
-  std::int64_t extra_points = 0;  //!< its point count - 3
-  std::int64_t shift = 0;
-  std::int64_t back = 0;  //!< v2: its reference (0: none)
-  //! Its first grid point (full grid); before the first contour, the middle.
-  std::array<std::int64_t, 2> first;
-  explicit PreviousContour(const QuantizationGrid& grid) : first{grid.max_q / 2, grid.max_q / 2} {}
-};
-
 // ---------------------------------------------------------------------------
 // Writing (version 2).
 
@@ -266,6 +242,7 @@ struct ContourLayout {
   StreamEnd stream_end;
   bool separate_meta;  //!< the meta values have their own stream, its length first
   PointReader read_points;
+  bool refinement = false;  //!< v4 refinement chunk: each contour's meta starts with its arc
 };
 
 //! The section's counts and streams, the counts bounded by the streams' sizes.
@@ -357,13 +334,19 @@ Expected<SketchContour> dequantized_contour(const ContourMeta& meta, std::int64_
   return contour;
 }
 
-Expected<DecodedContours> read_contour_section(const Section& section, const Sketch& sketch,
-                                               const Header& header, const ContourLayout& layout,
-                                               const FailAt& fail) {
+//! Reads the contours of one section onto the end of `out` (the contours of
+//! the sections before, which later ones may be predicted from); for a
+//! refinement chunk each contour's arc onto `arcs`. Returns the bytes of the
+//! section's point stream.
+Expected<std::size_t> read_contour_section(const Section& section, const Sketch& sketch,
+                                           const Header& header, const ContourLayout& layout,
+                                           const FailAt& fail, ContourCoderState& state,
+                                           DecodedContours& out, std::vector<std::uint32_t>* arcs) {
   const bool draco = header.draco_points;
   auto streams = read_contour_streams(section, layout, draco, fail);
   if (!streams) return streams.status();
   const ContourStreams& s = *streams;
+  if (layout.refinement && s.contour_count == 0) return fail("empty chunk", section.offset);
   std::vector<std::int32_t> draco_xy;
   if (draco) {
     const std::string problem =
@@ -371,20 +354,27 @@ Expected<DecodedContours> read_contour_section(const Section& section, const Ske
     if (!problem.empty()) return fail(problem, s.points_offset);
   }
   const QuantizationGrid grid(sketch.original.bounding_box, sketch.direction, sketch.bits);
-  DecodedContours out;
-  out.points = static_cast<std::size_t>(s.total_points);
-  out.point_stream_bytes = s.point_bytes.size();
-  ContourModels m;
-  PreviousContour previous(grid);
+  out.points += static_cast<std::size_t>(s.total_points);
+  ContourModels& m = state.models;
+  PreviousContour& previous = state.previous;
   RangeDecoder meta_rc(s.meta_bytes, layout.stream_end), points(s.point_bytes, layout.stream_end);
   RangeDecoder& meta = layout.separate_meta ? meta_rc : points;
   const std::size_t meta_at = layout.separate_meta ? s.meta_offset : s.points_offset;
   PointStream stream{points, s.points_offset, m, previous, out.grid_values};
   std::uint64_t points_left = s.total_points;
   std::size_t draco_index = 0;
-  out.contours.reserve(static_cast<std::size_t>(s.contour_count));
+  std::uint64_t previous_arc = 0;
+  out.contours.reserve(out.contours.size() + static_cast<std::size_t>(s.contour_count));
   std::vector<std::int32_t> xy;
   for (std::uint64_t k = 0; k < s.contour_count; ++k) {
+    if (layout.refinement) {
+      std::uint64_t advance = 0;
+      if (!m.arc.decode_unsigned(meta, &advance) || advance >= sketch.arcs.size() - previous_arc) {
+        return fail("bad arc of a section", meta_at + meta.position());
+      }
+      previous_arc += advance;
+      arcs->push_back(static_cast<std::uint32_t>(previous_arc));
+    }
     ContourMeta c;
     ERGC_RETURN_IF_ERROR(
         read_contour_meta(meta, meta_at, m, sketch, points_left, fail, &previous, &c));
@@ -396,7 +386,7 @@ Expected<DecodedContours> read_contour_section(const Section& section, const Ske
                   xy.begin());
       draco_index += c.count;
     } else {
-      ContourPoints target{static_cast<std::size_t>(k), c.count, c.shift, max_w, xy};
+      ContourPoints target{out.grid_values.size(), c.count, c.shift, max_w, xy};
       ERGC_RETURN_IF_ERROR(layout.read_points(stream, target, fail));
     }
     auto contour = dequantized_contour(c, max_w, grid, s.points_offset, fail, xy);
@@ -409,27 +399,34 @@ Expected<DecodedContours> read_contour_section(const Section& section, const Ske
     return fail("truncated point stream", s.points_offset + s.point_bytes.size());
   }
   if (points_left != 0) return fail("point counts do not add up", s.meta_offset);
-  return out;
+  return s.point_bytes.size();
 }
 
-}  // namespace
-
-Expected<ContourPayload> write_contours(const std::vector<QuantizedContour>& contours,
-                                        const QuantizationGrid& grid, int bits, bool draco_points) {
+//! Contours first..end-1 of `contours` (those before may be referenced), for
+//! a refinement chunk each led by its arc `arcs[k - first]`.
+Expected<ContourPayload> write_contour_range(const std::vector<QuantizedContour>& contours,
+                                             std::size_t first, std::size_t end,
+                                             const std::uint32_t* arcs, int bits, bool draco_points,
+                                             ContourCoderState& state) {
   std::size_t total_points = 0;
-  for (const QuantizedContour& c : contours) total_points += c.xy.size() / 2;
+  for (std::size_t k = first; k < end; ++k) total_points += contours[k].xy.size() / 2;
   ContourPayload payload;
-  put_varint(payload.bytes, contours.size());
+  put_varint(payload.bytes, end - first);
   put_varint(payload.bytes, total_points);
-  ContourModels m;
+  ContourModels& m = state.models;
   // The meta values go into the point stream (one coder, one flush) unless
   // Draco holds the points.
   RangeEncoder meta_rc, points;
   RangeEncoder& meta = draco_points ? meta_rc : points;
-  PreviousContour previous(grid);
+  PreviousContour& previous = state.previous;
   std::vector<std::int32_t> draco_xy;
-  for (std::size_t k = 0; k < contours.size(); ++k) {
+  std::uint32_t previous_arc = 0;
+  for (std::size_t k = first; k < end; ++k) {
     const QuantizedContour& c = contours[k];
+    if (arcs != nullptr) {
+      m.arc.encode_unsigned(meta, arcs[k - first] - previous_arc);
+      previous_arc = arcs[k - first];
+    }
     const std::int64_t count = static_cast<std::int64_t>(c.xy.size() / 2);
     m.level.encode(meta, static_cast<std::int64_t>(c.level) - previous.level);
     m.count.encode_unsigned(meta, static_cast<std::uint64_t>(count - 3),
@@ -464,17 +461,72 @@ Expected<ContourPayload> write_contours(const std::vector<QuantizedContour>& con
   return payload;
 }
 
+}  // namespace
+
+Expected<ContourPayload> write_contours(const std::vector<QuantizedContour>& contours,
+                                        const QuantizationGrid& grid, int bits, bool draco_points,
+                                        ContourCoderState* state) {
+  ContourCoderState fresh(grid);
+  return write_contour_range(contours, 0, contours.size(), nullptr, bits, draco_points,
+                             state != nullptr ? *state : fresh);
+}
+
+Expected<ContourPayload> write_refinement(const std::vector<QuantizedContour>& contours,
+                                          std::size_t first, std::size_t end,
+                                          const std::vector<std::uint32_t>& arcs, int bits,
+                                          bool draco_points, ContourCoderState& state) {
+  return write_contour_range(contours, first, end, arcs.data(), bits, draco_points, state);
+}
+
+namespace {
+
+//! A fresh coder state for a sketch whose header has been read.
+ContourCoderState fresh_state(const Sketch& sketch) {
+  return ContourCoderState(
+      QuantizationGrid(sketch.original.bounding_box, sketch.direction, sketch.bits));
+}
+
+}  // namespace
+
 Expected<DecodedContours> read_contours_v1(const Section& section, const Sketch& sketch,
                                            const Header& header, const FailAt& fail) {
-  return read_contour_section(section, sketch, header,
-                              {StreamEnd::kComplete, /*separate_meta=*/true, read_points_v1}, fail);
+  DecodedContours out;
+  ContourCoderState state = fresh_state(sketch);
+  auto point_bytes = read_contour_section(
+      section, sketch, header, {StreamEnd::kComplete, /*separate_meta=*/true, read_points_v1}, fail,
+      state, out, nullptr);
+  if (!point_bytes) return point_bytes.status();
+  out.point_stream_bytes = *point_bytes;
+  return out;
+}
+
+Expected<DecodedContours> read_contours_v2(const Section& section, const Sketch& sketch,
+                                           const Header& header, const FailAt& fail,
+                                           ContourCoderState& state) {
+  DecodedContours out;
+  auto point_bytes = read_contour_section(
+      section, sketch, header,
+      {StreamEnd::kTrimmed, /*separate_meta=*/header.draco_points, read_points_v2}, fail, state,
+      out, nullptr);
+  if (!point_bytes) return point_bytes.status();
+  out.point_stream_bytes = *point_bytes;
+  return out;
 }
 
 Expected<DecodedContours> read_contours_v2(const Section& section, const Sketch& sketch,
                                            const Header& header, const FailAt& fail) {
-  return read_contour_section(
-      section, sketch, header,
-      {StreamEnd::kTrimmed, /*separate_meta=*/header.draco_points, read_points_v2}, fail);
+  ContourCoderState state = fresh_state(sketch);
+  return read_contours_v2(section, sketch, header, fail, state);
+}
+
+Status read_refinement_v4(const Section& section, const Sketch& sketch, const Header& header,
+                          const FailAt& fail, ContourCoderState& state, DecodedContours* contours,
+                          std::vector<std::uint32_t>* arcs) {
+  const ContourLayout layout{StreamEnd::kTrimmed, /*separate_meta=*/header.draco_points,
+                             read_points_v2, /*refinement=*/true};
+  auto point_bytes =
+      read_contour_section(section, sketch, header, layout, fail, state, *contours, arcs);
+  return point_bytes ? Status::ok() : point_bytes.status();
 }
 
 }  // namespace ergc::container

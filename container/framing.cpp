@@ -127,38 +127,54 @@ Expected<int> read_prefix(std::string_view bytes, const FailAt& fail) {
   return version;
 }
 
+namespace {
+
+//! The section at `*position` (advanced past it), checking its framing and
+//! CRC; `tag` is version 1's tag byte (0: none).
+Expected<Section> read_section(std::string_view bytes, const std::string& name, char tag,
+                               const FailAt& fail, std::size_t* position) {
+  const std::size_t start = *position;
+  const std::size_t tag_bytes = tag != 0 ? 1 : 0;
+  if (start >= bytes.size()) return fail("truncated: missing the " + name + " section", start);
+  if (tag != 0 && bytes[start] != tag) return fail("expected the " + name + " section", start);
+  ByteCursor cursor(bytes.substr(start + tag_bytes), start + tag_bytes);
+  std::uint64_t length = 0;
+  if (!cursor.varint(&length)) return fail("truncated or bad section length", start + tag_bytes);
+  // Compared without adding to `length`: a 10-byte varint near 2^64 would wrap.
+  if (cursor.remaining() < 4 || length > cursor.remaining() - 4) {
+    return fail("truncated " + name + " section", start);
+  }
+  const std::size_t payload_start = cursor.offset();
+  const std::size_t end = payload_start + static_cast<std::size_t>(length);
+  const std::uint32_t stored = load_le<std::uint32_t>(bytes.data() + end);
+  if (kCheckCrc && stored != crc_of(bytes.substr(start, end - start))) {
+    return fail("checksum mismatch in the " + name + " section", end);
+  }
+  *position = end + 4;
+  return Section{bytes.substr(payload_start, static_cast<std::size_t>(length)), payload_start};
+}
+
+}  // namespace
+
 Expected<Sections> read_sections(std::string_view bytes, int version, const FailAt& fail) {
   const bool tagged = version == 1;
-  const std::size_t tag_bytes = tagged ? 1 : 0;
   Sections sections;
   Section* in_order[3] = {&sections.header, &sections.contours, &sections.graph};
   std::size_t position = kPrefixBytes;
   for (int k = 0; k < 3; ++k) {
-    const std::string name = kSectionNames[k];
     const std::size_t start = position;
-    if (position >= bytes.size()) {
-      return fail("truncated: missing the " + name + " section", position);
-    }
-    if (tagged && bytes[position] != kSectionTags[k]) {
-      return fail("expected the " + name + " section", position);
-    }
-    ByteCursor cursor(bytes.substr(position + tag_bytes), position + tag_bytes);
-    std::uint64_t length = 0;
-    if (!cursor.varint(&length)) {
-      return fail("truncated or bad section length", position + tag_bytes);
-    }
-    // Compared without adding to `length`: a 10-byte varint near 2^64 would wrap.
-    if (cursor.remaining() < 4 || length > cursor.remaining() - 4) {
-      return fail("truncated " + name + " section", position);
-    }
-    const std::size_t payload_start = cursor.offset();
-    const std::size_t end = payload_start + static_cast<std::size_t>(length);
-    const std::uint32_t stored = load_le<std::uint32_t>(bytes.data() + end);
-    if (kCheckCrc && stored != crc_of(bytes.substr(start, end - start))) {
-      return fail("checksum mismatch in the " + name + " section", end);
-    }
-    *in_order[k] = {bytes.substr(payload_start, static_cast<std::size_t>(length)), payload_start};
-    position = end + 4;
+    auto section =
+        read_section(bytes, kSectionNames[k], tagged ? kSectionTags[k] : 0, fail, &position);
+    if (!section) return section.status();
+    *in_order[k] = *section;
+    sections.sizes.push_back({kSectionNames[k], position - start});
+  }
+  while (version >= 4 && position < bytes.size()) {
+    const std::size_t start = position;
+    const std::string name = "chunk " + std::to_string(sections.chunks.size() + 1);
+    auto section = read_section(bytes, name, 0, fail, &position);
+    if (!section) return section.status();
+    sections.chunks.push_back(*section);
     sections.sizes.push_back({name, position - start});
   }
   if (position != bytes.size()) return fail("trailing bytes after the last section", position);

@@ -79,9 +79,11 @@ struct Section {
   ByteCursor cursor() const { return ByteCursor(payload, offset); }
 };
 
-//! The three sections of a container, in file order.
+//! The sections of a container, in file order.
 struct Sections {
   Section header, contours, graph;
+  //! v4: the refinement chunks that follow, each one section.
+  std::vector<Section> chunks;
   //! Each section's bytes as stored (framing included), for ContainerInfo.
   std::vector<SectionSize> sizes;
 };
@@ -92,9 +94,10 @@ struct Sections {
 //! 1 to kErgVersion)" at byte 4.
 Expected<int> read_prefix(std::string_view bytes, const FailAt& fail);
 
-//! Splits the bytes after the prefix into the three sections, checking
-//! every section's framing (version 1: its tag) and CRC before any payload
-//! is parsed, and that no byte follows the last section.
+//! Splits the bytes after the prefix into the three sections (version 4:
+//! and any number of refinement chunks after them, one section each),
+//! checking every section's framing (version 1: its tag) and CRC before any
+//! payload is parsed, and that no byte follows the last section.
 Expected<Sections> read_sections(std::string_view bytes, int version, const FailAt& fail);
 
 }  // namespace ergc::container

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 
+#include "container/chunks.h"
 #include "container/entropy_coder.h"
 #include "container/format_bounds.h"
 #include "container/grid_snap.h"
@@ -84,6 +85,41 @@ void put_error_record(std::string& out, const ErrorRecord& e) {
   if (target == 0) return;
   put_varint(out, error_units(e.hausdorff_rel, true));
   put_varint(out, error_units(e.mean_rel, true));
+}
+
+// Version 4: a chunk count no writer reaches (each chunk is a section of at
+// least six bytes, and the reader compares the count with the sections).
+constexpr std::uint64_t kMaxChunks = 1u << 24;
+
+//! v4: the chunk count, then with a target each prefix's distances but the
+//! whole sketch's (the error record holds those).
+void put_chunks(std::string& out, const Sketch& s, std::size_t chunks) {
+  put_varint(out, chunks);
+  for (const PrefixError& e : s.prefix_errors) {
+    put_varint(out, error_units(e.hausdorff_rel, true));
+    put_varint(out, error_units(e.mean_rel, true));
+  }
+}
+
+Status read_chunks(ByteCursor& h, const FailAt& fail, Sketch* s, std::size_t* chunks) {
+  std::uint64_t count = 0;
+  if (!h.varint(&count) || count < 1 || count > kMaxChunks) {
+    return fail("bad chunk count", h.offset());
+  }
+  *chunks = static_cast<std::size_t>(count);
+  if (s->error.max_error == 0) return Status::ok();
+  // Each prefix's record costs at least two bytes.
+  if (count - 1 > h.remaining() / 2) return fail("bad chunk count", h.offset());
+  for (std::uint64_t k = 0; k + 1 < count; ++k) {
+    std::uint64_t hausdorff = 0, mean = 0;
+    if (!h.varint(&hausdorff) || hausdorff > kMaxDistanceUnits || !h.varint(&mean) ||
+        mean > hausdorff) {
+      return fail("bad measured error of a prefix", h.offset());
+    }
+    s->prefix_errors.push_back({static_cast<double>(hausdorff) / kErrorUnitsPerOne,
+                                static_cast<double>(mean) / kErrorUnitsPerOne});
+  }
+  return Status::ok();
 }
 
 Status read_error_record(ByteCursor& h, const FailAt& fail, ErrorRecord* e) {
@@ -340,7 +376,7 @@ Status read_levels(ByteCursor& h, std::uint64_t count, std::uint8_t mode, const 
 }  // namespace
 
 std::string write_header(const Sketch& s, const std::vector<std::int64_t>& levels_on_grid,
-                         bool draco_points) {
+                         bool draco_points, int version) {
   std::string header;
   const BoundingBox& box = s.original.bounding_box;
   const double box_values[6] = {box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z};
@@ -365,6 +401,7 @@ std::string write_header(const Sketch& s, const std::vector<std::int64_t>& level
                                      (level_mode << kLevelModeShift) | (dcode << kDirectionShift)));
   header.push_back(static_cast<char>(s.bits));
   put_error_record(header, s.error);
+  if (version >= 4) put_chunks(header, s, chunk_count(s));
   put_varint(header, s.original.vertices);
   put_varint(header, zigzag(s.original.euler));
   put_varint(header,
@@ -425,10 +462,11 @@ Expected<Header> read_header_v1(const Section& section, const FailAt& fail, Sket
 
 namespace {
 
-//! Versions 2 and 3, which differ by the error record after the bits and the
-//! octahedral direction code.
-Expected<Header> read_header_v2_or_v3(const Section& section, const FailAt& fail, bool version3,
+//! Versions 2 to 4: v3 adds the error record after the bits and the
+//! octahedral direction code, v4 the chunks after the error record.
+Expected<Header> read_header_v2_to_v4(const Section& section, const FailAt& fail, int version,
                                       Sketch* s) {
+  const bool version3 = version >= 3;
   ByteCursor h = section.cursor();
   std::uint8_t flags = 0, bits = 0;
   if (!h.u8(&flags) || !h.u8(&bits)) return fail("truncated header", h.offset());
@@ -437,6 +475,8 @@ Expected<Header> read_header_v2_or_v3(const Section& section, const FailAt& fail
   }
   ERGC_RETURN_IF_ERROR(check_bits(bits, h, fail));
   if (version3) ERGC_RETURN_IF_ERROR(read_error_record(h, fail, &s->error));
+  std::size_t chunks = 1;
+  if (version >= 4) ERGC_RETURN_IF_ERROR(read_chunks(h, fail, s, &chunks));
   std::uint64_t euler = 0, face_excess = 0;
   if (!h.varint(&s->original.vertices) || !h.varint(&euler) || !h.varint(&face_excess)) {
     return fail("bad mesh statistics", h.offset());
@@ -460,17 +500,21 @@ Expected<Header> read_header_v2_or_v3(const Section& section, const FailAt& fail
   }
   ERGC_RETURN_IF_ERROR(read_levels(h, level_count, level_mode, *s,
                                    {StreamEnd::kTrimmed, read_first_level_v2}, fail, &s->levels));
-  return Header{(flags & kFlagDraco) != 0};
+  return Header{(flags & kFlagDraco) != 0, chunks};
 }
 
 }  // namespace
 
 Expected<Header> read_header_v2(const Section& section, const FailAt& fail, Sketch* s) {
-  return read_header_v2_or_v3(section, fail, false, s);
+  return read_header_v2_to_v4(section, fail, 2, s);
 }
 
 Expected<Header> read_header_v3(const Section& section, const FailAt& fail, Sketch* s) {
-  return read_header_v2_or_v3(section, fail, true, s);
+  return read_header_v2_to_v4(section, fail, 3, s);
+}
+
+Expected<Header> read_header_v4(const Section& section, const FailAt& fail, Sketch* s) {
+  return read_header_v2_to_v4(section, fail, 4, s);
 }
 
 }  // namespace ergc::container

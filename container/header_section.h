@@ -4,6 +4,7 @@
 // coded stream that fills the rest of the section.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,13 +18,15 @@ namespace ergc::container {
 //! What the header says about the rest of the file.
 struct Header {
   bool draco_points = false;  //!< the point stream is a Draco point cloud
+  std::size_t chunks = 1;     //!< v4: the chunks the file holds (else 1)
 };
 
-//! The version 3 header payload of `sketch` (on the grid already).
+//! The header payload of `sketch` (on the grid already) in `version` 3 or
+//! 4 (v4: with its chunk count and prefix errors; v3 needs one chunk).
 //! `levels_on_grid` are its levels as quantized_levels gives them; when
 //! empty, the levels are stored as f64.
 std::string write_header(const Sketch& sketch, const std::vector<std::int64_t>& levels_on_grid,
-                         bool draco_points);
+                         bool draco_points, int version);
 
 //! Reads a version 1 header into sketch->bits, original, direction and
 //! levels. Every value is checked (flags, bits 4..24, counts against the
@@ -37,5 +40,8 @@ Expected<Header> read_header_v2(const Section& section, const FailAt& fail, Sket
 //! The same for version 3: the error record (target, measured distances)
 //! follows the bits.
 Expected<Header> read_header_v3(const Section& section, const FailAt& fail, Sketch* sketch);
+//! The same for version 4: the chunk count (and with a target, the error of
+//! every prefix of chunks but the whole) follows the error record.
+Expected<Header> read_header_v4(const Section& section, const FailAt& fail, Sketch* sketch);
 
 }  // namespace ergc::container

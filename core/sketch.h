@@ -19,6 +19,11 @@ namespace ergc {
 struct SketchContour {
   std::uint32_t level = 0;  //!< index into Sketch::levels
   std::vector<std::array<double, 2>> points;
+  //! The chunk of a progressive sketch (format v4) it arrives in: 0 with the
+  //! graph and the critical sections, k > 0 the k-th refinement. Only an
+  //! arc's intermediate sections may arrive after chunk 0; the chunks in use
+  //! are 0..K-1 with none empty.
+  std::uint32_t chunk = 0;
 };
 
 struct SketchNode {
@@ -46,9 +51,19 @@ struct ErrorRecord {
   double mean_rel = 0;       //!< and mean distance
 };
 
+//! The measured distances of a prefix of a progressive sketch's chunks.
+struct PrefixError {
+  double hausdorff_rel = 0;
+  double mean_rel = 0;
+};
+
 struct Sketch {
   OriginalStats original;
-  ErrorRecord error;
+  ErrorRecord error;  //!< of the whole sketch, all its chunks
+  //! Entry k: the error of chunks 0..k decoded, for every chunk but the last
+  //! (whose prefix is the whole sketch: `error`). Empty when there is one
+  //! chunk or error.max_error is 0 (nothing measured).
+  std::vector<PrefixError> prefix_errors;
   Vec3 direction{0, 0, 1};     //!< unit height direction
   std::vector<double> levels;  //!< heights along `direction`, ascending
   std::vector<SketchContour> contours;

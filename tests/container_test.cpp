@@ -20,6 +20,7 @@
 
 #include <unistd.h>
 
+#include "container/chunks.h"
 #include "container/contour_section.h"
 #include "container/framing.h"
 #include "container/graph_section.h"
@@ -48,6 +49,21 @@ Sketch sketch_of(const Mesh& mesh, int slices, int sections = 0) {
   return encoder::encode_graph(*graph, prepared->topology, encode);
 }
 
+//! A standing torus at 12 slices with three sections per arc, the i-th
+//! section of each arc in refinement chunk i, with an error record and the
+//! distances of each prefix: a progressive sketch of four chunks.
+Sketch chunked_sketch() {
+  Sketch s = sketch_of(test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0}), 12, 3);
+  for (const SketchArc& a : s.arcs) {
+    for (std::size_t i = 1; i + 1 < a.contours.size(); ++i) {
+      s.contours[a.contours[i]].chunk = static_cast<std::uint32_t>(std::min<std::size_t>(i, 3));
+    }
+  }
+  s.error = {0.02, 0.015, 0.004};
+  s.prefix_errors = {{0.2, 0.05}, {0.08, 0.02}, {0.03, 0.008}};
+  return s;
+}
+
 std::string read_bytes(const std::string& path) {
   auto bytes = formats::read_file_bytes(path);
   EXPECT_TRUE(bytes.has_value()) << path;
@@ -62,7 +78,8 @@ std::string golden(const std::string& file) {
 const char* const kGoldenFiles[] = {
     "sphere_v1.erg", "torus_v1.erg", "fertility_v1.erg", "fertility_draco_v1.erg",
     "sphere_v2.erg", "torus_v2.erg", "fertility_v2.erg", "fertility_draco_v2.erg",
-    "sphere_v3.erg", "torus_v3.erg", "fertility_v3.erg", "fertility_draco_v3.erg"};
+    "sphere_v3.erg", "torus_v3.erg", "fertility_v3.erg", "fertility_draco_v3.erg",
+    "sphere_v4.erg", "torus_v4.erg", "fertility_v4.erg", "fertility_draco_v4.erg"};
 
 void expect_same_sketch(const Sketch& a, const Sketch& b, const std::string& what) {
   EXPECT_EQ(a.bits, b.bits) << what;
@@ -78,6 +95,15 @@ void expect_same_sketch(const Sketch& a, const Sketch& b, const std::string& wha
   for (std::size_t c = 0; c < a.contours.size(); ++c) {
     EXPECT_EQ(a.contours[c].level, b.contours[c].level) << what << " contour " << c;
     EXPECT_EQ(a.contours[c].points, b.contours[c].points) << what << " contour " << c;
+    EXPECT_EQ(a.contours[c].chunk, b.contours[c].chunk) << what << " contour " << c;
+  }
+  EXPECT_EQ(a.error.max_error, b.error.max_error) << what;
+  EXPECT_EQ(a.error.hausdorff_rel, b.error.hausdorff_rel) << what;
+  EXPECT_EQ(a.error.mean_rel, b.error.mean_rel) << what;
+  ASSERT_EQ(a.prefix_errors.size(), b.prefix_errors.size()) << what;
+  for (std::size_t k = 0; k < a.prefix_errors.size(); ++k) {
+    EXPECT_EQ(a.prefix_errors[k].hausdorff_rel, b.prefix_errors[k].hausdorff_rel) << what << k;
+    EXPECT_EQ(a.prefix_errors[k].mean_rel, b.prefix_errors[k].mean_rel) << what << k;
   }
   ASSERT_EQ(a.nodes.size(), b.nodes.size()) << what;
   for (std::size_t n = 0; n < a.nodes.size(); ++n) {
@@ -194,10 +220,10 @@ TEST(Framing, PrefixErrorsNameTheByte) {
   EXPECT_EQ(message_of(container::read_prefix("ERG\x1a", fail)),
             "p.erg: truncated: no version (byte 4)");
   EXPECT_EQ(message_of(container::read_prefix(std::string("ERG\x1a\x00", 5), fail)),
-            "p.erg: unsupported version 0 (this reader accepts 1 to 3) (byte 4)");
-  EXPECT_EQ(message_of(container::read_prefix("ERG\x1a\x04", fail)),
-            "p.erg: unsupported version 4 (this reader accepts 1 to 3) (byte 4)");
-  for (int version : {1, 2, 3}) {
+            "p.erg: unsupported version 0 (this reader accepts 1 to 4) (byte 4)");
+  EXPECT_EQ(message_of(container::read_prefix("ERG\x1a\x05", fail)),
+            "p.erg: unsupported version 5 (this reader accepts 1 to 4) (byte 4)");
+  for (int version : {1, 2, 3, 4}) {
     const auto read =
         container::read_prefix(std::string("ERG\x1a") + static_cast<char>(version), fail);
     ASSERT_TRUE(read.has_value());
@@ -295,12 +321,12 @@ Expected<container::Header> header_round_trip(const Sketch& s, bool draco, Sketc
   const auto levels = container::quantized_levels(s.levels, grid);
   std::vector<container::point_prediction::QuantizedContour> quantized;
   const Sketch snapped = container::snap_to_grid(s, grid, levels, &quantized);
-  const std::string payload = container::write_header(snapped, levels, draco);
+  const std::string payload = container::write_header(snapped, levels, draco, 4);
   const std::string name = "h.erg";
-  return container::read_header_v3(Section{payload, 6}, FailAt(name), back);
+  return container::read_header_v4(Section{payload, 6}, FailAt(name), back);
 }
 
-TEST(HeaderSection, Version3RoundTripsEveryBoxDirectionAndLevelForm) {
+TEST(HeaderSection, Version4RoundTripsEveryBoxDirectionLevelFormAndChunkRecord) {
   Sketch base;
   base.original.vertices = 100;
   base.original.euler = 0;
@@ -328,6 +354,15 @@ TEST(HeaderSection, Version3RoundTripsEveryBoxDirectionAndLevelForm) {
   s = base;
   s.error = {0.02, 0.01234, 0.00321};
   variants.push_back({"error record", s});
+  s = base;
+  // Three chunks (the header counts them from the contours' tags) with the
+  // distances of the two prefixes before the whole.
+  for (std::uint32_t chunk : {0u, 1u, 2u}) {
+    s.contours.push_back({0, {{0, 0}, {1, 0}, {0, 1}}, chunk});
+  }
+  s.error = {0.02, 0.01234, 0.00321};
+  s.prefix_errors = {{0.09, 0.02}, {0.03, 0.008}};
+  variants.push_back({"chunk record", s});
   s = base;
   s.levels = {-1.0, -1.0 + 1e-12, 0.5};  // too close for the level grid
   variants.push_back({"f64 levels", s});
@@ -357,6 +392,12 @@ TEST(HeaderSection, Version3RoundTripsEveryBoxDirectionAndLevelForm) {
       EXPECT_EQ(back.error.max_error, sketch.error.max_error) << what;
       EXPECT_EQ(back.error.hausdorff_rel, sketch.error.hausdorff_rel) << what;
       EXPECT_EQ(back.error.mean_rel, sketch.error.mean_rel) << what;
+      EXPECT_EQ(header->chunks, std::max<std::size_t>(1, sketch.contours.size())) << what;
+      ASSERT_EQ(back.prefix_errors.size(), sketch.prefix_errors.size()) << what;
+      for (std::size_t k = 0; k < back.prefix_errors.size(); ++k) {
+        EXPECT_EQ(back.prefix_errors[k].hausdorff_rel, sketch.prefix_errors[k].hausdorff_rel);
+        EXPECT_EQ(back.prefix_errors[k].mean_rel, sketch.prefix_errors[k].mean_rel);
+      }
       ASSERT_EQ(back.levels.size(), sketch.levels.size()) << what;
       for (std::size_t i = 0; i < back.levels.size(); ++i) {
         EXPECT_NEAR(back.levels[i], sketch.levels[i], 1e-6) << what;
@@ -374,7 +415,7 @@ TEST(HeaderSection, ErrorsNameTheField) {
   sketch.levels = {0.25, 0.5, 0.75};
   const QuantizationGrid grid(sketch.original.bounding_box, sketch.direction, sketch.bits);
   const std::string v3 =
-      container::write_header(sketch, container::quantized_levels(sketch.levels, grid), false);
+      container::write_header(sketch, container::quantized_levels(sketch.levels, grid), false, 3);
   // Version 2 is version 3 without the error record (here its empty target).
   std::string good = v3;
   good.erase(2, 1);
@@ -388,6 +429,21 @@ TEST(HeaderSection, ErrorsNameTheField) {
   q = v3.substr(0, 25);  // up to the end of the box
   q[0] |= 7 << 5;        // direction code 7: four bytes of octahedral code
   EXPECT_EQ(read_v3(q), "h.erg: bad direction (byte 35)");
+  // Version 4 is version 3 with the chunk count after the error record.
+  const std::string v4 =
+      container::write_header(sketch, container::quantized_levels(sketch.levels, grid), false, 4);
+  EXPECT_EQ(v4.substr(0, 3) + v4.substr(4), v3);
+  const auto read_v4 = [&](const std::string& payload) {
+    Sketch s;
+    return message_of(container::read_header_v4(Section{payload, 10}, fail, &s));
+  };
+  EXPECT_EQ(read_v4(v4), "ok");
+  q = v4;
+  q[3] = 0;  // no chunk
+  EXPECT_EQ(read_v4(q), "h.erg: bad chunk count (byte 14)");
+  q = v4.substr(0, 3);
+  container::put_varint(q, (std::uint64_t{1} << 24) + 1);
+  EXPECT_EQ(read_v4(q + v4.substr(4)), "h.erg: bad chunk count (byte 17)");
   const auto read_v2 = [&](const std::string& payload) {
     Sketch s;
     return message_of(container::read_header_v2(Section{payload, 10}, fail, &s));
@@ -416,7 +472,7 @@ TEST(HeaderSection, ErrorsNameTheField) {
   EXPECT_EQ(read_v2(p), "h.erg: bad level count (byte 35)");
   Sketch no_levels = sketch;
   no_levels.levels.clear();
-  EXPECT_EQ(read_v3(container::write_header(no_levels, {}, false) + '\0'),
+  EXPECT_EQ(read_v3(container::write_header(no_levels, {}, false, 3) + '\0'),
             "h.erg: unexpected bytes in the header (byte 36)");
   // v1 has no flags but Draco's, and stores the direction and level mode
   // in bytes of their own.
@@ -577,13 +633,13 @@ TEST(SectionReaders, EachVersionsReadersRebuildTheGoldenSketches) {
       const Section&, const Sketch&, const container::Header&, const FailAt&);
   using GraphReader = Status (*)(const Section&, const std::vector<std::vector<std::int32_t>>&,
                                  const FailAt&, Sketch*);
-  const HeaderReader headers[3] = {container::read_header_v1, container::read_header_v2,
-                                   container::read_header_v3};
-  // Version 3 changed the header only.
-  const ContourReader contours[3] = {container::read_contours_v1, container::read_contours_v2,
-                                     container::read_contours_v2};
-  const GraphReader graphs[3] = {container::read_graph_v1, container::read_graph_v2,
-                                 container::read_graph_v2};
+  const HeaderReader headers[4] = {container::read_header_v1, container::read_header_v2,
+                                   container::read_header_v3, container::read_header_v4};
+  // Versions 3 and 4 changed the header, and 4 added chunks after the graph.
+  const ContourReader contours[4] = {container::read_contours_v1, container::read_contours_v2,
+                                     container::read_contours_v2, container::read_contours_v2};
+  const GraphReader graphs[4] = {container::read_graph_v1, container::read_graph_v2,
+                                 container::read_graph_v2, container::read_graph_v2};
   for (const char* file : kGoldenFiles) {
     const std::string bytes = golden(file);
     const std::string name = file;
@@ -600,7 +656,15 @@ TEST(SectionReaders, EachVersionsReadersRebuildTheGoldenSketches) {
     ASSERT_TRUE(c.has_value()) << file << ": " << message_of(c);
     s.contours = c->contours;
     ASSERT_TRUE(graphs[v](sections->graph, c->grid_values, fail, &s).is_ok()) << file;
-    const auto decoded = container::decode_sketch(bytes, file);
+    // The three sections are chunk 0: what a budget at the graph's end reads,
+    // with the distances of that prefix.
+    if (header->chunks > 1 && s.error.max_error > 0) {
+      s.error.hausdorff_rel = s.prefix_errors[0].hausdorff_rel;
+      s.error.mean_rel = s.prefix_errors[0].mean_rel;
+      s.prefix_errors.clear();
+    }
+    const std::size_t chunk0 = sections->graph.offset + sections->graph.payload.size() + 4;
+    const auto decoded = container::decode_sketch(bytes, file, nullptr, chunk0);
     ASSERT_TRUE(decoded.has_value()) << file;
     expect_same_sketch(s, *decoded, file);
   }
@@ -870,8 +934,9 @@ TEST(GoldenFiles, Version1FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) 
   }
 }
 
-// Version 2 files carry over to version 3 as version 1 files do: the same
-// sketch, no error record, one byte more (the record's empty target).
+// Version 2 files carry over to version 4 as version 1 files do: the same
+// sketch, no error record, two bytes more (the record's empty target and
+// the chunk count, 1).
 TEST(GoldenFiles, Version2FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) {
   const Golden goldens[] = {{"sphere_v2.erg", 2, 1, 0, false},
                             {"torus_v2.erg", 4, 4, 1, false},
@@ -882,13 +947,15 @@ TEST(GoldenFiles, Version2FilesDecodeAndCarryOverToTheCurrentVersionLosslessly) 
     ContainerInfo info;
     const Sketch sketch = decode_golden(g, 2, &bytes, &info);
     EXPECT_EQ(sketch.error.max_error, 0) << g.file;
-    EXPECT_EQ(expect_carries_over(sketch, info.draco, g.file).size(), bytes.size() + 1) << g.file;
+    EXPECT_EQ(expect_carries_over(sketch, info.draco, g.file).size(), bytes.size() + 2) << g.file;
   }
 }
 
-// Written by `ergc encode` at its default (--max-error 0.02): the error
-// record holds the target and the measured distances.
-TEST(GoldenFiles, Version3FilesDecodeAndReencodeByteExactly) {
+// Written by `ergc encode` of version 0.4.0 at its default (--max-error
+// 0.02): the error record holds the target and the measured distances. The
+// writer still writes version 3 when asked, byte for byte; in the current
+// version the sketch is one chunk, one byte more (the chunk count).
+TEST(GoldenFiles, Version3FilesDecodeReencodeByteExactlyAndCarryOver) {
   const Golden goldens[] = {{"sphere_v3.erg", 2, 1, 0, false},
                             {"torus_v3.erg", 2, 2, 1, false},
                             {"fertility_v3.erg", 14, 17, 4, false},
@@ -901,10 +968,60 @@ TEST(GoldenFiles, Version3FilesDecodeAndReencodeByteExactly) {
     EXPECT_GT(sketch.error.hausdorff_rel, 0) << g.file;
     EXPECT_LE(sketch.error.hausdorff_rel, 0.02) << g.file;
     EXPECT_LT(sketch.error.mean_rel, sketch.error.hausdorff_rel) << g.file;
+    auto again = container::encode_sketch(sketch, info.draco, nullptr, 3);
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(*again, bytes) << g.file;
+    EXPECT_EQ(expect_carries_over(sketch, info.draco, g.file).size(), bytes.size() + 1) << g.file;
+  }
+}
+
+// Written by `ergc encode` at its default (--max-error 0.02): progressive,
+// the critical sections and graph in chunk 0 and a chunk per round of the
+// loop after it. Each prefix a budget reads is a sketch of its own that
+// re-encodes to a file of that many chunks.
+TEST(GoldenFiles, Version4FilesDecodeReencodeByteExactlyAndEveryPrefixStandsAlone) {
+  struct Progressive {
+    Golden golden;
+    std::size_t chunks;
+  };
+  const Progressive goldens[] = {{{"sphere_v4.erg", 2, 1, 0, false}, 2},
+                                 {{"torus_v4.erg", 2, 2, 1, false}, 2},
+                                 {{"fertility_v4.erg", 14, 17, 4, false}, 1},
+                                 {{"fertility_draco_v4.erg", 14, 17, 4, true}, 2}};
+  std::size_t chunks = 0;
+  for (const Progressive& p : goldens) {
+    const Golden& g = p.golden;
+    std::string bytes;
+    ContainerInfo info;
+    const Sketch sketch = decode_golden(g, 4, &bytes, &info);
+    EXPECT_DOUBLE_EQ(sketch.error.max_error, 0.02) << g.file;
+    EXPECT_LE(sketch.error.hausdorff_rel, 0.02) << g.file;
+    ASSERT_EQ(info.chunks.size(), p.chunks) << g.file;
+    EXPECT_EQ(sketch.prefix_errors.size(), p.chunks - 1) << g.file;
+    chunks += p.chunks;
     auto again = container::encode_sketch(sketch, info.draco);
     ASSERT_TRUE(again.has_value());
     EXPECT_EQ(*again, bytes) << g.file;
+    for (std::size_t k = 0; k < info.chunks.size(); ++k) {
+      const std::string what = std::string(g.file) + " chunks 0.." + std::to_string(k);
+      ContainerInfo read;
+      auto prefix = container::decode_sketch(bytes, g.file, &read, info.chunks[k].bytes);
+      ASSERT_TRUE(prefix.has_value()) << what << ": " << prefix.status().message();
+      EXPECT_EQ(read.chunks_read, k + 1) << what;
+      EXPECT_EQ(container::chunk_count(*prefix), k + 1) << what;
+      EXPECT_EQ(prefix->nodes.size(), g.nodes) << what;
+      EXPECT_EQ(prefix->arcs.size(), g.arcs) << what;
+      EXPECT_DOUBLE_EQ(prefix->error.hausdorff_rel, info.chunks[k].hausdorff_rel) << what;
+      ContainerInfo alone_info;
+      auto alone = container::encode_sketch(*prefix, info.draco, &alone_info);
+      ASSERT_TRUE(alone.has_value()) << what;
+      EXPECT_EQ(alone_info.chunks.size(), k + 1) << what;
+      auto back = container::decode_sketch(*alone, what);
+      ASSERT_TRUE(back.has_value()) << what << ": " << back.status().message();
+      expect_same_sketch(*back, *prefix, what);
+    }
   }
+  EXPECT_GT(chunks, std::size(goldens));  // progressive files, not only one chunk each
 }
 
 TEST(ErrorRecord, RoundsTheDistancesUpAndRoundTrips) {
@@ -939,18 +1056,115 @@ TEST(ErrorRecord, RoundsTheDistancesUpAndRoundTrips) {
 }
 
 // ---------------------------------------------------------------------------
+// Chunks (version 4).
+
+TEST(Chunks, EveryBudgetReadsTheLongestPrefixOfWholeChunks) {
+  const Sketch sketch = chunked_sketch();
+  ASSERT_EQ(container::chunk_count(sketch), 4u);
+  for (bool draco : {false, true}) {
+    SCOPED_TRACE(draco ? "draco" : "range coded");
+    ContainerInfo info;
+    auto bytes = container::encode_sketch(sketch, draco, &info);
+    ASSERT_TRUE(bytes.has_value()) << bytes.status().message();
+    ASSERT_EQ(info.chunks.size(), 4u);
+    EXPECT_EQ(info.chunks.back().bytes, bytes->size());
+    EXPECT_EQ(info.sections.back().name, "chunk 3");
+    const std::string name = "c.erg";
+    auto whole = container::decode_sketch(*bytes, name);
+    ASSERT_TRUE(whole.has_value()) << whole.status().message();
+    auto again = container::encode_sketch(*whole, draco);
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(*again, *bytes);
+    // The file order: chunk by chunk.
+    std::vector<std::size_t> per_chunk(4, 0);
+    for (std::size_t c = 0; c < whole->contours.size(); ++c) {
+      ++per_chunk[whole->contours[c].chunk];
+      if (c > 0) {
+        EXPECT_GE(whole->contours[c].chunk, whole->contours[c - 1].chunk);
+      }
+    }
+    std::size_t contours = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      contours += per_chunk[k];
+      const PrefixError expected =
+          k < 3 ? sketch.prefix_errors[k]
+                : PrefixError{sketch.error.hausdorff_rel, sketch.error.mean_rel};
+      const std::size_t next = k + 1 < 4 ? info.chunks[k + 1].bytes - 1 : bytes->size() + 100;
+      for (std::size_t budget : {info.chunks[k].bytes, next}) {
+        ContainerInfo read;
+        auto prefix = container::decode_sketch(*bytes, name, &read, budget);
+        ASSERT_TRUE(prefix.has_value()) << prefix.status().message();
+        EXPECT_EQ(read.chunks_read, k + 1);
+        EXPECT_EQ(read.bytes_read, info.chunks[k].bytes);
+        EXPECT_EQ(read.chunks.size(), 4u);
+        ASSERT_EQ(prefix->contours.size(), contours);
+        EXPECT_EQ(prefix->prefix_errors.size(), k);
+        EXPECT_DOUBLE_EQ(prefix->error.hausdorff_rel, expected.hausdorff_rel);
+        EXPECT_DOUBLE_EQ(prefix->error.mean_rel, expected.mean_rel);
+        // The whole sketch's arcs without the later chunks' sections.
+        ASSERT_EQ(prefix->arcs.size(), whole->arcs.size());
+        for (std::size_t a = 0; a < whole->arcs.size(); ++a) {
+          std::vector<std::uint32_t> kept = whole->arcs[a].contours;
+          std::erase_if(kept, [&](std::uint32_t c) { return c >= contours; });
+          EXPECT_EQ(prefix->arcs[a].contours, kept) << "arc " << a;
+        }
+      }
+    }
+    auto below = container::decode_sketch(*bytes, name, nullptr, info.chunks[0].bytes - 1);
+    ASSERT_FALSE(below.has_value());
+    EXPECT_EQ(below.status().code(), StatusCode::kUsage);
+    // Cut at a chunk's end, the framing is whole but the header counts more.
+    auto cut = container::decode_sketch(bytes->substr(0, info.chunks[1].bytes), name);
+    ASSERT_FALSE(cut.has_value());
+    EXPECT_EQ(cut.status().code(), StatusCode::kBadInput);
+    EXPECT_EQ(cut.status().message(), "c.erg: truncated: 2 of 4 chunks (byte " +
+                                          std::to_string(info.chunks[1].bytes) + ")");
+    // A chunk repeated: more than the header counts.
+    const std::string longer = *bytes + bytes->substr(info.chunks[2].bytes);
+    auto more = container::decode_sketch(longer, name);
+    ASSERT_FALSE(more.has_value());
+    EXPECT_EQ(more.status().message(), "c.erg: more chunks than the header's 4 (byte " +
+                                           std::to_string(bytes->size() + 1) + ")");
+  }
+}
+
+TEST(Chunks, TheWriterRefusesTagsNoReaderCouldPlace) {
+  const Sketch sketch = chunked_sketch();
+  Sketch s = sketch;
+  s.contours[s.nodes[0].contours[0]].chunk = 1;  // a critical section
+  EXPECT_EQ(container::encode_sketch(s).status().code(), StatusCode::kInternal);
+  s = sketch;
+  for (SketchContour& c : s.contours) {
+    if (c.chunk == 1) c.chunk = 4;  // chunk 1 empty
+  }
+  s.prefix_errors.push_back({0.02, 0.01});
+  EXPECT_EQ(container::encode_sketch(s).status().code(), StatusCode::kInternal);
+  s = sketch;
+  s.prefix_errors.pop_back();  // one prefix's distances missing
+  EXPECT_EQ(container::encode_sketch(s).status().code(), StatusCode::kInternal);
+  s = sketch;
+  s.error = {};  // no target: no prefix distances either
+  EXPECT_EQ(container::encode_sketch(s).status().code(), StatusCode::kInternal);
+  s.prefix_errors.clear();
+  EXPECT_TRUE(container::encode_sketch(s).has_value());
+  EXPECT_EQ(container::encode_sketch(sketch, false, nullptr, 3).status().code(),
+            StatusCode::kUsage);
+  EXPECT_EQ(container::encode_sketch(sketch, false, nullptr, 2).status().code(),
+            StatusCode::kUsage);
+}
+
+// ---------------------------------------------------------------------------
 // Untrusted input.
 
 //! Corrupt variants of one valid file per format version: version 1 from its
-//! golden file, the current version freshly written.
+//! golden file, the current version freshly written in four chunks.
 class CorruptInput : public ::testing::TestWithParam<int> {
  protected:
   void SetUp() override {
     if (GetParam() == 1) {
       bytes_ = golden("torus_v1.erg");
     } else {
-      auto encoded =
-          container::encode_sketch(sketch_of(test::make_torus(1.0, 0.35, 32, 16), 6), {});
+      auto encoded = container::encode_sketch(chunked_sketch(), {});
       ASSERT_TRUE(encoded.has_value());
       bytes_ = *encoded;
     }
@@ -972,7 +1186,10 @@ TEST_P(CorruptInput, EveryTruncationIsBadInput) {
   std::string longer = bytes_ + '\0';
   auto decoded = container::decode_sketch(longer, "long.erg");
   ASSERT_FALSE(decoded.has_value());
-  EXPECT_NE(decoded.status().message().find("trailing"), std::string::npos);
+  // Version 4: a byte after the last chunk starts a chunk of its own, cut short.
+  EXPECT_NE(decoded.status().message().find(GetParam() >= 4 ? "truncated chunk" : "trailing"),
+            std::string::npos)
+      << decoded.status().message();
 }
 
 TEST_P(CorruptInput, RandomBitFlipsAreBadInputQuickly) {
@@ -1030,14 +1247,16 @@ TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
   const auto layout = section_layout(bytes_);
   const std::size_t header_end = layout[0][1] + layout[0][2] + 4;
   const std::string prefix = bytes_.substr(0, header_end);
+  // Version 4: the refinement chunks after the graph, as the header counts them.
+  const std::string chunks = bytes_.substr(layout[2][1] + layout[2][2] + 4);
   for (std::uint64_t points : {std::uint64_t{1} << 29, std::uint64_t{1} << 40}) {
     std::string payload;
     container::put_varint(payload, points / 3);  // contours
     container::put_varint(payload, points);      // total points
     container::put_varint(payload, 4);           // meta stream length
     payload += std::string(8, '\0');
-    const std::string forged =
-        prefix + section(version, 'C', payload) + section(version, 'G', "\x01\x01\0\0\0\0");
+    const std::string forged = prefix + section(version, 'C', payload) +
+                               section(version, 'G', "\x01\x01\0\0\0\0") + chunks;
     const auto start = std::chrono::steady_clock::now();
     auto decoded = container::decode_sketch(forged, "forged.erg");
     ASSERT_FALSE(decoded.has_value());
@@ -1052,6 +1271,7 @@ TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
   header.push_back(0);
   header.push_back(12);
   if (version >= 3) header.push_back(0);  // no error record
+  if (version >= 4) header.push_back(1);  // one chunk
   container::put_varint(header, 10);
   container::put_varint(header, 10);
   container::put_varint(header, 4);
@@ -1064,7 +1284,8 @@ TEST_P(CorruptInput, AbsurdCountsWithValidChecksumsAreRefused) {
   ASSERT_FALSE(decoded.has_value());
   EXPECT_EQ(decoded.status().message(),
             "forged.erg: bad component count (byte " +
-                std::to_string(5 + (version == 1) + 1 + 13 + (version >= 3)) + ")");
+                std::to_string(5 + (version == 1) + 1 + 13 + (version >= 3) + (version >= 4)) +
+                ")");
 }
 
 // Every bit of every golden file, flipped on its own, makes the file bad

@@ -20,6 +20,20 @@ struct SectionSize {
   std::size_t bytes = 0;
 };
 
+//! One chunk of a progressive sketch (format version 4; a file of an older
+//! version is one chunk): the graph and critical sections, then each round
+//! of intermediate sections the error-bounded encoder added.
+struct ChunkInfo {
+  //! The file's bytes up to the end of this chunk: the smallest byte budget
+  //! (DecodeSettings::max_bytes) that decodes it.
+  std::size_t bytes = 0;
+  //! The decoded surface of the chunks up to this one: its symmetric
+  //! Hausdorff and mean distance from the original, relative to the
+  //! diagonal, as the encoder measured them (0 when the file has no record).
+  double hausdorff_rel = 0;
+  double mean_rel = 0;
+};
+
 //! How a container is laid out: docs/FORMAT.md.
 struct ContainerInfo {
   int version = 0;
@@ -29,6 +43,11 @@ struct ContainerInfo {
   std::size_t contours = 0;
   std::size_t points = 0;
   std::vector<SectionSize> sections;  //!< in file order; bytes sum to total_bytes minus the prefix
+  std::vector<ChunkInfo> chunks;      //!< every chunk of the file, in order
+  //! How many chunks were read (all but under a byte budget), and the bytes
+  //! they take from the start of the file.
+  std::size_t chunks_read = 0;
+  std::size_t bytes_read = 0;
 };
 
 //! A container's contents in counts: what `ergc info FILE.erg` prints.
@@ -59,7 +78,8 @@ ERGC_API Expected<SketchInfo> inspect(std::string_view bytes, const std::string&
 //! The counts as the JSON object `ergc info FILE.erg --json` prints, less
 //! what the tool adds (file, format, seconds): version bytes bits draco
 //! sections{NAME: bytes} original{...} direction levels nodes{total,min,...}
-//! arcs loops contours points genus euler components.
+//! arcs loops contours points genus euler components max_error hausdorff_rel
+//! mean_rel chunk_count chunks[{bytes hausdorff_rel mean_rel}].
 ERGC_API std::string sketch_info_json(const SketchInfo& info);
 
 //! True when `bytes` starts with the container's magic ("ERG" 0x1A).
