@@ -14,7 +14,8 @@ Expected<Decoded> decode(std::string_view bytes, const std::string& name,
     if (settings.on_stage) settings.on_stage(step);
   };
   stage("reading the sketch");
-  auto sketch = container::decode_sketch(bytes, name);
+  ContainerInfo info;
+  auto sketch = container::decode_sketch(bytes, name, &info, settings.max_bytes);
   if (!sketch) return sketch.status();
   stage("rebuilding the surface");
   Decoded decoded;
@@ -30,6 +31,11 @@ Expected<Decoded> decode(std::string_view bytes, const std::string& name,
   decoded.original = std::move(sketch->original);
   decoded.topology_ok = check.ok;
   decoded.topology_message = std::move(check.message);
+  decoded.chunks = info.chunks.size();
+  decoded.chunks_read = info.chunks_read;
+  decoded.bytes_read = info.bytes_read;
+  decoded.hausdorff_rel = sketch->error.hausdorff_rel;
+  decoded.mean_rel = sketch->error.mean_rel;
   return decoded;
 }
 

@@ -9,6 +9,7 @@
 
 #include "api/graph_pipeline.h"
 #include "compare/mesh_distance.h"
+#include "container/chunks.h"
 #include "container/container.h"
 #include "container/format_bounds.h"
 #include "decoder/reconstruction.h"
@@ -61,6 +62,65 @@ constexpr double kFarFraction = 0.9;
 // Contours are simplified within this fraction of the target.
 constexpr double kSimplifyFraction = 0.5;
 
+// A refinement chunk costs about 10 bytes besides its contours: its section
+// framing (length and CRC), two counts, a flush and its prefix's distances
+// in the header. A round of the loop whose chunk is smaller than this joins
+// the next round's (the last the one before), so that the framing stays
+// within about a fifth of what it frames.
+constexpr std::size_t kMinChunkBytes = 48;
+
+//! `sketch` (chunk tags from the loop, one per round) with every chunk of
+//! fewer than kMinChunkBytes merged into a neighbour, and its bytes.
+Expected<std::string> merge_small_chunks(Sketch* sketch, bool draco) {
+  for (;;) {
+    ContainerInfo info;
+    auto bytes = container::encode_sketch(*sketch, draco, &info);
+    if (!bytes) return bytes.status();
+    const std::vector<ChunkInfo>& chunks = info.chunks;
+    std::size_t small = 0;  // the first small refinement chunk, 0 for none
+    for (std::size_t k = 1; k < chunks.size() && small == 0; ++k) {
+      if (chunks[k].bytes - chunks[k - 1].bytes < kMinChunkBytes) small = k;
+    }
+    if (small == 0) return bytes;
+    // Chunk `small` and the next become one (the last: it and the one before).
+    const std::size_t into = small + 1 < chunks.size() ? small : small - 1;
+    for (SketchContour& c : sketch->contours) {
+      if (c.chunk > into) --c.chunk;
+    }
+  }
+}
+
+//! The distances of every prefix of the chunks of `sketch` but the whole,
+//! each decoded as a reader decodes it (the file read within a budget at the
+//! prefix's end) and measured with ergc::compare's meter. A prefix that does
+//! not decode to the original's topology is not offered: its last chunk
+//! joins the next one (the whole sketch always decodes: the loop chose it).
+//! `sketch` must have no error record yet.
+Expected<std::vector<PrefixError>> measure_prefixes(const Mesh& original, bool draco,
+                                                    Sketch* sketch) {
+  std::vector<PrefixError> errors;
+  const double diagonal = sketch->original.bounding_box.diagonal();
+  for (std::size_t k = 0; k + 1 < container::chunk_count(*sketch);) {
+    ContainerInfo info;
+    auto bytes = container::encode_sketch(*sketch, draco, &info);
+    if (!bytes) return bytes.status();
+    auto prefix = container::decode_sketch(*bytes, "sketch", nullptr, info.chunks[k].bytes);
+    if (!prefix) return prefix.status();
+    auto mesh = decoder::decode_surface(*prefix);
+    if (!mesh) {
+      for (SketchContour& c : sketch->contours) {
+        if (c.chunk > k) --c.chunk;
+      }
+      continue;
+    }
+    auto distance = mesh_compare::mesh_distance(original, *mesh, kReportSamples);
+    if (!distance) return distance.status();
+    errors.push_back({distance->hausdorff / diagonal, distance->mean / diagonal});
+    ++k;
+  }
+  return errors;
+}
+
 //! `original` is the mesh as the caller gave it, so that the distances are
 //! those ergc::compare measures on it (prepare_mesh may flip triangles).
 Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
@@ -85,7 +145,9 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
   const encoder::SketchMeter measure = [&](const Sketch& sketch, bool decode,
                                            double far_from) -> Expected<encoder::SketchTrial> {
     encoder::SketchTrial trial;
-    auto bytes = container::encode_sketch(sketch, settings.draco);
+    // Measured in the chunks the file will have.
+    Sketch chunked = sketch;
+    auto bytes = merge_small_chunks(&chunked, settings.draco);
     if (!bytes) return bytes.status();
     trial.bytes = bytes->size();
     if (!decode) return trial;
@@ -120,9 +182,15 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
     bounded->trial = std::move(*trial);
   }
   Sketch& sketch = bounded->sketch;
+  if (settings.graph.on_stage) settings.graph.on_stage("measuring each prefix of the chunks");
+  auto merged = merge_small_chunks(&sketch, settings.draco);
+  if (!merged) return merged.status();
+  auto prefix_errors = measure_prefixes(original, settings.draco, &sketch);
+  if (!prefix_errors) return prefix_errors.status();
   sketch.error.max_error = settings.max_error;
   sketch.error.hausdorff_rel = bounded->trial.hausdorff / diagonal;
   sketch.error.mean_rel = bounded->trial.mean / diagonal;
+  sketch.prefix_errors = std::move(*prefix_errors);
   Encoded encoded;
   auto bytes = container::encode_sketch(sketch, settings.draco, &encoded.report.container);
   if (!bytes) return bytes.status();

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <utility>
@@ -86,7 +88,10 @@ class ContourLocator {
 
 //! The sections of one slicing as the loop grows them.
 struct SectionState {
-  std::vector<std::set<std::size_t>> kept;    // per arc
+  //! Per arc: the kept sections (positions in the arc's chain), each with
+  //! the round that added it (1 for the first round after the critical
+  //! sections alone).
+  std::vector<std::map<std::size_t, int>> kept;
   std::vector<std::set<std::size_t>> banned;  // per arc: decoding failed with them
   std::size_t count() const {
     std::size_t n = 0;
@@ -95,10 +100,35 @@ struct SectionState {
   }
   ArcSections sections() const {
     ArcSections out;
-    for (const auto& k : kept) out.emplace_back(k.begin(), k.end());
+    for (const auto& k : kept) {
+      std::vector<std::size_t>& positions = out.emplace_back();
+      for (const auto& [position, round] : k) positions.push_back(position);
+    }
     return out;
   }
 };
+
+//! Tags the intermediate sections of `sketch`, built from `state`, with the
+//! chunk of a progressive file they go into: one chunk per round that added
+//! sections still kept, in the order of the rounds (chunk 0: the critical
+//! sections and the graph).
+void tag_chunks(const SectionState& state, Sketch* sketch) {
+  std::set<int> rounds;
+  for (const auto& k : state.kept) {
+    for (const auto& [position, round] : k) rounds.insert(round);
+  }
+  for (std::size_t a = 0; a < state.kept.size() && a < sketch->arcs.size(); ++a) {
+    // build_sketch_with lists an arc's kept sections between its ends in
+    // position order (the loop keeps interior positions only).
+    const std::vector<std::uint32_t>& chain = sketch->arcs[a].contours;
+    std::size_t i = 1;
+    for (const auto& [position, round] : state.kept[a]) {
+      if (i + 1 >= chain.size()) break;
+      const auto chunk = std::distance(rounds.begin(), rounds.find(round)) + 1;
+      sketch->contours[chain[i++]].chunk = static_cast<std::uint32_t>(chunk);
+    }
+  }
+}
 
 //! One section on every stretch of an arc (between two kept sections) where
 //! a far point lies: the contour nearest the farthest of them.
@@ -111,11 +141,11 @@ std::vector<std::pair<std::size_t, std::size_t>> sections_for(const std::vector<
   for (std::size_t k = 0; k < n; ++k) {
     const std::optional<ChainPlace> place = locator.nearest(far[k].point);
     if (!place || !place->interior) continue;
-    const std::set<std::size_t>& kept = state.kept[place->arc];
+    const std::map<std::size_t, int>& kept = state.kept[place->arc];
     if (kept.count(place->position) || state.banned[place->arc].count(place->position)) continue;
     // The stretch: the kept section below it (0 = the arc's lower end).
     const auto next = kept.lower_bound(place->position);
-    const std::size_t below = next == kept.begin() ? 0 : *std::prev(next);
+    const std::size_t below = next == kept.begin() ? 0 : std::prev(next)->first;
     if (!claimed.insert({place->arc, below}).second) continue;
     added.emplace_back(place->arc, place->position);
   }
@@ -164,6 +194,7 @@ Expected<BoundedSketch> encode_within(double target, double simplify_fraction,
     for (int round = 0; round < kMaxRounds; ++round) {
       BoundedSketch candidate;
       candidate.sketch = encode_graph(*graph, topology, state.sections(), at, &candidate.report);
+      tag_chunks(state, &candidate.sketch);
       // A sketch that already costs more than the best one within the
       // target cannot beat it, nor can anything grown from it; a finer
       // slicing whose bare critical sections cost more cannot either.
@@ -203,7 +234,7 @@ Expected<BoundedSketch> encode_within(double target, double simplify_fraction,
       if (r >= 3 && distances[r - 1] > kPlateau * distances[r - 3]) break;
       last_added = sections_for(far, locator, state);
       if (last_added.empty()) break;
-      for (const auto& [arc, position] : last_added) state.kept[arc].insert(position);
+      for (const auto& [arc, position] : last_added) state.kept[arc].emplace(position, round + 1);
     }
     if (stop_climbing) break;
     const int patience = best && best->met ? kPatienceWithin : kPatienceOutside;

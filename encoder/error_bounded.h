@@ -68,7 +68,9 @@ const std::vector<int>& slice_ladder();
 //! lies, the contour nearest the farthest of them; finer slicings are tried
 //! while their critical sections alone are smaller than the best sketch
 //! found. Contours are simplified within `simplify_fraction` of the target
-//! (at most half a level spacing). `settings` gives bits and grid.
+//! (at most half a level spacing). `settings` gives bits and grid. The
+//! sketch's intermediate sections are tagged with the chunk of a progressive
+//! file they go into (SketchContour::chunk): one per round that added them.
 Expected<BoundedSketch> encode_within(double target, double simplify_fraction,
                                       const TopologyReport& topology,
                                       const EncodeSettings& settings, const GraphAtSlices& graph_at,

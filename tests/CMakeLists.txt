@@ -13,6 +13,7 @@ add_executable(ergc_tests
   corpus_test.cpp
   encoder_test.cpp
   error_bounded_test.cpp
+  progressive_test.cpp
   decoder_test.cpp
   entropy_coder_test.cpp
   erg_test.cpp

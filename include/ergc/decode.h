@@ -27,6 +27,11 @@ struct DecodeSettings {
   //! original's is an error (kTopology); when true it is returned with
   //! Decoded::topology_ok false, for reports that show both.
   bool allow_topology_change = false;
+  //! A byte budget: when > 0, only the longest prefix of whole chunks of a
+  //! progressive sketch (format version 4) that lies within the file's
+  //! first `max_bytes` bytes is decoded; a budget below the first chunk is
+  //! kUsage. The whole file is still checked (a file cut short is refused).
+  std::size_t max_bytes = 0;
   StageCallback on_stage;  //!< told each step as it starts
 };
 
@@ -56,13 +61,23 @@ struct Decoded {
   bool topology_ok = false;
   std::string topology_message;  //!< when not ok: both values, e.g. "genus 3 in 1 component, ..."
   DecodeStats stats;
+  //! The chunks of the file, how many were decoded (all, but under
+  //! DecodeSettings::max_bytes) and the bytes they take from its start.
+  std::size_t chunks = 1;
+  std::size_t chunks_read = 1;
+  std::size_t bytes_read = 0;
+  //! The distances the file stores for what was decoded (relative to the
+  //! original's diagonal, rounded up; 0 when it stores none).
+  double hausdorff_rel = 0;
+  double mean_rel = 0;
 };
 
 //! Rebuilds a closed surface from container bytes alone: a tube per arc
 //! segment, a genus-0 patch per node, blending, then the topology check.
 //! `name` names the input in messages. Errors: kBadInput for corrupt bytes
 //! or an inconsistent sketch; kTopology when the surface does not keep the
-//! original's topology (unless settings.allow_topology_change).
+//! original's topology (unless settings.allow_topology_change); kUsage when
+//! settings.max_bytes is below the file's first chunk.
 ERGC_API Expected<Decoded> decode(std::string_view bytes, const std::string& name,
                                   const DecodeSettings& settings = {});
 
