@@ -47,6 +47,21 @@ std::string topology_json(const TopologyReport& r) {
   return json.dump();
 }
 
+namespace {
+
+//! A progressive sketch's chunks: the bytes up to each one's end, and the
+//! stored distances of the prefix it ends.
+Json chunks_json(const ContainerInfo& info) {
+  Json chunks = Json::array();
+  for (const ChunkInfo& c : info.chunks) {
+    chunks.push_back(
+        {{"bytes", c.bytes}, {"hausdorff_rel", c.hausdorff_rel}, {"mean_rel", c.mean_rel}});
+  }
+  return chunks;
+}
+
+}  // namespace
+
 std::string sketch_info_json(const SketchInfo& s) {
   const ContainerInfo& info = s.container;
   const std::size_t* counts = s.node_counts;
@@ -82,6 +97,8 @@ std::string sketch_info_json(const SketchInfo& s) {
   j["max_error"] = s.max_error;
   j["hausdorff_rel"] = s.hausdorff_rel;
   j["mean_rel"] = s.mean_rel;
+  j["chunk_count"] = info.chunks.size();
+  j["chunks"] = chunks_json(info);
   return j.dump();
 }
 

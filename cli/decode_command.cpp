@@ -20,6 +20,7 @@ struct DecodeCliOptions {
   std::string output;
   bool draco = false;
   bool json = false;
+  std::size_t max_bytes = 0;  //!< 0: the whole sketch
 };
 
 std::string extension_of(const std::string& path) {
@@ -51,6 +52,11 @@ nlohmann::json decode_json(const Decoded& decoded, double seconds) {
           {"original_components", original.components()},
           {"original_genus_per_component", original.genus_per_component},
           {"topology_ok", decoded.topology_ok},
+          {"chunks", decoded.chunks},
+          {"chunks_used", decoded.chunks_read},
+          {"bytes_used", decoded.bytes_read},
+          {"hausdorff_rel", decoded.hausdorff_rel},
+          {"mean_rel", decoded.mean_rel},
           {"seconds", seconds}};
 }
 
@@ -74,6 +80,7 @@ int run_decode(const DecodeCliOptions& options) {
   const Stopwatch clock;
   DecodeSettings settings;
   settings.allow_topology_change = true;  // reported below, then refused
+  settings.max_bytes = options.max_bytes;
   settings.on_stage = [](const std::string& stage) { show_stage(stage); };
   auto decoded = decode(*bytes, options.input, settings);
   if (!decoded) return report_error(decoded.status());
@@ -102,6 +109,11 @@ int run_decode(const DecodeCliOptions& options) {
         stats.tubes, stats.planar_patches, stats.split_patches, stats.fan_caps, stats.hub_patches);
     std::printf("topology    ok: closed, manifold, oriented; genus %ld, euler %ld = original\n",
                 r.genus.value_or(-1), r.euler);
+    if (decoded->chunks > 1 || options.max_bytes > 0) {
+      std::printf("read        %zu of %zu chunks, the first %zu bytes (stored distance %.3f %%)\n",
+                  decoded->chunks_read, decoded->chunks, decoded->bytes_read,
+                  100 * decoded->hausdorff_rel);
+    }
     std::printf("time        %.3f s\n", seconds);
     std::printf("written     %s\n", options.output.c_str());
   }
@@ -117,6 +129,9 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   verb->add_option("-o,--output", options->output, "output mesh: .glb .gltf .obj .ply .off .stl")
       ->required();
   verb->add_flag("--draco", options->draco, "compress the GLB with KHR_draco_mesh_compression");
+  verb->add_option("--max-bytes", options->max_bytes,
+                   "decode the longest prefix of whole chunks within the first N bytes")
+      ->check(CLI::PositiveNumber);
   verb->add_flag("--json", options->json, "print one JSON object on stdout");
   verb->callback([options, &exit_code] { exit_code = run_decode(*options); });
 }

@@ -43,6 +43,13 @@ void print_encode_text(const EncodeResult& r) {
         100 * r.report.max_error, 100 * r.report.mean_rel, r.report.slices, r.report.sections,
         r.report.trials);
   }
+  if (r.info.chunks.size() > 1) {
+    std::printf("chunks      %zu, decodable prefixes of", r.info.chunks.size());
+    for (const ChunkInfo& c : r.info.chunks) {
+      std::printf(" %zu B (%.2f%%)", c.bytes, 100 * c.hausdorff_rel);
+    }
+    std::printf("\n");
+  }
   if (r.report.directions_tried > 1) {
     const Vec3& d = r.report.direction;
     std::printf("direction   %.4f, %.4f, %.4f (the best of %zu tried)\n", d.x, d.y, d.z,
@@ -142,6 +149,7 @@ EncodeResult encode_mesh_file(const EncodeCliOptions& options, const std::string
   json["seconds"] = seconds;
   json["bytes"] = encoded->bytes.size();
   json["sections"] = sections_json(result.info);
+  json["chunks"] = result.info.chunks.size();
   json["contours"] = result.info.contours;
   json["points"] = result.info.points;
   json["points_before_simplification"] = report.points_before_simplification;
@@ -237,6 +245,19 @@ int run_sketch_info(const std::string& path, bool json) {
     std::snprintf(text, sizeof text, "%.3f%% of the diagonal (target %g%%; mean %.3f%%)",
                   100 * s.hausdorff_rel, 100 * s.max_error, 100 * s.mean_rel);
     row("decoded distance", text);
+  }
+  if (info.chunks.size() > 1) {
+    // Each prefix of chunks a budgeted decode (--max-bytes) may read.
+    std::string chunks;
+    for (const ChunkInfo& c : info.chunks) {
+      std::snprintf(text, sizeof text, "%s%zu B", chunks.empty() ? "" : ", ", c.bytes);
+      chunks += text;
+      if (s.max_error > 0) {
+        std::snprintf(text, sizeof text, " %.3f%%", 100 * c.hausdorff_rel);
+        chunks += text;
+      }
+    }
+    row("chunks (prefixes)", std::to_string(info.chunks.size()) + ": " + chunks);
   }
   return 0;
 }

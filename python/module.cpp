@@ -133,10 +133,12 @@ py::bytes encode_py(py::handle vertices, py::handle faces, py::handle max_error,
   return py::bytes(value_or_raise(without_gil([&] { return encode(mesh, settings); })).bytes);
 }
 
-py::tuple decode_py(py::handle data, bool allow_topology_change, py::handle progress) {
+py::tuple decode_py(py::handle data, bool allow_topology_change, std::size_t max_bytes,
+                    py::handle progress) {
   const std::string bytes = bytes_from(data);
   DecodeSettings settings;
   settings.allow_topology_change = allow_topology_change;
+  settings.max_bytes = max_bytes;
   settings.on_stage = stage_callback(progress);
   const Decoded decoded =
       value_or_raise(without_gil([&] { return decode(bytes, "data", settings); }));
@@ -245,14 +247,17 @@ PYBIND11_MODULE(ergc, module) {
              "TopologyError for a mesh that is\n"
              "not a closed orientable manifold, UsageError for settings out of range.");
   module.def("decode", &decode_py, "data"_a, py::kw_only(), "allow_topology_change"_a = false,
-             "progress"_a = py::none(),
-             "decode(data, *, allow_topology_change=False, progress=None) -> (V, F, report)\n\n"
+             "max_bytes"_a = 0, "progress"_a = py::none(),
+             "decode(data, *, allow_topology_change=False, max_bytes=0, progress=None)\n"
+             "    -> (V, F, report)\n\n"
              "Rebuilds a closed surface from .erg bytes. report holds the keys of\n"
              "`ergc decode --json`: vertices faces closed manifold euler genus components\n"
-             "original_genus original_components topology_ok... Raises UnreadableInput for\n"
-             "corrupt bytes and TopologyError when the surface does not keep the original's\n"
-             "genus per component (unless allow_topology_change: then topology_ok says it).\n"
-             "progress: as in reeb_graph.");
+             "original_genus original_components topology_ok chunks chunks_used bytes_used...\n"
+             "max_bytes > 0 decodes the longest prefix of whole chunks of a progressive\n"
+             "sketch within the first max_bytes bytes (UsageError below the first chunk).\n"
+             "Raises UnreadableInput for corrupt bytes and TopologyError when the surface\n"
+             "does not keep the original's genus per component (unless\n"
+             "allow_topology_change: then topology_ok says it). progress: as in reeb_graph.");
   module.def("inspect", &inspect_py, "data"_a,
              "inspect(data) -> dict\n\n"
              "What .erg bytes hold, without rebuilding a surface: the keys of\n"

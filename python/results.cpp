@@ -113,6 +113,11 @@ py::dict decode_report_dict(const Decoded& decoded) {
   d["original_genus_per_component"] = index_list(original.genus_per_component);
   d["topology_ok"] = decoded.topology_ok;
   d["topology_message"] = decoded.topology_message;
+  d["chunks"] = decoded.chunks;
+  d["chunks_used"] = decoded.chunks_read;
+  d["bytes_used"] = decoded.bytes_read;
+  d["hausdorff_rel"] = decoded.hausdorff_rel;
+  d["mean_rel"] = decoded.mean_rel;
   return d;
 }
 

@@ -17,6 +17,7 @@
 #include "container/container.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
+#include "ergc/files.h"
 #include "ergc/mesh_io.h"
 #include "tests/cli_runner.h"
 #include "tests/helpers.h"
@@ -365,7 +366,7 @@ TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
   EXPECT_EQ(i["original"]["genus_per_component"], nlohmann::json::array({1}));
   EXPECT_EQ(i["nodes"]["total"], json["nodes"]["total"]);
   EXPECT_EQ(i["arcs"], json["arcs"]);
-  EXPECT_EQ(i["version"], 3);
+  EXPECT_EQ(i["version"], 4);
   EXPECT_EQ(i["max_error"], 0);  // fixed slicing: no error record
   EXPECT_EQ(json["max_error"], 0);
   EXPECT_EQ(run_ergc("info " + out).exit_code, 0);
@@ -546,6 +547,53 @@ TEST(DecodeCli, JsonKeysAndEveryOutputFormat) {
   EXPECT_EQ(run_ergc("decode " + temp_path("missing.erg") + " -o " + temp_path("x.glb")).exit_code,
             3);
   std::filesystem::remove(erg);
+}
+
+// A progressive golden file (version 4, two chunks): info lists the
+// chunks, --max-bytes decodes the longest prefix of whole chunks, a budget
+// below chunk 0 is a usage error and a file cut at a chunk's end is corrupt.
+TEST(DecodeCli, MaxBytesDecodesTheLongestPrefixOfWholeChunks) {
+  const std::string erg = std::string(ERGC_TEST_DATA) + "/torus_v4.erg";
+  const CliRun info = run_ergc("info " + erg + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto i = nlohmann::json::parse(info.out);
+  const auto& chunks = i["chunks"];
+  ASSERT_GT(chunks.size(), 1u);
+  EXPECT_EQ(i["chunk_count"], chunks.size());
+  EXPECT_EQ(chunks.back()["bytes"], i["bytes"]);
+  const std::string out = temp_path("prefix.obj");
+  for (std::size_t k = 0; k < chunks.size(); ++k) {
+    const auto budget = chunks[k]["bytes"].get<std::size_t>();
+    const CliRun run =
+        run_ergc("decode " + erg + " -o " + out + " --json --max-bytes " + std::to_string(budget));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto json = nlohmann::json::parse(run.out);
+    EXPECT_EQ(json["chunks"], chunks.size());
+    EXPECT_EQ(json["chunks_used"], k + 1);
+    EXPECT_EQ(json["bytes_used"], budget);
+    EXPECT_EQ(json["hausdorff_rel"], chunks[k]["hausdorff_rel"]);
+    EXPECT_EQ(json["genus"], 1);
+    EXPECT_EQ(json["topology_ok"], true);
+  }
+  const auto first = chunks[0]["bytes"].get<std::size_t>();
+  const CliRun below =
+      run_ergc("decode " + erg + " -o " + out + " --max-bytes " + std::to_string(first - 1));
+  EXPECT_EQ(below.exit_code, 2);
+  EXPECT_EQ(below.err, "ergc: error: " + erg + ": a budget of " + std::to_string(first - 1) +
+                           " bytes is below the " + std::to_string(first) +
+                           " bytes of the first chunk\n");
+  EXPECT_EQ(run_ergc("decode " + erg + " -o " + out + " --max-bytes 0").exit_code, 2);
+  const std::string cut = temp_path("cut.erg");
+  auto bytes = ergc::read_file(erg);
+  ASSERT_TRUE(bytes.has_value());
+  std::ofstream(cut, std::ios::binary) << bytes->substr(0, first);
+  const CliRun truncated = run_ergc("decode " + cut + " -o " + out + " --max-bytes 100000");
+  EXPECT_EQ(truncated.exit_code, 3);
+  EXPECT_EQ(truncated.err, "ergc: error: " + cut + ": truncated: 1 of " +
+                               std::to_string(chunks.size()) + " chunks (byte " +
+                               std::to_string(first) + ")\n");
+  std::filesystem::remove(cut);
+  std::filesystem::remove(out);
 }
 
 TEST(DecodeCli, TopologyMismatchIsExitFourAndLeavesNoFile) {
