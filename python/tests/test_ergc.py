@@ -300,6 +300,21 @@ def test_inspect_a_sketch():
     assert ergc.inspect(ergc.encode(V, F, draco=True))["draco"] is True
 
 
+def test_decode_within_a_byte_budget_reads_whole_chunks():
+    # A progressive golden file (format version 4) of a torus, two chunks.
+    sketch = (GOLDEN / "torus_v4.erg").read_bytes()
+    chunks = ergc.inspect(sketch)["chunks"]
+    assert len(chunks) == 2 and chunks[-1]["bytes"] == len(sketch)
+    for k, chunk in enumerate(chunks):
+        _, F, report = ergc.decode(sketch, max_bytes=chunk["bytes"])
+        assert len(F) > 0
+        assert report["chunks_used"] == k + 1 and report["bytes_used"] == chunk["bytes"]
+        assert report["hausdorff_rel"] == chunk["hausdorff_rel"]
+        assert report["genus"] == report["original_genus"] == 1
+    with pytest.raises(ergc.UsageError, match="below the"):
+        ergc.decode(sketch, max_bytes=chunks[0]["bytes"] - 1)
+
+
 def test_inspect_refuses_what_decode_refuses():
     V, F = torus()
     sketch = ergc.encode(V, F)
@@ -420,7 +435,10 @@ def test_progress_names_each_stage():
     V, F = torus()
     stages = []
     sketch = ergc.encode(V, F, progress=stages.append)
-    assert stages == GRAPH_STAGES + ["choosing the slicing and the sections"]
+    assert stages == GRAPH_STAGES + [
+        "choosing the slicing and the sections",
+        "measuring each prefix of the chunks",
+    ]
     assert sketch == ergc.encode(V, F)
     stages.clear()
     ergc.encode(V, F, slices=32, progress=stages.append)
