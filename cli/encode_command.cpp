@@ -246,19 +246,17 @@ int run_sketch_info(const std::string& path, bool json) {
                   100 * s.hausdorff_rel, 100 * s.max_error, 100 * s.mean_rel);
     row("decoded distance", text);
   }
-  if (info.chunks.size() > 1) {
-    // Each prefix of chunks a budgeted decode (--max-bytes) may read.
-    std::string chunks;
-    for (const ChunkInfo& c : info.chunks) {
-      std::snprintf(text, sizeof text, "%s%zu B", chunks.empty() ? "" : ", ", c.bytes);
+  // Each prefix of chunks a budgeted decode (--max-bytes) may read.
+  std::string chunks;
+  for (const ChunkInfo& c : info.chunks) {
+    std::snprintf(text, sizeof text, "%s%zu B", chunks.empty() ? "" : ", ", c.bytes);
+    chunks += text;
+    if (s.max_error > 0) {
+      std::snprintf(text, sizeof text, " %.3f%%", 100 * c.hausdorff_rel);
       chunks += text;
-      if (s.max_error > 0) {
-        std::snprintf(text, sizeof text, " %.3f%%", 100 * c.hausdorff_rel);
-        chunks += text;
-      }
     }
-    row("chunks (prefixes)", std::to_string(info.chunks.size()) + ": " + chunks);
   }
+  row("chunks (prefix bytes)", std::to_string(info.chunks.size()) + ": " + chunks);
   return 0;
 }
 
