@@ -41,7 +41,8 @@ Expected<Decoded> decode(std::string_view bytes, const std::string& name,
     if (settings.on_stage) settings.on_stage(step);
   };
   stage("reading the sketch");
-  auto sketch = container::decode_sketch(bytes, name);
+  ContainerInfo info;
+  auto sketch = container::decode_sketch(bytes, name, &info, settings.max_bytes);
   if (!sketch) return sketch.status();
   stage("rebuilding the surface");
   Decoded decoded;
@@ -49,7 +50,7 @@ Expected<Decoded> decode(std::string_view bytes, const std::string& name,
   if (!mesh) return mesh.status().with_context(name);
   auto budget = decimation_budget(*sketch, settings);
   if (!budget) return budget.status();
-  stage("decimating");
+  if (budget->max_triangles > 0 || budget->max_distance > 0) stage("decimating");
   const Mesh blended = std::move(*mesh);
   const decoder::DistanceMeter meter = [&blended](const Mesh& candidate) -> Expected<double> {
     auto distance = mesh_compare::mesh_distance(blended, candidate, kDecimationCheckSamples);
@@ -72,6 +73,11 @@ Expected<Decoded> decode(std::string_view bytes, const std::string& name,
   decoded.original = std::move(sketch->original);
   decoded.topology_ok = check.ok;
   decoded.topology_message = std::move(check.message);
+  decoded.chunks = info.chunks.size();
+  decoded.chunks_read = info.chunks_read;
+  decoded.bytes_read = info.bytes_read;
+  decoded.hausdorff_rel = sketch->error.hausdorff_rel;
+  decoded.mean_rel = sketch->error.mean_rel;
   return decoded;
 }
 

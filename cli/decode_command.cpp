@@ -34,6 +34,7 @@ struct DecodeCliOptions {
   CLI::Option* compress_option = nullptr;
   CLI::Option* no_normals_option = nullptr;
   CLI::Option* bits_option = nullptr;
+  std::size_t max_bytes = 0;  //!< 0: the whole sketch
 };
 
 std::string extension_of(const std::string& path) {
@@ -67,6 +68,11 @@ nlohmann::json decode_json(const Decoded& decoded, double seconds) {
           {"topology_ok", decoded.topology_ok},
           {"triangles_before_decimation", decoded.triangles_before_decimation},
           {"decimation_error", decoded.decimation_error},
+          {"chunks", decoded.chunks},
+          {"chunks_used", decoded.chunks_read},
+          {"bytes_used", decoded.bytes_read},
+          {"hausdorff_rel", decoded.hausdorff_rel},
+          {"mean_rel", decoded.mean_rel},
           {"seconds", seconds}};
 }
 
@@ -99,6 +105,7 @@ int run_decode(const DecodeCliOptions& options) {
   settings.max_error = options.max_error;
   settings.decimate = options.decimate;
   settings.max_triangles = options.triangles;
+  settings.max_bytes = options.max_bytes;
   settings.on_stage = [](const std::string& stage) { show_stage(stage); };
   auto decoded = decode(*bytes, options.input, settings);
   if (!decoded) return report_error(decoded.status());
@@ -137,6 +144,11 @@ int run_decode(const DecodeCliOptions& options) {
         stats.tubes, stats.planar_patches, stats.split_patches, stats.fan_caps, stats.hub_patches);
     std::printf("topology    ok: closed, manifold, oriented; genus %ld, euler %ld = original\n",
                 r.genus.value_or(-1), r.euler);
+    if (decoded->chunks > 1 || options.max_bytes > 0) {
+      std::printf("read        %zu of %zu chunks, the first %zu bytes (stored distance %.3f %%)\n",
+                  decoded->chunks_read, decoded->chunks, decoded->bytes_read,
+                  100 * decoded->hausdorff_rel);
+    }
     std::printf("time        %.3f s\n", seconds);
     std::printf("written     %s\n", options.output.c_str());
   }
@@ -180,6 +192,9 @@ void add_decode_command(CLI::App& app, int& exit_code) {
           ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 31));
   max_error->excludes(triangles);
   decimate->excludes(triangles);
+  verb->add_option("--max-bytes", options->max_bytes,
+                   "decode the longest prefix of whole chunks within the first N bytes")
+      ->check(CLI::PositiveNumber);
   verb->add_flag("--json", options->json, "print one JSON object on stdout");
   verb->callback([options, &exit_code] { exit_code = run_decode(*options); });
 }

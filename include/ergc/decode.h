@@ -47,6 +47,11 @@ struct DecodeSettings {
   //! A hard budget: at most this many triangles, whatever the distance; 0:
   //! none. When set, max_error is not applied.
   std::size_t max_triangles = 0;
+  //! A byte budget: when > 0, only the longest prefix of whole chunks of a
+  //! progressive sketch (format version 4) that lies within the file's
+  //! first `max_bytes` bytes is decoded; a budget below the first chunk is
+  //! kUsage. The whole file is still checked (a file cut short is refused).
+  std::size_t max_bytes = 0;
   StageCallback on_stage;  //!< told each step as it starts
 };
 
@@ -81,6 +86,15 @@ struct Decoded {
   //! compare's sampled symmetric Hausdorff distance measures it (0 when
   //! nothing was collapsed).
   double decimation_error = 0;
+  //! The chunks of the file, how many were decoded (all, but under
+  //! DecodeSettings::max_bytes) and the bytes they take from its start.
+  std::size_t chunks = 1;
+  std::size_t chunks_read = 1;
+  std::size_t bytes_read = 0;
+  //! The distances the file stores for what was decoded (relative to the
+  //! original's diagonal, rounded up; 0 when it stores none).
+  double hausdorff_rel = 0;
+  double mean_rel = 0;
 };
 
 //! Rebuilds a closed surface from container bytes alone: a tube per arc
@@ -89,7 +103,8 @@ struct Decoded {
 //! `name` names the input in messages. Errors: kBadInput for corrupt bytes
 //! or an inconsistent sketch; kTopology when the surface does not keep the
 //! original's topology (unless settings.allow_topology_change); kUsage for a
-//! negative or non-finite max_error or a max_triangles decimation cannot reach.
+//! negative or non-finite max_error, a max_triangles decimation cannot reach,
+//! or settings.max_bytes below the file's first chunk.
 ERGC_API Expected<Decoded> decode(std::string_view bytes, const std::string& name,
                                   const DecodeSettings& settings = {});
 
