@@ -118,6 +118,8 @@ py::dict decode_report_dict(const Decoded& decoded) {
   d["bytes_used"] = decoded.bytes_read;
   d["hausdorff_rel"] = decoded.hausdorff_rel;
   d["mean_rel"] = decoded.mean_rel;
+  d["triangles_before_decimation"] = decoded.triangles_before_decimation;
+  d["decimation_error"] = decoded.decimation_error;
   return d;
 }
 
