@@ -151,7 +151,8 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
 
   std::vector<Stream> streams;
   streams.push_back(std::move(position_stream));
-  nlohmann::json accessors = {position_accessor};
+  // json::array, not braces: clang reads `json x = {y}` as a copy of y.
+  nlohmann::json accessors = nlohmann::json::array({position_accessor});
   nlohmann::json attributes = {{"POSITION", 0}};
   if (options.normals) {
     Stream normal_stream;
@@ -228,7 +229,7 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
   }
   gltf["scene"] = 0;
   gltf["scenes"] = {{{"nodes", {0}}}};
-  gltf["nodes"] = {node};
+  gltf["nodes"] = nlohmann::json::array({node});
   gltf["meshes"] = {
       {{"primitives", {{{"attributes", attributes}, {"indices", index_view}, {"mode", 4}}}}}};
   gltf["accessors"] = accessors;

@@ -68,8 +68,8 @@ class Batch : public ::testing::Test {
   // Three good meshes (one in a subdirectory, one gzip-free PLY) and one bad.
   void write_mixed_inputs() {
     ASSERT_TRUE(ergc::write_mesh(test::make_sphere(1.0, 12, 24), in("sphere.off")).is_ok());
-    ASSERT_TRUE(ergc::write_mesh(test::make_torus(1.0, 0.35, 32, 16, {1, 0, 0}), in("torus.ply"))
-                    .is_ok());
+    ASSERT_TRUE(
+        ergc::write_mesh(test::make_torus(1.0, 0.35, 32, 16, {1, 0, 0}), in("torus.ply")).is_ok());
     ASSERT_TRUE(
         ergc::write_mesh(test::make_sphere(0.5, 10, 20, {3, 0, 0}), in("sub/ball.obj")).is_ok());
     std::ofstream(in("bad.off")) << "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n";
@@ -177,8 +177,11 @@ TEST_F(Batch, ShardsPartitionTheInputs) {
 
 TEST_F(Batch, OutputsDoNotDependOnTheNumberOfJobs) {
   write_mixed_inputs();
-  run_ergc("encode " + in("") + " -o " + path("one") + " -j 1");
-  run_ergc("encode " + in("") + " -o " + path("two") + " -j 2");
+  // Under ASan the fixed slicing: the jobs are what is under test, and the
+  // error-bounded loop made this test take 144 s there.
+  const std::string slicing = test::kSanitizedBuild ? " --slices 32" : "";
+  run_ergc("encode " + in("") + " -o " + path("one") + " -j 1" + slicing);
+  run_ergc("encode " + in("") + " -o " + path("two") + " -j 2" + slicing);
   const std::vector<std::string> files = files_under(path("one"));
   ASSERT_EQ(files.size(), 3u);
   EXPECT_EQ(files_under(path("two")), files);

@@ -310,10 +310,13 @@ TEST(Cli, EncodeIsDeterministicAcrossProcesses) {
   // address-space randomisation changed the bytes from run to run.
   const std::string mesh = test::shared_mesh("good/1002_tray_bottom.STL");
   if (mesh.empty()) GTEST_SKIP() << "corpus not present";
+  // The sanitized build checks the fixed slicing, where that simplification
+  // runs too: four default encodes of the tray took 440 s under ASan.
+  const std::string slicing = test::kSanitizedBuild ? " --slices 32" : "";
   std::string first;
   for (int run = 0; run < 4; ++run) {
     const std::string out = test::temp_path("tray_" + std::to_string(run) + ".erg");
-    ASSERT_EQ(run_ergc("encode " + mesh + " -o " + out).exit_code, 0);
+    ASSERT_EQ(run_ergc("encode " + mesh + " -o " + out + slicing).exit_code, 0);
     std::ifstream in(out, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), {});
     std::filesystem::remove(out);
