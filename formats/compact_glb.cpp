@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ergc/version.h"
+#include "formats/glb_container.h"
 #include "formats/mesh_writers.h"
 #include "formats/vertex_normals.h"
 
@@ -19,10 +20,6 @@ namespace {
 
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 constexpr int kByte = 5120, kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
-
-void append_u32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-}
 
 void pad_to_4(std::string& bytes, char fill) {
   while (bytes.size() % 4 != 0) bytes.push_back(fill);
@@ -241,20 +238,7 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
          {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
   }
 
-  std::string json = gltf.dump();
-  pad_to_4(json, ' ');
-  std::string glb;
-  glb.reserve(28 + json.size() + bin.size());
-  glb += "glTF";
-  append_u32(glb, 2);
-  append_u32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-  append_u32(glb, static_cast<std::uint32_t>(json.size()));
-  append_u32(glb, 0x4E4F534A);  // JSON
-  glb += json;
-  append_u32(glb, static_cast<std::uint32_t>(bin.size()));
-  append_u32(glb, 0x004E4942);  // BIN
-  glb += bin;
-  return glb;
+  return glb_container(gltf.dump(), std::move(bin));
 }
 
 }  // namespace ergc::formats

@@ -11,16 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "ergc/version.h"
+#include "formats/glb_container.h"
 #include "formats/vertex_normals.h"
 
 namespace ergc::formats {
-namespace {
-
-void append_u32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-}
-
-}  // namespace
 
 Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool normals) {
   const std::size_t n = mesh.positions.size();
@@ -111,22 +105,7 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool 
   gltf["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", buffer.size()}}};
   gltf["buffers"] = {{{"byteLength", buffer.size()}}};
 
-  std::string json = gltf.dump();
-  while (json.size() % 4 != 0) json.push_back(' ');
-  std::string bin(buffer.data(), buffer.size());
-  while (bin.size() % 4 != 0) bin.push_back('\0');
-  std::string glb;
-  glb.reserve(12 + 8 + json.size() + 8 + bin.size());
-  glb += "glTF";
-  append_u32(glb, 2);
-  append_u32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-  append_u32(glb, static_cast<std::uint32_t>(json.size()));
-  append_u32(glb, 0x4E4F534A);  // JSON
-  glb += json;
-  append_u32(glb, static_cast<std::uint32_t>(bin.size()));
-  append_u32(glb, 0x004E4942);  // BIN
-  glb += bin;
-  return glb;
+  return glb_container(gltf.dump(), std::string(buffer.data(), buffer.size()));
 }
 
 Expected<DracoPrimitive> decode_draco_primitive(std::string_view bytes, int position_id,

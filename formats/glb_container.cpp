@@ -1,0 +1,31 @@
+#include "formats/glb_container.h"
+
+#include <cstdint>
+
+namespace ergc::formats {
+namespace {
+
+void append_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+}  // namespace
+
+std::string glb_container(std::string json, std::string bin) {
+  while (json.size() % 4 != 0) json.push_back(' ');
+  while (bin.size() % 4 != 0) bin.push_back('\0');
+  std::string glb;
+  glb.reserve(12 + 8 + json.size() + 8 + bin.size());
+  glb += "glTF";
+  append_u32(glb, 2);
+  append_u32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  append_u32(glb, static_cast<std::uint32_t>(json.size()));
+  append_u32(glb, 0x4E4F534A);  // JSON
+  glb += json;
+  append_u32(glb, static_cast<std::uint32_t>(bin.size()));
+  append_u32(glb, 0x004E4942);  // BIN
+  glb += bin;
+  return glb;
+}
+
+}  // namespace ergc::formats

@@ -1,0 +1,14 @@
+// The GLB container (glTF 2.0 binary): the 12-byte header, then a JSON chunk
+// and a BIN chunk, shared by the writers that build their own glTF JSON
+// (compact_glb.cpp, draco_glb.cpp).
+#pragma once
+
+#include <string>
+
+namespace ergc::formats {
+
+//! A GLB of `json` (padded with spaces) and `bin` (padded with zeros), each
+//! to 4 bytes as the container requires.
+std::string glb_container(std::string json, std::string bin);
+
+}  // namespace ergc::formats
