@@ -19,6 +19,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
   pybind11-dev python3-dev python3-numpy python3-pytest  # Python module (python/), its tests
   python3-matplotlib  # bench/plot_rate_distortion.py (the rate-distortion SVG)
+  chromium          # headless browser for the three.js loading tests (puppeteer-core drives it)
 )
 
 missing=()
@@ -29,13 +30,20 @@ for pkg in "${packages[@]}"; do
 done
 
 # From npm, pinned by tests/package-lock.json: the Khronos glTF validator for
-# the test suite and gltfpack for the peer benchmark (bench/rate_distortion.sh)
-# and the meshopt test files; skipped when both are in node_modules or npm is
-# missing (the validator test then reports itself skipped).
+# the test suite, gltfpack for the peer benchmark (bench/rate_distortion.sh)
+# and the meshopt test files, three.js and puppeteer-core for the browser
+# tests (puppeteer-core 24: version 25 on needs Node.js 22, the machine has 20);
+# skipped when all are in node_modules or npm is missing (the tests that need
+# them then report themselves skipped).
 tests_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests"
-if [[ ! -d "$tests_dir/node_modules/gltf-validator" || ! -d "$tests_dir/node_modules/gltfpack" ]]; then
+npm_packages=(gltf-validator gltfpack three puppeteer-core)
+npm_missing=0
+for pkg in "${npm_packages[@]}"; do
+  [[ -d "$tests_dir/node_modules/$pkg" ]] || npm_missing=1
+done
+if ((npm_missing)); then
   if command -v npm >/dev/null 2>&1; then
-    echo "install-deps: npm ci in tests/ (gltf-validator, gltfpack)"
+    echo "install-deps: npm ci in tests/ (${npm_packages[*]})"
     (cd "$tests_dir" && npm ci --no-audit --no-fund --loglevel=error)
   else
     echo "install-deps: npm not found; the glTF validator test will be skipped"
