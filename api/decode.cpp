@@ -1,10 +1,12 @@
 // ergc::decode and ergc::inspect: container bytes -> Sketch -> surface or counts.
 #include "ergc/decode.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "compare/mesh_distance.h"
 #include "container/container.h"
+#include "core/position_grid.h"
 #include "core/sketch_validation.h"
 #include "decoder/decimation.h"
 #include "decoder/reconstruction.h"
@@ -31,6 +33,25 @@ Expected<decoder::DecimationBudget> decimation_budget(const Sketch& sketch,
   }
   budget.max_distance = relative * sketch.original.bounding_box.diagonal();
   return budget;
+}
+
+// Quantized GLB positions round each vertex by at most this share of the
+// error the decode allows, so the rounding stays small beside the sketch's
+// and decimation's own error; fewer bits than that would show as facets.
+constexpr double kQuantizationShare = 0.1;
+constexpr int kMinPositionBits = 10, kMaxPositionBits = 16;
+
+// The bits per coordinate a GLB of `mesh` needs to keep its rounding within
+// kQuantizationShare of `allowed` (absolute), since a step s moves a vertex by
+// at most s * sqrt(3) / 2, and to keep every vertex on its own grid point.
+int position_bits_for(const Mesh& mesh, double allowed) {
+  BoundingBox box;
+  for (const Vec3& p : mesh.positions) box.extend(p);
+  const double step = 2 * kQuantizationShare * allowed / std::sqrt(3.0);
+  if (!(step > 0) || !(box.extent() > 0)) return kMaxPositionBits;
+  const double bits = std::ceil(std::log2(box.extent() / step + 1));
+  return distinct_position_bits(
+      mesh, static_cast<int>(std::clamp(bits, double(kMinPositionBits), double(kMaxPositionBits))));
 }
 
 }  // namespace
@@ -63,6 +84,13 @@ Expected<Decoded> decode(std::string_view bytes, const std::string& name,
   decoded.triangles_before_decimation = decimation.triangles_before;
   const double diagonal = sketch->original.bounding_box.diagonal();
   decoded.decimation_error = diagonal > 0 ? decimation.distance / diagonal : 0;
+  // The error a decode allows: the decimation bound, else what a default
+  // decimation of this sketch would allow.
+  const double allowed = budget->max_distance > 0
+                             ? budget->max_distance
+                             : diagonal * (sketch->error.max_error > 0 ? sketch->error.max_error / 4
+                                                                       : kDefaultDecimationError);
+  decoded.position_bits = position_bits_for(*mesh, allowed);
   stage("checking its topology");
   decoder::TopologyCheck check = decoder::check_topology(*mesh, sketch->original);
   if (!check.ok && !settings.allow_topology_change) {

@@ -16,10 +16,6 @@
 namespace ergc::cli {
 namespace {
 
-// Of a compact GLB's positions: within 1/16383 of the largest side, far below
-// a sketch's error, and what the meshopt codec packs well (docs/glb.md).
-constexpr int kDefaultPositionBits = 14;
-
 struct DecodeCliOptions {
   std::string input;
   std::string output;
@@ -30,7 +26,7 @@ struct DecodeCliOptions {
   std::size_t triangles = 0;
   std::string compress;  // empty: meshopt for a .glb
   bool no_normals = false;
-  int position_bits = kDefaultPositionBits;
+  int position_bits = 0;  //!< applies when bits_option is given; else the decode's own
   CLI::Option* compress_option = nullptr;
   CLI::Option* no_normals_option = nullptr;
   CLI::Option* bits_option = nullptr;
@@ -123,7 +119,8 @@ int run_decode(const DecodeCliOptions& options) {
                         : options.compress == "none"                 ? GlbCompression::kNone
                                                                      : GlbCompression::kMeshopt;
     write.normals = !options.no_normals;
-    write.position_bits = options.position_bits;
+    write.position_bits =
+        options.bits_option->count() > 0 ? options.position_bits : decoded->position_bits;
   }
   progress.stage(std::string("writing ").append(options.output));
   const Status written = write_mesh(decoded->mesh, options.output, write);
@@ -174,7 +171,8 @@ void add_decode_command(CLI::App& app, int& exit_code) {
       verb->add_flag("--no-normals", options->no_normals, "write no vertex normals in the GLB");
   options->bits_option =
       verb->add_option("--position-bits", options->position_bits,
-                       "bits per GLB position coordinate, 1-16 (default 14); 0: float")
+                       "bits per GLB position coordinate, 1-16 (default: what keeps the rounding "
+                       "within a tenth of the error the decode allows, 10-16); 0: float")
           ->check(CLI::Range(0, 16));
   CLI::Option* max_error =
       verb->add_option("--max-error", options->max_error,

@@ -8,6 +8,7 @@ add_library(ergc_core
   node_type.cpp
   octahedral.cpp
   orientation.cpp
+  position_grid.cpp
   quantization_grid.cpp
   sketch_validation.cpp
   topology.cpp

@@ -38,6 +38,8 @@ constexpr int kMaxSampleSubdivisions = 8;
 // bound: the meter samples, and the margin covers what lies between samples
 // (tests check the bound with CGAL's bounded-error Hausdorff distance).
 constexpr double kSampledMargin = 0.9;
+// The share of the bound the first decimation holds its samples to.
+constexpr double kFirstTolerance = 0.8;
 
 using Point = HalfEdgeMesh::Point;
 
@@ -119,21 +121,32 @@ class ModSurfaceSamples : public OpenMesh::Decimater::ModBaseT<HalfEdgeMesh> {
 
   float collapse_priority(const CollapseInfo& ci) override {
     Mesh& m = Base::mesh();
-    std::vector<Mesh::FaceHandle> after;
-    points_.clear();
+    after_.clear();
     for (const auto f : m.vf_range(ci.v0)) {
-      if (f != ci.fl && f != ci.fr) after.push_back(f);
-      const std::vector<Point>& own = m.property(samples_, f);
-      points_.insert(points_.end(), own.begin(), own.end());
+      if (f != ci.fl && f != ci.fr) after_.push_back(f);
     }
     m.set_point(ci.v0, ci.p1);  // the collapse, simulated
     const double limit = tolerance_ * tolerance_;
-    bool ok = true;
-    for (std::size_t i = 0; ok && i < points_.size(); ++i) {
-      ok = false;
-      for (std::size_t k = 0; !ok && k < after.size(); ++k) {
-        ok = squared_distance_to(points_[i], after[k]) <= limit;
+    // A point is held when some face after the collapse is near it. Most
+    // points stay near the face they were sampled on, so that face is tried
+    // first: the answer is the same, found after one test instead of half.
+    const auto held = [&](const Point& p, Mesh::FaceHandle own) {
+      if (own.is_valid() && squared_distance_to(p, own) <= limit) return true;
+      for (const auto f : after_) {
+        if (f != own && squared_distance_to(p, f) <= limit) return true;
       }
+      return false;
+    };
+    bool ok = true;
+    for (const auto f : m.vf_range(ci.v0)) {
+      const bool kept = f != ci.fl && f != ci.fr;
+      for (const Point& p : m.property(samples_, f)) {
+        if (!held(p, kept ? Mesh::FaceHandle(f) : Mesh::FaceHandle())) {
+          ok = false;
+          break;
+        }
+      }
+      if (!ok) break;
     }
     m.set_point(ci.v0, ci.p0);
     return ok ? float(Base::LEGAL_COLLAPSE) : float(Base::ILLEGAL_COLLAPSE);
@@ -177,7 +190,8 @@ class ModSurfaceSamples : public OpenMesh::Decimater::ModBaseT<HalfEdgeMesh> {
   }
 
   OpenMesh::FPropHandleT<std::vector<Point>> samples_;
-  std::vector<Point> points_;  // scratch, kept to spare allocations
+  std::vector<Point> points_;            // scratch, kept to spare allocations
+  std::vector<Mesh::FaceHandle> after_;  // scratch: the faces a collapse keeps
   double tolerance_ = HUGE_VAL;
 };
 
@@ -286,7 +300,9 @@ Expected<Mesh> decimate_surface(const Mesh& surface, const DecimationBudget& bud
   }
 
   if (!(budget.max_distance > 0)) return finish(surface);
-  double tolerance = budget.max_distance;
+  // The meter accepts 90 % of the bound and sees a little more than the
+  // samples the guard holds, so the first tolerance leaves it that room.
+  double tolerance = kFirstTolerance * budget.max_distance;
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt, tolerance *= kToleranceBackoff) {
     ++local.attempts;
     auto mesh = decimate_once(surface, Guards{true, true, tolerance}, 0);

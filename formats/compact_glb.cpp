@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/position_grid.h"
 #include "ergc/version.h"
 #include "formats/glb_container.h"
 #include "formats/mesh_writers.h"
@@ -19,6 +20,9 @@ namespace ergc::formats {
 namespace {
 
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+// Octahedral normals at 8 bits a component are within 0.7 degrees; fewer bits
+// saved under 7 % of the normal stream on fertility, not worth visible facets.
+constexpr int kNormalBits = 8;
 constexpr int kByte = 5120, kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
 
 void pad_to_4(std::string& bytes, char fill) {
@@ -31,7 +35,8 @@ struct Stream {
   std::size_t count = 0;   // elements (indices for the index stream)
   std::size_t stride = 0;  // bytes per element; 0 for indices
   int target = kArrayBuffer;
-  std::size_t index_size = 0;  // 2 or 4 for the index stream
+  std::size_t index_size = 0;    // 2 or 4 for the index stream
+  const char* filter = nullptr;  // the EXT_meshopt_compression filter, if any
 };
 
 template <typename T>
@@ -111,17 +116,14 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
   Stream position_stream;
   position_stream.count = vertex_count;
   if (options.position_bits > 0) {
-    // One step for the three axes: a uniform node scale keeps normals valid.
-    const double levels = std::ldexp(1.0, options.position_bits) - 1;
-    const double extent = box.extent();
-    const double step = extent > 0 ? extent / levels : 1.0;
+    const PositionGrid grid(box, options.position_bits);
+    const double step = grid.step;
     position_stream.stride = 8;  // three shorts and a pad: 4-byte aligned
     std::uint16_t lo[3] = {0xffff, 0xffff, 0xffff}, hi[3] = {0, 0, 0};
     for (const Vec3& p : positions) {
-      std::uint16_t q[4] = {0, 0, 0, 0};
+      const auto xyz = grid.point_of(p);
+      const std::uint16_t q[4] = {xyz[0], xyz[1], xyz[2], 0};
       for (int c = 0; c < 3; ++c) {
-        q[c] = static_cast<std::uint16_t>(
-            std::clamp(std::lround((p[c] - box.min[c]) / step), 0L, static_cast<long>(levels)));
         lo[c] = std::min(lo[c], q[c]);
         hi[c] = std::max(hi[c], q[c]);
       }
@@ -155,7 +157,21 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
     Stream normal_stream;
     normal_stream.count = vertex_count;
     normal_stream.stride = 4;
-    for (const Vec3& n : normals) append_raw(normal_stream.bytes, normal_as_bytes(n));
+    if (options.meshopt) {
+      // meshopt's octahedral filter: two components of kNormalBits bits each
+      // in the 4 bytes, which its codec compresses far better than
+      // three free bytes; the decoder's filter restores x, y and z.
+      std::vector<float> unit(4 * normals.size());
+      for (std::size_t v = 0; v < normals.size(); ++v) {
+        for (int c = 0; c < 3; ++c) unit[4 * v + c] = static_cast<float>(normals[v][c]);
+      }
+      normal_stream.bytes.resize(4 * normals.size());
+      meshopt_encodeFilterOct(normal_stream.bytes.data(), normals.size(), 4, kNormalBits,
+                              unit.data());
+      normal_stream.filter = "OCTAHEDRAL";
+    } else {
+      for (const Vec3& n : normals) append_raw(normal_stream.bytes, normal_as_bytes(n));
+    }
     streams.push_back(std::move(normal_stream));
     accessors.push_back({{"bufferView", 1},
                          {"componentType", kByte},
@@ -205,6 +221,7 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
                                   {"byteStride", s.stride > 0 ? s.stride : s.index_size},
                                   {"count", s.count},
                                   {"mode", s.stride > 0 ? "ATTRIBUTES" : "TRIANGLES"}};
+      if (s.filter != nullptr) extension["filter"] = s.filter;
       view["extensions"] = {{"EXT_meshopt_compression", extension}};
       bin += encoded;
     } else {

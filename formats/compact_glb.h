@@ -18,6 +18,7 @@ struct CompactGlbOptions {
   //! three axes, so normals need no correction); 0 keeps float positions.
   int position_bits = 14;
   bool normals = true;  //!< area-weighted vertex normals as normalized bytes
+                        //!< (octahedral-filtered under meshopt)
   bool meshopt = true;  //!< EXT_meshopt_compression of every buffer view
 };
 

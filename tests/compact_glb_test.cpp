@@ -11,7 +11,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include <meshoptimizer.h>
+
+#include <vector>
+
 #include "compare/mesh_distance.h"
+#include "core/position_grid.h"
 #include "core/topology.h"
 #include "ergc/mesh_io.h"
 #include "formats/draco_glb.h"
@@ -170,6 +175,61 @@ TEST(CompactGlb, DracoCarriesNormalsWhenAsked) {
       primitive["extensions"]["KHR_draco_mesh_compression"]["attributes"].contains("NORMAL"));
   EXPECT_FALSE(json_of(*without)["meshes"][0]["primitives"][0]["attributes"].contains("NORMAL"));
   EXPECT_GT(with->size(), without->size());
+}
+
+// Under meshopt the normals go through its octahedral filter: the view says
+// so, and what a client decodes (meshoptimizer's own decoder and filter)
+// points where the unfiltered bytes do: each is within about 0.7 degrees of
+// the true normal, so within 1.5 of each other.
+TEST(CompactGlb, MeshoptNormalsAreOctahedralAndNearTheUnfilteredOnes) {
+  const Mesh sphere = test::make_sphere(1.0, 24, 48);
+  auto filtered = formats::write_compact_glb(sphere, {14, true, true});
+  auto plain = formats::write_compact_glb(sphere, {14, true, false});
+  ASSERT_TRUE(filtered && plain);
+  const nlohmann::json gltf = json_of(*filtered);
+  const nlohmann::json& view = gltf["bufferViews"][1]["extensions"]["EXT_meshopt_compression"];
+  EXPECT_EQ(view["filter"], "OCTAHEDRAL");
+  EXPECT_EQ(view["byteStride"], 4);
+  const std::size_t count = view["count"];
+  const std::string bin = bin_of(*filtered);
+  std::vector<std::int8_t> decoded(4 * count);
+  ASSERT_EQ(meshopt_decodeVertexBuffer(decoded.data(), count, 4,
+                                       reinterpret_cast<const unsigned char*>(bin.data()) +
+                                           view["byteOffset"].get<std::size_t>(),
+                                       view["byteLength"].get<std::size_t>()),
+            0);
+  meshopt_decodeFilterOct(decoded.data(), count, 4);
+  const std::string plain_bin = bin_of(*plain);
+  const std::size_t plain_offset = json_of(*plain)["bufferViews"][1]["byteOffset"];
+  double worst = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    Vec3 a, b;
+    for (int c = 0; c < 3; ++c) {
+      (c == 0 ? a.x : c == 1 ? a.y : a.z) = decoded[4 * i + c] / 127.0;
+      (c == 0   ? b.x
+       : c == 1 ? b.y
+                : b.z) = static_cast<std::int8_t>(plain_bin[plain_offset + 4 * i + c]) / 127.0;
+    }
+    const double cosine = dot(a, b) / (norm(a) * norm(b));
+    worst = std::max(worst, std::acos(std::min(1.0, cosine)) * 180 / M_PI);
+  }
+  EXPECT_LT(worst, 1.5);
+  EXPECT_LT(filtered->size(),
+            formats::write_compact_glb(sphere, {14, false, true})->size() * 3 / 2);
+}
+
+// Two vertices a ten-thousandth of the box apart need 14 bits to stay two
+// grid points; vertices closer than 16 bits resolve get 16, the most there is.
+TEST(PositionGrid, DistinctBitsKeepNearVerticesApart) {
+  Mesh mesh = test::make_sphere(1.0, 8, 16);
+  EXPECT_EQ(distinct_position_bits(mesh, 10), 10);
+  const double extent = mesh.bounding_box().extent();
+  mesh.positions.push_back(mesh.positions[5] + Vec3{1e-4 * extent, 0, 0});
+  const int bits = distinct_position_bits(mesh, 10);
+  EXPECT_GE(std::ldexp(1.0, bits) - 1, 0.5e4);
+  EXPECT_LT(std::ldexp(1.0, bits - 1) - 1, 2e4);
+  mesh.positions.back() = mesh.positions[5] + Vec3{1e-6 * extent, 0, 0};
+  EXPECT_EQ(distinct_position_bits(mesh, 10), 16);
 }
 
 }  // namespace

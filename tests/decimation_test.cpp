@@ -11,6 +11,8 @@
 #include "core/topology.h"
 #include "ergc/decode.h"
 #include "ergc/files.h"
+#include "ergc/mesh_io.h"
+#include "formats/compact_glb.h"
 #include "tests/helpers.h"
 
 namespace ergc {
@@ -111,6 +113,20 @@ TEST(Decimation, GoldenSketchesDecodeWithinTheirDefaultBound) {
     EXPECT_LE(d->hausdorff, bound);
     EXPECT_NEAR(decimated->decimation_error * info->original.bounding_box.diagonal(), d->hausdorff,
                 0.2 * bound);
+    // The GLB's quantization at the bits the decode picked rounds within a
+    // tenth of the bound, with fewer bits than the 14 of a fixed default,
+    // and the file reads back as the same closed surface.
+    EXPECT_LT(decimated->position_bits, 14);
+    auto glb = formats::write_compact_glb(decimated->mesh, {decimated->position_bits, true, true});
+    ASSERT_TRUE(glb.has_value()) << glb.status().message();
+    auto back = read_mesh_from_memory(*glb, "decimated.glb");
+    ASSERT_TRUE(back.has_value()) << back.status().message();
+    const TopologyReport topology = measure_topology(*back);
+    EXPECT_TRUE(topology.is_closed_orientable_manifold());
+    EXPECT_EQ(topology.genus, decimated->topology.genus);
+    auto rounding = mesh_compare::mesh_distance(decimated->mesh, *back, 20000);
+    ASSERT_TRUE(rounding.has_value());
+    EXPECT_LE(rounding->hausdorff, 0.1 * bound);
   }
 }
 

@@ -86,6 +86,11 @@ struct Decoded {
   //! compare's sampled symmetric Hausdorff distance measures it (0 when
   //! nothing was collapsed).
   double decimation_error = 0;
+  //! Bits per coordinate for quantized GLB positions (WriteSettings) that
+  //! round each vertex by at most a tenth of the error this decode allows:
+  //! the decimation bound, or a quarter of the error the sketch was encoded
+  //! for; 10 to 16.
+  int position_bits = 14;
   //! The chunks of the file, how many were decoded (all, but under
   //! DecodeSettings::max_bytes) and the bytes they take from its start.
   std::size_t chunks = 1;
