@@ -87,11 +87,13 @@ TEST(Progressive, EveryPrefixOfAnalyticShapesDecodesToTheirGenus) {
     const char* name;
     Mesh mesh;
   };
-  const std::vector<Shape> shapes = {
+  std::vector<Shape> shapes = {
+      {"genus 3 chain", test::make_genus_chain(3)},
       {"sphere", test::make_sphere(1.0, 24, 48)},
       {"standing torus", test::make_torus(1.0, 0.35, 64, 32, {1, 0, 0})},
-      {"genus 3 chain", test::make_genus_chain(3)},
   };
+  // Under the sanitizers the chain alone (the same code, a third of the time).
+  if (test::kSanitizedBuild) shapes.resize(1);
   std::size_t chunks = 0;
   for (const Shape& shape : shapes) {
     EncodeSettings settings;
@@ -134,6 +136,11 @@ TEST(Progressive, EveryPrefixOfTheGoldenFilesDecodes) {
                  {"fertility_v4.erg", "good/fertility.off"},
                  {"fertility_draco_v4.erg", "good/fertility.off"}};
   for (const auto& g : goldens) {
+    // Under the sanitizers one plain and one Draco file cover the code.
+    const std::string file = g.file;
+    if (test::kSanitizedBuild && file != "sphere_v4.erg" && file != "fertility_draco_v4.erg") {
+      continue;
+    }
     const std::string path = test::shared_mesh(g.original);
     if (path.empty()) GTEST_SKIP() << "no corpus at " << ERGC_SHARED_MESHES;
     auto mesh = read_mesh(path);
