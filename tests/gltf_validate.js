@@ -3,14 +3,17 @@
 // gltf-validator, which has a JavaScript API and no command line).
 // Usage: node tests/gltf_validate.js FILE...  Prints one line per file
 // ("FILE: N errors, M warnings" plus the messages) and exits 1 when any file
-// has an error, 2 on usage or I/O failure.
+// has an error, 2 on usage or I/O failure. A GLB with EXT_meshopt_compression
+// is validated twice: as written (the validator checks the extension's JSON
+// but reads no compressed data) and with its buffers decoded by meshopt's
+// reference decoder (tests/meshopt_unpack.mjs, line "FILE (meshopt decoded)"),
+// so its accessors are checked against the data they describe.
 'use strict';
 const fs = require('fs');
 const path = require('path');
 const validator = require('gltf-validator');
 
-async function validate(file) {
-  const bytes = new Uint8Array(fs.readFileSync(file));
+async function validate(file, bytes, label) {
   const dir = path.dirname(file);
   const report = await validator.validateBytes(bytes, {
     uri: path.basename(file),
@@ -22,7 +25,7 @@ async function validate(file) {
       }),
   });
   const issues = report.issues;
-  console.log(`${file}: ${issues.numErrors} errors, ${issues.numWarnings} warnings`);
+  console.log(`${label}: ${issues.numErrors} errors, ${issues.numWarnings} warnings`);
   for (const m of issues.messages) {
     if (m.severity <= 1) console.log(`  ${m.severity === 0 ? 'error' : 'warning'} ${m.code} ${m.pointer || ''}: ${m.message}`);
   }
@@ -38,7 +41,14 @@ async function main() {
   let errors = 0;
   for (const f of files) {
     try {
-      errors += await validate(f);
+      const bytes = new Uint8Array(fs.readFileSync(f));
+      errors += await validate(f, bytes, f);
+      if (f.endsWith('.glb')) {
+        const { usesMeshopt, unpackMeshopt } = await import('./meshopt_unpack.mjs');
+        if (usesMeshopt(bytes)) {
+          errors += await validate(f, await unpackMeshopt(bytes), `${f} (meshopt decoded)`);
+        }
+      }
     } catch (e) {
       console.error(`${f}: ${e}`);
       process.exit(2);

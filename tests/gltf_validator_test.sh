@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ctest: decodes sketches to every GLB variant (meshopt, quantized, float,
 # Draco, each with and without normals) and glTF and runs the Khronos glTF
-# validator on them, expecting 0 errors; ergc reads each GLB back with the
+# validator on them, expecting 0 errors (meshopt files also with their
+# buffers decoded, tests/meshopt_unpack.mjs); ergc reads each GLB back with the
 # triangle count decode reported. Skips (exit 77) without node or
 # without the validator package (scripts/install-deps.sh runs `npm ci` in tests/).
 set -euo pipefail
@@ -58,4 +59,11 @@ for sample in "$source_dir/samples/fertility.off" "$source_dir/../shared/meshes/
   "$ergc" decode "$work/$name.erg" -o "$work/$name.gltf" >/dev/null
   "$ergc" graph "$sample" -o "$work/$name.graph.glb" >/dev/null
 done
-node "$tests_dir/gltf_validate.js" "$work"/*.glb "$work"/*.gltf
+node "$tests_dir/gltf_validate.js" "$work"/*.glb "$work"/*.gltf | tee "$work/report.txt"
+# Every meshopt file was validated a second time with its buffers decoded.
+meshopt_files=$(grep -l EXT_meshopt_compression "$work"/*.glb | wc -l)
+decoded=$(grep -c '(meshopt decoded): 0 errors' "$work/report.txt" || true)
+if [[ $meshopt_files -eq 0 || $decoded -ne $meshopt_files ]]; then
+  echo "FAIL: $decoded of $meshopt_files meshopt GLBs validated with their buffers decoded"
+  exit 1
+fi
