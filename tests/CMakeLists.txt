@@ -66,6 +66,21 @@ add_test(NAME gltf_validator
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Every GLB variant ergc writes loads in three.js in headless chromium
+# (tests/browser/). Not in the sanitized build: it checks files and a
+# browser, no C++ the sanitizers would see that gltf_validator does not run.
+if(NOT ERGC_SANITIZE)
+  find_program(ERGC_NODE node)
+  if(ERGC_NODE)
+    add_test(NAME browser_glb_three
+             COMMAND ${ERGC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/glb_three_test.mjs
+                     $<TARGET_FILE:ergc> ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME browser_glb_three COMMAND sh -c "echo 'SKIP: node is not installed'; exit 77")
+  endif()
+  set_tests_properties(browser_glb_three PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endif()
+
 # `cmake --install` into a fresh prefix, then a consumer project built with
 # find_package(ergc) and with pkg-config, run on a bundled mesh.
 if(ERGC_INSTALL)
