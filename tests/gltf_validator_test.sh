@@ -21,7 +21,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for sample in "$source_dir/samples/fertility.off" "$source_dir/../shared/meshes/good/torus.STL"; do
   [[ -f "$sample" ]] || continue
-  name=$(basename "${sample%%.*}")
+  name=$(basename "$sample")
+  name=${name%%.*}  # the file name up to its first dot (the path has "..")
   "$ergc" encode "$sample" -o "$work/$name.erg" --slices 32 --sections 4 >/dev/null
   faces=$("$ergc" decode "$work/$name.erg" -o "$work/$name.glb" --json |
     node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>console.log(JSON.parse(s).faces))')
