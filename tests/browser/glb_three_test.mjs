@@ -8,6 +8,7 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { launchBrowser, nodeModules, openPage, runBrowserTest, skipUnlessBrowserTools,
          startServer } from './harness.mjs';
 
@@ -111,7 +112,7 @@ await runBrowserTest(async (opened) => {
   const written = performance.now();
   const writeSeconds = seconds(started);
   const server = opened(await startServer({
-    '/': path.dirname(new URL(import.meta.url).pathname),
+    '/': path.dirname(fileURLToPath(import.meta.url)),
     '/three/': path.join(nodeModules, 'three'),
     '/files/': work,
   }));
