@@ -2,7 +2,8 @@
 // MeshoptDecoder), renders it and reports what a client sees: triangles of
 // the triangle meshes, the world bounding box of their vertices (through the
 // node transform, so a quantized file is dequantized), which meshes carry
-// normals, and the luminance variance of the rendered pixels.
+// normals, the luminance variance of the rendered pixels, and the load time
+// (fetch, decode, parse; the first Draco file also fetches its decoder).
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
@@ -46,7 +47,9 @@ function renderedVariance(scene, box) {
 }
 
 window.inspectGlb = async (url) => {
+  const started = performance.now();
   const gltf = await loader.loadAsync(url);
+  const loadMs = performance.now() - started;
   const scene = gltf.scene;
   scene.updateMatrixWorld(true);
   let triangles = 0;
@@ -62,6 +65,6 @@ window.inspectGlb = async (url) => {
     box.expandByObject(object, true);
   });
   const variance = box.isEmpty() ? 0 : renderedVariance(scene, box);
-  return { triangles, normals, min: box.min.toArray(), max: box.max.toArray(), variance };
+  return { triangles, normals, min: box.min.toArray(), max: box.max.toArray(), variance, loadMs };
 };
 window.pageReady = true;

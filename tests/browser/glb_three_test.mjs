@@ -126,7 +126,7 @@ await runBrowserTest(async (opened) => {
     const problems = check(file, seen);
     failures += problems.length > 0 ? 1 : 0;
     console.log(`${file.name}: ${seen.triangles} triangles, normals ${seen.normals}, variance ` +
-                `${seen.variance.toFixed(0)}${problems.length ? `: FAIL: ${problems.join('; ')}` : ''}`);
+                `${seen.variance.toFixed(0)}, loaded in ${seen.loadMs.toFixed(0)} ms${problems.length ? `: FAIL: ${problems.join('; ')}` : ''}`);
   }
   if (failures > 0) throw new Error(`${failures} of ${files.length} GLB files`);
   console.log(`all ${files.length} GLB files load in three.js as ergc reports them ` +
