@@ -66,6 +66,21 @@ add_test(NAME gltf_validator
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# The viewer (web/viewer/) in headless chromium: GLB input needs only three.js;
+# .erg input needs the WebAssembly decoder scripts/build-web.sh builds into
+# <build>/web, and skips without it. Not in the sanitized build: no C++ of
+# this build runs in the browser.
+if(NOT ERGC_SANITIZE)
+  set(ERGC_WEB_BUILD_DIR ${PROJECT_BINARY_DIR}/web CACHE PATH
+      "Where scripts/build-web.sh built the WebAssembly decoder")
+  foreach(mode glb sketch)
+    add_test(NAME viewer_${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.sh ${mode}
+                     $<TARGET_FILE:ergc> ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(viewer_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()
+
 # `cmake --install` into a fresh prefix, then a consumer project built with
 # find_package(ergc) and with pkg-config, run on a bundled mesh.
 if(ERGC_INSTALL)
