@@ -112,6 +112,9 @@ function segmentPositions(line) {
     out.push(position.getX(at(i)), position.getY(at(i)), position.getZ(at(i)),
              position.getX(at(i + 1)), position.getY(at(i + 1)), position.getZ(at(i + 1)));
   }
+  if (line.isLineLoop && count > 2) {
+    out.push(...out.slice(-3), ...out.slice(0, 3));
+  }
   return out;
 }
 
@@ -119,7 +122,6 @@ function segmentPositions(line) {
 // panel and its facts.
 class Slot {
   constructor(index) {
-    this.index = index;
     this.panel = document.getElementById(`panel-${index}`);
     this.scene = new THREE.Scene();
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x6a6f78, 1.6));
