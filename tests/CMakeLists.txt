@@ -79,6 +79,17 @@ if(NOT ERGC_SANITIZE)
     add_test(NAME browser_glb_three COMMAND sh -c "echo 'SKIP: node is not installed'; exit 77")
   endif()
   set_tests_properties(browser_glb_three PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+  # The viewer (web/viewer/) in headless chromium: GLB input needs only
+  # three.js; .erg input needs the WebAssembly decoder scripts/build-web.sh
+  # builds into <build>/web, and skips without it.
+  set(ERGC_WEB_BUILD_DIR ${PROJECT_BINARY_DIR}/web CACHE PATH
+      "Where scripts/build-web.sh built the WebAssembly decoder")
+  foreach(mode glb sketch)
+    add_test(NAME viewer_${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.sh ${mode}
+                     $<TARGET_FILE:ergc> ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(viewer_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
 endif()
 
 # `cmake --install` into a fresh prefix, then a consumer project built with
