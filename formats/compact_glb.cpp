@@ -237,6 +237,7 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
         {{"byteLength", decoded_offset},
          {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
   }
+  if (options.sketch != nullptr) embed_sketch(gltf, bin, *options.sketch);
 
   return glb_container(gltf.dump(), std::move(bin));
 }

@@ -9,6 +9,7 @@
 
 #include "ergc/mesh.h"
 #include "ergc/status.h"
+#include "formats/sketch_glb.h"
 
 namespace ergc::formats {
 
@@ -19,6 +20,8 @@ struct CompactGlbOptions {
   int position_bits = 14;
   bool normals = true;  //!< area-weighted vertex normals as normalized bytes
   bool meshopt = true;  //!< EXT_meshopt_compression of every buffer view
+  //! When set, also carries this sketch (ERGC_sketch, formats/sketch_glb.h).
+  const GlbSketch* sketch = nullptr;
 };
 
 //! The GLB bytes of `mesh` as one indexed triangle primitive. Triangles are

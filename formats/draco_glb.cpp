@@ -16,7 +16,8 @@
 
 namespace ergc::formats {
 
-Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool normals) {
+Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool normals,
+                                      const GlbSketch* sketch) {
   const std::size_t n = mesh.positions.size();
   if (n == 0 || mesh.triangles.empty() || n > std::numeric_limits<std::uint32_t>::max()) {
     return internal_error("draco glb: the mesh is empty or too large");
@@ -92,7 +93,8 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool 
       {"mode", 4},
       {"extensions",
        {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", draco_attributes}}}}}};
-  gltf["meshes"] = {{{"name", "mesh"}, {"primitives", {primitive}}}};
+  // json::array, not braces: clang reads `{primitive}` as a copy of it.
+  gltf["meshes"] = {{{"name", "mesh"}, {"primitives", nlohmann::json::array({primitive})}}};
   gltf["accessors"] = {
       {{"componentType", 5126},
        {"count", n},
@@ -104,8 +106,10 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool 
     gltf["accessors"].push_back({{"componentType", 5126}, {"count", n}, {"type", "VEC3"}});
   gltf["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", buffer.size()}}};
   gltf["buffers"] = {{{"byteLength", buffer.size()}}};
+  std::string bin(buffer.data(), buffer.size());
+  if (sketch != nullptr) embed_sketch(gltf, bin, *sketch);
 
-  return glb_container(gltf.dump(), std::string(buffer.data(), buffer.size()));
+  return glb_container(gltf.dump(), std::move(bin));
 }
 
 Expected<DracoPrimitive> decode_draco_primitive(std::string_view bytes, int position_id,

@@ -10,6 +10,7 @@
 
 #include "ergc/mesh.h"
 #include "ergc/status.h"
+#include "formats/sketch_glb.h"
 
 namespace ergc::formats {
 
@@ -19,10 +20,11 @@ namespace ergc::formats {
 //! index accessors declared without buffer views as the extension requires,
 //! and the extension both used and required. With `normals`, the smooth
 //! vertex normals of formats/vertex_normals.h as a NORMAL attribute
-//! (Draco's octahedral coding at kDracoNormalBits). Fails with kInternal when
+//! (Draco's octahedral coding at kDracoNormalBits). With `sketch`, also
+//! carries it (ERGC_sketch, formats/sketch_glb.h). Fails with kInternal when
 //! Draco fails or the mesh breaks its invariant.
 Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits = 14,
-                                      bool normals = false);
+                                      bool normals = false, const GlbSketch* sketch = nullptr);
 
 //! Bits of Draco's quantized normals: about 0.2 degrees apart.
 inline constexpr int kDracoNormalBits = 10;

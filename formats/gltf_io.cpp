@@ -41,6 +41,7 @@
 #include "formats/gzip_input.h"
 #include "formats/json_nesting.h"
 #include "formats/meshopt_buffers.h"
+#include "formats/sketch_glb.h"
 #include "formats/vertex_welding.h"
 
 namespace ergc::formats {
@@ -897,6 +898,11 @@ bool readable_required_extension(const std::string& extension) {
 
 Expected<Mesh> collect(const gltf::Model& model, const std::string& name, MeshReadInfo& info) {
   for (const std::string& extension : model.extensionsRequired) {
+    if (extension == kSketchExtension) {
+      // Its mesh is a placeholder: the surface is the sketch's to rebuild.
+      return parse_error(name, std::string("holds a shape sketch and no mesh (") +
+                                   kSketchExtension + " required): decode it with ergc decode");
+    }
     if (!readable_required_extension(extension)) {
       return parse_error(name,
                          "requires extension " + one_line(extension) + ", which ergc cannot read");
@@ -1107,8 +1113,10 @@ std::optional<std::string> glb_with_json(std::string_view bytes, std::size_t len
   return glb_of(std::move(json), bytes.substr(20 + old_json, length - 20 - old_json));
 }
 
-Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& name,
-                                   MeshReadInfo& info) {
+// Parses `bytes` (a GLB or .gltf) into `model` with every container check
+// and the JSON rewrites above, but reads no geometry.
+Status load_model(std::string_view bytes, const std::string& name, MeshReadInfo& info,
+                  gltf::Model& model) {
   if (bytes.empty()) return parse_error(name, "empty file");
   if (bytes.size() >= std::numeric_limits<unsigned int>::max()) {
     return parse_error(name, "file too large for glTF (4 GiB or more)");
@@ -1119,7 +1127,6 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
   loader.SetFsCallbacks(
       {&file_exists, &expand_file_path, &read_whole_file, &write_whole_file, &access});
   loader.SetImageLoader(&ignore_image, nullptr);
-  gltf::Model model;
   std::string error, warning;
   bool loaded = false;
   if (is_glb(bytes)) {
@@ -1168,7 +1175,88 @@ Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& na
                        "invalid " + info.format + ": " +
                            (error.empty() ? std::string("tinygltf failed") : one_line(error)));
   }
+  return Status();
+}
+
+Expected<Mesh> read_gltf_unguarded(std::string_view bytes, const std::string& name,
+                                   MeshReadInfo& info) {
+  gltf::Model model;
+  ERGC_RETURN_IF_ERROR(load_model(bytes, name, info, model));
   return collect(model, name, info);
+}
+
+// ---------------------------------------------------------------------------
+// ERGC_sketch (formats/sketch_glb.h): the extension object on a mesh, each
+// property checked, and its buffer view's range checked against the loaded
+// buffer before the bytes are copied.
+
+// A non-negative integer property of `object`, or nothing.
+std::optional<std::size_t> count_property(const gltf::Value& object, const char* key) {
+  if (!object.Has(key)) return std::nullopt;
+  const gltf::Value& value = object.Get(key);
+  if (!value.IsInt() || value.GetNumberAsInt() < 0) return std::nullopt;
+  return static_cast<std::size_t>(value.GetNumberAsInt());
+}
+
+Expected<GltfSketch> sketch_of(const gltf::Model& model, const gltf::Value& extension,
+                               std::size_t mesh, const std::string& name) {
+  const std::string where = std::string("meshes[") + std::to_string(mesh) + "]." + kSketchExtension;
+  const auto fail = [&](const std::string& what) { return parse_error(name, where + ": " + what); };
+  if (!extension.IsObject()) return fail("not an object");
+  const std::optional<std::size_t> view_index = count_property(extension, "bufferView");
+  const std::optional<std::size_t> length = count_property(extension, "byteLength");
+  const std::optional<std::size_t> genus = count_property(extension, "originalGenus");
+  const std::optional<std::size_t> components = count_property(extension, "originalComponents");
+  if (!view_index) return fail("bufferView is missing or not an index");
+  if (!length || *length == 0) return fail("byteLength is missing or not a positive integer");
+  if (!genus || !components) {
+    return fail("originalGenus and originalComponents must be integers >= 0");
+  }
+  if (*view_index >= model.bufferViews.size()) {
+    return fail("bufferView " + std::to_string(*view_index) + " of " +
+                std::to_string(model.bufferViews.size()) + " does not exist");
+  }
+  const gltf::BufferView& view = model.bufferViews[*view_index];
+  if (view.buffer != 0 || view.byteStride != 0) {
+    return fail("its buffer view must be of buffer 0 (the binary chunk), without byteStride");
+  }
+  if (view.byteLength != *length) {
+    return fail("byteLength " + std::to_string(*length) + " differs from its buffer view's " +
+                std::to_string(view.byteLength));
+  }
+  const std::size_t stored = model.buffers.empty() ? 0 : model.buffers[0].data.size();
+  if (view.byteOffset > stored || view.byteLength > stored - view.byteOffset) {
+    return fail("its buffer view (" + std::to_string(view.byteLength) + " bytes at " +
+                std::to_string(view.byteOffset) + ") overruns the " + std::to_string(stored) +
+                " bytes of buffer 0");
+  }
+  GltfSketch sketch;
+  const auto* begin = reinterpret_cast<const char*>(model.buffers[0].data.data()) + view.byteOffset;
+  sketch.bytes.assign(begin, view.byteLength);
+  sketch.original_genus = static_cast<long>(*genus);
+  sketch.original_components = *components;
+  sketch.required = std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(),
+                              kSketchExtension) != model.extensionsRequired.end();
+  return sketch;
+}
+
+Expected<std::optional<GltfSketch>> read_gltf_sketch_unguarded(std::string_view bytes,
+                                                               const std::string& name) {
+  MeshReadInfo info;
+  gltf::Model model;
+  ERGC_RETURN_IF_ERROR(load_model(bytes, name, info, model));
+  for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+    const auto found = model.meshes[m].extensions.find(kSketchExtension);
+    if (found == model.meshes[m].extensions.end()) continue;
+    auto sketch = sketch_of(model, found->second, m, name);
+    if (!sketch) return sketch.status();
+    return std::optional<GltfSketch>(std::move(*sketch));
+  }
+  if (std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(),
+                kSketchExtension) != model.extensionsRequired.end()) {
+    return parse_error(name, std::string("requires ") + kSketchExtension + " but no mesh has it");
+  }
+  return std::optional<GltfSketch>();
 }
 
 // ---------------------------------------------------------------------------
@@ -1370,6 +1458,19 @@ bool is_glb(std::string_view bytes) { return bytes.size() >= 4 && bytes.substr(0
 Expected<Mesh> read_gltf(std::string_view bytes, const std::string& name, MeshReadInfo& info) {
   try {
     return read_gltf_unguarded(bytes, name, info);
+  } catch (const std::bad_alloc&) {
+    return parse_error(name, "out of memory while reading glTF");
+  } catch (const std::exception& e) {
+    return parse_error(name, std::string("invalid glTF (") + one_line(e.what()) + ")");
+  } catch (...) {
+    return parse_error(name, "invalid glTF");
+  }
+}
+
+Expected<std::optional<GltfSketch>> read_gltf_sketch(std::string_view bytes,
+                                                     const std::string& name) {
+  try {
+    return read_gltf_sketch_unguarded(bytes, name);
   } catch (const std::bad_alloc&) {
     return parse_error(name, "out of memory while reading glTF");
   } catch (const std::exception& e) {

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,8 +65,32 @@ bool is_glb(std::string_view bytes);
 //! compressed views that are corrupt or claim more than their bytes can hold,
 //! non-finite positions, cyclic node hierarchies, a required extension ergc
 //! cannot read (named in the message: one that may change the triangles,
-//! such as EXT_mesh_gpu_instancing), or scenes too large to instantiate.
+//! such as EXT_mesh_gpu_instancing), ERGC_sketch required (a GLB holding only
+//! a sketch, which read_gltf_sketch reads), or scenes too large to instantiate.
 Expected<Mesh> read_gltf(std::string_view bytes, const std::string& name, MeshReadInfo& info);
+
+//! What the ERGC_sketch extension (formats/sketch_glb.h) of a glTF states,
+//! with the bytes its buffer view holds.
+struct GltfSketch {
+  std::string bytes;  //!< the .erg file, unchecked
+  long original_genus = 0;
+  std::size_t original_components = 0;
+  //! ERGC_sketch is in extensionsRequired: the mesh is a placeholder and
+  //! read_gltf refuses the file.
+  bool required = false;
+};
+
+//! The sketch carried by the first mesh of `bytes` (read as read_gltf reads
+//! it, with the same container checks) that has the ERGC_sketch extension;
+//! nothing when none has. Fails with kBadInput for what read_gltf refuses
+//! before it reads geometry, for an extension object that is not an object
+//! or lacks an integer bufferView, a positive byteLength or originalGenus /
+//! originalComponents >= 0, for a buffer view that does not exist, is not of
+//! buffer 0, has a stride, differs in length or overruns the buffer (checked
+//! before the bytes are copied), and for a file that requires the extension
+//! but carries no sketch. The sketch's own bytes are not checked here.
+Expected<std::optional<GltfSketch>> read_gltf_sketch(std::string_view bytes,
+                                                     const std::string& name);
 
 //! The GLB bytes of `scene`: positions as float VEC3 with min/max, indices as
 //! uint32, COLOR_0 as float VEC4, all in one binary buffer with 4-byte aligned

@@ -154,7 +154,8 @@ Expected<Mesh> read_mesh_from_memory(std::string_view bytes, const std::string& 
   });
 }
 
-Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings& settings) {
+Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings& settings,
+                  const GlbSketch* sketch) {
   try {
     const PathFormat format = classify(path);
     if (format.gzip) return usage_error(path + ": compressed (.gz) output is not supported");
@@ -165,6 +166,11 @@ Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings
     if (!settings.is_plain() && format.format != Format::kGlb) {
       return usage_error(path + ": compression, quantization and normals need a .glb output");
     }
+    const bool embeds = settings.sketch_embedding != SketchEmbedding::kNone;
+    if (embeds && format.format != Format::kGlb) {
+      return usage_error(path + ": an embedded sketch needs a .glb output");
+    }
+    if (embeds && sketch == nullptr) return internal_error(path + ": no sketch to embed");
     if (settings.position_bits < 0 || settings.position_bits > 16) {
       return usage_error(path + ": position bits must be 0 (float) to 16");
     }
@@ -183,14 +189,19 @@ Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings
         bytes = write_stl_bytes(mesh);
         break;
       case Format::kGlb:
-        if (draco) {
+        if (settings.sketch_embedding == SketchEmbedding::kSketchOnly) {
+          bytes = write_sketch_only_glb(*sketch);
+        } else if (draco) {
           bytes = write_draco_glb(mesh, settings.position_bits > 0 ? settings.position_bits : 14,
-                                  settings.normals);
+                                  settings.normals, embeds ? sketch : nullptr);
         } else if (settings.is_plain()) {
           bytes = write_glb(mesh);
         } else {
-          bytes = write_compact_glb(mesh, {settings.position_bits, settings.normals,
-                                           settings.compression == GlbCompression::kMeshopt});
+          // Also the float, uncompressed GLB with a sketch: the plain
+          // writer (tinygltf) has no place for one.
+          bytes = write_compact_glb(
+              mesh, {settings.position_bits, settings.normals,
+                     settings.compression == GlbCompression::kMeshopt, embeds ? sketch : nullptr});
         }
         break;
       case Format::kGltf:
