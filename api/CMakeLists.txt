@@ -3,6 +3,7 @@
 set(ergc_api_sources
   compare.cpp
   decode.cpp
+  embedded_sketch.cpp
   encode.cpp
   files.cpp
   graph_pipeline.cpp

@@ -5,9 +5,11 @@
 
 #include "compare/mesh_distance.h"
 #include "container/container.h"
+#include "core/parse_error.h"
 #include "core/sketch_validation.h"
 #include "decoder/decimation.h"
 #include "decoder/reconstruction.h"
+#include "ergc/embedded_sketch.h"
 #include "ergc/sketch_info.h"
 
 namespace ergc {
@@ -41,6 +43,16 @@ Expected<Decoded> decode(std::string_view bytes, const std::string& name,
     if (settings.on_stage) settings.on_stage(step);
   };
   stage("reading the sketch");
+  if (is_glb(bytes)) {
+    auto embedded = read_embedded_sketch(bytes, name);
+    if (!embedded) return embedded.status();
+    if (!embedded->has_value()) {
+      return parse_error(name,
+                         "a GLB without a sketch (no ERGC_sketch extension): only one "
+                         "written with --embed-sketch or --sketch-only decodes");
+    }
+    return decode((*embedded)->bytes, name + ": embedded sketch", settings);
+  }
   ContainerInfo info;
   auto sketch = container::decode_sketch(bytes, name, &info, settings.max_bytes);
   if (!sketch) return sketch.status();

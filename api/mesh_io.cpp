@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "container/container.h"
 #include "ergc/repair.h"
 #include "formats/mesh_io.h"
 #include "repair/mesh_repair.h"
@@ -21,7 +22,16 @@ Expected<Mesh> read_mesh_from_memory(std::string_view bytes, const std::string& 
 }
 
 Status write_mesh(const Mesh& mesh, const std::string& path, const WriteSettings& settings) {
-  return formats::write_mesh(mesh, path, settings);
+  if (settings.sketch_embedding == SketchEmbedding::kNone) {
+    return formats::write_mesh(mesh, path, settings);
+  }
+  // The extension states the original's genus: read it from the sketch,
+  // which is checked on the way, so a GLB never carries a corrupt one.
+  auto sketch = container::decode_sketch(settings.sketch, path + ": sketch to embed");
+  if (!sketch) return sketch.status();
+  const formats::GlbSketch carried{settings.sketch, static_cast<long>(sketch->original.genus()),
+                                   sketch->original.components()};
+  return formats::write_mesh(mesh, path, settings, &carried);
 }
 
 Expected<Mesh> repair_mesh(const Mesh& mesh, RepairReport* report) {

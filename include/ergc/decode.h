@@ -97,7 +97,9 @@ struct Decoded {
   double mean_rel = 0;
 };
 
-//! Rebuilds a closed surface from container bytes alone: a tube per arc
+//! Rebuilds a closed surface from container bytes alone (or from the sketch
+//! a GLB carries, ergc/embedded_sketch.h, its messages naming it
+//! "NAME: embedded sketch"; a GLB without one is kBadInput): a tube per arc
 //! segment, a genus-0 patch per node, blending, decimation within
 //! settings.max_error or settings.max_triangles, then the topology check.
 //! `name` names the input in messages. Errors: kBadInput for corrupt bytes

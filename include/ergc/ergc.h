@@ -4,6 +4,7 @@
 
 #include "ergc/compare.h"
 #include "ergc/decode.h"
+#include "ergc/embedded_sketch.h"
 #include "ergc/encode.h"
 #include "ergc/files.h"
 #include "ergc/graph_export.h"

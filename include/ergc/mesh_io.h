@@ -46,6 +46,19 @@ enum class GlbCompression {
   kDraco,    //!< KHR_draco_mesh_compression
 };
 
+//! Whether a .glb also carries the .erg sketch it was decoded from, in the
+//! ERGC_sketch extension (docs/extensions/ERGC_sketch).
+enum class SketchEmbedding {
+  kNone,
+  //! The mesh as usual plus the sketch, the extension used but not
+  //! required: every viewer shows the mesh, a client with the extension can
+  //! rebuild the surface from the sketch.
+  kWithMesh,
+  //! The sketch alone (no geometry; the extension required): about the
+  //! .erg's size plus 400 bytes of glTF JSON.
+  kSketchOnly,
+};
+
 //! How write_mesh encodes what the extension leaves open. The defaults write
 //! the plain GLB of ergc 0.4 (float positions, no normals); `ergc decode`
 //! asks for the compact one (docs/glb.md). Any setting other than the
@@ -61,8 +74,16 @@ struct WriteSettings {
   //! Smooth (area-weighted) vertex normals as normalized signed bytes
   //! (Draco: its 10-bit octahedral normals).
   bool normals = false;
+  //! With kWithMesh or kSketchOnly (a .glb only), `sketch` must hold a whole
+  //! .erg file, which is checked (as ergc::inspect does) and stored byte for
+  //! byte with the genus and components it records. With kSketchOnly the
+  //! mesh, compression, bits and normals are not used. The bytes are not
+  //! copied into the settings: they must outlive the write_mesh call.
+  SketchEmbedding sketch_embedding = SketchEmbedding::kNone;
+  std::string_view sketch;
   bool is_plain() const {
-    return !draco && compression == GlbCompression::kNone && position_bits == 0 && !normals;
+    return !draco && compression == GlbCompression::kNone && position_bits == 0 && !normals &&
+           sketch_embedding == SketchEmbedding::kNone;
   }
 };
 
@@ -71,8 +92,9 @@ struct WriteSettings {
 //! rename; on failure nothing is left (formats/atomic_file.h). OBJ, OFF and PLY
 //! (binary, double) are lossless; STL and glTF store floats.
 //! Errors: kUsage for an unknown extension, an unwritable path, or settings
-//! a format cannot hold (position_bits outside 0 to 16, compression or
-//! normals for a format other than .glb), kInternal
+//! a format cannot hold (position_bits outside 0 to 16, compression,
+//! normals or a sketch for a format other than .glb), kBadInput for a
+//! sketch to embed that is not a valid .erg file, kInternal
 //! for a mesh breaking its invariant or a failed write.
 ERGC_API Status write_mesh(const Mesh& mesh, const std::string& path,
                            const WriteSettings& settings = {});
