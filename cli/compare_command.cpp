@@ -6,6 +6,7 @@
 #include "cli/command_support.h"
 #include "cli/progress.h"
 #include "ergc/compare.h"
+#include "ergc/embedded_sketch.h"
 #include "ergc/graph_export.h"
 #include "ergc/mesh_io.h"
 #include "ergc/topology.h"
@@ -54,10 +55,10 @@ int run_compare(const CompareOptions& options) {
   // which step runs, on a terminal only.
   StageProgress progress("compare", !options.json && ProgressBar::stderr_is_terminal());
   progress.stage(std::string("reading ").append(options.a));
-  auto a = ergc::read_mesh(options.a);
+  auto a = ergc::read_surface(options.a);
   if (!a) return report_error(a.status());
   progress.stage(std::string("reading ").append(options.b));
-  auto b = ergc::read_mesh(options.b);
+  auto b = ergc::read_surface(options.b);
   if (!b) return report_error(b.status());
   const Stopwatch clock;
   CompareSettings settings;
@@ -119,8 +120,9 @@ int run_compare(const CompareOptions& options) {
 void add_compare_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* verb = app.add_subcommand("compare", "Topology, graphs and distance of two meshes");
-  verb->add_option("A", options->a, "reference mesh")->required();
-  verb->add_option("B", options->b, "mesh to compare with A")->required();
+  verb->add_option("A", options->a, "reference mesh (or a GLB holding only a sketch)")->required();
+  verb->add_option("B", options->b, "mesh to compare with A (or a GLB holding only a sketch)")
+      ->required();
   verb->add_option("--slices", options->slices, "levels of the side-by-side graphs")
       ->check(CLI::Range(1, 1 << 20));
   verb->add_option("--direction", options->direction, "height direction: x, y, z or X,Y,Z");

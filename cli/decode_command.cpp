@@ -5,11 +5,14 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cli/command_support.h"
 #include "cli/progress.h"
 #include "core/atomic_file.h"
 #include "ergc/decode.h"
+#include "ergc/embedded_sketch.h"
 #include "ergc/files.h"
 #include "ergc/mesh_io.h"
 
@@ -35,6 +38,9 @@ struct DecodeCliOptions {
   CLI::Option* no_normals_option = nullptr;
   CLI::Option* bits_option = nullptr;
   std::size_t max_bytes = 0;  //!< 0: the whole sketch
+  bool embed_sketch = false;
+  bool sketch_only = false;
+  std::vector<CLI::Option*> mesh_options;  //!< those that shape a mesh --sketch-only omits
 };
 
 std::string extension_of(const std::string& path) {
@@ -92,6 +98,22 @@ int run_decode(const DecodeCliOptions& options) {
     return report_error(usage_error(
         options.output + ": --compress, --no-normals and --position-bits need a .glb output"));
   }
+  if (options.embed_sketch && options.sketch_only) {
+    return report_error(usage_error("--embed-sketch and --sketch-only exclude each other"));
+  }
+  if ((options.embed_sketch || options.sketch_only) && ext != "glb") {
+    return report_error(usage_error(options.output + ": --" +
+                                    (options.sketch_only ? "sketch-only" : "embed-sketch") +
+                                    " needs a .glb output"));
+  }
+  if (options.sketch_only) {
+    for (const CLI::Option* option : options.mesh_options) {
+      if (option->count() > 0) {
+        return report_error(
+            usage_error("--sketch-only writes no mesh: " + option->get_name() + " does not apply"));
+      }
+    }
+  }
   const Status same = ergc::refuse_to_overwrite_input(options.input, options.output);
   if (!same.is_ok()) return report_error(same);
 
@@ -110,8 +132,27 @@ int run_decode(const DecodeCliOptions& options) {
   auto decoded = decode(*bytes, options.input, settings);
   if (!decoded) return report_error(decoded.status());
   const double seconds = clock.seconds();
+  // What the GLB carries: the sketch that was decoded, so that the file is
+  // self-consistent (under --max-bytes, the prefix as a file of its own).
+  std::string sketch;
+  if (options.embed_sketch || options.sketch_only) {
+    std::string sketch_name = options.input;
+    if (is_glb(*bytes)) {
+      auto embedded = read_embedded_sketch(*bytes, options.input);
+      if (!embedded) return report_error(embedded.status());
+      *bytes = std::move((*embedded)->bytes);  // decode found it: there is one
+      sketch_name += ": embedded sketch";
+    }
+    auto within = sketch_within_budget(*bytes, sketch_name, options.max_bytes);
+    if (!within) return report_error(within.status());
+    sketch = std::move(*within);
+  }
 
-  if (options.json) print_json(decode_json(*decoded, seconds));
+  if (options.json) {
+    nlohmann::json json = decode_json(*decoded, seconds);
+    if (!sketch.empty()) json["embedded_sketch_bytes"] = sketch.size();
+    print_json(json);
+  }
   if (!decoded->topology_ok) {
     // Nothing is written: a surface of the wrong topology is never an output.
     return report_error(
@@ -124,6 +165,10 @@ int run_decode(const DecodeCliOptions& options) {
                                                                      : GlbCompression::kMeshopt;
     write.normals = !options.no_normals;
     write.position_bits = options.position_bits;
+    write.sketch_embedding = options.sketch_only    ? SketchEmbedding::kSketchOnly
+                             : options.embed_sketch ? SketchEmbedding::kWithMesh
+                                                    : SketchEmbedding::kNone;
+    write.sketch = sketch;
   }
   progress.stage(std::string("writing ").append(options.output));
   const Status written = write_mesh(decoded->mesh, options.output, write);
@@ -150,6 +195,10 @@ int run_decode(const DecodeCliOptions& options) {
                   100 * decoded->hausdorff_rel);
     }
     std::printf("time        %.3f s\n", seconds);
+    if (!sketch.empty()) {
+      std::printf("sketch      %zu bytes in the GLB (ERGC_sketch%s)\n", sketch.size(),
+                  options.sketch_only ? ", no mesh" : "");
+    }
     std::printf("written     %s\n", options.output.c_str());
   }
   return 0;
@@ -160,7 +209,7 @@ int run_decode(const DecodeCliOptions& options) {
 void add_decode_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<DecodeCliOptions>();
   CLI::App* verb = app.add_subcommand("decode", "Rebuild a closed surface from a .erg sketch");
-  verb->add_option("FILE", options->input, ".erg sketch")->required();
+  verb->add_option("FILE", options->input, ".erg sketch, or a GLB carrying one")->required();
   verb->add_option("-o,--output", options->output, "output mesh: .glb .gltf .obj .ply .off .stl")
       ->required();
   CLI::Option* draco = verb->add_flag("--draco", options->draco, "the same as --compress draco");
@@ -195,6 +244,17 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   verb->add_option("--max-bytes", options->max_bytes,
                    "decode the longest prefix of whole chunks within the first N bytes")
       ->check(CLI::PositiveNumber);
+  verb->add_flag("--embed-sketch", options->embed_sketch,
+                 "also store the sketch in the GLB (ERGC_sketch extension)");
+  verb->add_flag("--sketch-only", options->sketch_only,
+                 "write a GLB holding the sketch alone (ERGC_sketch required, no mesh)");
+  options->mesh_options = {draco,
+                           options->compress_option,
+                           options->no_normals_option,
+                           options->bits_option,
+                           max_error,
+                           decimate,
+                           triangles};
   verb->add_flag("--json", options->json, "print one JSON object on stdout");
   verb->callback([options, &exit_code] { exit_code = run_decode(*options); });
 }

@@ -1,14 +1,20 @@
 #include "cli/info_command.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/command_support.h"
 #include "cli/encode_command.h"
 #include "cli/progress.h"
+#include "ergc/embedded_sketch.h"
+#include "ergc/files.h"
 #include "ergc/mesh_io.h"
+#include "ergc/sketch_info.h"
 
 namespace ergc::cli {
 namespace {
@@ -67,12 +73,80 @@ void print_table(const std::string& path, const ergc::MeshReadInfo& read, const 
   }
 }
 
+bool has_glb_extension(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".glb";
+}
+
+// The `sketch` object of a GLB's report: what `ergc info X.erg --json`
+// prints of the sketch, plus what the extension states.
+nlohmann::json embedded_sketch_json(const EmbeddedSketch& embedded, const SketchInfo& info) {
+  nlohmann::json json = nlohmann::json::parse(sketch_info_json(info));
+  json["format_version"] = info.container.version;
+  json["original_genus"] = embedded.original_genus;
+  json["original_components"] = embedded.original_components;
+  json["sketch_only"] = embedded.sketch_only;
+  return json;
+}
+
+void print_embedded_sketch(const EmbeddedSketch& embedded, const SketchInfo& info) {
+  std::printf("  %-22s %zu bytes (ERGC_sketch%s), format version %d, %zu chunk%s\n",
+              "embedded sketch", embedded.bytes.size(), embedded.sketch_only ? ", no mesh" : "",
+              info.container.version, info.container.chunks.size(),
+              info.container.chunks.size() == 1 ? "" : "s");
+  std::printf("  %-22s genus %ld in %zu component%s, %zu nodes, %zu arcs\n", "sketch of",
+              embedded.original_genus, embedded.original_components,
+              embedded.original_components == 1 ? "" : "s", info.nodes, info.arcs);
+  if (info.max_error > 0) {
+    std::printf("  %-22s %.3f%% of the diagonal (target %g%%)\n", "sketch distance",
+                100 * info.hausdorff_rel, 100 * info.max_error);
+  }
+}
+
 int run_info(const InfoOptions& options) {
   if (is_sketch_file(options.input)) return run_sketch_info(options.input, options.json);
   StageProgress progress("info", !options.json && ProgressBar::stderr_is_terminal());
   progress.stage(std::string("reading ").append(options.input));
   ergc::MeshReadInfo read;
-  auto mesh = ergc::read_mesh(options.input, &read);
+  std::optional<EmbeddedSketch> embedded;
+  std::optional<SketchInfo> sketch;
+  double sketch_seconds = 0;
+  Expected<Mesh> mesh = Status(StatusCode::kInternal, "not read");
+  if (has_glb_extension(options.input)) {
+    auto bytes = read_file(options.input);
+    if (!bytes) return report_error(bytes.status());
+    auto carried = read_embedded_sketch(*bytes, options.input);
+    if (!carried) return report_error(carried.status());
+    embedded = std::move(*carried);
+    if (embedded) {
+      const Stopwatch clock;
+      auto inspected = inspect(embedded->bytes, options.input + ": embedded sketch");
+      if (!inspected) return report_error(inspected.status());
+      sketch = std::move(*inspected);
+      sketch_seconds = clock.seconds();
+    }
+    if (!embedded || !embedded->sketch_only) {
+      mesh = ergc::read_mesh_from_memory(*bytes, options.input, &read);
+    }
+  } else {
+    mesh = ergc::read_mesh(options.input, &read);
+  }
+  if (embedded && embedded->sketch_only) {
+    progress.clear();
+    if (options.json) {
+      print_json({{"file", options.input},
+                  {"format", "GLB"},
+                  {"sketch", embedded_sketch_json(*embedded, *sketch)},
+                  {"seconds", sketch_seconds}});
+    } else {
+      std::printf("%s (GLB holding a shape sketch only)\n", options.input.c_str());
+      print_embedded_sketch(*embedded, *sketch);
+    }
+    return 0;
+  }
   if (!mesh) return report_error(mesh.status());
   const Stopwatch clock;
   progress.stage("measuring");
@@ -86,9 +160,11 @@ int run_info(const InfoOptions& options) {
     json["polygons"] = read.polygons;
     json["triangulated_polygons"] = read.triangulated_polygons;
     json["seconds"] = seconds;
+    if (embedded) json["sketch"] = embedded_sketch_json(*embedded, *sketch);
     print_json(json);
   } else {
     print_table(options.input, read, report);
+    if (embedded) print_embedded_sketch(*embedded, *sketch);
   }
   return 0;
 }
@@ -98,7 +174,8 @@ int run_info(const InfoOptions& options) {
 void add_info_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* verb = app.add_subcommand("info", "Topology report of a mesh");
-  verb->add_option("MESH", options->input, "OBJ, OFF, PLY, STL, glTF or GLB file (optionally .gz)")
+  verb->add_option("MESH", options->input,
+                   "OBJ, OFF, PLY, STL, glTF or GLB file (optionally .gz), or a .erg sketch")
       ->required();
   verb->add_flag("--json", options->json, "Print one JSON object on stdout");
   verb->callback([options, &exit_code] { exit_code = run_info(*options); });
