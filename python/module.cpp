@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -71,13 +72,34 @@ py::tuple read_mesh_py(py::handle path) {
   return mesh_tuple(value_or_raise(without_gil([&] { return read_mesh(file); })));
 }
 
-void write_mesh_py(py::handle path, py::handle vertices, py::handle faces, bool draco) {
+void write_mesh_py(py::handle path, py::handle vertices, py::handle faces, bool draco,
+                   py::handle sketch, bool sketch_only) {
   const std::string file = path_from(path);
   const Mesh mesh = mesh_from_arrays(vertices, faces, "V", "F");
   WriteSettings settings;
   settings.draco = draco;
+  const std::string sketch_bytes = sketch.is_none() ? std::string() : bytes_from(sketch);
+  if (sketch_only && sketch.is_none()) raise_usage("sketch_only needs a sketch");
+  if (!sketch.is_none()) {
+    settings.sketch_embedding =
+        sketch_only ? SketchEmbedding::kSketchOnly : SketchEmbedding::kWithMesh;
+    settings.sketch = sketch_bytes;
+  }
   const Status written = without_gil([&] { return write_mesh(mesh, file, settings); });
   if (!written.is_ok()) raise_status(written);
+}
+
+py::object embedded_sketch_py(py::handle data) {
+  const std::string bytes = bytes_from(data);
+  const std::optional<EmbeddedSketch> embedded =
+      value_or_raise(without_gil([&] { return read_embedded_sketch(bytes, "data"); }));
+  if (!embedded) return py::none();
+  py::dict dict;
+  dict["bytes"] = py::bytes(embedded->bytes);
+  dict["original_genus"] = embedded->original_genus;
+  dict["original_components"] = embedded->original_components;
+  dict["sketch_only"] = embedded->sketch_only;
+  return dict;
 }
 
 py::dict topology_py(py::handle vertices, py::handle faces) {
@@ -197,10 +219,20 @@ PYBIND11_MODULE(ergc, module) {
              "extension. Polygons are triangulated; STL and glTF vertices are welded.\n"
              "Raises UnreadableInput for a missing, unreadable or malformed file.");
   module.def("write_mesh", &write_mesh_py, "path"_a, "V"_a, "F"_a, py::kw_only(), "draco"_a = false,
-             "write_mesh(path, V, F, *, draco=False)\n\n"
+             "sketch"_a = py::none(), "sketch_only"_a = false,
+             "write_mesh(path, V, F, *, draco=False, sketch=None, sketch_only=False)\n\n"
              "Writes .obj, .off, .ply (lossless), .stl or .glb/.gltf (floats) by extension,\n"
-             "atomically. draco: a .glb with KHR_draco_mesh_compression.\n"
-             "Raises UsageError for an unknown extension or an unwritable path.");
+             "atomically. draco: a .glb with KHR_draco_mesh_compression. sketch: .erg bytes\n"
+             "the .glb also carries (ERGC_sketch, as `ergc decode --embed-sketch`), or alone\n"
+             "with sketch_only (as `--sketch-only`; V and F are then not written).\n"
+             "Raises UsageError for an unknown extension or an unwritable path, or a sketch\n"
+             "for another format; UnreadableInput for a sketch that is not a valid .erg.");
+  module.def("embedded_sketch", &embedded_sketch_py, "data"_a,
+             "embedded_sketch(data) -> dict or None\n\n"
+             "The sketch a glTF/GLB (bytes) carries in its ERGC_sketch extension: bytes (the\n"
+             ".erg, which decode and inspect take), original_genus, original_components and\n"
+             "sketch_only; None without the extension. decode(data) also accepts such a GLB.\n"
+             "Raises UnreadableInput for a corrupt file or sketch.");
   module.def("topology", &topology_py, "V"_a, "F"_a,
              "topology(V, F) -> dict\n\n"
              "The keys of `ergc info --json`: vertices faces edges components boundary_edges\n"

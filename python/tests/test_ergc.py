@@ -338,6 +338,43 @@ def test_inspect_has_the_values_of_ergc_info_json_on_the_file():
         assert ours == cli, name
 
 
+# --- ERGC_sketch ---------------------------------------------------------------
+
+
+def test_a_glb_carries_the_sketch_and_decodes_it(tmp_path):
+    sketch = (GOLDEN / "torus_v4.erg").read_bytes()
+    V, F, _ = ergc.decode(sketch)
+    for only in (False, True):
+        path = tmp_path / ("only.glb" if only else "embed.glb")
+        ergc.write_mesh(path, V, F, sketch=sketch, sketch_only=only)
+        carried = ergc.embedded_sketch(path.read_bytes())
+        assert carried == {"bytes": sketch, "original_genus": 1, "original_components": 1,
+                           "sketch_only": only}
+        V2, F2, _ = ergc.decode(path.read_bytes())
+        assert (V2 == V).all() and (F2 == F).all()
+    ergc.write_mesh(tmp_path / "plain.glb", V, F)
+    assert ergc.embedded_sketch((tmp_path / "plain.glb").read_bytes()) is None
+    with pytest.raises(ergc.UsageError):
+        ergc.write_mesh(tmp_path / "x.obj", V, F, sketch=sketch)
+    with pytest.raises(ergc.UnreadableInput):
+        ergc.write_mesh(tmp_path / "x.glb", V, F, sketch=b"not a sketch")
+
+
+@pytest.mark.skipif("ERGC_BINARY" not in os.environ, reason="ctest sets ERGC_BINARY")
+def test_embedded_sketch_has_the_values_of_ergc_info_json(tmp_path):
+    erg = GOLDEN / "torus_v4.erg"
+    glb = tmp_path / "torus.glb"
+    subprocess.run([os.environ["ERGC_BINARY"], "decode", str(erg), "-o", str(glb),
+                    "--embed-sketch"], check=True, capture_output=True)
+    cli = run_json("info", glb)["sketch"]
+    carried = ergc.embedded_sketch(glb.read_bytes())
+    ours = ergc.inspect(carried["bytes"])
+    for key in ("original_genus", "original_components", "sketch_only"):
+        assert cli.pop(key) == carried[key], key
+    assert cli.pop("format_version") == ours["version"]
+    assert ours == cli
+
+
 # --- repair -------------------------------------------------------------------
 
 
