@@ -30,6 +30,9 @@ foreach(format obj off ply stl glb gltf)
   # linking ergc::api would compile every module (CGAL's among them) under
   # the fuzzer's instrumentation, a quarter of an hour more on 2 cores.
   target_link_libraries(mesh_${format}_fuzz PRIVATE ergc::formats)
+  if(format STREQUAL "glb" OR format STREQUAL "gltf")
+    target_compile_definitions(mesh_${format}_fuzz PRIVATE ERGC_FUZZ_GLTF)
+  endif()
 endforeach()
 
 # Polygon triangulation on its own: ear clipping and, past its bound, the
