@@ -6,8 +6,9 @@
 #   mesh_FORMAT_fuzz  one mesh reader each: obj off ply stl glb gltf
 #   polygon_triangulation_fuzz  ear clipping and the constrained Delaunay path
 # Seeds: the golden .erg files, the small meshes in tests/data/seeds (among
-# them a glTF nesting past the JSON bound and a gltfpack -cc GLB, whose
-# buffers are EXT_meshopt_compression streams) and generated polygons.
+# them a glTF nesting past the JSON bound, a gltfpack -cc GLB, whose
+# buffers are EXT_meshopt_compression streams, and a sphere's GLBs with its
+# sketch embedded and alone, ERGC_sketch) and generated polygons.
 #   fuzz/run.sh [SECONDS]   (default 60 per target; BUILD_DIR overrides the build dir)
 set -euo pipefail
 cd "$(dirname "$0")/.."
