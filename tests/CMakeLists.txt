@@ -17,6 +17,7 @@ add_executable(ergc_tests
   progressive_test.cpp
   decoder_test.cpp
   decimation_test.cpp
+  embedded_sketch_test.cpp
   entropy_coder_test.cpp
   erg_test.cpp
   formats_test.cpp

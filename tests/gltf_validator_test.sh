@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ctest: decodes sketches to every GLB variant (meshopt, quantized, float,
-# Draco, each with and without normals) and glTF and runs the Khronos glTF
+# Draco, each with and without normals, each also with the sketch embedded
+# (ERGC_sketch), and the sketch-only GLB) and glTF and runs the Khronos glTF
 # validator on them, expecting 0 errors; ergc reads each GLB back with the
 # triangle count decode reported. Skips (exit 77) without node or
 # without the validator package (scripts/install-deps.sh runs `npm ci` in tests/).
@@ -34,6 +35,13 @@ for sample in "$source_dir/samples/fertility.off" "$source_dir/../shared/meshes/
     [draco]="--draco"
     [draco_flat]="--compress draco --no-normals"
     [draco16]="--compress draco --position-bits 16"
+    [embed_meshopt]="--embed-sketch"
+    [embed_meshopt_flat]="--embed-sketch --no-normals"
+    [embed_none]="--embed-sketch --compress none"
+    [embed_none_flat]="--embed-sketch --compress none --no-normals"
+    [embed_plain]="--embed-sketch --compress none --position-bits 0 --no-normals"
+    [embed_draco]="--embed-sketch --compress draco"
+    [embed_draco_flat]="--embed-sketch --compress draco --no-normals"
   )
   for variant in "${!variants[@]}"; do
     # The writers are under test here, not decimation: the variants are of
@@ -42,10 +50,19 @@ for sample in "$source_dir/samples/fertility.off" "$source_dir/../shared/meshes/
     "$ergc" decode "$work/$name.erg" -o "$work/$name.$variant.glb" --max-error 0 \
       ${variants[$variant]} >/dev/null
   done
+  # The sketch alone (ERGC_sketch required, no mesh): ergc reports the
+  # sketch it carries, of the .erg's size.
+  "$ergc" decode "$work/$name.erg" -o "$work/$name.sketch_only.glb" --sketch-only >/dev/null
+  carried=$("$ergc" info "$work/$name.sketch_only.glb" --json |
+    node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>console.log(JSON.parse(s).sketch.bytes))')
+  if [[ $carried != "$(stat -c %s "$work/$name.erg")" ]]; then
+    echo "FAIL: $name.sketch_only.glb carries $carried bytes, the .erg has $(stat -c %s "$work/$name.erg")"
+    exit 1
+  fi
   full_faces=$("$ergc" decode "$work/$name.erg" -o "$work/$name.full.glb" --max-error 0 --json |
     node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>console.log(JSON.parse(s).faces))')
   for glb in "$work/$name".*glb; do
-    [[ $glb == *.graph.glb ]] && continue
+    [[ $glb == *.graph.glb || $glb == *.sketch_only.glb ]] && continue
     expected=$full_faces
     [[ $glb == "$work/$name.glb" ]] && expected=$faces
     read_back=$("$ergc" info "$glb" --json |
