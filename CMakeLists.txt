@@ -20,20 +20,12 @@ option(ERGC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(ERGC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ERGC_INSTALL "Generate the install rules (library, headers, package config, ergc)"
        ${ergc_top_level})
+option(ERGC_WEB "Build only the WebAssembly decoder (web/); configure with emcmake" OFF)
 
 include(GNUInstallDirs)
 # The modules are static libraries linked into libergc.so (api/) as well as
 # into the ergc program, so their code is position independent.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-
-find_package(Threads REQUIRED)
-find_package(ZLIB REQUIRED)
-find_package(OpenMesh CONFIG REQUIRED)  # Debian's config has no version file
-find_package(CGAL CONFIG REQUIRED)
-find_package(draco CONFIG REQUIRED)
-find_package(meshoptimizer CONFIG REQUIRED)  # EXT_meshopt_compression input
-find_package(nlohmann_json CONFIG REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
 
 # Flags every ergc target shares, carried by an interface target rather than
 # global variables.
@@ -43,7 +35,6 @@ target_compile_options(ergc_options INTERFACE -Wall -Wextra -Wpedantic
 configure_file(include/ergc/version.h.in ${PROJECT_BINARY_DIR}/include/ergc/version.h @ONLY)
 target_include_directories(ergc_options INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
                            ${PROJECT_BINARY_DIR}/include)
-target_link_libraries(ergc_options INTERFACE Threads::Threads)  # batch encode, compare
 if(ERGC_FUZZ)
   # Coverage for libFuzzer in every ergc library; the targets in fuzz/ add
   # the fuzzer's main.
@@ -56,6 +47,23 @@ if(ERGC_SANITIZE)
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(ergc_options INTERFACE -fsanitize=address,undefined)
 endif()
+
+if(ERGC_WEB)
+  # The decoder alone, for emscripten: core, container and decoder from their
+  # own lists, with stand-ins for the native packages (web/CMakeLists.txt).
+  add_subdirectory(web)
+  return()
+endif()
+
+find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)  # Debian's config has no version file
+find_package(CGAL CONFIG REQUIRED)
+find_package(draco CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)  # EXT_meshopt_compression input
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(ergc_options INTERFACE Threads::Threads)  # batch encode, compare
 
 add_subdirectory(core)
 add_subdirectory(erg)

@@ -19,6 +19,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
   pybind11-dev python3-dev python3-numpy python3-pytest  # Python module (python/), its tests
   python3-matplotlib  # bench/plot_rate_distortion.py (the rate-distortion SVG)
+  emscripten node-acorn  # the WebAssembly decoder (web/); emcc needs acorn on NODE_PATH
 )
 
 missing=()

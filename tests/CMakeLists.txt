@@ -63,6 +63,15 @@ add_test(NAME gltf_validator
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# The WebAssembly decoder (web/) decodes as this build's ergc does, in node.
+# scripts/build-web.sh builds it into <build>/web; without it the test skips.
+set(ERGC_WEB_BUILD_DIR ${PROJECT_BINARY_DIR}/web CACHE PATH
+    "Where scripts/build-web.sh built the WebAssembly decoder")
+add_test(NAME web_decoder
+         COMMAND bash ${PROJECT_SOURCE_DIR}/web/test/web_decoder_test.sh $<TARGET_FILE:ergc>
+                 ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(web_decoder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # `cmake --install` into a fresh prefix, then a consumer project built with
 # find_package(ergc) and with pkg-config, run on a bundled mesh.
 if(ERGC_INSTALL)

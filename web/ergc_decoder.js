@@ -1,0 +1,36 @@
+// ergc's WebAssembly decoder as an ES module: .erg bytes -> a closed surface
+// with its topology check, in a browser, a Web Worker or node.
+//
+//   import { createErgcDecoder } from './ergc_decoder.js';
+//   const ergc = await createErgcDecoder();
+//   const r = ergc.decode(new Uint8Array(await (await fetch('f.erg')).arrayBuffer()), 'f.erg');
+//   // r.positions Float32Array (x y z per vertex), r.indices Uint32Array (3 per
+//   // triangle), r.normals Float32Array (area-weighted), r.genus, r.components,
+//   // r.original_genus, r.topology_ok, ... (the keys of `ergc decode --json`)
+//
+// A corrupt or unreadable sketch throws an ErgcError whose message is the
+// line `ergc decode` prints after "ergc: error: ", and whose code is its exit
+// code (3 corrupt input); the decoder stays usable afterwards.
+import createErgcModule from './ergc_wasm.js';
+
+export class ErgcError extends Error {
+  constructor(message, code) {
+    super(message);
+    this.name = 'ErgcError';
+    this.code = code;
+  }
+}
+
+export async function createErgcDecoder() {
+  const module = await createErgcModule();
+  return {
+    decode(bytes, name = 'sketch.erg') {
+      if (!(bytes instanceof Uint8Array)) {
+        throw new TypeError('ergc.decode needs a Uint8Array of .erg bytes');
+      }
+      const result = module.decode(bytes, String(name));
+      if (result.error !== undefined) throw new ErgcError(result.error, result.code);
+      return result;
+    },
+  };
+}

@@ -1,0 +1,107 @@
+// The WebAssembly decoder's binding (embind): .erg bytes from JavaScript in,
+// the surface and its topology check out as plain JavaScript values. Every
+// failure, C++ exceptions included, comes back as {error, code}, so no input
+// can trap the module: web/ergc_decoder.js turns it into a thrown Error.
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <cstdint>
+#include <exception>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "ergc/decode.h"
+#include "web/vertex_normals.h"
+
+namespace ergc::web {
+namespace {
+
+using emscripten::typed_memory_view;
+using emscripten::val;
+
+//! A JavaScript copy of `values` (a view into the module's memory would go
+//! stale when the memory grows).
+template <typename T>
+val typed_array_copy(const std::vector<T>& values) {
+  return val(typed_memory_view(values.size(), values.data())).call<val>("slice");
+}
+
+template <typename T>
+val js_array(const std::vector<T>& values) {
+  val array = val::array();
+  for (const T& v : values) array.call<void>("push", v);
+  return array;
+}
+
+val error_value(const std::string& message, StatusCode code) {
+  val error = val::object();
+  error.set("error", message);
+  error.set("code", static_cast<int>(code));
+  return error;
+}
+
+val surface_value(const Decoded& decoded) {
+  const Mesh& mesh = decoded.mesh;
+  std::vector<float> positions;
+  positions.reserve(3 * mesh.positions.size());
+  for (const Vec3& p : mesh.positions) {
+    positions.insert(positions.end(),
+                     {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+  }
+  std::vector<std::uint32_t> indices;
+  indices.reserve(3 * mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+  std::vector<long> genus_per_component;
+  for (const ComponentTopology& c : decoded.topology.components) {
+    genus_per_component.push_back(c.genus.value_or(-1));
+  }
+
+  val out = val::object();
+  out.set("positions", typed_array_copy(positions));
+  out.set("indices", typed_array_copy(indices));
+  out.set("normals", typed_array_copy(area_weighted_vertex_normals(mesh)));
+  // The keys and values of `ergc decode --json` (DESIGN), camel case kept as is.
+  const TopologyReport& r = decoded.topology;
+  out.set("vertices", static_cast<double>(r.vertices));
+  out.set("faces", static_cast<double>(r.faces));
+  out.set("closed", r.closed);
+  out.set("manifold", r.manifold);
+  out.set("euler", static_cast<double>(r.euler));
+  out.set("genus", r.genus ? val(static_cast<double>(*r.genus)) : val::null());
+  out.set("components", static_cast<double>(r.components.size()));
+  out.set("genus_per_component", js_array(genus_per_component));
+  out.set("original_genus", static_cast<double>(decoded.original.genus()));
+  out.set("original_components", static_cast<double>(decoded.original.components()));
+  out.set("original_genus_per_component", js_array(decoded.original.genus_per_component));
+  out.set("topology_ok", decoded.topology_ok);
+  out.set("topology_message", decoded.topology_message);
+  return out;
+}
+
+//! Decodes `bytes` (a Uint8Array) named `name` in messages, as `ergc decode`
+//! does: a surface of another topology is returned with topology_ok false.
+val decode_sketch(const val& bytes, const std::string& name) {
+  try {
+    std::string data(bytes["length"].as<std::size_t>(), '\0');
+    val(typed_memory_view(data.size(), reinterpret_cast<std::uint8_t*>(data.data())))
+        .call<void>("set", bytes);
+    DecodeSettings settings;
+    settings.allow_topology_change = true;
+    auto decoded = decode(data, name, settings);
+    if (!decoded) return error_value(decoded.status().message(), decoded.status().code());
+    return surface_value(*decoded);
+  } catch (const std::bad_alloc&) {
+    return error_value(name + ": out of memory (the WebAssembly decoder's limit is 1 GB)",
+                       StatusCode::kInternal);
+  } catch (const std::exception& e) {
+    return error_value(name + ": internal error: " + e.what(), StatusCode::kInternal);
+  } catch (...) {
+    return error_value(name + ": internal error", StatusCode::kInternal);
+  }
+}
+
+}  // namespace
+}  // namespace ergc::web
+
+EMSCRIPTEN_BINDINGS(ergc) { emscripten::function("decode", &ergc::web::decode_sketch); }
