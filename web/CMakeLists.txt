@@ -40,7 +40,9 @@ endforeach()
 add_library(CGAL::CGAL INTERFACE IMPORTED)
 set_target_properties(CGAL::CGAL PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES ${host_headers}
-  INTERFACE_COMPILE_DEFINITIONS "CGAL_DISABLE_GMP;CGAL_ALWAYS_ROUND_TO_NEAREST")
+  INTERFACE_COMPILE_DEFINITIONS "CGAL_DISABLE_GMP;CGAL_ALWAYS_ROUND_TO_NEAREST"
+  # Exact zeros stay exact in the interval filter (the file says why).
+  INTERFACE_COMPILE_OPTIONS "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/compat/cgal_nearest_intervals.h")
 
 add_library(ergc_web_crc32 STATIC zlib_crc32/crc32.cpp)
 target_include_directories(ergc_web_crc32 PUBLIC zlib_crc32)
