@@ -20,6 +20,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest  # Python module (python/), its tests
   python3-matplotlib  # bench/plot_rate_distortion.py (the rate-distortion SVG)
   chromium          # headless browser for the three.js loading tests (puppeteer-core drives it)
+  emscripten node-acorn  # the WebAssembly decoder (web/); emcc needs acorn on NODE_PATH
 )
 
 missing=()
