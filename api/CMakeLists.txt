@@ -3,6 +3,7 @@
 set(ergc_api_sources
   compare.cpp
   decode.cpp
+  decode_decimation.cpp
   encode.cpp
   files.cpp
   graph_pipeline.cpp
@@ -11,8 +12,8 @@ set(ergc_api_sources
   reeb_graph.cpp
   version.cpp
 )
-set(ergc_modules ergc::erg ergc::encoder ergc::container ergc::decoder ergc::compare ergc::formats
-    ergc::graph_export ergc::repair)
+set(ergc_modules ergc::erg ergc::encoder ergc::container ergc::decoder ergc::decimation ergc::compare
+    ergc::formats ergc::graph_export ergc::repair)
 # Static, for the ergc program, the tests and the benchmarks.
 add_library(ergc_api ${ergc_api_sources})
 add_library(ergc::api ALIAS ergc_api)

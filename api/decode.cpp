@@ -1,39 +1,15 @@
 // ergc::decode and ergc::inspect: container bytes -> Sketch -> surface or counts.
 #include "ergc/decode.h"
 
-#include <cmath>
+#include <utility>
 
-#include "compare/mesh_distance.h"
+#include "api/decode_decimation.h"
 #include "container/container.h"
 #include "core/sketch_validation.h"
-#include "decoder/decimation.h"
 #include "decoder/reconstruction.h"
 #include "ergc/sketch_info.h"
 
 namespace ergc {
-namespace {
-
-// Samples per surface of the check that a decimated surface is within its
-// bound: enough that a 100k-triangle surface has one on most triangles.
-constexpr std::size_t kDecimationCheckSamples = 50000;
-
-// The decimation budget of `settings` for `sketch`, absolute.
-Expected<decoder::DecimationBudget> decimation_budget(const Sketch& sketch,
-                                                      const DecodeSettings& settings) {
-  decoder::DecimationBudget budget;
-  budget.max_triangles = settings.max_triangles;
-  if (budget.max_triangles > 0) return budget;
-  if (!settings.max_error && !settings.decimate) return budget;  // none
-  double relative = settings.max_error.value_or(
-      sketch.error.max_error > 0 ? sketch.error.max_error / 4 : kDefaultDecimationError);
-  if (!std::isfinite(relative) || relative < 0) {
-    return usage_error("the decimation error must be a finite number >= 0");
-  }
-  budget.max_distance = relative * sketch.original.bounding_box.diagonal();
-  return budget;
-}
-
-}  // namespace
 
 Expected<Decoded> decode(std::string_view bytes, const std::string& name,
                          const DecodeSettings& settings) {
@@ -48,21 +24,11 @@ Expected<Decoded> decode(std::string_view bytes, const std::string& name,
   Decoded decoded;
   auto mesh = decoder::reconstruct_surface(*sketch, settings, &decoded.stats);
   if (!mesh) return mesh.status().with_context(name);
-  auto budget = decimation_budget(*sketch, settings);
-  if (!budget) return budget.status();
-  if (budget->max_triangles > 0 || budget->max_distance > 0) stage("decimating");
-  const Mesh blended = std::move(*mesh);
-  const decoder::DistanceMeter meter = [&blended](const Mesh& candidate) -> Expected<double> {
-    auto distance = mesh_compare::mesh_distance(blended, candidate, kDecimationCheckSamples);
-    if (!distance) return distance.status();
-    return distance->hausdorff;
-  };
-  decoder::DecimationReport decimation;
-  mesh = decoder::decimate_surface(blended, *budget, meter, &decimation);
-  if (!mesh) return mesh.status().with_context(name);
-  decoded.triangles_before_decimation = decimation.triangles_before;
-  const double diagonal = sketch->original.bounding_box.diagonal();
-  decoded.decimation_error = diagonal > 0 ? decimation.distance / diagonal : 0;
+  auto decimated = api::decimate_decoded(std::move(*mesh), *sketch, name, settings);
+  if (!decimated) return decimated.status();
+  mesh = std::move(decimated->mesh);
+  decoded.triangles_before_decimation = decimated->triangles_before;
+  decoded.decimation_error = decimated->error_rel;
   stage("checking its topology");
   decoder::TopologyCheck check = decoder::check_topology(*mesh, sketch->original);
   if (!check.ok && !settings.allow_topology_change) {

@@ -11,6 +11,7 @@ add_library(ergc_core
   quantization_grid.cpp
   sketch_validation.cpp
   topology.cpp
+  vertex_normals.cpp
 )
 add_library(ergc::core ALIAS ergc_core)
 target_link_libraries(ergc_core PUBLIC ergc_options)

@@ -21,8 +21,8 @@ target_link_libraries(ergc_formats PUBLIC ergc::core PRIVATE ZLIB::ZLIB nlohmann
                       meshoptimizer::meshoptimizer)
 
 # GLB with KHR_draco_mesh_compression for `ergc decode --draco`: Draco only,
-# never tinygltf, in this translation unit; with it the vertex normals that
-# compact_glb.cpp uses too.
-add_library(ergc_draco_glb STATIC draco_glb.cpp vertex_normals.cpp glb_container.cpp)
+# never tinygltf, in this translation unit; with it the GLB container writer
+# that compact_glb.cpp uses too.
+add_library(ergc_draco_glb STATIC draco_glb.cpp glb_container.cpp)
 target_link_libraries(ergc_draco_glb PUBLIC ergc::core PRIVATE draco::draco nlohmann_json::nlohmann_json)
 target_link_libraries(ergc_formats PRIVATE ergc_draco_glb)

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/vertex_normals.h"
 #include "ergc/version.h"
 #include "formats/glb_container.h"
 #include "formats/mesh_writers.h"
-#include "formats/vertex_normals.h"
 
 namespace ergc::formats {
 namespace {

@@ -10,9 +10,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/vertex_normals.h"
 #include "ergc/version.h"
 #include "formats/glb_container.h"
-#include "formats/vertex_normals.h"
 
 namespace ergc::formats {
 

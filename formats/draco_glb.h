@@ -18,7 +18,7 @@ namespace ergc::formats {
 //! for sketches; 14 keeps them within 1/16384 of the box), the POSITION and
 //! index accessors declared without buffer views as the extension requires,
 //! and the extension both used and required. With `normals`, the smooth
-//! vertex normals of formats/vertex_normals.h as a NORMAL attribute
+//! vertex normals of core/vertex_normals.h as a NORMAL attribute
 //! (Draco's octahedral coding at kDracoNormalBits). Fails with kInternal when
 //! Draco fails or the mesh breaks its invariant.
 Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits = 14,

@@ -56,7 +56,7 @@ target_compile_definitions(ergc_tests PRIVATE
   $<$<BOOL:${ERGC_SANITIZE}>:ERGC_SANITIZED_BUILD>)
 add_dependencies(ergc_tests ergc)
 target_link_libraries(ergc_tests PRIVATE ergc::encoder ZLIB::ZLIB meshoptimizer::meshoptimizer)
-target_link_libraries(ergc_tests PRIVATE ergc::decoder ergc::encoder ergc::compare)
+target_link_libraries(ergc_tests PRIVATE ergc::decoder ergc::decimation ergc::encoder ergc::compare)
 target_link_libraries(ergc_tests PRIVATE ergc::repair ergc::container ergc::graph_export ergc::api)
 gtest_discover_tests(ergc_tests DISCOVERY_TIMEOUT 60)
 

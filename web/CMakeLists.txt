@@ -6,6 +6,10 @@
 #                 predicates through interval arithmetic and double-double)
 #   ZLIB::ZLIB    crc32, the one zlib function the container calls
 #   draco::draco  nothing: the Draco point stream is refused (draco_points_refused.cpp)
+# and two stages of the native pipeline swapped for refusals: the Draco point
+# stream, and decimation (decimation_refused.cpp for api/decode_decimation.cpp,
+# so neither OpenMesh nor compare/ is needed; decoder/'s ergc_decimation target
+# is defined but never built).
 # Configure with `emcmake cmake -S . -B build/web -DERGC_WEB=ON`.
 if(NOT EMSCRIPTEN)
   message(FATAL_ERROR "ERGC_WEB builds with emscripten: "
@@ -51,7 +55,7 @@ add_library(draco::draco INTERFACE IMPORTED)
 
 add_subdirectory(${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_BINARY_DIR}/core)
 add_subdirectory(${PROJECT_SOURCE_DIR}/container ${CMAKE_CURRENT_BINARY_DIR}/container)
-add_subdirectory(${PROJECT_SOURCE_DIR}/decoder ${CMAKE_CURRENT_BINARY_DIR}/decoder)
+add_subdirectory(${PROJECT_SOURCE_DIR}/decoder ${CMAKE_CURRENT_BINARY_DIR}/decoder EXCLUDE_FROM_ALL)
 # The container's Draco stream target keeps its place in the link; only its
 # one source changes, to the refusal.
 set_property(TARGET ergc_draco_points PROPERTY SOURCES
@@ -82,7 +86,7 @@ endforeach()
 
 # The module: ergc_wasm.js, an ES module factory with the .wasm inside it
 # (node's fetch cannot read a local .wasm; one file also serves a page as is).
-add_executable(ergc_wasm ergc_web.cpp vertex_normals.cpp ${PROJECT_SOURCE_DIR}/api/decode.cpp)
+add_executable(ergc_wasm ergc_web.cpp decimation_refused.cpp ${PROJECT_SOURCE_DIR}/api/decode.cpp)
 set_source_files_properties(ergc_web.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
 target_link_libraries(ergc_wasm PRIVATE ergc::decoder ergc::container ergc::core)
 target_link_options(ergc_wasm PRIVATE

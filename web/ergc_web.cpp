@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "ergc/decode.h"
-#include "web/vertex_normals.h"
+#include "core/vertex_normals.h"
 
 namespace ergc::web {
 namespace {
@@ -41,14 +41,19 @@ val error_value(const std::string& message, StatusCode code) {
   return error;
 }
 
+//! x, y, z of each point, as float32.
+std::vector<float> float_coordinates(const std::vector<Vec3>& points) {
+  std::vector<float> coordinates;
+  coordinates.reserve(3 * points.size());
+  for (const Vec3& p : points) {
+    coordinates.insert(coordinates.end(),
+                       {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+  }
+  return coordinates;
+}
+
 val surface_value(const Decoded& decoded) {
   const Mesh& mesh = decoded.mesh;
-  std::vector<float> positions;
-  positions.reserve(3 * mesh.positions.size());
-  for (const Vec3& p : mesh.positions) {
-    positions.insert(positions.end(),
-                     {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
-  }
   std::vector<std::uint32_t> indices;
   indices.reserve(3 * mesh.triangles.size());
   for (const Triangle& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
@@ -58,9 +63,9 @@ val surface_value(const Decoded& decoded) {
   }
 
   val out = val::object();
-  out.set("positions", typed_array_copy(positions));
+  out.set("positions", typed_array_copy(float_coordinates(mesh.positions)));
   out.set("indices", typed_array_copy(indices));
-  out.set("normals", typed_array_copy(area_weighted_vertex_normals(mesh)));
+  out.set("normals", typed_array_copy(float_coordinates(area_weighted_vertex_normals(mesh))));
   // The keys and values of `ergc decode --json` (DESIGN), camel case kept as is.
   const TopologyReport& r = decoded.topology;
   out.set("vertices", static_cast<double>(r.vertices));

@@ -1,9 +1,9 @@
-#include "formats/vertex_normals.h"
+#include "core/vertex_normals.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace ergc::formats {
+namespace ergc {
 
 std::vector<Vec3> area_weighted_vertex_normals(const Mesh& mesh) {
   std::vector<Vec3> sums(mesh.positions.size());
@@ -41,4 +41,4 @@ std::array<std::int8_t, 4> normal_as_bytes(const Vec3& n) {
   return best;
 }
 
-}  // namespace ergc::formats
+}  // namespace ergc

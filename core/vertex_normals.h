@@ -1,5 +1,5 @@
-// Smooth shading for GLB output: one normal per vertex from the triangles
-// around it.
+// Smooth shading: one normal per vertex from the triangles around it, for
+// the GLB writers (formats/) and the WebAssembly decoder (web/).
 #pragma once
 
 #include <array>
@@ -8,7 +8,7 @@
 
 #include "ergc/mesh.h"
 
-namespace ergc::formats {
+namespace ergc {
 
 //! The unit normal of each vertex of `mesh`: the sum of its triangles'
 //! normals weighted by their areas (the unnormalized cross products), so
@@ -20,4 +20,4 @@ std::vector<Vec3> area_weighted_vertex_normals(const Mesh& mesh);
 //! component, the fourth byte 0 (vertex attributes are 4-byte aligned).
 std::array<std::int8_t, 4> normal_as_bytes(const Vec3& n);
 
-}  // namespace ergc::formats
+}  // namespace ergc
