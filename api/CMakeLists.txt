@@ -10,6 +10,7 @@ set(ergc_api_sources
   json_reports.cpp
   mesh_io.cpp
   reeb_graph.cpp
+  sketch_geometry.cpp
   version.cpp
 )
 set(ergc_modules ergc::erg ergc::encoder ergc::container ergc::decoder ergc::decimation ergc::compare

@@ -27,6 +27,7 @@ add_executable(ergc_tests
   point_prediction_test.cpp
   refinement_test.cpp
   repair_test.cpp
+  sketch_geometry_test.cpp
   topology_test.cpp
   # The decoder's units (decoder/), with the helpers they share.
   decoder_helpers.cpp

@@ -86,7 +86,8 @@ endforeach()
 
 # The module: ergc_wasm.js, an ES module factory with the .wasm inside it
 # (node's fetch cannot read a local .wasm; one file also serves a page as is).
-add_executable(ergc_wasm ergc_web.cpp decimation_refused.cpp ${PROJECT_SOURCE_DIR}/api/decode.cpp)
+add_executable(ergc_wasm ergc_web.cpp decimation_refused.cpp ${PROJECT_SOURCE_DIR}/api/decode.cpp
+                         ${PROJECT_SOURCE_DIR}/api/sketch_geometry.cpp)
 set_source_files_properties(ergc_web.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
 target_link_libraries(ergc_wasm PRIVATE ergc::decoder ergc::container ergc::core)
 target_link_options(ergc_wasm PRIVATE

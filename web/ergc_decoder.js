@@ -6,11 +6,18 @@
 //   const r = ergc.decode(new Uint8Array(await (await fetch('f.erg')).arrayBuffer()), 'f.erg');
 //   // r.positions Float32Array (x y z per vertex), r.indices Uint32Array (3 per
 //   // triangle), r.normals Float32Array (area-weighted), r.genus, r.components,
-//   // r.original_genus, r.topology_ok, ... (the keys of `ergc decode --json`)
+//   // r.original_genus, r.topology_ok, ... (the keys of `ergc decode --json`),
+//   // r.decodeSeconds (ergc::decode's own time, as the CLI's `seconds`), and
+//   // the sketch's own geometry, in the original's coordinates:
+//   // r.contours [{points: Float32Array x y z ..., closed: true, height}]
+//   //   every stored section, its height along the sketch's direction;
+//   // r.nodes [{position: [x, y, z], type}] the graph's nodes, type one of
+//   //   'min' 'max' 'saddle' 'degenerate' 'handle_like' 'macro' (`ergc graph --json`);
+//   // r.arcs [[i, j]] the graph's arcs, lower and upper node indices.
 //
 // A corrupt or unreadable sketch throws an ErgcError whose message is the
 // line `ergc decode` prints after "ergc: error: ", and whose code is its exit
-// code (3 corrupt input); the decoder stays usable afterwards.
+// code (3 corrupt input; also as exitCode); the decoder stays usable afterwards.
 import createErgcModule from './ergc_wasm.js';
 
 export class ErgcError extends Error {
@@ -18,6 +25,7 @@ export class ErgcError extends Error {
     super(message);
     this.name = 'ErgcError';
     this.code = code;
+    this.exitCode = code; // as ErgcWorkerError names it
   }
 }
 

@@ -5,14 +5,16 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <chrono>
 #include <cstdint>
 #include <exception>
 #include <new>
 #include <string>
 #include <vector>
 
-#include "ergc/decode.h"
 #include "core/vertex_normals.h"
+#include "ergc/decode.h"
+#include "ergc/sketch_info.h"
 
 namespace ergc::web {
 namespace {
@@ -84,8 +86,39 @@ val surface_value(const Decoded& decoded) {
   return out;
 }
 
+//! The sketch's own geometry, for a viewer to draw over the surface:
+//! `contours` [{points: Float32Array x y z ..., closed: true, height}],
+//! `nodes` [{position: [x, y, z], type: "min" | ...}] and `arcs` [[lower, upper]].
+void add_sketch_geometry(const SketchGeometry& geometry, val& out) {
+  val contours = val::array();
+  for (const SketchSection& section : geometry.contours) {
+    val contour = val::object();
+    contour.set("points", typed_array_copy(float_coordinates(section.points)));
+    contour.set("closed", true);
+    contour.set("height", section.height);
+    contours.call<void>("push", contour);
+  }
+  val nodes = val::array();
+  for (const SketchGraphNode& node : geometry.nodes) {
+    val entry = val::object();
+    entry.set("position",
+              js_array(std::vector<double>{node.position.x, node.position.y, node.position.z}));
+    entry.set("type", std::string(node_type_name(node.type)));
+    nodes.call<void>("push", entry);
+  }
+  val arcs = val::array();
+  for (const auto& [lower, upper] : geometry.arcs) {
+    arcs.call<void>("push", js_array(std::vector<double>{static_cast<double>(lower),
+                                                         static_cast<double>(upper)}));
+  }
+  out.set("contours", contours);
+  out.set("nodes", nodes);
+  out.set("arcs", arcs);
+}
+
 //! Decodes `bytes` (a Uint8Array) named `name` in messages, as `ergc decode`
 //! does: a surface of another topology is returned with topology_ok false.
+//! `decodeSeconds` is the time of ergc::decode alone, as the CLI's `seconds`.
 val decode_sketch(const val& bytes, const std::string& name) {
   try {
     std::string data(bytes["length"].as<std::size_t>(), '\0');
@@ -93,9 +126,16 @@ val decode_sketch(const val& bytes, const std::string& name) {
         .call<void>("set", bytes);
     DecodeSettings settings;
     settings.allow_topology_change = true;
+    const auto start = std::chrono::steady_clock::now();
     auto decoded = decode(data, name, settings);
+    const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
     if (!decoded) return error_value(decoded.status().message(), decoded.status().code());
-    return surface_value(*decoded);
+    auto geometry = sketch_geometry(data, name);
+    if (!geometry) return error_value(geometry.status().message(), geometry.status().code());
+    val out = surface_value(*decoded);
+    add_sketch_geometry(*geometry, out);
+    out.set("decodeSeconds", seconds.count());
+    return out;
   } catch (const std::bad_alloc&) {
     return error_value(name + ": out of memory (the WebAssembly decoder's limit is 1 GB)",
                        StatusCode::kInternal);

@@ -1,6 +1,7 @@
 // What a .erg container holds, read without rebuilding a surface (`ergc info`).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -81,6 +82,35 @@ ERGC_API Expected<SketchInfo> inspect(std::string_view bytes, const std::string&
 //! arcs loops contours points genus euler components max_error hausdorff_rel
 //! mean_rel chunk_count chunks[{bytes hausdorff_rel mean_rel}].
 ERGC_API std::string sketch_info_json(const SketchInfo& info);
+
+//! One section stored in a sketch, as the polyline it is in the original's
+//! coordinates: closed (the last point joins the first), planar, on the level
+//! at `height` along the sketch's direction.
+struct SketchSection {
+  std::vector<Vec3> points;
+  double height = 0;
+};
+
+//! A node of the stored graph: its representative point (the extreme vertex
+//! of an extremum, the saddle vertex otherwise) and its type.
+struct SketchGraphNode {
+  Vec3 position;
+  NodeType type = NodeType::kMinimum;
+};
+
+//! What a sketch stores, as geometry a viewer can draw over the decoded
+//! surface: every section (critical and intermediate, in file order), the
+//! nodes, and the arcs as (lower node, upper node) index pairs.
+struct SketchGeometry {
+  std::vector<SketchSection> contours;
+  std::vector<SketchGraphNode> nodes;
+  std::vector<std::array<std::size_t, 2>> arcs;
+};
+
+//! Reads container bytes, checks the sketch as inspect() does, and lifts its
+//! sections from their level planes to 3D. `name` names the input in
+//! messages. Errors: those of inspect().
+ERGC_API Expected<SketchGeometry> sketch_geometry(std::string_view bytes, const std::string& name);
 
 //! True when `bytes` starts with the container's magic ("ERG" 0x1A).
 ERGC_API bool is_sketch(std::string_view bytes);

@@ -109,6 +109,52 @@ for (const name of ['sphere_v3.erg', 'torus_v3.erg', 'fertility_v3.erg']) {
   });
 }
 
+// The sketch's own geometry beside the surface: every stored section as a
+// closed 3D polyline on its level, the graph's nodes by type and its arcs,
+// as many of each as `ergc info --json` counts in the file.
+for (const name of ['torus_v3.erg', 'fertility_v4.erg']) {
+  test(`${name} carries its contours, nodes and arcs`, () => {
+    const path = join(dataDir, name);
+    const info = JSON.parse(execFileSync(ergcBinary, ['info', path, '--json']));
+    const r = ergc.decode(golden(name), path);
+    assert.ok(r.decodeSeconds > 0 && r.decodeSeconds < 600, `decodeSeconds ${r.decodeSeconds}`);
+
+    assert.equal(r.contours.length, info.contours);
+    assert.ok(r.contours.length > 0);
+    let points = 0;
+    const [dx, dy, dz] = info.direction;
+    const diagonal = Math.hypot(...info.original.bbox_max.map((v, k) => v - info.original.bbox_min[k]));
+    for (const c of r.contours) {
+      assert.equal(c.closed, true);
+      assert.ok(c.points instanceof Float32Array);
+      assert.equal(c.points.length % 3, 0);
+      assert.ok(c.points.length >= 9, `a section of ${c.points.length / 3} points`);
+      points += c.points.length / 3;
+      for (let i = 0; i < c.points.length; i += 3) {
+        const height = dx * c.points[i] + dy * c.points[i + 1] + dz * c.points[i + 2];
+        assert.ok(Math.abs(height - c.height) < 1e-6 * diagonal, `${height} off level ${c.height}`);
+      }
+    }
+    assert.equal(points, info.points);
+
+    assert.equal(r.nodes.length, info.nodes.total);
+    for (const type of ['min', 'max', 'saddle', 'degenerate', 'handle_like', 'macro']) {
+      assert.equal(r.nodes.filter((n) => n.type === type).length, info.nodes[type], type);
+    }
+    for (const n of r.nodes) {
+      assert.equal(n.position.length, 3);
+      assert.ok(n.position.every(Number.isFinite));
+    }
+    assert.equal(r.arcs.length, info.arcs);
+    for (const [i, j] of r.arcs) {
+      assert.ok(Number.isInteger(i) && Number.isInteger(j));
+      assert.ok(i >= 0 && i < r.nodes.length && j >= 0 && j < r.nodes.length);
+    }
+    // The stored graph has a cycle per handle: arcs - nodes + components = genus.
+    assert.equal(r.arcs.length - r.nodes.length + r.original_components, r.original_genus);
+  });
+}
+
 test('a corrupt sketch throws the CLI message and exit code', () => {
   const torus = golden('torus_v3.erg');
   const flipped = torus.slice();
