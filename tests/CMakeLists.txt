@@ -72,9 +72,19 @@ set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 set(ERGC_WEB_BUILD_DIR ${PROJECT_BINARY_DIR}/web CACHE PATH
     "Where scripts/build-web.sh built the WebAssembly decoder")
 add_test(NAME web_decoder
-         COMMAND bash ${PROJECT_SOURCE_DIR}/web/test/web_decoder_test.sh $<TARGET_FILE:ergc>
+         COMMAND bash ${PROJECT_SOURCE_DIR}/web/test/node_test.sh decode_test.mjs $<TARGET_FILE:ergc>
                  ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(web_decoder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The three.js plugin (web/ERGCLoaderPlugin.js) in headless chromium; it
+# also skips without chromium or tests/node_modules. It tests JavaScript and
+# the WebAssembly build, nothing of this build's C++ but the ergc it calls,
+# so the sanitized build leaves it out.
+if(NOT ERGC_SANITIZE)
+  add_test(NAME web_loader_plugin
+           COMMAND bash ${PROJECT_SOURCE_DIR}/web/test/node_test.sh loader_plugin_test.mjs
+                   $<TARGET_FILE:ergc> ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(web_loader_plugin PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 
 # `cmake --install` into a fresh prefix, then a consumer project built with
 # find_package(ergc) and with pkg-config, run on a bundled mesh.

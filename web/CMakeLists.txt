@@ -105,5 +105,9 @@ endif()
 set_target_properties(ergc_wasm PROPERTIES
   CXX_LINKER_LAUNCHER "${CMAKE_COMMAND};-E;env;NODE_PATH=${ERGC_WEB_NODE_PATH}")
 
-# The JavaScript API beside the module it loads.
-configure_file(ergc_decoder.js ${PROJECT_BINARY_DIR}/ergc_decoder.js COPYONLY)
+# The JavaScript API beside the module it loads, so the build folder is what
+# a page serves: the decoder, its Web Worker with the worker's promise
+# client, and the three.js GLTFLoader plugin.
+foreach(script ergc_decoder.js ergc_worker.js ergc_worker_client.js ERGCLoaderPlugin.js)
+  configure_file(${script} ${PROJECT_BINARY_DIR}/${script} COPYONLY)
+endforeach()
