@@ -3,6 +3,7 @@
 set(ergc_api_sources
   compare.cpp
   decode.cpp
+  decode_decimation.cpp
   embedded_sketch.cpp
   encode.cpp
   files.cpp
@@ -10,10 +11,11 @@ set(ergc_api_sources
   json_reports.cpp
   mesh_io.cpp
   reeb_graph.cpp
+  sketch_geometry.cpp
   version.cpp
 )
-set(ergc_modules ergc::erg ergc::encoder ergc::container ergc::decoder ergc::compare ergc::formats
-    ergc::graph_export ergc::repair)
+set(ergc_modules ergc::erg ergc::encoder ergc::container ergc::decoder ergc::decimation ergc::compare
+    ergc::formats ergc::graph_export ergc::repair)
 # Static, for the ergc program, the tests and the benchmarks.
 add_library(ergc_api ${ergc_api_sources})
 add_library(ergc::api ALIAS ergc_api)

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "core/position_grid.h"
+#include "core/vertex_normals.h"
 #include "ergc/version.h"
 #include "formats/glb_container.h"
 #include "formats/mesh_writers.h"
-#include "formats/vertex_normals.h"
 
 namespace ergc::formats {
 namespace {

@@ -28,6 +28,7 @@ add_executable(ergc_tests
   point_prediction_test.cpp
   refinement_test.cpp
   repair_test.cpp
+  sketch_geometry_test.cpp
   topology_test.cpp
   # The decoder's units (decoder/), with the helpers they share.
   decoder_helpers.cpp
@@ -57,7 +58,7 @@ target_compile_definitions(ergc_tests PRIVATE
   $<$<BOOL:${ERGC_SANITIZE}>:ERGC_SANITIZED_BUILD>)
 add_dependencies(ergc_tests ergc)
 target_link_libraries(ergc_tests PRIVATE ergc::encoder ZLIB::ZLIB meshoptimizer::meshoptimizer)
-target_link_libraries(ergc_tests PRIVATE ergc::decoder ergc::encoder ergc::compare)
+target_link_libraries(ergc_tests PRIVATE ergc::decoder ergc::decimation ergc::encoder ergc::compare)
 target_link_libraries(ergc_tests PRIVATE ergc::repair ergc::container ergc::graph_export ergc::api)
 gtest_discover_tests(ergc_tests DISCOVERY_TIMEOUT 60)
 
@@ -67,6 +68,14 @@ add_test(NAME gltf_validator
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# The WebAssembly decoder (web/) decodes as this build's ergc does, in node.
+# scripts/build-web.sh builds it into <build>/web; without it the test skips.
+set(ERGC_WEB_BUILD_DIR ${PROJECT_BINARY_DIR}/web CACHE PATH
+    "Where scripts/build-web.sh built the WebAssembly decoder")
+add_test(NAME web_decoder
+         COMMAND bash ${PROJECT_SOURCE_DIR}/web/test/node_test.sh decode_test.mjs $<TARGET_FILE:ergc>
+                 ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(web_decoder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # Every GLB variant ergc writes loads in three.js in headless chromium
 # (tests/browser/). Not in the sanitized build: it checks files and a
 # browser, no C++ the sanitizers would see that gltf_validator does not run.
@@ -83,14 +92,18 @@ if(NOT ERGC_SANITIZE)
   # The viewer (web/viewer/) in headless chromium: GLB input needs only
   # three.js; .erg input needs the WebAssembly decoder scripts/build-web.sh
   # builds into <build>/web, and skips without it.
-  set(ERGC_WEB_BUILD_DIR ${PROJECT_BINARY_DIR}/web CACHE PATH
-      "Where scripts/build-web.sh built the WebAssembly decoder")
   foreach(mode glb sketch)
     add_test(NAME viewer_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.sh ${mode}
                      $<TARGET_FILE:ergc> ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties(viewer_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
+  # The three.js plugin (web/ERGCLoaderPlugin.js): it also skips without the
+  # web build.
+  add_test(NAME web_loader_plugin
+           COMMAND bash ${PROJECT_SOURCE_DIR}/web/test/node_test.sh loader_plugin_test.mjs
+                   $<TARGET_FILE:ergc> ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(web_loader_plugin PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # `cmake --install` into a fresh prefix, then a consumer project built with
