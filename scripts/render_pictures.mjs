@@ -7,7 +7,7 @@
 // regions,graph,sketch}.png and prints their captions as a Markdown table.
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
-import { launchBrowser } from '../tests/browser/launch.mjs';
+import { launchBrowser } from '../tests/browser/harness.mjs';
 import { serveViewer } from '../web/viewer/serve.mjs';
 
 const [work, webBuild, outDir, ...names] = process.argv.slice(2);

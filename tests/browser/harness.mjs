@@ -73,16 +73,20 @@ export function startServer(roots) {
   });
 }
 
-//! Headless chromium with a fresh profile; close() also removes the profile.
-export async function launchBrowser() {
+//! Headless chromium with a fresh profile and pages of width x height;
+//! close() also removes the profile.
+export async function launchBrowser({ width = 800, height = 600 } = {}) {
   const { default: puppeteer } = await import('puppeteer-core');
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ergc-chromium-'));
   const browser = await puppeteer.launch({
     executablePath: chromium,
     headless: true,
     userDataDir: profile,
+    defaultViewport: { width, height },
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
+           '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
+           // WebGL on the software rasterizer: this machine has no GPU.
+           '--enable-unsafe-swiftshader'],
   });
   const close = browser.close.bind(browser);
   browser.close = async () => {

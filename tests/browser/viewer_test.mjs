@@ -16,7 +16,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { serveViewer } from '../../web/viewer/serve.mjs';
-import { launchBrowser } from './launch.mjs';
+import { launchBrowser } from './harness.mjs';
 
 const [mode, ergcBinary, webBuildDir, sourceDir] = process.argv.slice(2);
 if (!['glb', 'sketch'].includes(mode) || !sourceDir) {

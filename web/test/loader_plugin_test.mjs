@@ -16,10 +16,9 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
-import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { launchBrowser, openPage } from '../../tests/browser/harness.mjs';
 
 const [ergc, webBuild, sourceDir] = process.argv.slice(2);
 const nodeModules = path.join(sourceDir, 'tests', 'node_modules');
@@ -152,23 +151,10 @@ const server = http.createServer((request, response) => {
 await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
 const origin = `http://127.0.0.1:${server.address().port}`;
 
-const require = createRequire(path.join(nodeModules, 'package.json'));
-const { default: puppeteer } = await import(pathToFileURL(require.resolve('puppeteer-core')).href);
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ergc-chromium-'));
-const browser = await puppeteer.launch({
-  executablePath: chromium, headless: true, userDataDir: profile,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
-});
+const browser = await launchBrowser();
 let failed = false;
 try {
-  const page = await browser.newPage();
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`exception: ${e.message}`));
-  page.on('requestfailed', (r) => { if (r.response() === null) problems.push(`request failed: ${r.url()}`); });
-  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
-  await page.goto(`${origin}/test/loader_plugin_page.html`, { waitUntil: 'load' });
+  const { page, errors: problems } = await openPage(browser, `${origin}/test/loader_plugin_page.html`);
   await page.waitForFunction('window.pageReady === true', { timeout: 30000 });
   const load = (file, how) => page.evaluate((u, h) => window.loadGlb(u, h), `/data/${file}`, how);
 
@@ -231,7 +217,6 @@ try {
 } finally {
   await browser.close();
   server.close();
-  fs.rmSync(profile, { recursive: true, force: true });
   fs.rmSync(work, { recursive: true, force: true });
 }
 process.exit(failed ? 1 : 0);

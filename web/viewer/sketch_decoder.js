@@ -7,39 +7,26 @@
 //    nodes: [{position [x,y,z], type}], arcs: [[i, j]..]}
 // and rejects with an Error whose message is the CLI's one line.
 //
-// Until the worker is on main this runs web/ergc_decoder.js on the page's
-// thread (the page waits while a sketch decodes), and that decoder gives no
-// contours, nodes or arcs: they stay empty. Wiring the worker replaces the
-// body of loadDecoder() by
-//   const { ErgcWorkerDecoder } = await import('./ergc/ergc_worker_client.js');
-//   const worker = new ErgcWorkerDecoder(new URL('./ergc/ergc_worker.js', import.meta.url));
-//   return (bytes) => worker.decode(bytes);
-const decoderUrl = new URL('./ergc/ergc_decoder.js', import.meta.url);
+// It runs the decoder in a Web Worker (web/ergc_worker.js, through
+// web/ergc_worker_client.js), so the page never freezes while a sketch
+// decodes; the scripts are served from the web build under ./ergc/.
+const clientUrl = new URL('./ergc/ergc_worker_client.js', import.meta.url);
+const workerUrl = new URL('./ergc/ergc_worker.js', import.meta.url);
 
 let decoder = null;
 
 async function loadDecoder() {
   let module;
   try {
-    module = await import(decoderUrl.href);
+    module = await import(clientUrl.href);
   } catch {
     throw new Error(
-      `the WebAssembly decoder is not served at ${decoderUrl.pathname} ` +
+      `the WebAssembly decoder is not served at ${clientUrl.pathname} ` +
         '(build it with scripts/build-web.sh; web/viewer/serve.mjs --web-build DIR)',
     );
   }
-  const ergc = await module.createErgcDecoder();
-  return async (bytes, name) => {
-    const start = performance.now();
-    const r = ergc.decode(bytes, name);
-    return {
-      ...r,
-      decodeSeconds: (performance.now() - start) / 1000,
-      contours: r.contours ?? [],
-      nodes: r.nodes ?? [],
-      arcs: r.arcs ?? [],
-    };
-  };
+  const worker = new module.ErgcWorkerDecoder(workerUrl);
+  return (bytes, name) => worker.decode(bytes, name);
 }
 
 export async function decodeSketch(bytes, name) {

@@ -313,17 +313,25 @@ function sketchContent(r) {
   return group;
 }
 
-function gltfLoader() {
+async function gltfLoader() {
   const loader = new GLTFLoader();
   const draco = new DRACOLoader();
   draco.setDecoderPath(new URL('./three/examples/jsm/libs/draco/', import.meta.url).href);
   loader.setDRACOLoader(draco);
   loader.setMeshoptDecoder(MeshoptDecoder);
-  // ERGC_sketch: once web/ERGCLoaderPlugin.js is on main, register it here (one line), e.g.
-  // loader.register((parser) => new ERGCLoaderPlugin(parser, { decode: decodeSketch }));
+  // ERGC_sketch: a GLB carrying a sketch shows the surface decoded from it
+  // (web/ERGCLoaderPlugin.js, served with the web build under ./ergc/, and
+  // the same worker as .erg files); without the build every other GLB opens.
+  const plugin = await import(new URL('./ergc/ERGCLoaderPlugin.js', import.meta.url).href).catch(
+    () => null,
+  );
+  if (plugin) {
+    const decoder = { decode: decodeSketch };
+    loader.register((parser) => new plugin.ERGCLoaderPlugin(parser, { decoder }));
+  }
   return loader;
 }
-let loader = null;
+let loader = null;  // a promise of the loader, made once
 
 // A GLB as written: meshes of one colour get the viewer's surface material;
 // vertex colours (T* by region), textures, lines and points stay as they are.
@@ -391,11 +399,12 @@ function recordedOriginal(json) {
   return null;
 }
 
-function parseGlb(bytes) {
+async function parseGlb(bytes) {
   loader ??= gltfLoader();
+  const gltf = await loader;
   const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
   return new Promise((resolve, reject) => {
-    loader.parse(buffer, '', resolve, (error) =>
+    gltf.parse(buffer, '', resolve, (error) =>
       reject(error instanceof Error ? error : new Error(String(error))));
   });
 }
