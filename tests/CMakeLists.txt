@@ -63,10 +63,14 @@ target_link_libraries(ergc_tests PRIVATE ergc::repair ergc::container ergc::grap
 gtest_discover_tests(ergc_tests DISCOVERY_TIMEOUT 60)
 
 # Every GLB ergc writes passes the Khronos glTF validator (npm gltf-validator).
-add_test(NAME gltf_validator
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh $<TARGET_FILE:ergc>
-                 ${PROJECT_SOURCE_DIR})
-set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Not in the sanitized build: it checks the files, and the writers run under
+# the sanitizers in the CompactGlb and EmbeddedSketch gtests, every variant.
+if(NOT ERGC_SANITIZE)
+  add_test(NAME gltf_validator
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh $<TARGET_FILE:ergc>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 
 # The WebAssembly decoder (web/) decodes as this build's ergc does, in node.
 # scripts/build-web.sh builds it into <build>/web; without it the test skips.
@@ -77,8 +81,7 @@ add_test(NAME web_decoder
                  ${ERGC_WEB_BUILD_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(web_decoder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # Every GLB variant ergc writes loads in three.js in headless chromium
-# (tests/browser/). Not in the sanitized build: it checks files and a
-# browser, no C++ the sanitizers would see that gltf_validator does not run.
+# (tests/browser/). Not in the sanitized build, like the validator.
 if(NOT ERGC_SANITIZE)
   find_program(ERGC_NODE node)
   if(ERGC_NODE)
