@@ -6,10 +6,11 @@
 #                 predicates through interval arithmetic and double-double)
 #   ZLIB::ZLIB    crc32, the one zlib function the container calls
 #   draco::draco  nothing: the Draco point stream is refused (draco_points_refused.cpp)
-# and two stages of the native pipeline swapped for refusals: the Draco point
-# stream, and decimation (decimation_refused.cpp for api/decode_decimation.cpp,
+# and three stages of the native pipeline swapped for refusals: the Draco
+# point stream, decimation (decimation_refused.cpp for api/decode_decimation.cpp,
 # so neither OpenMesh nor compare/ is needed; decoder/'s ergc_decimation target
-# is defined but never built).
+# is defined but never built) and GLB input (embedded_sketch_refused.cpp for
+# api/embedded_sketch.cpp, so no glTF reader is needed).
 # Configure with `emcmake cmake -S . -B build/web -DERGC_WEB=ON`.
 if(NOT EMSCRIPTEN)
   message(FATAL_ERROR "ERGC_WEB builds with emscripten: "
@@ -86,7 +87,8 @@ endforeach()
 
 # The module: ergc_wasm.js, an ES module factory with the .wasm inside it
 # (node's fetch cannot read a local .wasm; one file also serves a page as is).
-add_executable(ergc_wasm ergc_web.cpp decimation_refused.cpp ${PROJECT_SOURCE_DIR}/api/decode.cpp
+add_executable(ergc_wasm ergc_web.cpp decimation_refused.cpp embedded_sketch_refused.cpp
+                         ${PROJECT_SOURCE_DIR}/api/decode.cpp
                          ${PROJECT_SOURCE_DIR}/api/sketch_geometry.cpp)
 set_source_files_properties(ergc_web.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
 target_link_libraries(ergc_wasm PRIVATE ergc::decoder ergc::container ergc::core)
