@@ -14,23 +14,24 @@ import { launchBrowser, nodeModules, openPage, runBrowserTest, skipUnlessBrowser
 
 skipUnlessBrowserTools();
 const [ergc, sourceDir] = process.argv.slice(2);
-const kPositionBits = 14;  // ergc decode's default --position-bits
+// bits: null where the decode picks them (Decoded::position_bits, from the
+// sketch's error; read back off the file's dequantizing scale below).
 // A lit mesh over a black background has a luminance variance in the
 // hundreds or thousands; a blank or uniformly filled canvas has 0.
 const kMinVariance = 50;
 
 const variants = {
-  meshopt: { args: [], normals: true, bits: kPositionBits },
-  meshopt_flat: { args: ['--no-normals'], normals: false, bits: kPositionBits },
-  quantized: { args: ['--compress', 'none'], normals: true, bits: kPositionBits },
+  meshopt: { args: [], normals: true, bits: null },
+  meshopt_flat: { args: ['--no-normals'], normals: false, bits: null },
+  quantized: { args: ['--compress', 'none'], normals: true, bits: null },
   quantized_flat: { args: ['--compress', 'none', '--no-normals'], normals: false,
-                    bits: kPositionBits },
+                    bits: null },
   plain: { args: ['--compress', 'none', '--position-bits', '0'], normals: true, bits: 0 },
   plain_flat: { args: ['--compress', 'none', '--position-bits', '0', '--no-normals'],
                 normals: false, bits: 0 },
-  draco: { args: ['--compress', 'draco'], normals: true, bits: kPositionBits },
+  draco: { args: ['--compress', 'draco'], normals: true, bits: null },
   draco_flat: { args: ['--compress', 'draco', '--no-normals'], normals: false,
-                bits: kPositionBits },
+                bits: null },
 };
 // Genus 1 and genus 4 with thin handles: 16 decodes, a few seconds on CI.
 const sketches = ['torus_v4', 'fertility_v4'];
@@ -55,7 +56,17 @@ for (const sketch of sketches) {
     if (variant === 'plain') reference = report;
     files.push({ name, report, spec, sketch });
   }
-  for (const file of files.filter((f) => f.sketch === sketch)) file.reference = reference;
+  // The decode's bits, off the meshopt file's scale: extent / scale = 2^bits - 1
+  // (the Draco files are written with the same bits).
+  const extent = Math.max(...reference.bbox.max.map((v, i) => v - reference.bbox.min[i]));
+  const meshopt = fs.readFileSync(path.join(work, `${sketch}.meshopt.glb`));
+  const json = JSON.parse(meshopt.subarray(20, 20 + meshopt.readUInt32LE(12)).toString());
+  const bits = Math.round(Math.log2(extent / json.nodes[0].scale[0] + 1));
+  if (!(bits >= 10 && bits <= 16)) throw new Error(`${sketch}: ${bits} position bits, not 10 to 16`);
+  for (const file of files.filter((f) => f.sketch === sketch)) {
+    file.reference = reference;
+    file.bits = file.spec.bits ?? bits;
+  }
 }
 {
   // The graph of the decoded torus: T* by region (float positions, no
@@ -65,14 +76,14 @@ for (const sketch of sketches) {
   run('decode', path.join(sourceDir, 'tests', 'data', 'torus_v4.erg'), '-o', mesh);
   run('graph', mesh, '-o', path.join(work, 'torus.graph.glb'));
   files.push({ name: 'torus.graph.glb', report: info(path.join(work, 'torus.graph.glb')),
-               reference: info(mesh), spec: { normals: false, bits: 0 } });
+               reference: info(mesh), spec: { normals: false, bits: 0 }, bits: 0 });
 }
 return files;
 }
 
 function check(file, seen) {
   const problems = [];
-  const { report, reference, spec } = file;
+  const { report, reference, spec, bits } = file;
   if (seen.triangles !== report.faces) {
     problems.push(`${seen.triangles} triangles in three.js, ergc info reports ${report.faces}`);
   }
@@ -87,7 +98,7 @@ function check(file, seen) {
   // Quantized against the float file: within one quantization step of the
   // largest side (positions round to the nearest step).
   const extent = Math.max(...reference.bbox.max.map((v, i) => v - reference.bbox.min[i]));
-  const step = spec.bits > 0 ? extent / (2 ** spec.bits - 1) : 1e-6 * diagonal;
+  const step = bits > 0 ? extent / (2 ** bits - 1) : 1e-6 * diagonal;
   for (const end of ['min', 'max']) {
     if (!close(seen[end], reference.bbox[end], step)) {
       problems.push(`bbox ${end} [${seen[end]}] is more than ${step} from the float file's ` +

@@ -105,6 +105,7 @@ function flipped(erg) {
 
 // Two sketches: the torus with a mesh beside it, the sphere alone.
 const cases = {};
+let quantizationStep = 0;  // of the torus's mesh GLB: its node's scale
 for (const [name, form] of [['torus_v4', 'with_mesh'], ['sphere_v4', 'sketch_only']]) {
   const ergPath = path.join(sourceDir, 'tests', 'data', `${name}.erg`);
   const erg = fs.readFileSync(ergPath);
@@ -115,6 +116,7 @@ for (const [name, form] of [['torus_v4', 'with_mesh'], ['sphere_v4', 'sketch_onl
   if (form === 'with_mesh') {
     const meshGlb = fs.readFileSync(meshPath);
     assert.ok(readGlb(meshGlb).json.nodes[0].scale, 'the mesh GLB is quantized with a node scale');
+    quantizationStep = readGlb(meshGlb).json.nodes[0].scale[0];
     write(`${name}.glb`, withSketch(meshGlb, erg, info));
     write(`${name}.corrupt.glb`, withSketch(meshGlb, flipped(erg), info));
   } else {
@@ -181,13 +183,13 @@ try {
 
   // The torus beside its mesh: the decoded surface replaces the mesh, in
   // the same place (the quantized mesh's node transform undone), within a
-  // quantization step of 14 bits over the box.
+  // quantization step of the file (its node's dequantizing scale).
   const plain = await load('torus_v4.glb', 'plain');
   assert.equal(plain.meshes[0].triangles, cases.torus_v4.decoded.faces);
   assert.equal(plain.meshes[0].userData.genus, undefined);
   for (const how of ['worker', 'main']) {
     const seen = expectDecoded(await load('torus_v4.glb', how), 'torus_v4', `torus_v4.glb (${how})`);
-    const step = Math.hypot(...plain.max.map((v, k) => v - plain.min[k])) / (2 ** 14 - 1);
+    const step = quantizationStep;
     for (const k of [0, 1, 2]) {
       assert.ok(Math.abs(seen.min[k] - plain.min[k]) <= step, `min ${seen.min} vs ${plain.min}`);
       assert.ok(Math.abs(seen.max[k] - plain.max[k]) <= step, `max ${seen.max} vs ${plain.max}`);
