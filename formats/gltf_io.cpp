@@ -1455,9 +1455,14 @@ Expected<std::string> serialize(const Mesh& mesh, const std::string& mesh_name,
 
 bool is_glb(std::string_view bytes) { return bytes.size() >= 4 && bytes.substr(0, 4) == "glTF"; }
 
-Expected<Mesh> read_gltf(std::string_view bytes, const std::string& name, MeshReadInfo& info) {
+namespace {
+
+// `read()`, with whatever the glTF parsers throw turned into a one-line
+// parse error naming `name`.
+template <typename Read>
+auto guarded(const std::string& name, Read read) -> decltype(read()) {
   try {
-    return read_gltf_unguarded(bytes, name, info);
+    return read();
   } catch (const std::bad_alloc&) {
     return parse_error(name, "out of memory while reading glTF");
   } catch (const std::exception& e) {
@@ -1467,17 +1472,15 @@ Expected<Mesh> read_gltf(std::string_view bytes, const std::string& name, MeshRe
   }
 }
 
+}  // namespace
+
+Expected<Mesh> read_gltf(std::string_view bytes, const std::string& name, MeshReadInfo& info) {
+  return guarded(name, [&] { return read_gltf_unguarded(bytes, name, info); });
+}
+
 Expected<std::optional<GltfSketch>> read_gltf_sketch(std::string_view bytes,
                                                      const std::string& name) {
-  try {
-    return read_gltf_sketch_unguarded(bytes, name);
-  } catch (const std::bad_alloc&) {
-    return parse_error(name, "out of memory while reading glTF");
-  } catch (const std::exception& e) {
-    return parse_error(name, std::string("invalid glTF (") + one_line(e.what()) + ")");
-  } catch (...) {
-    return parse_error(name, "invalid glTF");
-  }
+  return guarded(name, [&] { return read_gltf_sketch_unguarded(bytes, name); });
 }
 
 Expected<std::string> write_glb(const GlbScene& scene) {

@@ -20,25 +20,15 @@
 #include "core/topology.h"
 #include "ergc/mesh_io.h"
 #include "formats/draco_glb.h"
+#include "tests/glb_chunks.h"
 #include "tests/helpers.h"
 
 namespace ergc {
 namespace {
 
-std::uint32_t le_u32(const std::string& bytes, std::size_t at) {
-  std::uint32_t v;
-  std::memcpy(&v, bytes.data() + at, 4);
-  return v;
-}
-
-nlohmann::json json_of(const std::string& glb) {
-  return nlohmann::json::parse(glb.substr(20, le_u32(glb, 12)));
-}
-
-std::string bin_of(const std::string& glb) {
-  const std::size_t json_end = 20 + le_u32(glb, 12);
-  return glb.substr(json_end + 8, le_u32(glb, json_end));
-}
+using test::bin_of;
+using test::json_of;
+using test::le_u32;
 
 bool lists(const nlohmann::json& array, const char* name) {
   for (const auto& v : array)

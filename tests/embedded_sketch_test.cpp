@@ -20,6 +20,7 @@
 #include "ergc/sketch_info.h"
 #include "formats/glb_container.h"
 #include "tests/cli_runner.h"
+#include "tests/glb_chunks.h"
 #include "tests/helpers.h"
 
 namespace ergc {
@@ -30,20 +31,9 @@ using test::temp_path;
 
 const std::string kTorus = std::string(ERGC_TEST_DATA) + "/torus_v4.erg";
 
-std::uint32_t le_u32(const std::string& bytes, std::size_t at) {
-  std::uint32_t v;
-  std::memcpy(&v, bytes.data() + at, 4);
-  return v;
-}
-
-nlohmann::json json_of(const std::string& glb) {
-  return nlohmann::json::parse(glb.substr(20, le_u32(glb, 12)));
-}
-
-std::string bin_of(const std::string& glb) {
-  const std::size_t json_end = 20 + le_u32(glb, 12);
-  return glb.substr(json_end + 8, le_u32(glb, json_end));
-}
+using test::bin_of;
+using test::json_of;
+using test::le_u32;
 
 // The GLB with its JSON chunk replaced by `json` (the binary chunk kept).
 std::string with_json(const std::string& glb, const nlohmann::json& json) {
