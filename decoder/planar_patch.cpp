@@ -28,7 +28,14 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K>;
 using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+// Two loops that cross make the region fail (triangulate's intact check), so
+// a crossing needing a new point throws at once rather than being computed:
+// crossings of nearly overlapping loops otherwise cascade through hundreds of
+// exact intersection tests (most of fertility's decode in the web build, where
+// CGAL's exact fallback has no GMP). A loop passing through a point of another
+// is still split as before, and the intact check still refuses it.
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<
+    K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
 
 // Nesting depth of every face: flood fill from the infinite face, one more
 // each time a constrained edge is crossed (CGAL's polygon_triangulation example).
