@@ -54,8 +54,11 @@ bool strictly_beside(const std::vector<Vec3>& positions, const Triangle& a, cons
 // Whether doubles prove that two triangles sharing only corner a[ia] ==
 // b[ib] have disjoint angles there, seen along a's normal: then nothing but
 // that corner is common to them (each lies in its angle's wedge). Both
-// angles are below a half turn, so each is disjoint from the other exactly
-// when it starts after the other ends, turning the same way.
+// angles are below a half turn, so they are disjoint exactly when the line
+// along one of their four sides has the other angle strictly on its far
+// side (the side's own angle is on the near side by convexity). Asking for
+// one particular side instead misses half the pairs of a flat fan, which
+// then cost exact arithmetic (slow without GMP, in the WebAssembly build).
 bool angles_apart(const std::vector<Vec3>& positions, const Triangle& a, int ia, const Triangle& b,
                   int ib) {
   const Vec3 v = positions[a[ia]];
@@ -63,11 +66,21 @@ bool angles_apart(const std::vector<Vec3>& positions, const Triangle& a, int ia,
   Vec3 w1 = positions[b[(ib + 1) % 3]] - v, w2 = positions[b[(ib + 2) % 3]] - v;
   const Vec3 normal = cross(u1, u2);
   const double scale = kRounding * norm(u1) * norm(u2);
-  const auto turn = [&](const Vec3& x, const Vec3& y) { return dot(normal, cross(x, y)); };
-  const double own = turn(w1, w2), own_bound = scale * norm(w1) * norm(w2);
-  if (std::abs(own) <= own_bound) return false;
-  if (own < 0) std::swap(w1, w2);
-  return turn(u2, w1) > scale * norm(u2) * norm(w1) && turn(w2, u1) > scale * norm(w2) * norm(u1);
+  // +1 when y proves to turn counter-clockwise from x (about a's normal),
+  // -1 clockwise, 0 when doubles cannot tell.
+  const auto turn = [&](const Vec3& x, const Vec3& y) {
+    const double t = dot(normal, cross(x, y)), bound = scale * norm(x) * norm(y);
+    return t > bound ? 1 : t < -bound ? -1 : 0;
+  };
+  const int own = turn(w1, w2);
+  if (own == 0) return false;
+  if (own < 0) std::swap(w1, w2);  // both angles now run counter-clockwise
+  // An angle's first side has the angle on its left, its second on its right.
+  const auto beyond = [&](const Vec3& side, int far, const Vec3& x, const Vec3& y) {
+    return turn(side, x) == far && turn(side, y) == far;
+  };
+  return beyond(u1, -1, w1, w2) || beyond(u2, 1, w1, w2) || beyond(w1, -1, u1, u2) ||
+         beyond(w2, 1, u1, u2);
 }
 
 // Whether doubles prove, seen along a's normal, that an edge of one
