@@ -1,19 +1,20 @@
 #include "core/topology.h"
 
 #include <algorithm>
+#include <string>
 
-#include <sstream>
 #include "core/orientation.h"
 
 namespace ergc {
 
+// Built with strings alone: an ostringstream would link the iostream
+// locale machinery, a sixth of the WebAssembly decoder.
 std::string TopologyReport::defects() const {
-  std::ostringstream out;
-  const char* sep = "";
+  std::string out;
   auto add = [&](std::size_t n, const char* what) {
     if (n == 0) return;
-    out << sep << n << ' ' << what;
-    sep = ", ";
+    if (!out.empty()) out += ", ";
+    out += std::to_string(n) + ' ' + what;
   };
   if (faces == 0) return "the mesh has no faces";
   add(boundary_edges, "boundary edges");
@@ -21,11 +22,8 @@ std::string TopologyReport::defects() const {
   add(nonmanifold_edges, "non-manifold edges");
   add(nonmanifold_vertices, "non-manifold vertices");
   add(repeated_index_faces, "faces with a repeated vertex");
-  if (!orientable) {
-    out << sep << "not orientable";
-    sep = ", ";
-  }
-  return out.str();
+  if (!orientable) out += out.empty() ? "not orientable" : ", not orientable";
+  return out;
 }
 
 std::vector<long> sorted_genus(const TopologyReport& report) {
