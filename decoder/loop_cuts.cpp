@@ -81,8 +81,11 @@ std::vector<std::pair<std::size_t, std::size_t>> cut_candidates(const std::vecto
     }
     if (best.p != best.q) best_per_start.push_back(best);
   }
-  std::sort(best_per_start.begin(), best_per_start.end(),
-            [](const Cut& x, const Cut& y) { return x.cost < y.cost; });
+  // Stable: equal costs (a symmetric CAD loop has many) keep the loop's
+  // order, which std::sort leaves to the standard library (libc++ in the
+  // WebAssembly build orders ties otherwise than libstdc++).
+  std::stable_sort(best_per_start.begin(), best_per_start.end(),
+                   [](const Cut& x, const Cut& y) { return x.cost < y.cost; });
   const auto apart = [n](std::size_t x, std::size_t y) {
     const std::size_t d = x > y ? x - y : y - x;
     return std::min(d, n - d) > n / 16;
@@ -122,15 +125,15 @@ std::uint32_t axis_grouping(const std::vector<Point2>& c) {
   double widest = -1;
   for (std::size_t i = 0; i < c.size(); ++i) {
     for (std::size_t j = i + 1; j < c.size(); ++j) {
-      const double d = std::hypot(c[j][0] - c[i][0], c[j][1] - c[i][1]);
+      const double d = plane_length(c[j][0] - c[i][0], c[j][1] - c[i][1]);
       if (d > widest) widest = d, dir = {c[j][0] - c[i][0], c[j][1] - c[i][1]};
     }
   }
   const auto along = [&](const Point2& q) { return q[0] * dir[0] + q[1] * dir[1]; };
   std::vector<std::size_t> order(c.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t x, std::size_t y) { return along(c[x]) < along(c[y]); });
+  std::stable_sort(order.begin(), order.end(),  // stable, as above
+                   [&](std::size_t x, std::size_t y) { return along(c[x]) < along(c[y]); });
   std::size_t cut = 1;
   double gap = -1;
   for (std::size_t k = 1; k < order.size(); ++k) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -12,6 +13,13 @@
 namespace ergc::decoder {
 
 using Point2 = std::array<double, 2>;
+
+//! The length of (dx, dy) as the square root of the sum of squares, which
+//! IEEE arithmetic rounds the same everywhere: std::hypot's last bit differs
+//! between C libraries (glibc here, musl in the WebAssembly build), and the
+//! web decoder must make the native decoder's decisions. Plane coordinates
+//! are far from the squares' overflow and underflow.
+inline double plane_length(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }
 
 struct PlanarDomain {
   //! Interior points added on a grid, away from the loops, and at the middles

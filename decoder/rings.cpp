@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <tuple>
 #include <utility>
 
@@ -35,7 +34,7 @@ std::vector<Point2> resampled(const std::vector<Point2>& p, double length, std::
   for (std::size_t i = 0; i < p.size() && out.size() < wanted; ++i) {
     const Point2& a = p[i];
     const Point2& b = p[(i + 1) % p.size()];
-    const double seg = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const double seg = plane_length(b[0] - a[0], b[1] - a[1]);
     while (next <= walked + seg && out.size() < wanted) {
       const double t = seg > 0 ? (next - walked) / seg : 0.0;
       out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
@@ -53,7 +52,8 @@ std::vector<Point2> with_long_edges_split(const std::vector<Point2>& p, double l
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Point2& a = p[i];
     const Point2& b = p[(i + 1) % p.size()];
-    const int pieces = static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / longest));
+    const int pieces =
+        static_cast<int>(std::ceil(plane_length(b[0] - a[0], b[1] - a[1]) / longest));
     for (int k = 0; k < std::max(pieces, 1); ++k) {
       const double t = static_cast<double>(k) / std::max(pieces, 1);
       out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
@@ -70,11 +70,13 @@ std::vector<Point2> triangle_around(const std::vector<Point2>& p, double length)
   for (const Point2& q : p)
     c[0] += q[0] / static_cast<double>(p.size()), c[1] += q[1] / static_cast<double>(p.size());
   const double r = std::max({length, std::abs(c[0]) * 1e-9, std::abs(c[1]) * 1e-9, 1e-12});
+  // The unit vectors at 0, 120 and 240 degrees, written out: std::cos and
+  // std::sin round differently in different C libraries (glibc, and musl in
+  // the WebAssembly build, which must decode as the native build does).
+  constexpr double kSin120 = 0.8660254037844386;
+  const Point2 unit[3] = {{1, 0}, {-0.5, kSin120}, {-0.5, -kSin120}};
   std::vector<Point2> triangle;
-  for (int k = 0; k < 3; ++k) {
-    const double angle = 2 * std::numbers::pi * k / 3.0;
-    triangle.push_back({c[0] + r * std::cos(angle), c[1] + r * std::sin(angle)});
-  }
+  for (const Point2& u : unit) triangle.push_back({c[0] + r * u[0], c[1] + r * u[1]});
   return triangle;
 }
 
@@ -94,7 +96,7 @@ double loop_length(const std::vector<Point2>& points) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Point2& a = points[i];
     const Point2& b = points[(i + 1) % points.size()];
-    length += std::hypot(b[0] - a[0], b[1] - a[1]);
+    length += plane_length(b[0] - a[0], b[1] - a[1]);
   }
   return length;
 }
@@ -157,7 +159,7 @@ void separate_touching_points(std::vector<Ring>& rings) {
         others[1] += middles[o][1] / static_cast<double>(points.size() - 1);
       }
       const double dx = middles[k][0] - others[0], dy = middles[k][1] - others[1];
-      const double length = std::hypot(dx, dy);
+      const double length = plane_length(dx, dy);
       std::vector<Point2>& uv = rings[r].uv;
       const Point2 p = uv[i];
       const double shorter =

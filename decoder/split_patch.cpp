@@ -202,9 +202,9 @@ std::vector<Vec3> SplitPatches::bridge_path(const Vec3& from, const Vec3& to, co
                                             double height, double edge) const {
   const PlaneFrame& frame = context_.frame;
   const Point2 a{frame.to_u(from), frame.to_v(from)}, b{frame.to_u(to), frame.to_v(to)};
-  const double direct = std::hypot(b[0] - a[0], b[1] - a[1]);
-  const double detour =
-      std::hypot(pinch[0] - a[0], pinch[1] - a[1]) + std::hypot(b[0] - pinch[0], b[1] - pinch[1]);
+  const double direct = plane_length(b[0] - a[0], b[1] - a[1]);
+  const double detour = plane_length(pinch[0] - a[0], pinch[1] - a[1]) +
+                        plane_length(b[0] - pinch[0], b[1] - pinch[1]);
   const Point2 via =
       detour <= 1.5 * direct ? pinch : Point2{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
   const Vec3 mid = frame.lift(via[0], via[1], height);

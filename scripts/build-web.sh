@@ -2,7 +2,7 @@
 # Builds the WebAssembly decoder (web/) with Debian's emscripten into
 # build/web (or $ERGC_WEB_BUILD_DIR, else $ERGC_BUILD_DIR/web, where the native
 # build's web_decoder test looks): ergc_decoder.js and the module it
-# loads, ergc_wasm.js (the .wasm inside). Extra arguments go to the configure
+# loads, ergc_wasm.js with its ergc_wasm.wasm. Extra arguments go to the configure
 # step, e.g. -DCMAKE_CXX_COMPILER_LAUNCHER=ccache.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -85,15 +85,17 @@ foreach(target ergc_core ergc_container ergc_decoder)
   endforeach()
 endforeach()
 
-# The module: ergc_wasm.js, an ES module factory with the .wasm inside it
-# (node's fetch cannot read a local .wasm; one file also serves a page as is).
+# The module: ergc_wasm.js, an ES module factory, and the ergc_wasm.wasm it
+# fetches beside it (a third smaller than the .wasm as base64 inside the
+# script; node's fetch cannot read a local file, so ergc_decoder.js hands
+# node the bytes itself).
 add_executable(ergc_wasm ergc_web.cpp decimation_refused.cpp embedded_sketch_refused.cpp
                          ${PROJECT_SOURCE_DIR}/api/decode.cpp
                          ${PROJECT_SOURCE_DIR}/api/sketch_geometry.cpp)
 set_source_files_properties(ergc_web.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
 target_link_libraries(ergc_wasm PRIVATE ergc::decoder ergc::container ergc::core)
 target_link_options(ergc_wasm PRIVATE
-  -lembind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createErgcModule -sSINGLE_FILE=1
+  -lembind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createErgcModule
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=16MB -sMAXIMUM_MEMORY=1GB
   -sENVIRONMENT=web,worker -sFILESYSTEM=0)
 set_target_properties(ergc_wasm PROPERTIES SUFFIX .js RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -29,8 +29,17 @@ export class ErgcError extends Error {
   }
 }
 
+// Node's fetch cannot read a local file, so there the .wasm is read here
+// and handed over; a page or worker fetches it beside ergc_wasm.js.
+async function nodeWasmBinary() {
+  if (typeof process === 'undefined' || !process.versions || !process.versions.node) return undefined;
+  const { readFile } = await import('node:fs/promises');
+  return readFile(new URL('./ergc_wasm.wasm', import.meta.url));
+}
+
 export async function createErgcDecoder() {
-  const module = await createErgcModule();
+  const wasmBinary = await nodeWasmBinary();
+  const module = await createErgcModule(wasmBinary ? { wasmBinary } : {});
   return {
     decode(bytes, name = 'sketch.erg') {
       if (!(bytes instanceof Uint8Array)) {

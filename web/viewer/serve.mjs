@@ -3,7 +3,7 @@
 // then open http://127.0.0.1:8080/ . The page's URLs map to folders:
 //   /         web/viewer/           (index.html, viewer.js, style.css)
 //   /three/   the npm three package (the page's import map points here)
-//   /ergc/    the WebAssembly decoder's build (ergc_decoder.js, ergc_wasm.js)
+//   /ergc/    the WebAssembly decoder's build (ergc_decoder.js, ergc_wasm.js, ergc_wasm.wasm)
 // The tests and scripts/render-pictures.sh import serveViewer from here.
 import { createReadStream, statSync } from 'node:fs';
 import { createServer } from 'node:http';
