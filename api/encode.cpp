@@ -95,9 +95,10 @@ Expected<std::string> merge_small_chunks(Sketch* sketch, bool draco) {
 //! prefix's end) and measured with ergc::compare's meter. A prefix that does
 //! not decode to the original's topology is not offered: its last chunk
 //! joins the next one (the whole sketch always decodes: the loop chose it).
-//! `sketch` must have no error record yet.
+//! `sketch` must have no error record yet; `max_error` is the target the
+//! file will record, which the decode's ring spacing follows.
 Expected<std::vector<PrefixError>> measure_prefixes(const Mesh& original, bool draco,
-                                                    Sketch* sketch) {
+                                                    double max_error, Sketch* sketch) {
   std::vector<PrefixError> errors;
   const double diagonal = sketch->original.bounding_box.diagonal();
   for (std::size_t k = 0; k + 1 < container::chunk_count(*sketch);) {
@@ -106,6 +107,7 @@ Expected<std::vector<PrefixError>> measure_prefixes(const Mesh& original, bool d
     if (!bytes) return bytes.status();
     auto prefix = container::decode_sketch(*bytes, "sketch", nullptr, info.chunks[k].bytes);
     if (!prefix) return prefix.status();
+    prefix->error.max_error = max_error;  // as in the file (the ring spacing follows it)
     auto mesh = decoder::decode_surface(*prefix);
     if (!mesh) {
       for (SketchContour& c : sketch->contours) {
@@ -159,6 +161,8 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
     if (!decode) return trial;
     auto stored = container::decode_sketch(*bytes, "sketch");
     if (!stored) return stored.status();
+    // Decoded as the file will be, which records the target (the ring spacing follows it).
+    stored->error.max_error = settings.max_error;
     auto mesh = decoder::decode_surface(*stored);
     if (!mesh) return trial;  // decoded stays false
     trial.decoded = true;
@@ -191,7 +195,7 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
   if (settings.graph.on_stage) settings.graph.on_stage("measuring each prefix of the chunks");
   auto merged = merge_small_chunks(&sketch, settings.draco);
   if (!merged) return merged.status();
-  auto prefix_errors = measure_prefixes(original, settings.draco, &sketch);
+  auto prefix_errors = measure_prefixes(original, settings.draco, settings.max_error, &sketch);
   if (!prefix_errors) return prefix_errors.status();
   sketch.error.max_error = settings.max_error;
   sketch.error.hausdorff_rel = bounded->trial.hausdorff / diagonal;

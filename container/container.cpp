@@ -30,6 +30,7 @@ constexpr VersionReaders kReaders[kErgVersion] = {
     {read_header_v2, read_contours_v2, read_graph_v2},
     {read_header_v3, read_contours_v2, read_graph_v2},
     {read_header_v4, read_contours_v2, read_graph_v2},
+    {read_header_v4, read_contours_v2, read_graph_v2},  // v4's layout, v5's ring rule
 };
 
 //! The name ContainerInfo gives the point stream.
@@ -88,6 +89,9 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
   if (version < 4 && chunk_count(input) > 1) {
     return usage_error("format version 3 holds a sketch of one chunk only");
   }
+  // Version 5 differs from 4 only in the decoder's ring rule (Sketch::
+  // split_rings_at_target), which a sketch read from version 4 must keep.
+  if (version == kErgVersion && !input.split_rings_at_target) version = 4;
   const ChunkedSketch ordered = order_by_chunk(input);
   const QuantizationGrid grid(input.original.bounding_box, input.direction, input.bits);
   const std::vector<std::int64_t> levels_on_grid = quantized_levels(input.levels, grid);
@@ -105,12 +109,15 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
   std::string out(kErgMagic, 4);
   out.push_back(static_cast<char>(version));
   std::vector<SectionSize> sizes;
-  const auto add = [&](const std::string& name, std::string_view payload) {
+  const auto add = [&](const std::string& name, std::string_view payload,
+                       std::string_view covered = {}) {
     const std::size_t before = out.size();
-    put_section(out, payload);
+    put_section(out, payload, covered);
     sizes.push_back({name, out.size() - before});
   };
-  add("header", write_header(s, levels_on_grid, draco, version));
+  const std::string prefix = out;  // from version 5 the header's CRC covers it
+  add("header", write_header(s, levels_on_grid, draco, version),
+      version >= 5 ? std::string_view(prefix) : std::string_view());
   add("contours", contours->bytes);
   // Report the point stream apart from the rest of the contour section.
   sizes.back().bytes -= contours->point_stream_bytes;
@@ -165,6 +172,7 @@ Expected<Sketch> decode_sketch(std::string_view bytes, const std::string& name, 
   const VersionReaders& read = kReaders[*version - 1];
 
   Sketch s;
+  s.split_rings_at_target = *version >= 5;
   const auto header = read.header(sections->header, fail, &s);
   if (!header) return header.status();
   const std::vector<Section>& chunks = sections->chunks;

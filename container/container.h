@@ -22,7 +22,7 @@
 namespace ergc::container {
 
 //! The container version this build writes; readers accept 1..kErgVersion.
-inline constexpr std::uint8_t kErgVersion = 4;
+inline constexpr std::uint8_t kErgVersion = 5;
 //! The four magic bytes every .erg file starts with: "ERG" 0x1A.
 inline constexpr char kErgMagic[4] = {'E', 'R', 'G', '\x1a'};
 
@@ -32,7 +32,9 @@ inline constexpr char kErgMagic[4] = {'E', 'R', 'G', '\x1a'};
 //! Its contours go into chunks as their tags say (SketchContour::chunk), in
 //! file order: chunk 0's as the sketch lists them, each later chunk's by arc
 //! and level. `info`, when given, describes the result. `version` is
-//! kErgVersion or 3 (the layout before chunks, for a sketch of one chunk).
+//! kErgVersion or 3 (the layout before chunks, for a sketch of one chunk);
+//! kErgVersion writes version 4 (the same layout) for a sketch whose
+//! split_rings_at_target is false, which version 5 would change.
 //! Fails with kUsage for sketch.bits outside 4..24 or another version, and
 //! kInternal for a sketch that breaks its own invariants (an index out of
 //! range, a contour with fewer than three points, levels not ascending, a

@@ -101,16 +101,18 @@ std::string_view ByteCursor::take(std::size_t n) {
   return s;
 }
 
-std::uint32_t crc_of(std::string_view bytes) {
+std::uint32_t crc_of(std::string_view bytes, std::string_view covered) {
+  const auto crc =
+      crc32(0L, reinterpret_cast<const Bytef*>(covered.data()), static_cast<uInt>(covered.size()));
   return static_cast<std::uint32_t>(
-      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
+      crc32(crc, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
 }
 
-void put_section(std::string& out, std::string_view payload) {
+void put_section(std::string& out, std::string_view payload, std::string_view covered) {
   const std::size_t start = out.size();
   put_varint(out, payload.size());
   out += payload;
-  append_le(out, crc_of(std::string_view(out).substr(start)));
+  append_le(out, crc_of(std::string_view(out).substr(start), covered));
 }
 
 Expected<int> read_prefix(std::string_view bytes, const FailAt& fail) {
@@ -130,9 +132,10 @@ Expected<int> read_prefix(std::string_view bytes, const FailAt& fail) {
 namespace {
 
 //! The section at `*position` (advanced past it), checking its framing and
-//! CRC; `tag` is version 1's tag byte (0: none).
+//! CRC (of `covered` and the section); `tag` is version 1's tag byte (0: none).
 Expected<Section> read_section(std::string_view bytes, const std::string& name, char tag,
-                               const FailAt& fail, std::size_t* position) {
+                               std::string_view covered, const FailAt& fail,
+                               std::size_t* position) {
   const std::size_t start = *position;
   const std::size_t tag_bytes = tag != 0 ? 1 : 0;
   if (start >= bytes.size()) return fail("truncated: missing the " + name + " section", start);
@@ -147,7 +150,7 @@ Expected<Section> read_section(std::string_view bytes, const std::string& name, 
   const std::size_t payload_start = cursor.offset();
   const std::size_t end = payload_start + static_cast<std::size_t>(length);
   const std::uint32_t stored = load_le<std::uint32_t>(bytes.data() + end);
-  if (kCheckCrc && stored != crc_of(bytes.substr(start, end - start))) {
+  if (kCheckCrc && stored != crc_of(bytes.substr(start, end - start), covered)) {
     return fail("checksum mismatch in the " + name + " section", end);
   }
   *position = end + 4;
@@ -163,8 +166,11 @@ Expected<Sections> read_sections(std::string_view bytes, int version, const Fail
   std::size_t position = kPrefixBytes;
   for (int k = 0; k < 3; ++k) {
     const std::size_t start = position;
-    auto section =
-        read_section(bytes, kSectionNames[k], tagged ? kSectionTags[k] : 0, fail, &position);
+    // From version 5 the header's CRC also covers the magic and version.
+    const std::string_view covered =
+        k == 0 && version >= 5 ? bytes.substr(0, kPrefixBytes) : std::string_view();
+    auto section = read_section(bytes, kSectionNames[k], tagged ? kSectionTags[k] : 0, covered,
+                                fail, &position);
     if (!section) return section.status();
     *in_order[k] = *section;
     sections.sizes.push_back({kSectionNames[k], position - start});
@@ -172,7 +178,7 @@ Expected<Sections> read_sections(std::string_view bytes, int version, const Fail
   while (version >= 4 && position < bytes.size()) {
     const std::size_t start = position;
     const std::string name = "chunk " + std::to_string(sections.chunks.size() + 1);
-    auto section = read_section(bytes, name, 0, fail, &position);
+    auto section = read_section(bytes, name, 0, {}, fail, &position);
     if (!section) return section.status();
     sections.chunks.push_back(*section);
     sections.sizes.push_back({name, position - start});

@@ -64,13 +64,15 @@ class ByteCursor {
   std::size_t position_ = 0;
 };
 
-//! zlib's CRC-32 of `bytes`.
-std::uint32_t crc_of(std::string_view bytes);
+//! zlib's CRC-32 of `covered` followed by `bytes`.
+std::uint32_t crc_of(std::string_view bytes, std::string_view covered = {});
 
-//! Appends a version 2 section: varint length, payload, CRC of both.
+//! Appends a version 2 section: varint length, payload, CRC of both, with
+//! `covered` before them (v5's header: the magic and version bytes, so a
+//! flipped version cannot pass for the other of two same-layout versions).
 //! (Version 1 led with a tag byte; the order is fixed, so the tag only
 //! repeated what the reader knew.)
-void put_section(std::string& out, std::string_view payload);
+void put_section(std::string& out, std::string_view payload, std::string_view covered = {});
 
 //! One section's payload, where it starts in the file.
 struct Section {

@@ -74,6 +74,11 @@ struct Sketch {
   //! The encoder snaps to it and checks the topology there; the container
   //! stores points on this grid and records it, so the two never disagree.
   int bits = 12;
+  //! How the decoder splits long ring edges (decoder/rings.h,
+  //! split_spacing): where longer than the error target (true, format 5 and later) or
+  //! at the fine ring spacing (false: files of format 4 and earlier, whose
+  //! recorded distances were measured on that decode, and are kept true).
+  bool split_rings_at_target = true;
 };
 
 }  // namespace ergc

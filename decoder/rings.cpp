@@ -14,6 +14,10 @@ namespace {
 
 //! How far a point that touches another contour's moves, in its shorter edges.
 constexpr double kTouchSeparation = 0.01;
+// Ring spacing, as a share of the original's diagonal: the finest (a sketch
+// that records no error target, or a tight one) and the coarsest.
+constexpr double kFinestRingShare = 1.0 / 500;
+constexpr double kCoarsestRingShare = 1.0 / 50;
 
 // The points without consecutive repeats, nor the first repeated at the end.
 std::vector<Point2> without_repeats(const std::vector<Point2>& points) {
@@ -117,7 +121,8 @@ void remove_spikes(std::vector<Point2>& points) {
   }
 }
 
-std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing, int max_points) {
+std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing,
+                                double split_spacing, int max_points) {
   std::vector<Point2> p = without_repeats(input);
   remove_spikes(p);
   const double length = loop_length(p);
@@ -127,7 +132,7 @@ std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing
     p = without_repeats(resampled(p, length, wanted));
   // Long edges (a coarse original) are split so the tiling can pair points
   // that face each other; a band between two long edges folds at corners.
-  const double longest = std::max(4 * spacing, 4 * length / std::max(max_points, 8));
+  const double longest = std::max(4 * split_spacing, 4 * length / std::max(max_points, 8));
   if (p.size() >= 3 && length > 0) p = with_long_edges_split(p, longest);
   // A contour collapsed by quantization: a tiny triangle around it.
   if (p.size() < 3) p = triangle_around(p, length);
@@ -174,18 +179,31 @@ void separate_touching_points(std::vector<Ring>& rings) {
 
 double ring_spacing(const Sketch& sketch, const DecodeSettings& options) {
   double spacing = options.ring_spacing;
-  if (spacing <= 0) spacing = sketch.original.bounding_box.diagonal() / 500.0;
+  if (spacing <= 0) spacing = sketch.original.bounding_box.diagonal() * kFinestRingShare;
   if (!(spacing > 0)) spacing = 1e-3;
   return spacing;
 }
 
+double split_spacing(const Sketch& sketch, const DecodeSettings& options) {
+  const double spacing = ring_spacing(sketch, options);
+  if (options.ring_spacing > 0 || !sketch.split_rings_at_target || !(sketch.error.max_error > 0))
+    return spacing;
+  // Edges are split where longer than the error the sketch was made for:
+  // more points add triangles, not shape (the encoder measured its error
+  // on this decode). A quarter of it halved the default decode's triangles
+  // and left the sketches' bytes within 2 % (docs/FORMAT.md, v5).
+  const double share = std::min(sketch.error.max_error / 4, kCoarsestRingShare);
+  return std::max(spacing, sketch.original.bounding_box.diagonal() * share);
+}
+
 std::vector<Ring> build_rings(const Sketch& sketch, const DecodeSettings& options) {
   const double spacing = ring_spacing(sketch, options);
+  const double split = split_spacing(sketch, options);
   std::vector<Ring> rings;
   for (const SketchContour& c : sketch.contours) {
     Ring ring;
     ring.height = sketch.levels[c.level];
-    ring.uv = ring_points(c.points, spacing, options.max_ring_points);
+    ring.uv = ring_points(c.points, spacing, split, options.max_ring_points);
     rings.push_back(std::move(ring));
   }
   separate_touching_points(rings);

@@ -46,10 +46,11 @@ void remove_spikes(std::vector<Point2>& points);
 //! The contour `input` as a ring: without repeats and spikes, resampled by
 //! arc length to `spacing` (between 8 and max(max_points, 8) points) when
 //! it holds more points than that, its edges longer than
-//! max(4 spacing, 4 length / max(max_points, 8)) split evenly, and never
-//! fewer than three distinct points (a contour collapsed to a point becomes
-//! a tiny triangle around it).
-std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing, int max_points);
+//! max(4 split_spacing, 4 length / max(max_points, 8)) split evenly, and
+//! never fewer than three distinct points (a contour collapsed to a point
+//! becomes a tiny triangle around it).
+std::vector<Point2> ring_points(const std::vector<Point2>& input, double spacing,
+                                double split_spacing, int max_points);
 
 //! Quantization can put points of two contours of one level (or two passes
 //! of one contour) on the same grid point, and the surfaces on either side
@@ -65,8 +66,19 @@ void separate_touching_points(std::vector<Ring>& rings);
 //! that is not positive).
 double ring_spacing(const Sketch& sketch, const DecodeSettings& options);
 
+//! The spacing long ring edges are split by (ring_points splits edges
+//! longer than four of it): a quarter of the error the sketch was encoded
+//! for (its error.max_error, relative to the diagonal, at most 1/50), so
+//! edges longer than the target are split, and never finer than
+//! ring_spacing; ring_spacing itself when the sketch records no target,
+//! options.ring_spacing is set, or the sketch comes from a file of format 4
+//! or earlier (!split_rings_at_target). Splitting finer adds triangles to
+//! a straight edge, not shape: a stored contour keeps its own points,
+//! which the encoder chose for its error.
+double split_spacing(const Sketch& sketch, const DecodeSettings& options);
+
 //! One ring per contour of `sketch`, in order, at its level's height:
-//! ring_points at ring_spacing and options.max_ring_points, then
+//! ring_points at ring_spacing, split_spacing and options.max_ring_points, then
 //! separate_touching_points. Their vertices are left empty.
 std::vector<Ring> build_rings(const Sketch& sketch, const DecodeSettings& options);
 

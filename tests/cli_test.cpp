@@ -369,7 +369,7 @@ TEST_F(EncodeCli, JsonHasTheContractKeysAndInfoReadsTheFileBack) {
   EXPECT_EQ(i["original"]["genus_per_component"], nlohmann::json::array({1}));
   EXPECT_EQ(i["nodes"]["total"], json["nodes"]["total"]);
   EXPECT_EQ(i["arcs"], json["arcs"]);
-  EXPECT_EQ(i["version"], 4);
+  EXPECT_EQ(i["version"], 5);
   EXPECT_EQ(i["max_error"], 0);  // fixed slicing: no error record
   EXPECT_EQ(json["max_error"], 0);
   EXPECT_EQ(run_ergc("info " + out).exit_code, 0);

@@ -79,7 +79,8 @@ const char* const kGoldenFiles[] = {
     "sphere_v1.erg", "torus_v1.erg", "fertility_v1.erg", "fertility_draco_v1.erg",
     "sphere_v2.erg", "torus_v2.erg", "fertility_v2.erg", "fertility_draco_v2.erg",
     "sphere_v3.erg", "torus_v3.erg", "fertility_v3.erg", "fertility_draco_v3.erg",
-    "sphere_v4.erg", "torus_v4.erg", "fertility_v4.erg", "fertility_draco_v4.erg"};
+    "sphere_v4.erg", "torus_v4.erg", "fertility_v4.erg", "fertility_draco_v4.erg",
+    "sphere_v5.erg", "torus_v5.erg", "fertility_v5.erg", "fertility_draco_v5.erg"};
 
 void expect_same_sketch(const Sketch& a, const Sketch& b, const std::string& what) {
   EXPECT_EQ(a.bits, b.bits) << what;
@@ -149,9 +150,13 @@ std::vector<std::array<std::size_t, 3>> section_layout(const std::string& bytes)
 //! `bytes` with every section's CRC recomputed for the layout of `original`,
 //! as a forger (or erg_payload_fuzz) would.
 std::string with_fixed_checksums(std::string bytes, const std::string& original) {
+  const bool header_covers_prefix = static_cast<std::uint8_t>(bytes[4]) >= 5;  // as the reader
   for (const auto& [start, payload, length] : section_layout(original)) {
+    const std::string_view covered = start == 5 && header_covers_prefix
+                                         ? std::string_view(bytes).substr(0, 5)
+                                         : std::string_view();
     const std::uint32_t crc =
-        container::crc_of(std::string_view(bytes).substr(start, payload + length - start));
+        container::crc_of(std::string_view(bytes).substr(start, payload + length - start), covered);
     std::memcpy(bytes.data() + payload + length, &crc, 4);
   }
   return bytes;
@@ -220,10 +225,10 @@ TEST(Framing, PrefixErrorsNameTheByte) {
   EXPECT_EQ(message_of(container::read_prefix("ERG\x1a", fail)),
             "p.erg: truncated: no version (byte 4)");
   EXPECT_EQ(message_of(container::read_prefix(std::string("ERG\x1a\x00", 5), fail)),
-            "p.erg: unsupported version 0 (this reader accepts 1 to 4) (byte 4)");
-  EXPECT_EQ(message_of(container::read_prefix("ERG\x1a\x05", fail)),
-            "p.erg: unsupported version 5 (this reader accepts 1 to 4) (byte 4)");
-  for (int version : {1, 2, 3, 4}) {
+            "p.erg: unsupported version 0 (this reader accepts 1 to 5) (byte 4)");
+  EXPECT_EQ(message_of(container::read_prefix("ERG\x1a\x06", fail)),
+            "p.erg: unsupported version 6 (this reader accepts 1 to 5) (byte 4)");
+  for (int version : {1, 2, 3, 4, 5}) {
     const auto read =
         container::read_prefix(std::string("ERG\x1a") + static_cast<char>(version), fail);
     ASSERT_TRUE(read.has_value());
@@ -633,13 +638,18 @@ TEST(SectionReaders, EachVersionsReadersRebuildTheGoldenSketches) {
       const Section&, const Sketch&, const container::Header&, const FailAt&);
   using GraphReader = Status (*)(const Section&, const std::vector<std::vector<std::int32_t>>&,
                                  const FailAt&, Sketch*);
-  const HeaderReader headers[4] = {container::read_header_v1, container::read_header_v2,
-                                   container::read_header_v3, container::read_header_v4};
-  // Versions 3 and 4 changed the header, and 4 added chunks after the graph.
-  const ContourReader contours[4] = {container::read_contours_v1, container::read_contours_v2,
-                                     container::read_contours_v2, container::read_contours_v2};
-  const GraphReader graphs[4] = {container::read_graph_v1, container::read_graph_v2,
-                                 container::read_graph_v2, container::read_graph_v2};
+  const HeaderReader headers[5] = {container::read_header_v1, container::read_header_v2,
+                                   container::read_header_v3, container::read_header_v4,
+                                   container::read_header_v4};
+  // Versions 3 and 4 changed the header, and 4 added chunks after the graph;
+  // 5 has 4's layout.
+  const ContourReader contours[5] = {container::read_contours_v1, container::read_contours_v2,
+                                     container::read_contours_v2, container::read_contours_v2,
+                                     container::read_contours_v2};
+  const GraphReader graphs[5] = {container::read_graph_v1, container::read_graph_v2,
+                                 container::read_graph_v2, container::read_graph_v2,
+                                 container::read_graph_v2};
+  static_assert(std::size(headers) == container::kErgVersion);
   for (const char* file : kGoldenFiles) {
     const std::string bytes = golden(file);
     const std::string name = file;
@@ -898,18 +908,20 @@ Sketch decode_golden(const Golden& g, int version, std::string* bytes, Container
   return *sketch;
 }
 
-//! Writes `sketch` (read from an older file) in the current version and
+//! Writes `sketch` (read from an older file) in the current version (4,
+//! the same layout, for a sketch decoded by version 4's ring rule) and
 //! checks that it decodes to the same sketch and re-encodes to the same
 //! bytes; returns those bytes (empty after a failure).
 std::string expect_carries_over(const Sketch& sketch, bool draco, const std::string& file) {
   auto current = container::encode_sketch(sketch, draco);
   EXPECT_TRUE(current.has_value()) << file;
   if (!current) return {};
-  EXPECT_EQ((*current)[4], container::kErgVersion) << file;
+  EXPECT_EQ((*current)[4], sketch.split_rings_at_target ? container::kErgVersion : 4) << file;
   auto back = container::decode_sketch(*current, file);
   EXPECT_TRUE(back.has_value()) << back.status().message();
   if (!back) return {};
   expect_same_sketch(*back, sketch, file);
+  EXPECT_EQ(back->split_rings_at_target, sketch.split_rings_at_target) << file;
   auto again = container::encode_sketch(*back, draco);
   EXPECT_TRUE(again.has_value()) << file;
   if (again) {
@@ -979,21 +991,22 @@ TEST(GoldenFiles, Version3FilesDecodeReencodeByteExactlyAndCarryOver) {
 // the critical sections and graph in chunk 0 and a chunk per round of the
 // loop after it. Each prefix a budget reads is a sketch of its own that
 // re-encodes to a file of that many chunks.
-TEST(GoldenFiles, Version4FilesDecodeReencodeByteExactlyAndEveryPrefixStandsAlone) {
-  struct Progressive {
-    Golden golden;
-    std::size_t chunks;
-  };
-  const Progressive goldens[] = {{{"sphere_v4.erg", 2, 1, 0, false}, 2},
-                                 {{"torus_v4.erg", 2, 2, 1, false}, 2},
-                                 {{"fertility_v4.erg", 14, 17, 4, false}, 1},
-                                 {{"fertility_draco_v4.erg", 14, 17, 4, true}, 2}};
+struct ProgressiveGolden {
+  Golden golden;
+  std::size_t chunks;
+};
+
+// Each file decodes, re-encodes to its own bytes (version 4 stays 4), and
+// each prefix a budget reads is a sketch of its own that re-encodes to a
+// file of that many chunks.
+void expect_progressive_goldens(const std::vector<ProgressiveGolden>& goldens, int version) {
   std::size_t chunks = 0;
-  for (const Progressive& p : goldens) {
+  for (const ProgressiveGolden& p : goldens) {
     const Golden& g = p.golden;
     std::string bytes;
     ContainerInfo info;
-    const Sketch sketch = decode_golden(g, 4, &bytes, &info);
+    const Sketch sketch = decode_golden(g, version, &bytes, &info);
+    EXPECT_EQ(sketch.split_rings_at_target, version >= 5) << g.file;
     EXPECT_DOUBLE_EQ(sketch.error.max_error, 0.02) << g.file;
     EXPECT_LE(sketch.error.hausdorff_rel, 0.02) << g.file;
     ASSERT_EQ(info.chunks.size(), p.chunks) << g.file;
@@ -1016,12 +1029,34 @@ TEST(GoldenFiles, Version4FilesDecodeReencodeByteExactlyAndEveryPrefixStandsAlon
       auto alone = container::encode_sketch(*prefix, info.draco, &alone_info);
       ASSERT_TRUE(alone.has_value()) << what;
       EXPECT_EQ(alone_info.chunks.size(), k + 1) << what;
+      EXPECT_EQ(alone_info.version, version) << what;
       auto back = container::decode_sketch(*alone, what);
       ASSERT_TRUE(back.has_value()) << what << ": " << back.status().message();
       expect_same_sketch(*back, *prefix, what);
     }
   }
-  EXPECT_GT(chunks, std::size(goldens));  // progressive files, not only one chunk each
+  EXPECT_GT(chunks, goldens.size());  // progressive files, not only one chunk each
+}
+
+// Written by `ergc encode` at its default (--max-error 0.02): progressive,
+// the critical sections and graph in chunk 0 and a chunk per round of the
+// loop after it.
+TEST(GoldenFiles, Version4FilesDecodeReencodeByteExactlyAndEveryPrefixStandsAlone) {
+  expect_progressive_goldens({{{"sphere_v4.erg", 2, 1, 0, false}, 2},
+                              {{"torus_v4.erg", 2, 2, 1, false}, 2},
+                              {{"fertility_v4.erg", 14, 17, 4, false}, 1},
+                              {{"fertility_draco_v4.erg", 14, 17, 4, true}, 2}},
+                             4);
+}
+
+// Version 5 is version 4's layout; its files are decoded with long ring
+// edges split where longer than the error target (Sketch::split_rings_at_target).
+TEST(GoldenFiles, Version5FilesDecodeReencodeByteExactlyAndEveryPrefixStandsAlone) {
+  expect_progressive_goldens({{{"sphere_v5.erg", 2, 1, 0, false}, 2},
+                              {{"torus_v5.erg", 2, 2, 1, false}, 2},
+                              {{"fertility_v5.erg", 14, 17, 4, false}, 1},
+                              {{"fertility_draco_v5.erg", 14, 17, 4, true}, 2}},
+                             5);
 }
 
 TEST(ErrorRecord, RoundsTheDistancesUpAndRoundTrips) {
@@ -1234,7 +1269,10 @@ std::string section(int version, char tag, const std::string& payload) {
   std::string out = version == 1 ? std::string(1, tag) : std::string();
   container::put_varint(out, payload.size());
   out += payload;
-  const std::uint32_t crc = container::crc_of(out);
+  // From version 5 the header's CRC also covers the magic and version bytes.
+  const std::string prefix = std::string(container::kErgMagic, 4) + static_cast<char>(version);
+  const std::uint32_t crc =
+      container::crc_of(out, version >= 5 && tag == 'H' ? std::string_view(prefix) : "");
   out.append(reinterpret_cast<const char*>(&crc), 4);
   return out;
 }

@@ -277,7 +277,7 @@ TEST(EmbeddedSketchCli, DecodeInfoAndCompareReadTheCarriedSketch) {
     const auto json = nlohmann::json::parse(info.out);
     const auto& sketch = json["sketch"];
     EXPECT_EQ(sketch["bytes"], erg_bytes);
-    EXPECT_EQ(sketch["format_version"], 4);
+    EXPECT_EQ(sketch["format_version"], 4);  // torus_v4.erg, carried as it is
     EXPECT_EQ(sketch["original_genus"], 1);
     EXPECT_EQ(sketch["original_components"], 1);
     for (const char* key : {"chunks", "chunk_count", "max_error", "hausdorff_rel", "nodes", "arcs",

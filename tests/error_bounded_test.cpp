@@ -94,7 +94,7 @@ TEST(ErrorBounded, AnalyticShapesLandWithinTheTargetByTwoMeters) {
       // The header holds the target and the measured values, rounded up.
       auto info = inspect(encoded->bytes, shape.name);
       ASSERT_TRUE(info.has_value());
-      EXPECT_EQ(info->container.version, 4);
+      EXPECT_EQ(info->container.version, 5);
       EXPECT_DOUBLE_EQ(info->max_error, target);
       EXPECT_GE(info->hausdorff_rel, report.hausdorff_rel);
       EXPECT_LE(info->hausdorff_rel, report.hausdorff_rel + 1e-5);

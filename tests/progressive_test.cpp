@@ -125,20 +125,22 @@ TEST(Progressive, EveryPrefixOfCorpusSketchesDecodesToTheirGenus) {
   EXPECT_GT(chunks, meshes);
 }
 
-// The golden files of version 4, written by the default encode: every prefix
-// decodes (their originals are corpus meshes).
+// The golden files of versions 4 and 5, written by the default encode: every
+// prefix decodes, at the distances the file records (their originals are
+// corpus meshes; version 4's are measured on its own ring rule).
 TEST(Progressive, EveryPrefixOfTheGoldenFilesDecodes) {
   const struct {
     const char* file;
     const char* original;
-  } goldens[] = {{"sphere_v4.erg", "good/sphere.off"},
-                 {"torus_v4.erg", "good/torus.STL"},
-                 {"fertility_v4.erg", "good/fertility.off"},
-                 {"fertility_draco_v4.erg", "good/fertility.off"}};
+  } goldens[] = {
+      {"sphere_v4.erg", "good/sphere.off"},       {"torus_v4.erg", "good/torus.STL"},
+      {"fertility_v4.erg", "good/fertility.off"}, {"fertility_draco_v4.erg", "good/fertility.off"},
+      {"sphere_v5.erg", "good/sphere.off"},       {"torus_v5.erg", "good/torus.STL"},
+      {"fertility_v5.erg", "good/fertility.off"}, {"fertility_draco_v5.erg", "good/fertility.off"}};
   for (const auto& g : goldens) {
     // Under the sanitizers one plain and one Draco file cover the code.
     const std::string file = g.file;
-    if (test::kSanitizedBuild && file != "sphere_v4.erg" && file != "fertility_draco_v4.erg") {
+    if (test::kSanitizedBuild && file != "sphere_v4.erg" && file != "fertility_draco_v5.erg") {
       continue;
     }
     const std::string path = test::shared_mesh(g.original);

@@ -26,7 +26,7 @@ double edge_length(const std::vector<Point2>& p, std::size_t i) {
 // first point repeated at the end.
 TEST(Rings, ResamplingKeepsTheLoopClosedWithTheExpectedPointCount) {
   const std::vector<Point2> dense = test::circle({3, -2}, 1.0, 1000);
-  const std::vector<Point2> ring = decoder::ring_points(dense, 0.1, 512);
+  const std::vector<Point2> ring = decoder::ring_points(dense, 0.1, 0.1, 512);
   ASSERT_EQ(ring.size(), 63u);
   EXPECT_EQ(ring.front(), dense.front());
   const double perimeter = decoder::loop_length(dense);
@@ -38,26 +38,26 @@ TEST(Rings, ResamplingKeepsTheLoopClosedWithTheExpectedPointCount) {
     EXPECT_NEAR(edge_length(ring, i), perimeter / 63, 1e-3);
   }
   // The upper bound wins over the spacing, and never fewer than 8.
-  EXPECT_EQ(decoder::ring_points(dense, 0.1, 20).size(), 20u);
-  EXPECT_EQ(decoder::ring_points(dense, 10.0, 512).size(), 8u);
+  EXPECT_EQ(decoder::ring_points(dense, 0.1, 0.1, 20).size(), 20u);
+  EXPECT_EQ(decoder::ring_points(dense, 10.0, 10.0, 512).size(), 8u);
 }
 
 // A coarse square: too few points to resample, so its long edges are split
 // evenly, to at most four spacings each, its corners kept.
 TEST(Rings, LongEdgesAreSplitEvenlyAndTheCornersKept) {
   const std::vector<Point2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  const std::vector<Point2> ring = decoder::ring_points(square, 0.05, 512);
+  const std::vector<Point2> ring = decoder::ring_points(square, 0.05, 0.05, 512);
   ASSERT_EQ(ring.size(), 20u);  // 1 / (4 x 0.05) = 5 pieces per side
   for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(ring[5 * k], square[k]);
   for (std::size_t i = 0; i < ring.size(); ++i) EXPECT_NEAR(edge_length(ring, i), 0.2, 1e-12);
   // Repeated points and the first repeated at the end give the same ring.
   const std::vector<Point2> repeated{{0, 0}, {0, 0}, {1, 0}, {1, 1}, {1, 1}, {0, 1}, {0, 0}};
-  EXPECT_EQ(decoder::ring_points(repeated, 0.05, 512), ring);
+  EXPECT_EQ(decoder::ring_points(repeated, 0.05, 0.05, 512), ring);
 }
 
 TEST(Rings, AContourCollapsedToAPointBecomesATinyTriangleAroundIt) {
   const std::vector<Point2> collapsed(5, Point2{2, 1});
-  const std::vector<Point2> ring = decoder::ring_points(collapsed, 0.05, 512);
+  const std::vector<Point2> ring = decoder::ring_points(collapsed, 0.05, 0.05, 512);
   ASSERT_EQ(ring.size(), 3u);
   Point2 centroid{0, 0};
   for (const Point2& p : ring) {

@@ -77,7 +77,7 @@ function decodeOrRefuse(bytes, name) {
 // tray_bottom.erg (the default sketch of the corpus's 1002_tray_bottom.STL,
 // genus 23) has many equal-cost loop cuts and decoded to two more triangles
 // in the web build while the decoder's sorts left ties to the library.
-for (const name of ['sphere_v3.erg', 'torus_v3.erg', 'fertility_v3.erg', 'tray_bottom.erg']) {
+for (const name of ['sphere_v3.erg', 'torus_v3.erg', 'fertility_v3.erg', 'fertility_v5.erg', 'tray_bottom.erg']) {
   test(`${name} decodes as natively`, () => {
     const path = join(dataDir, name);
     const native = nativeDecode(path);
@@ -236,10 +236,7 @@ test('bit flips, plain and with forged checksums, throw or decode, never trap', 
     return (seed >>> 8) % n;
   };
   const counts = { decoded: 0, refused: 0, internal: 0 };
-  // tray_bottom.erg (the default sketch of the corpus's 1002_tray_bottom.STL,
-// genus 23) has many equal-cost loop cuts and decoded to two more triangles
-// in the web build while the decoder's sorts left ties to the library.
-for (const name of ['sphere_v3.erg', 'torus_v3.erg', 'fertility_v3.erg', 'tray_bottom.erg']) {
+  for (const name of ['sphere_v3.erg', 'torus_v3.erg', 'fertility_v3.erg']) {
     const bytes = golden(name);
     for (let trial = 0; trial < 100; ++trial) {
       const flipped = bytes.slice();
