@@ -150,6 +150,10 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
     graph_settings.levels = levels;
     return erg::build_erg(run.prepared, graph_settings);
   };
+  // Candidates are decoded by format 5's ring rule (rings split where
+  // longer than the target) unless a run of the loop on it missed the
+  // target: then the loop runs again on format 4's finer rule.
+  bool split_rings_at_target = true;
   const encoder::SketchMeter measure = [&](const Sketch& sketch, bool decode,
                                            double far_from) -> Expected<encoder::SketchTrial> {
     encoder::SketchTrial trial;
@@ -161,8 +165,9 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
     if (!decode) return trial;
     auto stored = container::decode_sketch(*bytes, "sketch");
     if (!stored) return stored.status();
-    // Decoded as the file will be, which records the target (the ring spacing follows it).
+    // Decoded as the file will be, which records the target and the ring rule.
     stored->error.max_error = settings.max_error;
+    stored->split_rings_at_target = split_rings_at_target;
     auto mesh = decoder::decode_surface(*stored);
     if (!mesh) return trial;  // decoded stays false
     trial.decoded = true;
@@ -183,6 +188,23 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
   auto bounded =
       encoder::encode_within(target, kSimplifyFraction, topology, settings, graph_at, measure);
   if (!bounded) return bounded.status();
+  if (!bounded->met) {
+    // Splitting the rings more finely gives the tiling more to work with:
+    // on turbine, 1.38 % where the coarse rule could not get under 2.49 %.
+    // The closer of the two runs is kept, and its rule written (format 4).
+    split_rings_at_target = false;
+    auto fine =
+        encoder::encode_within(target, kSimplifyFraction, topology, settings, graph_at, measure);
+    if (!fine) return fine.status();
+    if (fine->met || fine->trial.hausdorff < bounded->trial.hausdorff) {
+      fine->trials += bounded->trials;
+      bounded = std::move(fine);
+    } else {
+      bounded->trials += fine->trials;
+      split_rings_at_target = true;
+    }
+  }
+  bounded->sketch.split_rings_at_target = split_rings_at_target;
 
   if (!bounded->met) {
     // The loop measured the closest sketch with its own sample only: the

@@ -127,6 +127,30 @@ TEST(ErrorBounded, CorpusSketchesAgreeWithTheIndependentMeter) {
   }
 }
 
+// Format 5's coarser ring rule cannot bring turbine's sketch under 2 %
+// (2.49 % at best); the loop then runs on format 4's finer rule, which
+// can, and writes the file as format 4, so the reader decodes it that way.
+TEST(ErrorBounded, TheFinerRingRuleOfFormat4TakesOverWhenTheCoarseOneMisses) {
+  if (test::kSanitizedBuild) GTEST_SKIP() << "two runs of the loop: Release suite";
+  const std::string path = test::shared_mesh("good/turbine.off");
+  if (path.empty()) GTEST_SKIP() << "no corpus at " << ERGC_SHARED_MESHES;
+  auto mesh = read_mesh(path);
+  ASSERT_TRUE(mesh.has_value()) << mesh.status().message();
+  auto encoded = encode(*mesh);
+  ASSERT_TRUE(encoded.has_value()) << encoded.status().message();
+  EXPECT_TRUE(encoded->report.error_met);
+  EXPECT_LE(encoded->report.hausdorff_rel, 0.02);
+  auto info = inspect(encoded->bytes, "turbine.erg");
+  ASSERT_TRUE(info.has_value());
+  EXPECT_EQ(info->container.version, 4);
+  auto decoded = decode(encoded->bytes, "turbine.erg");
+  ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+  auto measured = compare(*mesh, decoded->mesh);
+  ASSERT_TRUE(measured.has_value()) << measured.status().message();
+  EXPECT_LE(measured->hausdorff_rel(), 0.02);
+  EXPECT_NEAR(measured->hausdorff_rel(), encoded->report.hausdorff_rel, 0.05 * 0.02);
+}
+
 TEST(ErrorBounded, TheSameMeshAndTargetGiveTheSameBytes) {
   const Mesh torus = test::make_torus(1.0, 0.35, 48, 24, {1, 0, 0});
   auto first = encode(torus, within(0.03));
