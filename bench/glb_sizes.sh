@@ -4,8 +4,11 @@
 # decoded to the default GLB (meshopt, normals) decimated (--decimate) and to
 # `--compress draco`, with the triangles before and after decimation, and
 # `ergc compare original M.glb`: Hausdorff distance and normal deviation to
-# the original, and whether the topology is equal. Prints a Markdown table
-# and the medians.
+# the original, and whether the topology is equal; beside it gltfpack's
+# smallest file within the GLB's own distance, from the metered gltfpack
+# outputs (-si S -cc, with and without -sa) of bench/rate_distortion.sh in
+# docs/rate_distortion.tsv ($ERGC_PEER_ROWS), and whether it kept the genus.
+# Prints a Markdown table and the medians.
 #   bench/glb_sizes.sh [BUILD_DIR] [MESH...]      (default: build; meshes relative to ../shared/meshes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -43,19 +46,39 @@ print(json.dumps({"mesh": rel, "triangles": i["original"]["faces"], "genus": i["
                   "normals": c["normal_deviation_deg"], "genus_kept": c["topology_equal"]}))
 PY
 done >"$work/rows.jsonl"
-python3 - "$work/rows.jsonl" <<'PY'
-import json, statistics, sys
+python3 - "$work/rows.jsonl" "${ERGC_PEER_ROWS:-docs/rate_distortion.tsv}" <<'PY'
+import csv, json, os, statistics, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
-print("| mesh | triangles | genus | .erg B | GLB B (meshopt) | GLB / .erg | GLB B (draco) | triangles decoded → decimated | Hausdorff, sketch | Hausdorff, GLB | normal deviation | genus kept |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+peers = list(csv.DictReader(open(sys.argv[2]), delimiter="\t")) if os.path.exists(sys.argv[2]) else []
+
+def gltfpack_within(mesh, distance):
+    """gltfpack's smallest metered file within `distance`, and its smallest that keeps the genus."""
+    within = [p for p in peers if p["mesh"] == mesh and p["codec"] == "gltfpack"
+              and float(p["hausdorff_rel"]) <= distance]
+    smallest = min(within, key=lambda p: int(p["bytes"]), default=None)
+    kept = min((p for p in within if p["genus_kept"] == "yes"), key=lambda p: int(p["bytes"]), default=None)
+    return smallest, kept
+
+print("| mesh | triangles | genus | .erg B | GLB B (meshopt) | GLB / .erg | GLB B (draco) | triangles decoded → decimated | Hausdorff, sketch | Hausdorff, GLB | normal deviation | genus kept | gltfpack within the GLB's distance: smallest B · smallest keeping the genus B |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
+ratios = []
 for r in rows:
+    smallest, kept = gltfpack_within(r["mesh"], r["hausdorff"])
+    peer = "none"
+    if smallest:
+        peer = f"{smallest['bytes']}{'' if smallest['genus_kept'] == 'yes' else ' (genus lost)'} · {kept['bytes'] if kept else 'none'}"
+    if kept:
+        ratios.append(r["glb"] / int(kept["bytes"]))
     print(f"| {r['mesh']} | {r['triangles']} | {r['genus']} | {r['erg']} | {r['glb']} | {r['glb']/r['erg']:.2f} | "
           f"{r['draco']} | {r['before']} → {r['after']} | {100*r['sketch_hausdorff']:.2f} % | "
-          f"{100*r['hausdorff']:.2f} % | {r['normals']:.1f}° | {'yes' if r['genus_kept'] else 'NO'} |")
+          f"{100*r['hausdorff']:.2f} % | {r['normals']:.1f}° | {'yes' if r['genus_kept'] else 'NO'} | {peer} |")
 med = lambda k: statistics.median(r[k] for r in rows)
 print()
 print(f"medians over {len(rows)} meshes: .erg {med('erg'):.0f} B, GLB {med('glb'):.0f} B "
       f"(GLB/.erg {statistics.median(r['glb']/r['erg'] for r in rows):.2f}), draco GLB {med('draco'):.0f} B, "
       f"Hausdorff {100*med('hausdorff'):.2f} %, normal deviation {med('normals'):.1f}°; "
       f"genus kept on {sum(r['genus_kept'] for r in rows)} of {len(rows)}")
+if ratios:
+    print(f"GLB / gltfpack's smallest genus-keeping file within the same distance: median "
+          f"{statistics.median(ratios):.2f} over {len(ratios)} meshes")
 PY
