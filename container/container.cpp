@@ -115,9 +115,9 @@ Expected<std::string> encode_sketch(const Sketch& input, bool draco, ContainerIn
     put_section(out, payload, covered);
     sizes.push_back({name, out.size() - before});
   };
-  const std::string prefix = out;  // from version 5 the header's CRC covers it
+  const std::string prefix = out;  // a copy: `out` grows while the CRC is taken
   add("header", write_header(s, levels_on_grid, draco, version),
-      version >= 5 ? std::string_view(prefix) : std::string_view());
+      header_crc_prefix(prefix, version));
   add("contours", contours->bytes);
   // Report the point stream apart from the rest of the contour section.
   sizes.back().bytes -= contours->point_stream_bytes;

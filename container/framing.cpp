@@ -166,9 +166,8 @@ Expected<Sections> read_sections(std::string_view bytes, int version, const Fail
   std::size_t position = kPrefixBytes;
   for (int k = 0; k < 3; ++k) {
     const std::size_t start = position;
-    // From version 5 the header's CRC also covers the magic and version.
     const std::string_view covered =
-        k == 0 && version >= 5 ? bytes.substr(0, kPrefixBytes) : std::string_view();
+        k == 0 ? header_crc_prefix(bytes, version) : std::string_view();
     auto section = read_section(bytes, kSectionNames[k], tagged ? kSectionTags[k] : 0, covered,
                                 fail, &position);
     if (!section) return section.status();

@@ -64,12 +64,19 @@ class ByteCursor {
   std::size_t position_ = 0;
 };
 
+//! What the header section's CRC covers before the section itself, given the
+//! file's first bytes: from version 5 its magic and version (kPrefixBytes),
+//! so a flipped version cannot pass for the other of two same-layout
+//! versions; nothing before.
+inline std::string_view header_crc_prefix(std::string_view file, int version) {
+  return version >= 5 ? file.substr(0, kPrefixBytes) : std::string_view();
+}
+
 //! zlib's CRC-32 of `covered` followed by `bytes`.
 std::uint32_t crc_of(std::string_view bytes, std::string_view covered = {});
 
 //! Appends a version 2 section: varint length, payload, CRC of both, with
-//! `covered` before them (v5's header: the magic and version bytes, so a
-//! flipped version cannot pass for the other of two same-layout versions).
+//! `covered` before them (header_crc_prefix).
 //! (Version 1 led with a tag byte; the order is fixed, so the tag only
 //! repeated what the reader knew.)
 void put_section(std::string& out, std::string_view payload, std::string_view covered = {});

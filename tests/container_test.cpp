@@ -150,11 +150,12 @@ std::vector<std::array<std::size_t, 3>> section_layout(const std::string& bytes)
 //! `bytes` with every section's CRC recomputed for the layout of `original`,
 //! as a forger (or erg_payload_fuzz) would.
 std::string with_fixed_checksums(std::string bytes, const std::string& original) {
-  const bool header_covers_prefix = static_cast<std::uint8_t>(bytes[4]) >= 5;  // as the reader
   for (const auto& [start, payload, length] : section_layout(original)) {
-    const std::string_view covered = start == 5 && header_covers_prefix
-                                         ? std::string_view(bytes).substr(0, 5)
-                                         : std::string_view();
+    // As the reader: by the version byte of `bytes`.
+    const std::string_view covered =
+        start == container::kPrefixBytes
+            ? container::header_crc_prefix(bytes, static_cast<std::uint8_t>(bytes[4]))
+            : std::string_view();
     const std::uint32_t crc =
         container::crc_of(std::string_view(bytes).substr(start, payload + length - start), covered);
     std::memcpy(bytes.data() + payload + length, &crc, 4);
@@ -1269,10 +1270,9 @@ std::string section(int version, char tag, const std::string& payload) {
   std::string out = version == 1 ? std::string(1, tag) : std::string();
   container::put_varint(out, payload.size());
   out += payload;
-  // From version 5 the header's CRC also covers the magic and version bytes.
   const std::string prefix = std::string(container::kErgMagic, 4) + static_cast<char>(version);
-  const std::uint32_t crc =
-      container::crc_of(out, version >= 5 && tag == 'H' ? std::string_view(prefix) : "");
+  const std::uint32_t crc = container::crc_of(
+      out, tag == 'H' ? container::header_crc_prefix(prefix, version) : std::string_view());
   out.append(reinterpret_cast<const char*>(&crc), 4);
   return out;
 }
