@@ -75,9 +75,9 @@ struct Sketch {
   //! stores points on this grid and records it, so the two never disagree.
   int bits = 12;
   //! How the decoder splits long ring edges (decoder/rings.h,
-  //! split_spacing): where longer than the error target (true, format 5 and later) or
+  //! split_spacing): where longer than the error target (true: format 5) or
   //! at the fine ring spacing (false: files of format 4 and earlier, whose
-  //! recorded distances were measured on that decode, and are kept true).
+  //! recorded distances were measured on that decode and so stay right).
   bool split_rings_at_target = true;
 };
 

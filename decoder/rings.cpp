@@ -191,7 +191,7 @@ double split_spacing(const Sketch& sketch, const DecodeSettings& options) {
   // Edges are split where longer than the error the sketch was made for:
   // more points add triangles, not shape (the encoder measured its error
   // on this decode). A quarter of it halved the default decode's triangles
-  // and left the sketches' bytes within 2 % (docs/FORMAT.md, v5).
+  // for sketches a median 4 % larger on the corpus (docs/FORMAT.md, v5).
   const double share = std::min(sketch.error.max_error / 4, kCoarsestRingShare);
   return std::max(spacing, sketch.original.bounding_box.diagonal() * share);
 }
