@@ -16,11 +16,10 @@ build="${1:-build}"
 shift || true
 ergc="$build/bin/ergc"
 meshes="${ERGC_MESHES:-../shared/meshes}"
+source bench/corpus_lists.sh
 list=("$@")
 if [[ ${#list[@]} -eq 0 ]]; then
-  list=(good/3holes.off good/bull.off good/bunny.off good/cow.off good/elephant.off
-        good/fandisk.off good/fertility.off good/homer.obj good/rocker-arm.obj good/spot.obj
-        good/torus.STL good/turbine.off)
+  list=("${glb_meshes[@]}")
 fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT

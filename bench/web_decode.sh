@@ -16,12 +16,11 @@ shift 2 || shift $# || true
 ergc="$build/bin/ergc"
 meshes="${ERGC_MESHES:-../shared/meshes}"
 repeats="${REPEATS:-5}"
+source bench/corpus_lists.sh
 list=("$@")
 if [[ ${#list[@]} -eq 0 ]]; then
-  list=(good/3holes.off good/bull.off good/bunny.off good/cow.off good/elephant.off
-        good/fandisk.off good/fertility.off good/homer.obj good/rocker-arm.obj good/spot.obj
-        good/torus.STL good/turbine.off good/1002_tray_bottom.STL good/armadillo.off
-        good/bumpy-cube.obj good/eight.off good/elk.off good/horse.ply good/igea.ply good/knot.off
+  list=("${glb_meshes[@]}" good/1002_tray_bottom.STL good/armadillo.off good/bumpy-cube.obj
+        good/eight.off good/elk.off good/horse.ply good/igea.ply good/knot.off
         good/rotor_small.off good/sphere.off)
 fi
 [[ -f "$web/ergc_decoder.js" ]] || { echo "web_decode: no web build in $web (scripts/build-web.sh)" >&2; exit 1; }
@@ -42,7 +41,7 @@ for rel in "${list[@]}"; do
 done
 node bench/web_decode.mjs "$web" "$repeats" "${sketches[@]}" >"$work/web.jsonl"
 python3 - "$work" "$web" <<'PY'
-import glob, gzip, json, os, statistics, sys
+import gzip, json, os, statistics, sys
 work, web = sys.argv[1], sys.argv[2]
 native = [l.split() for l in open(os.path.join(work, "native.txt"))]
 rows = [json.loads(l) for l in open(os.path.join(work, "web.jsonl"))]
