@@ -160,6 +160,9 @@ bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, cons
   return CGAL::do_intersect(ta, tb);
 }
 
+// Up to how many subjects sweep compares boxes pair by pair.
+constexpr std::size_t kFewSubjects = 16;
+
 // Calls found(i, k) for each crossing pair of triangles[i], triangles[k]
 // with at least one of them a subject, until it returns true (then true).
 // CGAL's box intersection finds the pairs whose boxes meet.
@@ -175,19 +178,40 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
   }
   struct Stop {};
   // CGAL reports a degenerate face as crossing itself; so does this. Pairs
-  // with a degenerate triangle are not tested further (CGAL cannot).
-  std::vector<bool> degenerate(triangles.size());
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    degenerate[i] = is_degenerate(positions, triangles[i]);
-    if (subject[i] && degenerate[i] && found(i, i)) return true;
-  }
+  // with a degenerate triangle are not tested further (CGAL cannot). Only
+  // triangles whose box meets a subject's are asked, so few of them when
+  // the subjects are few.
+  std::vector<std::int8_t> degenerate(triangles.size(), -1);
+  const auto is_flat = [&](std::size_t i) {
+    if (degenerate[i] < 0) degenerate[i] = is_degenerate(positions, triangles[i]) ? 1 : 0;
+    return degenerate[i] == 1;
+  };
+  for (const Box& b : subjects)
+    if (is_flat(b.info()) && found(b.info(), b.info())) return true;
   const auto check = [&](const Box& a, const Box& b) {
-    if (!degenerate[a.info()] && !degenerate[b.info()] &&
-        triangles_cross(positions, triangles[a.info()], triangles[b.info()]) &&
-        found(a.info(), b.info()))
+    const std::size_t i = a.info(), k = b.info();
+    if (!is_flat(i) && !is_flat(k) && triangles_cross(positions, triangles[i], triangles[k]) &&
+        found(i, k))
       throw Stop{};
   };
   try {
+    // Untangling measures a few edited triangles against their neighbourhood
+    // thousands of times: there, testing each subject's box against every
+    // box costs less than the sweep's sorting.
+    if (subjects.size() <= kFewSubjects) {
+      const auto meet = [](const Box& a, const Box& b) {
+        for (int d = 0; d < 3; ++d)
+          if (a.min_coord(d) > b.max_coord(d) || b.min_coord(d) > a.max_coord(d)) return false;
+        return true;
+      };
+      for (std::size_t i = 0; i < subjects.size(); ++i) {
+        for (std::size_t k = i + 1; k < subjects.size(); ++k)
+          if (meet(subjects[i], subjects[k])) check(subjects[i], subjects[k]);
+        for (const Box& other : others)
+          if (meet(subjects[i], other)) check(subjects[i], other);
+      }
+      return false;
+    }
     // Closed boxes: triangles that only touch a neighbour's box still meet it.
     CGAL::box_self_intersection_d(subjects.begin(), subjects.end(), check, std::ptrdiff_t(10),
                                   CGAL::Box_intersection_d::CLOSED);
@@ -266,7 +290,16 @@ std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const std::vecto
     pairs.emplace_back(std::min(i, k), std::max(i, k));
     return false;
   });
+  // CGAL's box intersection reports pairs in an order that depends on its
+  // default random generator, so on every box intersection run before.
+  std::sort(pairs.begin(), pairs.end());
   return pairs;
+}
+
+bool find_crossing_pair(const std::vector<Vec3>& positions, std::span<const Triangle> triangles,
+                        const std::vector<bool>& subject,
+                        const std::function<bool(std::size_t, std::size_t)>& found) {
+  return sweep(positions, triangles, subject, found);
 }
 
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -31,10 +32,17 @@ std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             const std::vector<bool>& subject);
 
 //! The crossing pairs behind crossing_triangles, each (i, k) with i <= k
-//! (i == k for a degenerate triangle), in no particular order.
+//! (i == k for a degenerate triangle), in increasing order.
 std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const std::vector<Vec3>& positions,
                                                                 std::span<const Triangle> triangles,
                                                                 const std::vector<bool>& subject);
+
+//! Calls found(i, k) for the pairs crossing_pairs finds, in no particular
+//! order, until it returns true: whether it did. Lets a caller that only
+//! needs to know whether some count is reached stop there.
+bool find_crossing_pair(const std::vector<Vec3>& positions, std::span<const Triangle> triangles,
+                        const std::vector<bool>& subject,
+                        const std::function<bool(std::size_t, std::size_t)>& found);
 
 //! Where the surface crosses itself, for measuring rather than deciding: a
 //! point of each crossing pair's intersection (the mean of the points where

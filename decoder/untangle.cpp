@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <map>
 #include <optional>
 #include <unordered_map>
@@ -206,19 +207,26 @@ class Untangler {
   // How much of the neighbourhood crosses, counting only crossings with an
   // `affected` triangle: the other triangles that cross one count 1 each,
   // the affected ones that cross count `weight` each (less after a split,
-  // whose halves stand for one triangle).
-  double measure(const std::vector<std::size_t>& affected, double weight) {
+  // whose halves stand for one triangle). Counting stops once it reaches
+  // `enough`: every caller only compares the count with a bound.
+  double measure(const std::vector<std::size_t>& affected, double weight,
+                 double enough = std::numeric_limits<double>::infinity()) {
     std::vector<Triangle> tris;
-    std::vector<bool> subject, is_affected;
+    std::vector<bool> subject;
     for (const std::size_t s : local_) {
       tris.push_back(mesh_.triangles[s]);
-      const bool a = std::find(affected.begin(), affected.end(), s) != affected.end();
-      subject.push_back(a);
-      is_affected.push_back(a);
+      subject.push_back(std::find(affected.begin(), affected.end(), s) != affected.end());
     }
+    std::vector<bool> counted(tris.size(), false);
     double m = 0;
-    for (const std::size_t k : crossing_triangles(mesh_.positions, tris, subject))
-      m += is_affected[k] ? weight : 1.0;
+    find_crossing_pair(mesh_.positions, tris, subject, [&](std::size_t i, std::size_t k) {
+      for (const std::size_t x : {i, k}) {
+        if (counted[x]) continue;
+        counted[x] = true;
+        m += subject[x] ? weight : 1.0;
+      }
+      return m >= enough;
+    });
     return m;
   }
 
@@ -231,16 +239,26 @@ class Untangler {
 
   bool repair(std::size_t t) {
     gather(t);
-    if (measure({t}, 1.0) == 0) return false;  // untangled by an earlier edit
+    if (measure({t}, 1.0, 1.0) == 0) return false;  // untangled by an earlier edit
     // A free corner first: moving it keeps the connectivity blending chose.
     const Triangle corners = mesh_.triangles[t];
     for (const VertexIndex v : corners)
       if (movable_[v] && try_move(v)) return true;
+    quad_crossing_.fill(-1);
     for (int i = 0; i < 3; ++i)
       if (try_flip(t, i)) return true;
     for (int i = 0; i < 3; ++i)
       if (try_split(t, i)) return true;
     return false;
+  }
+
+  // measure({t, t2}) for the quad of edge i of the triangle being repaired,
+  // before it is edited: a flip and then a split of the same edge both need
+  // it, and an edit that is not kept leaves the surface as it was.
+  double quad_crossing(std::size_t t, int i, std::size_t t2) {
+    double& m = quad_crossing_[static_cast<std::size_t>(i)];
+    if (m < 0) m = measure({t, t2}, 1.0);
+    return m;
   }
 
   // The two triangles of edge i of t: t = (a, b, c) with that edge a-b,
@@ -288,11 +306,11 @@ class Untangler {
     if (dot(normal(new1), up) <= 0 || dot(normal(new2), up) <= 0) return false;
     --budget_;
     const std::vector<std::size_t> affected{t, t2};
-    const double before = measure(affected, 1.0);
+    const double before = quad_crossing(t, i, t2);
     mesh_.triangles[t] = new1;
     mesh_.triangles[t2] = new2;
     refresh(affected);
-    if (measure(affected, 1.0) < before) return kept(affected, stats_.flips);
+    if (measure(affected, 1.0, before) < before) return kept(affected, stats_.flips);
     mesh_.triangles[t] = old1;
     mesh_.triangles[t2] = old2;
     refresh(affected);
@@ -322,7 +340,7 @@ class Untangler {
       --budget_;
       mesh_.positions[v] = start + (mean - start) * step;
       refresh(ring);
-      if (measure(ring, 1.0) < before) return kept(ring, stats_.moves);
+      if (measure(ring, 1.0, before) < before) return kept(ring, stats_.moves);
     }
     mesh_.positions[v] = start;
     refresh(ring);
@@ -343,7 +361,7 @@ class Untangler {
                                 norm(p[d] - p[a]), norm(p[d] - p[b])});
     const std::array<Vec3, 4> places{mid + up * reach, mid - up * reach, mid + (apexes - mid) * 0.5,
                                      mid};
-    const double before = measure({t, t2}, 1.0);
+    const double before = quad_crossing(t, i, t2);
 
     // Both triangles of edge a-b become two with the new corner m between
     // a and b, each keeping its orientation.
@@ -365,7 +383,7 @@ class Untangler {
       --budget_;
       mesh_.positions[m] = place;
       refresh(affected);
-      if (measure(affected, 0.5) < before) return kept(affected, stats_.splits);
+      if (measure(affected, 0.5, before) < before) return kept(affected, stats_.splits);
     }
     local_.resize(local_.size() - 2);
     mesh_.triangles.resize(t3);
@@ -386,9 +404,10 @@ class Untangler {
   std::size_t budget_;
   std::span<const Vec3> unavoidable_;
   UntangleStats stats_;
-  std::vector<BoundingBox> boxes_;  //!< one per triangle of mesh_
-  BoxIndex index_;                  //!< over boxes_, told of every box that changes
-  std::vector<std::size_t> local_;  //!< the triangles near the one being repaired
+  std::vector<BoundingBox> boxes_;         //!< one per triangle of mesh_
+  BoxIndex index_;                         //!< over boxes_, told of every box that changes
+  std::vector<std::size_t> local_;         //!< the triangles near the one being repaired
+  std::array<double, 3> quad_crossing_{};  //!< per edge of it, -1 until measured
 };
 
 }  // namespace
