@@ -28,4 +28,4 @@ target_link_libraries(ergc_decoder PUBLIC ergc::core PRIVATE CGAL::CGAL)
 # which the WebAssembly build (web/) leaves out.
 add_library(ergc_decimation decimation.cpp)
 add_library(ergc::decimation ALIAS ergc_decimation)
-target_link_libraries(ergc_decimation PUBLIC ergc::core PRIVATE OpenMeshCore OpenMeshTools)
+target_link_libraries(ergc_decimation PUBLIC ergc::core PRIVATE ergc::decoder OpenMeshCore OpenMeshTools)

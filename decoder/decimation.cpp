@@ -1,15 +1,22 @@
 #include "decoder/decimation.h"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
-#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+// QuadricT.hh uses vector_traits without including it: after the mesh.
+#include <OpenMesh/Core/Geometry/QuadricT.hh>
+#include <OpenMesh/Tools/Decimater/CollapseInfoT.hh>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <queue>
+#include <span>
 #include <string>
 #include <vector>
+
+#include "decoder/box_index.h"
 
 namespace ergc::decoder {
 namespace {
@@ -21,12 +28,15 @@ struct DoubleTraits : OpenMesh::DefaultTraits {
   using Normal = OpenMesh::Vec3d;
 };
 using HalfEdgeMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
-using Decimater = OpenMesh::Decimater::DecimaterT<HalfEdgeMesh>;
+using CollapseInfo = OpenMesh::Decimater::CollapseInfoT<HalfEdgeMesh>;
 
 // Aspect ratio (longest edge over the opposite height, roughly) no collapse
 // may make worse than this, so that the smooth normals of the output stay
 // well defined on the triangles that remain.
-constexpr float kMinAspectRatio = 10.0f;
+constexpr double kMinAspectRatio = 10.0;
+// No collapse may turn a face's normal by 90 degrees or more
+// (ModNormalFlippingT's default): cos 90 degrees.
+constexpr double kMinNormalCosine = 6.123233995736766e-17;
 // Each retry after a missed bound shrinks the vertex tolerance by this.
 constexpr double kToleranceBackoff = 0.8;
 constexpr int kMaxAttempts = 6;
@@ -77,38 +87,70 @@ double squared_distance_to_triangle(const Point& p, const Point& a, const Point&
   return (p - (a + ab * v + ac * w)).sqrnorm();
 }
 
-// OpenMesh's ModHausdorffT, made to hold the undecimated surface rather than
-// its vertices: each face starts with points sampled over it, every collapse
-// must leave each point of the faces it changes within the tolerance of one
-// of them, and the points go to the nearest face afterwards. (ModHausdorffT
-// holds only removed vertices, so the large flat triangles of the decoded
-// caps could move far away, and its distance counts a degenerate triangle
-// as near every point.)
-class ModSurfaceSamples : public OpenMesh::Decimater::ModBaseT<HalfEdgeMesh> {
+// The surface decimation starts from, for asking whether a point lies within
+// a distance of it: a grid over its triangles' boxes.
+class UndecimatedSurface {
  public:
-  using Base = OpenMesh::Decimater::ModBaseT<HalfEdgeMesh>;
-  using Self = ModSurfaceSamples;
-  using Handle = OpenMesh::Decimater::ModHandleT<Self>;
-  using Mesh = HalfEdgeMesh;
-  using CollapseInfo = Base::CollapseInfo;
-  DECIMATER_MODNAME(SurfaceSamples)
+  explicit UndecimatedSurface(const Mesh& surface) : surface_(surface) {
+    boxes_.reserve(surface.triangles.size());
+    for (std::size_t t = 0; t < surface.triangles.size(); ++t)
+      boxes_.push_back(bounding_box(surface.positions, std::span(&surface.triangles[t], 1)));
+    index_.build(boxes_);
+  }
 
-  explicit ModSurfaceSamples(Mesh& mesh) : Base(mesh, true) { mesh.add_property(samples_); }
-  ~ModSurfaceSamples() override { Base::mesh().remove_property(samples_); }
-  void set_tolerance(double tolerance) { tolerance_ = tolerance; }
+  //! Whether every point of `points` lies within `distance` of the
+  //! surface; the points lie within `distance` of the box `near`.
+  bool holds(const std::vector<Point>& points, const BoundingBox& near, double distance) {
+    candidates_ = index_.meeting(near.grown({distance, distance, distance}), boxes_);
+    std::size_t last = 0;  // consecutive points are close: the last one's triangle first
+    for (const Point& p : points) {
+      const auto within = [&](std::size_t k) {
+        const Triangle& tri = surface_.triangles[candidates_[k]];
+        return squared_distance_to_triangle(p, point(tri[0]), point(tri[1]), point(tri[2])) <=
+               distance * distance;
+      };
+      if (last < candidates_.size() && within(last)) continue;
+      bool held = false;
+      for (std::size_t k = 0; k < candidates_.size() && !held; ++k)
+        if (k != last && within(k)) held = true, last = k;
+      if (!held) return false;
+    }
+    return true;
+  }
 
-  void initialize() override {
-    Mesh& m = Base::mesh();
-    for (const auto f : m.faces()) {
+ private:
+  Point point(VertexIndex v) const {
+    const Vec3& q = surface_.positions[v];
+    return {q.x, q.y, q.z};
+  }
+
+  const Mesh& surface_;
+  std::vector<BoundingBox> boxes_;
+  BoxIndex index_;
+  std::vector<std::size_t> candidates_;  // scratch: the triangles near the points asked
+};
+
+// The distance guard: holds the undecimated surface near the result both
+// ways. Each face starts with points sampled over it, every collapse must
+// leave each point of the faces it changes within the tolerance of one of
+// them, and the points go to the nearest face afterwards; and the faces a
+// collapse makes must lie within the tolerance of the undecimated surface.
+// (OpenMesh's ModHausdorffT holds only removed vertices, so the large flat
+// triangles of the decoded caps could move far away, and its distance
+// counts a degenerate triangle as near every point.)
+class SurfaceGuard {
+ public:
+  SurfaceGuard(HalfEdgeMesh& mesh, const Mesh& surface, double tolerance)
+      : mesh_(mesh), original_(surface), tolerance_(tolerance) {
+    mesh.add_property(samples_);
+    for (const auto f : mesh.faces()) {
       std::vector<Point> corners;
-      for (const auto v : m.fv_range(f)) corners.push_back(m.point(v));
+      for (const auto v : mesh.fv_range(f)) corners.push_back(mesh.point(v));
       const double longest =
           std::max({(corners[1] - corners[0]).norm(), (corners[2] - corners[1]).norm(),
                     (corners[0] - corners[2]).norm()});
-      const int n =
-          std::clamp(static_cast<int>(std::ceil(longest / tolerance_)), 1, kMaxSampleSubdivisions);
-      std::vector<Point>& points = m.property(samples_, f);
-      points.clear();
+      const int n = subdivisions(longest);
+      std::vector<Point>& points = mesh.property(samples_, f);
       for (int i = 0; i <= n; ++i) {
         for (int j = 0; i + j <= n; ++j) {
           const double u = double(i) / n, v = double(j) / n;
@@ -118,19 +160,22 @@ class ModSurfaceSamples : public OpenMesh::Decimater::ModBaseT<HalfEdgeMesh> {
       }
     }
   }
+  ~SurfaceGuard() { mesh_.remove_property(samples_); }
+  SurfaceGuard(const SurfaceGuard&) = delete;
+  SurfaceGuard& operator=(const SurfaceGuard&) = delete;
 
-  float collapse_priority(const CollapseInfo& ci) override {
-    Mesh& m = Base::mesh();
+  //! Whether the collapse keeps both directions within the tolerance.
+  bool allows(const CollapseInfo& ci) {
     after_.clear();
-    for (const auto f : m.vf_range(ci.v0)) {
+    for (const auto f : mesh_.vf_range(ci.v0)) {
       if (f != ci.fl && f != ci.fr) after_.push_back(f);
     }
-    m.set_point(ci.v0, ci.p1);  // the collapse, simulated
+    mesh_.set_point(ci.v0, ci.p1);  // the collapse, simulated
     const double limit = tolerance_ * tolerance_;
     // A point is held when some face after the collapse is near it. Most
     // points stay near the face they were sampled on, so that face is tried
     // first: the answer is the same, found after one test instead of half.
-    const auto held = [&](const Point& p, Mesh::FaceHandle own) {
+    const auto held = [&](const Point& p, HalfEdgeMesh::FaceHandle own) {
       if (own.is_valid() && squared_distance_to(p, own) <= limit) return true;
       for (const auto f : after_) {
         if (f != own && squared_distance_to(p, f) <= limit) return true;
@@ -138,61 +183,101 @@ class ModSurfaceSamples : public OpenMesh::Decimater::ModBaseT<HalfEdgeMesh> {
       return false;
     };
     bool ok = true;
-    for (const auto f : m.vf_range(ci.v0)) {
+    for (const auto f : mesh_.vf_range(ci.v0)) {
       const bool kept = f != ci.fl && f != ci.fr;
-      for (const Point& p : m.property(samples_, f)) {
-        if (!held(p, kept ? Mesh::FaceHandle(f) : Mesh::FaceHandle())) {
+      for (const Point& p : mesh_.property(samples_, f)) {
+        if (!held(p, kept ? HalfEdgeMesh::FaceHandle(f) : HalfEdgeMesh::FaceHandle())) {
           ok = false;
           break;
         }
       }
       if (!ok) break;
     }
-    m.set_point(ci.v0, ci.p0);
-    return ok ? float(Base::LEGAL_COLLAPSE) : float(Base::ILLEGAL_COLLAPSE);
+    for (std::size_t k = 0; ok && k < after_.size(); ++k) ok = near_original(after_[k]);
+    mesh_.set_point(ci.v0, ci.p0);
+    return ok;
   }
 
-  void postprocess_collapse(const CollapseInfo& ci) override {
-    Mesh& m = Base::mesh();
-    std::vector<Mesh::FaceHandle> around;
-    points_.clear();
-    const auto take = [&](Mesh::FaceHandle f) {
-      std::vector<Point>& own = m.property(samples_, f);
-      points_.insert(points_.end(), own.begin(), own.end());
+  //! Before the collapse: takes the points of the faces it changes (those
+  //! around v0), each with its face if the collapse keeps that face. The
+  //! faces around v1 keep theirs: they do not move.
+  void collapsing(const CollapseInfo& ci) {
+    taken_.clear();
+    for (const auto f : mesh_.vf_range(ci.v0)) {
+      const bool kept = f != ci.fl && f != ci.fr;
+      std::vector<Point>& own = mesh_.property(samples_, f);
+      for (const Point& p : own)
+        taken_.push_back({p, kept ? HalfEdgeMesh::FaceHandle(f) : HalfEdgeMesh::FaceHandle()});
       own.clear();
-    };
-    for (const auto f : m.vf_range(ci.v1)) {
-      around.push_back(f);
-      take(f);
     }
-    if (ci.fl.is_valid()) take(ci.fl);
-    if (ci.fr.is_valid()) take(ci.fr);
-    if (around.empty()) return;
-    for (const Point& p : points_) {
-      Mesh::FaceHandle nearest = around.front();
+  }
+
+  //! After the collapse: a point taken stays on its face while that is
+  //! still within the tolerance, else goes to the nearest face around v1.
+  //! Every point thus lies within the tolerance of its face, which is why
+  //! allows() need only test the points of the faces a collapse moves.
+  void collapsed(const CollapseInfo& ci) {
+    around_.clear();
+    for (const auto f : mesh_.vf_range(ci.v1)) around_.push_back(f);
+    if (around_.empty()) return;
+    for (const auto& [p, own] : taken_) {
+      if (own.is_valid() && squared_distance_to(p, own) <= tolerance_ * tolerance_) {
+        mesh_.property(samples_, own).push_back(p);
+        continue;
+      }
+      HalfEdgeMesh::FaceHandle nearest = around_.front();
       double best = HUGE_VAL;
-      for (const auto f : around) {
+      for (const auto f : around_) {
         const double d = squared_distance_to(p, f);
         if (d < best) best = d, nearest = f;
       }
-      m.property(samples_, nearest).push_back(p);
+      mesh_.property(samples_, nearest).push_back(p);
     }
   }
 
  private:
-  double squared_distance_to(const Point& p, Mesh::FaceHandle f) {
-    Mesh& m = Base::mesh();
-    auto v = m.cfv_iter(f);
-    const Point& a = m.point(*v);
-    const Point& b = m.point(*++v);
-    const Point& c = m.point(*++v);
+  int subdivisions(double longest) const {
+    return std::clamp(static_cast<int>(std::ceil(longest / tolerance_)), 1, kMaxSampleSubdivisions);
+  }
+
+  double squared_distance_to(const Point& p, HalfEdgeMesh::FaceHandle f) const {
+    auto v = mesh_.cfv_iter(f);
+    const Point& a = mesh_.point(*v);
+    const Point& b = mesh_.point(*++v);
+    const Point& c = mesh_.point(*++v);
     return squared_distance_to_triangle(p, a, b, c);
   }
 
+  // Whether the points of face f on a grid as fine as the samples' (corners
+  // aside: they are vertices of the undecimated surface, which collapses
+  // keep) lie within the tolerance of the undecimated surface. The samples
+  // hold only the other direction, so without this a face could bridge a
+  // concave fold far from every sample it does not need to hold.
+  bool near_original(HalfEdgeMesh::FaceHandle f) {
+    auto v = mesh_.cfv_iter(f);
+    const Point a = mesh_.point(*v), b = mesh_.point(*++v), c = mesh_.point(*++v);
+    const int n = subdivisions(std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()}));
+    inner_.clear();
+    BoundingBox box;
+    for (const Point& p : {a, b, c}) box.extend({p[0], p[1], p[2]});
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        if ((i == 0 && j == 0) || i == n || j == n) continue;  // the corners
+        const double u = double(i) / n, w = double(j) / n;
+        inner_.push_back(a + (b - a) * u + (c - a) * w);
+      }
+    }
+    return inner_.empty() || original_.holds(inner_, box, tolerance_);
+  }
+
+  HalfEdgeMesh& mesh_;
+  UndecimatedSurface original_;
+  double tolerance_;
   OpenMesh::FPropHandleT<std::vector<Point>> samples_;
-  std::vector<Point> points_;            // scratch, kept to spare allocations
-  std::vector<Mesh::FaceHandle> after_;  // scratch: the faces a collapse keeps
-  double tolerance_ = HUGE_VAL;
+  std::vector<std::pair<Point, HalfEdgeMesh::FaceHandle>> taken_;  // scratch: collapsing()'s
+  std::vector<HalfEdgeMesh::FaceHandle> after_;   // scratch: the faces a collapse keeps
+  std::vector<HalfEdgeMesh::FaceHandle> around_;  // scratch: the faces around v1
+  std::vector<Point> inner_;                      // scratch: points of a face near_original tests
 };
 
 Expected<HalfEdgeMesh> to_half_edges(const Mesh& surface) {
@@ -231,7 +316,151 @@ Mesh to_flat(HalfEdgeMesh& mesh) {
 struct Guards {
   bool aspect_ratio = true;
   bool normal_flips = true;
-  double tolerance = 0;  // ModSurfaceSamples'; 0: no distance guard
+  double tolerance = 0;  // SurfaceGuard's; 0: no distance guard
+};
+
+// 1 / (longest edge over its height): 1 for the best triangles, 0 for flat ones.
+double inverse_aspect_ratio(const Point& a, const Point& b, const Point& c) {
+  const double longest = std::max({(b - a).sqrnorm(), (c - b).sqrnorm(), (a - c).sqrnorm()});
+  const double area2 = ((a - b) % (c - a)).norm();
+  return longest > 0 ? area2 / longest : 0;
+}
+
+// Halfedge collapses v0 -> v1 in the order of OpenMesh's ModQuadricT (the
+// summed face-plane quadrics of v0 and v1 at v1), each made only when
+// OpenMesh's collapse test holds (the link condition: genus and components
+// cannot change) and the guards do: no face normal turns by more than 90
+// degrees (ModNormalFlippingT's test), no triangle gets an inverse aspect
+// ratio below 1/kMinAspectRatio unless the worst one improves
+// (ModAspectRatioT's), and the SurfaceGuard. OpenMesh's Decimater evaluates
+// every guard for every halfedge around each vertex a collapse changes;
+// here a candidate is checked only when it is the cheapest left, and checked
+// again only after its neighbourhood changes. With the distance guard that
+// is a tenth of the tests.
+class Collapses {
+ public:
+  Collapses(HalfEdgeMesh& mesh, const Mesh& surface, const Guards& guards)
+      : mesh_(mesh), guards_(guards) {
+    mesh.add_property(quadric_);
+    for (const auto v : mesh.vertices()) mesh.property(quadric_, v).clear();
+    for (const auto f : mesh.faces()) {
+      auto fv = mesh.cfv_iter(f);
+      const auto v0 = *fv, v1 = *++fv, v2 = *++fv;
+      OpenMesh::Vec3d n = (mesh.point(v1) - mesh.point(v0)) % (mesh.point(v2) - mesh.point(v0));
+      double area = n.norm();
+      if (area > FLT_MIN) n /= area, area *= 0.5;
+      OpenMesh::Geometry::Quadricd q(n[0], n[1], n[2], -(mesh.point(v0) | n));
+      q *= area;
+      for (const auto v : {v0, v1, v2}) mesh.property(quadric_, v) += q;
+    }
+    version_.assign(mesh.n_vertices(), 0);
+    pushed_.assign(mesh.n_halfedges(), 0);
+    if (guards.tolerance > 0) samples_.emplace(mesh, surface, guards.tolerance);
+  }
+  ~Collapses() { mesh_.remove_property(quadric_); }
+  Collapses(const Collapses&) = delete;
+  Collapses& operator=(const Collapses&) = delete;
+
+  //! Collapses until no candidate is left or at most max_faces faces remain
+  //! (0: no such bound).
+  void run(std::size_t max_faces) {
+    std::size_t faces = mesh_.n_faces();
+    ++round_;
+    for (const auto h : mesh_.halfedges()) push(h);
+    while (!heap_.empty() && (max_faces == 0 || faces > max_faces)) {
+      const Candidate top = heap_.top();
+      heap_.pop();
+      const HalfEdgeMesh::HalfedgeHandle h(top.halfedge);
+      if (mesh_.status(h).deleted()) continue;
+      const auto v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
+      if (top.v0_version != version_[v0.idx()] || top.v1_version != version_[v1.idx()]) continue;
+      const CollapseInfo ci(mesh_, h);
+      if (!allowed(ci)) continue;
+      mesh_.property(quadric_, v1) += mesh_.property(quadric_, v0);
+      if (samples_) samples_->collapsing(ci);
+      mesh_.collapse(h);
+      faces -= (ci.fl.is_valid() ? 1 : 0) + (ci.fr.is_valid() ? 1 : 0);
+      for (const auto f : mesh_.vf_range(v1)) mesh_.set_normal(f, mesh_.calc_face_normal(f));
+      if (samples_) samples_->collapsed(ci);
+      // Every candidate with an end at v1 or next to it has a changed cost
+      // or neighbourhood: the old entries go stale, fresh ones are queued.
+      ++round_;
+      changed_.assign(1, v1);
+      for (const auto w : mesh_.vv_range(v1)) changed_.push_back(w);
+      for (const auto w : changed_) ++version_[w.idx()];
+      for (const auto w : changed_) {
+        for (const auto out : mesh_.voh_range(w)) {
+          push(out);
+          push(mesh_.opposite_halfedge_handle(out));
+        }
+      }
+    }
+  }
+
+ private:
+  struct Candidate {
+    double cost;
+    int halfedge;
+    std::uint32_t v0_version, v1_version;
+    // The cheapest first; ties by halfedge, so the order is the same everywhere.
+    bool operator>(const Candidate& o) const {
+      return cost != o.cost ? cost > o.cost : halfedge > o.halfedge;
+    }
+  };
+
+  void push(HalfEdgeMesh::HalfedgeHandle h) {
+    if (mesh_.status(h).deleted() || pushed_[h.idx()] == round_) return;
+    pushed_[h.idx()] = round_;
+    const auto v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
+    OpenMesh::Geometry::Quadricd q = mesh_.property(quadric_, v0);
+    q += mesh_.property(quadric_, v1);
+    heap_.push({q(mesh_.point(v1)), h.idx(), version_[v0.idx()], version_[v1.idx()]});
+  }
+
+  bool allowed(const CollapseInfo& ci) {
+    // OpenMesh's BaseDecimaterT::is_collapse_legal, for a closed surface.
+    if (!mesh_.is_collapse_ok(ci.v0v1)) return false;
+    if (ci.vl.is_valid() && ci.vr.is_valid() && mesh_.find_halfedge(ci.vl, ci.vr).is_valid() &&
+        mesh_.valence(ci.vl) == 3 && mesh_.valence(ci.vr) == 3)
+      return false;
+    if ((guards_.normal_flips || guards_.aspect_ratio) && !shape_kept(ci)) return false;
+    return !samples_ || samples_->allows(ci);
+  }
+
+  // The normal-flip and aspect-ratio guards, on the faces around v0 that
+  // the collapse keeps, with v0 moved to v1.
+  bool shape_kept(const CollapseInfo& ci) {
+    double before = 1, after = 1;
+    bool flips = false;
+    for (const auto f : mesh_.vf_range(ci.v0)) {
+      auto fv = mesh_.cfv_iter(f);
+      const auto a = *fv, b = *++fv, c = *++fv;
+      const auto at = [&](HalfEdgeMesh::VertexHandle v) {
+        return v == ci.v0 ? ci.p1 : mesh_.point(v);
+      };
+      before =
+          std::min(before, inverse_aspect_ratio(mesh_.point(a), mesh_.point(b), mesh_.point(c)));
+      if (f == ci.fl || f == ci.fr) continue;
+      const Point pa = at(a), pb = at(b), pc = at(c);
+      after = std::min(after, inverse_aspect_ratio(pa, pb, pc));
+      Point n = (pb - pa) % (pc - pa);
+      const double length = n.norm();
+      if (length > 0) n /= length;
+      if ((mesh_.normal(f) | n) < kMinNormalCosine) flips = true;
+    }
+    if (guards_.normal_flips && flips) return false;
+    return !guards_.aspect_ratio || after > before || after > 1.0 / kMinAspectRatio;
+  }
+
+  HalfEdgeMesh& mesh_;
+  Guards guards_;
+  std::optional<SurfaceGuard> samples_;
+  OpenMesh::VPropHandleT<OpenMesh::Geometry::Quadricd> quadric_;
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> heap_;
+  std::vector<std::uint32_t> version_;  //!< per vertex: bumped when its neighbourhood changes
+  std::vector<std::uint32_t> pushed_;   //!< per halfedge: the round it was last queued in
+  std::uint32_t round_ = 0;
+  std::vector<HalfEdgeMesh::VertexHandle> changed_;  // scratch
 };
 
 // One decimation of a fresh copy of `surface`.
@@ -240,31 +469,11 @@ Expected<Mesh> decimate_once(const Mesh& surface, const Guards& guards, std::siz
   if (!mesh) return mesh.status();
   mesh->request_vertex_status();
   mesh->request_edge_status();
+  mesh->request_halfedge_status();
   mesh->request_face_status();
   mesh->request_face_normals();
   mesh->update_face_normals();
-  Decimater decimater(*mesh);
-  OpenMesh::Decimater::ModQuadricT<HalfEdgeMesh>::Handle quadric;
-  decimater.add(quadric);
-  decimater.module(quadric).unset_max_err();  // the priority only: bounds are the guards'
-  OpenMesh::Decimater::ModNormalFlippingT<HalfEdgeMesh>::Handle flips;
-  if (guards.normal_flips) decimater.add(flips);
-  OpenMesh::Decimater::ModAspectRatioT<HalfEdgeMesh>::Handle aspect;
-  if (guards.aspect_ratio) {
-    decimater.add(aspect);
-    decimater.module(aspect).set_aspect_ratio(kMinAspectRatio);
-  }
-  ModSurfaceSamples::Handle samples;
-  if (guards.tolerance > 0) {
-    decimater.add(samples);
-    decimater.module(samples).set_tolerance(guards.tolerance);
-  }
-  if (!decimater.initialize()) return internal_error("decimation: OpenMesh refused the modules");
-  if (max_triangles > 0) {
-    decimater.decimate_to_faces(0, max_triangles);
-  } else {
-    decimater.decimate();
-  }
+  Collapses(*mesh, surface, guards).run(max_triangles);
   return to_flat(*mesh);
 }
 

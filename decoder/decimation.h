@@ -32,22 +32,24 @@ struct DecimationReport {
 };
 
 //! Decimates `surface` (closed, manifold, consistently oriented triangles)
-//! with OpenMesh's Decimater: collapses ordered by the quadric error
-//! (ModQuadricT), each legal only when OpenMesh's collapse test holds (the
-//! link condition: the genus and the components cannot change), no face
-//! normal turns by more than 90 degrees (ModNormalFlippingT), no triangle
-//! gets an aspect ratio worse than 1:10 (ModAspectRatioT) and, under a
-//! distance bound, points sampled over every face of `surface` (at most 45
-//! per face) stay within it of the result (ModHausdorffT's test, on samples
-//! of the faces rather than removed vertices). That bounds one direction at
-//! the samples only, so the result is measured with `meter` and,
-//! when it exceeds 90 % of max_distance (a sampled meter's margin), decimated again from the start
-//! with a tighter tolerance (at most six times, then `surface` is returned unchanged): what is
-//! returned is within max_distance as `meter` measures. Under max_triangles the guards are dropped
-//! one by one (aspect ratio, then normal flips) when the budget is not reached with them. Errors:
-//! kUsage when max_triangles cannot be reached without changing the topology (the message gives the
-//! least count reached); kInternal when the surface is not an oriented 2-manifold OpenMesh can
-//! hold; the meter's errors.
+//! by halfedge collapses on OpenMesh's half-edge mesh, cheapest first by the
+//! quadric error (as OpenMesh's ModQuadricT measures it), each legal only
+//! when OpenMesh's collapse test holds (the link condition: the genus and
+//! the components cannot change), no face normal turns by 90 degrees or more,
+//! no triangle gets an aspect ratio worse than 1:10 and, under a distance
+//! bound, both directions stay within it: points sampled over every face of
+//! `surface` (at most 45 per face) stay within it of the result, and points
+//! on the same grid over each face a collapse makes stay within it of
+//! `surface`. That holds the bound at the samples only, so the result is
+//! measured with `meter` and, when it exceeds 90 % of max_distance (a
+//! sampled meter's margin), decimated again from the start with a tighter
+//! tolerance (at most six times, then `surface` is returned unchanged): what
+//! is returned is within max_distance as `meter` measures. Under
+//! max_triangles the guards are dropped one by one (aspect ratio, then
+//! normal flips) when the budget is not reached with them. Errors: kUsage
+//! when max_triangles cannot be reached without changing the topology (the
+//! message gives the least count reached); kInternal when the surface is not
+//! an oriented 2-manifold OpenMesh can hold; the meter's errors.
 Expected<Mesh> decimate_surface(const Mesh& surface, const DecimationBudget& budget,
                                 const DistanceMeter& meter, DecimationReport* report = nullptr);
 

@@ -53,6 +53,33 @@ TEST(Decimation, SphereWithinTheBoundByBoundedHausdorff) {
   EXPECT_LE(*exact, bound);
 }
 
+// The guard holds both directions, so the meter finds the first try within
+// the bound: holding only the undecimated surface near the result let faces
+// bridge folds of a decoded surface (fertility's first try was at 1.3x the
+// bound), and on some meshes every retry then missed too.
+TEST(Decimation, TheFirstTryMeetsTheBoundOnADecodedSurface) {
+  if (test::kSanitizedBuild) GTEST_SKIP() << "decodes and decimates a golden sketch";
+  auto bytes = read_file(std::string(ERGC_TEST_DATA) + "/fertility_v5.erg");
+  ASSERT_TRUE(bytes.has_value());
+  DecodeSettings full;
+  full.max_error = 0;
+  auto decoded = decode(*bytes, "fertility_v5.erg", full);
+  ASSERT_TRUE(decoded.has_value()) << decoded.status().message();
+  auto info = inspect(*bytes, "fertility_v5.erg");
+  ASSERT_TRUE(info.has_value());
+  const Mesh& surface = decoded->mesh;
+  const double bound = info->max_error / 4 * info->original.bounding_box.diagonal();
+  decoder::DecimationReport report;
+  auto out = decoder::decimate_surface(surface, {bound, 0}, meter_for(surface), &report);
+  ASSERT_TRUE(out.has_value()) << out.status().message();
+  EXPECT_EQ(report.attempts, 1);
+  EXPECT_LT(out->triangles.size(), surface.triangles.size() / 2);
+  expect_same_topology(surface, *out);
+  auto exact = mesh_compare::bounded_hausdorff(surface, *out, bound / 100);
+  ASSERT_TRUE(exact.has_value()) << exact.status().message();
+  EXPECT_LE(*exact, bound);
+}
+
 TEST(Decimation, TorusToATriangleBudgetKeepsGenusOne) {
   const Mesh torus = test::make_torus(1.0, 0.35, 64, 32);
   for (std::size_t budget : {2000u, 500u, 100u}) {
