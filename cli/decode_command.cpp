@@ -121,7 +121,11 @@ int run_decode(const DecodeCliOptions& options) {
   DecodeSettings settings;
   settings.allow_topology_change = true;  // reported below, then refused
   settings.max_error = options.max_error;
-  settings.decimate = options.decimate;
+  // A glTF is for shipping, so it gets no more triangles than the error the
+  // sketch was made for needs; the mesh formats are for analysis and round
+  // trips, so they keep the decoded surface unless asked.
+  const bool shipped = ext == "glb" || ext == "gltf";
+  settings.decimate = options.decimate || (shipped && options.triangles == 0);
   settings.max_triangles = options.triangles;
   settings.max_bytes = options.max_bytes;
   settings.on_stage = [](const std::string& stage) { show_stage(stage); };
@@ -226,12 +230,14 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   CLI::Option* max_error =
       verb->add_option("--max-error", options->max_error,
                        "decimation: extra distance allowed over the decoded surface, relative to "
-                       "the diagonal (0: keep every triangle, the default)")
+                       "the diagonal (0: keep every triangle; default: --decimate's for .glb and "
+                       ".gltf, 0 for the mesh formats)")
           ->check(finite_number())
           ->check(CLI::Range(0.0, 1.0));
   CLI::Option* decimate = verb->add_flag(
       "--decimate", options->decimate,
-      "decimation within a quarter of the sketch's error (0.005 for a sketch without one)");
+      "decimation within a quarter of the sketch's error (0.005 for a sketch without one); "
+      "the default for .glb and .gltf");
   decimate->excludes(max_error);
   CLI::Option* triangles =
       verb->add_option("--triangles", options->triangles,

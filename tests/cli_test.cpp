@@ -565,17 +565,35 @@ TEST(DecodeCli, DecimationAndCompressionOptions) {
   auto back = ergc::read_mesh(glb);  // meshopt, quantized, with normals: read back
   ASSERT_TRUE(back.has_value()) << back.status().message();
   EXPECT_EQ(back->triangle_count(), json["faces"].get<std::size_t>());
-  // No decimation unless asked for; --decimate holds a quarter of the
-  // sketch's error (0.005 of the diagonal here: this sketch records none).
-  const CliRun full = run_ergc("decode " + erg + " -o " + glb + " --json");
+  // A glTF output is decimated by default, as --decimate does: within a
+  // quarter of the sketch's error (0.005 of the diagonal here: this sketch
+  // records none). --max-error 0 keeps every triangle, and so do the mesh
+  // formats unless asked.
+  const CliRun full = run_ergc("decode " + erg + " -o " + glb + " --max-error 0 --json");
   ASSERT_EQ(full.exit_code, 0) << full.err;
   const auto full_json = nlohmann::json::parse(full.out);
   EXPECT_EQ(full_json["faces"], full_json["triangles_before_decimation"]);
-  const CliRun decimated = run_ergc("decode " + erg + " -o " + glb + " --decimate --json");
-  ASSERT_EQ(decimated.exit_code, 0) << decimated.err;
-  const auto decimated_json = nlohmann::json::parse(decimated.out);
-  EXPECT_LT(decimated_json["faces"], full_json["faces"]);
-  EXPECT_LE(decimated_json["decimation_error"].get<double>(), 0.005);
+  for (const std::string& ask : {std::string(), std::string(" --decimate")}) {
+    for (const char* ext : {".glb", ".gltf"}) {
+      const CliRun decimated = run_ergc("decode " + erg + " -o " +
+                                        temp_path(std::string("budget") + ext) + ask + " --json");
+      ASSERT_EQ(decimated.exit_code, 0) << decimated.err;
+      const auto decimated_json = nlohmann::json::parse(decimated.out);
+      EXPECT_LT(decimated_json["faces"], full_json["faces"]) << ext << ask;
+      EXPECT_EQ(decimated_json["triangles_before_decimation"], full_json["faces"]) << ext << ask;
+      EXPECT_GT(decimated_json["decimation_error"].get<double>(), 0) << ext << ask;
+      EXPECT_LE(decimated_json["decimation_error"].get<double>(), 0.005) << ext << ask;
+    }
+  }
+  std::filesystem::remove(temp_path("budget.gltf"));
+  const CliRun obj = run_ergc("decode " + erg + " -o " + temp_path("budget.obj") + " --json");
+  ASSERT_EQ(obj.exit_code, 0) << obj.err;
+  EXPECT_EQ(nlohmann::json::parse(obj.out)["faces"], full_json["faces"]);
+  const CliRun obj_decimated =
+      run_ergc("decode " + erg + " -o " + temp_path("budget.obj") + " --decimate --json");
+  ASSERT_EQ(obj_decimated.exit_code, 0) << obj_decimated.err;
+  EXPECT_LT(nlohmann::json::parse(obj_decimated.out)["faces"], full_json["faces"]);
+  std::filesystem::remove(temp_path("budget.obj"));
   for (const char* bad :
        {" --max-error 0.01 --triangles 100", " --decimate --triangles 100",
         " --decimate --max-error 0.01", " --compress brotli", " --draco --compress none",

@@ -262,7 +262,7 @@ TEST(EmbeddedSketch, CorruptCarriedSketchesAreRefusedWithOneLine) {
 TEST(EmbeddedSketchCli, DecodeInfoAndCompareReadTheCarriedSketch) {
   const std::string embed = temp_path("cli_embed.glb"), only = temp_path("cli_only.glb");
   const test::CommandResult with_mesh =
-      run_ergc("decode " + kTorus + " -o " + embed + " --embed-sketch --json");
+      run_ergc("decode " + kTorus + " -o " + embed + " --embed-sketch --max-error 0 --json");
   ASSERT_EQ(with_mesh.exit_code, 0) << with_mesh.err;
   const std::size_t erg_bytes = std::filesystem::file_size(kTorus);
   EXPECT_EQ(nlohmann::json::parse(with_mesh.out)["embedded_sketch_bytes"], erg_bytes);
@@ -310,7 +310,8 @@ TEST(EmbeddedSketchCli, DecodeInfoAndCompareReadTheCarriedSketch) {
     ASSERT_EQ(compared.exit_code, 0) << compared.err;
     const auto json = nlohmann::json::parse(compared.out);
     EXPECT_EQ(json["topology_equal"], true);
-    // The sketch-only surface is the .erg's own; the mesh is 14-bit quantized.
+    // The sketch-only surface is the .erg's own; the mesh, every triangle
+    // kept, is quantized.
     EXPECT_LE(json["hausdorff_rel"].get<double>(), path == only ? 1e-12 : 1e-3) << path;
   }
 

@@ -105,7 +105,9 @@ TEST(Progressive, EveryPrefixOfAnalyticShapesDecodesToTheirGenus) {
   }
   // Progressive files, not only single chunks (at the sanitized build's 5 %
   // the loop meets the target in one round on all three).
-  if (!test::kSanitizedBuild) EXPECT_GT(chunks, shapes.size());
+  if (!test::kSanitizedBuild) {
+    EXPECT_GT(chunks, shapes.size());
+  }
 }
 
 TEST(Progressive, EveryPrefixOfCorpusSketchesDecodesToTheirGenus) {

@@ -40,9 +40,9 @@ struct DecodeSettings {
   std::optional<double> max_error;
   //! Without max_error or max_triangles: whether to decimate within a
   //! quarter of the error the sketch was encoded for (its error record), or
-  //! kDefaultDecimationError for a sketch without one. Off by default for
-  //! now: holding the distance makes a decode of a 5,000-triangle surface
-  //! take seconds instead of a tenth of one (docs/glb.md).
+  //! kDefaultDecimationError for a sketch without one. Off by default here
+  //! (the command line turns it on for glTF outputs): it adds 0.2-0.7 s to
+  //! a decode that takes 20 ms (docs/glb.md).
   bool decimate = false;
   //! A hard budget: at most this many triangles, whatever the distance; 0:
   //! none. When set, max_error is not applied.

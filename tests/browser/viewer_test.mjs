@@ -157,7 +157,9 @@ if (mode === 'sketch') {
   for (const file of ['sphere_v3.erg', 'torus_v3.erg', 'fertility_v1.erg']) {
     test(`${file}: decoded in the page as ergc decode --json does`, async () => {
       writeFileSync(join(work, file), readFileSync(join(dataDir, file)));
-      const native = ergcJson(['decode', join(dataDir, file), '-o', join(work, 'native.glb')]);
+      // Every triangle kept: the page's WebAssembly decoder does not decimate.
+      const native = ergcJson(['decode', join(dataDir, file), '-o', join(work, 'native.glb'),
+                               '--max-error', '0']);
       const facts = await load(file);
       assert.equal(facts.error, null);
       assert.equal(facts.kind, 'erg');

@@ -111,7 +111,10 @@ for (const [name, form] of [['torus_v4', 'with_mesh'], ['sphere_v4', 'sketch_onl
   const erg = fs.readFileSync(ergPath);
   const info = run('info', ergPath, '--json');
   const meshPath = path.join(work, `${name}.mesh.glb`);
-  const decoded = run('decode', ergPath, '-o', meshPath, '--compress', 'none', '--json');
+  // Every triangle kept (--max-error 0): the WebAssembly decoder does not
+  // decimate, and the plugin's surface is compared with this one.
+  const decoded = run('decode', ergPath, '-o', meshPath, '--compress', 'none', '--max-error', '0',
+                      '--json');
   const write = (file, bytes) => fs.writeFileSync(path.join(work, file), bytes);
   if (form === 'with_mesh') {
     const meshGlb = fs.readFileSync(meshPath);
