@@ -37,14 +37,12 @@ int position_bits_for(const Mesh& mesh, double allowed) {
 }
 
 // The error (relative) a decode of `sketch` with `settings` allows: its
-// decimation bound, else what a default decimation would hold, a quarter of
-// the error the sketch was encoded for.
+// decimation bound, else what a default decimation would hold.
 double allowed_error(const Sketch& sketch, const DecodeSettings& settings) {
-  const double quarter =
-      sketch.error.max_error > 0 ? sketch.error.max_error / 4 : kDefaultDecimationError;
-  if (settings.max_triangles > 0 || !(settings.max_error || settings.decimate)) return quarter;
-  const double bound = settings.max_error.value_or(quarter);
-  return bound > 0 ? bound : quarter;
+  const double fallback = api::default_decimation_error(sketch);
+  if (settings.max_triangles > 0 || !(settings.max_error || settings.decimate)) return fallback;
+  const double bound = settings.max_error.value_or(fallback);
+  return bound > 0 ? bound : fallback;
 }
 
 }  // namespace

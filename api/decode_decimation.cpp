@@ -20,8 +20,7 @@ Expected<decoder::DecimationBudget> decimation_budget(const Sketch& sketch,
   budget.max_triangles = settings.max_triangles;
   if (budget.max_triangles > 0) return budget;
   if (!settings.max_error && !settings.decimate) return budget;  // none
-  double relative = settings.max_error.value_or(
-      sketch.error.max_error > 0 ? sketch.error.max_error / 4 : kDefaultDecimationError);
+  double relative = settings.max_error.value_or(default_decimation_error(sketch));
   if (!std::isfinite(relative) || relative < 0) {
     return usage_error("the decimation error must be a finite number >= 0");
   }

@@ -20,6 +20,14 @@ struct DecimatedSurface {
   double error_rel = 0;
 };
 
+//! The bound (relative) a default decimation of `sketch` holds:
+//! kDefaultDecimationShare of the error it was encoded for, or
+//! kDefaultDecimationError when it records none.
+inline double default_decimation_error(const Sketch& sketch) {
+  return sketch.error.max_error > 0 ? sketch.error.max_error * kDefaultDecimationShare
+                                    : kDefaultDecimationError;
+}
+
 //! Decimates the blended surface of `sketch` as settings.max_error,
 //! settings.decimate and settings.max_triangles ask (ergc/decode.h), or
 //! returns it unchanged when they ask for nothing. Errors: kUsage for a

@@ -236,8 +236,8 @@ void add_decode_command(CLI::App& app, int& exit_code) {
           ->check(CLI::Range(0.0, 1.0));
   CLI::Option* decimate = verb->add_flag(
       "--decimate", options->decimate,
-      "decimation within a quarter of the sketch's error (0.005 for a sketch without one); "
-      "the default for .glb and .gltf");
+      "decimation within half the sketch's error (0.01 for a sketch without one); the default "
+      "for .glb and .gltf");
   decimate->excludes(max_error);
   CLI::Option* triangles =
       verb->add_option("--triangles", options->triangles,

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -72,6 +74,18 @@ std::string meshopt_encoded(const Stream& stream) {
   return std::string(reinterpret_cast<const char*>(out.data()), size);
 }
 
+// The number with the fewest significant decimal digits within `slack` of
+// `value`: what JSON then prints (nlohmann writes the shortest round trip).
+double fewest_digits(double value, double slack) {
+  for (int digits = 1; digits < 17; ++digits) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    const double near = std::strtod(text, nullptr);
+    if (std::abs(near - value) <= slack) return near;
+  }
+  return value;
+}
+
 }  // namespace
 
 Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptions& options) {
@@ -132,8 +146,13 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
     position_accessor["componentType"] = kUnsignedShort;
     position_accessor["min"] = {lo[0], lo[1], lo[2]};
     position_accessor["max"] = {hi[0], hi[1], hi[2]};
-    node["translation"] = {box.min.x, box.min.y, box.min.z};
-    node["scale"] = {step, step, step};
+    // Written with the fewest digits that keep every vertex within a
+    // thousandth of a step of its place (about 60 bytes less than 17 digits).
+    const double slack = step * 1e-3;
+    const double scale = fewest_digits(step, slack / (1 << options.position_bits));
+    node["translation"] = {fewest_digits(box.min.x, slack), fewest_digits(box.min.y, slack),
+                           fewest_digits(box.min.z, slack)};
+    node["scale"] = {scale, scale, scale};
   } else {
     position_stream.stride = 12;
     float lo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF}, hi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};

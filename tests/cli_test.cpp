@@ -17,6 +17,7 @@
 #include "container/container.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
+#include "ergc/decode.h"
 #include "ergc/files.h"
 #include "ergc/mesh_io.h"
 #include "tests/cli_runner.h"
@@ -565,9 +566,9 @@ TEST(DecodeCli, DecimationAndCompressionOptions) {
   auto back = ergc::read_mesh(glb);  // meshopt, quantized, with normals: read back
   ASSERT_TRUE(back.has_value()) << back.status().message();
   EXPECT_EQ(back->triangle_count(), json["faces"].get<std::size_t>());
-  // A glTF output is decimated by default, as --decimate does: within a
-  // quarter of the sketch's error (0.005 of the diagonal here: this sketch
-  // records none). --max-error 0 keeps every triangle, and so do the mesh
+  // A glTF output is decimated by default, as --decimate does: within
+  // half the sketch's error (0.01 of the diagonal here: this sketch records
+  // none). --max-error 0 keeps every triangle, and so do the mesh
   // formats unless asked.
   const CliRun full = run_ergc("decode " + erg + " -o " + glb + " --max-error 0 --json");
   ASSERT_EQ(full.exit_code, 0) << full.err;
@@ -582,7 +583,8 @@ TEST(DecodeCli, DecimationAndCompressionOptions) {
       EXPECT_LT(decimated_json["faces"], full_json["faces"]) << ext << ask;
       EXPECT_EQ(decimated_json["triangles_before_decimation"], full_json["faces"]) << ext << ask;
       EXPECT_GT(decimated_json["decimation_error"].get<double>(), 0) << ext << ask;
-      EXPECT_LE(decimated_json["decimation_error"].get<double>(), 0.005) << ext << ask;
+      EXPECT_LE(decimated_json["decimation_error"].get<double>(), ergc::kDefaultDecimationError)
+          << ext << ask;
     }
   }
   std::filesystem::remove(temp_path("budget.gltf"));

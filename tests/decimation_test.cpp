@@ -68,7 +68,8 @@ TEST(Decimation, TheFirstTryMeetsTheBoundOnADecodedSurface) {
   auto info = inspect(*bytes, "fertility_v5.erg");
   ASSERT_TRUE(info.has_value());
   const Mesh& surface = decoded->mesh;
-  const double bound = info->max_error / 4 * info->original.bounding_box.diagonal();
+  const double bound =
+      info->max_error * kDefaultDecimationShare * info->original.bounding_box.diagonal();
   decoder::DecimationReport report;
   auto out = decoder::decimate_surface(surface, {bound, 0}, meter_for(surface), &report);
   ASSERT_TRUE(out.has_value()) << out.status().message();
@@ -112,7 +113,7 @@ TEST(Decimation, ABoundOfZeroOrAFlatBudgetKeepsEveryTriangle) {
 }
 
 // The golden sketches decode with --decimate's bound: fewer triangles,
-// the original's topology, and within a quarter of the encoding error of the
+// the original's topology, and within half the encoding error of the
 // undecimated decode.
 TEST(Decimation, GoldenSketchesDecodeWithinTheirDefaultBound) {
   if (test::kSanitizedBuild) GTEST_SKIP() << "decodes three sketches twice";
@@ -133,7 +134,8 @@ TEST(Decimation, GoldenSketchesDecodeWithinTheirDefaultBound) {
     EXPECT_TRUE(decimated->topology_ok);
     EXPECT_EQ(decimated->triangles_before_decimation, undecimated->mesh.triangles.size());
     EXPECT_LT(decimated->mesh.triangles.size(), undecimated->mesh.triangles.size());
-    const double relative = info->max_error > 0 ? info->max_error / 4 : kDefaultDecimationError;
+    const double relative =
+        info->max_error > 0 ? info->max_error * kDefaultDecimationShare : kDefaultDecimationError;
     const double bound = relative * info->original.bounding_box.diagonal();
     auto d = mesh_compare::mesh_distance(undecimated->mesh, decimated->mesh, 200000);
     ASSERT_TRUE(d.has_value());

@@ -15,10 +15,16 @@
 
 namespace ergc {
 
+//! The share of the error a sketch was encoded for that a default
+//! decimation (DecodeSettings::decimate; the command line's glTF outputs)
+//! may add over the decoded surface. Half: on the 12 meshes of docs/glb.md
+//! the GLB then lies within 2.3 % of the original for a 2 % sketch (1.9 % at
+//! a quarter) with a third fewer bytes.
+inline constexpr double kDefaultDecimationShare = 0.5;
 //! The decimation error (relative) of a sketch that records no encoding
-//! error (fixed slicing, format 1 and 2): a quarter of encode's default
-//! --max-error 0.02, as for a default sketch.
-inline constexpr double kDefaultDecimationError = 0.005;
+//! error (fixed slicing, format 1 and 2): kDefaultDecimationShare of
+//! encode's default --max-error 0.02, as for a default sketch.
+inline constexpr double kDefaultDecimationError = 0.01;
 
 struct DecodeSettings {
   //! Contours are resampled by arc length to this spacing when they hold more
@@ -38,8 +44,9 @@ struct DecodeSettings {
   //! original's bounding-box diagonal as the container stores it. 0 keeps
   //! every triangle. Empty: `decimate` decides.
   std::optional<double> max_error;
-  //! Without max_error or max_triangles: whether to decimate within a
-  //! quarter of the error the sketch was encoded for (its error record), or
+  //! Without max_error or max_triangles: whether to decimate within
+  //! kDefaultDecimationShare of the error the sketch was encoded for (its
+  //! error record), or
   //! kDefaultDecimationError for a sketch without one. Off by default here
   //! (the command line turns it on for glTF outputs): it adds 0.2-0.7 s to
   //! a decode that takes 20 ms (docs/glb.md).
@@ -88,8 +95,7 @@ struct Decoded {
   double decimation_error = 0;
   //! Bits per coordinate for quantized GLB positions (WriteSettings) that
   //! round each vertex by at most a tenth of the error this decode allows:
-  //! the decimation bound, or a quarter of the error the sketch was encoded
-  //! for; 10 to 16.
+  //! the decimation bound, or the one a default decimation holds; 10 to 16.
   int position_bits = 14;
   //! The chunks of the file, how many were decoded (all, but under
   //! DecodeSettings::max_bytes) and the bytes they take from its start.
