@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The compression table of docs/glb.md ("Which compression by default"): for
 # each named corpus mesh (default: fertility, bunny, eight, cow, elk), the
-# default sketch (`ergc encode M -o M.erg`) decoded (default decode: every
-# triangle) to each GLB variant, with its bytes as written and after gzip -9
+# default sketch (`ergc encode M -o M.erg`) decoded (default decode:
+# decimated within half the sketch's error) to each GLB variant, with its bytes as written and after gzip -9
 # (what a web server sends with transport compression). Prints a Markdown
 # table and the medians.
 #   bench/glb_variants.sh [BUILD_DIR] [MESH...]   (default: build; meshes relative to ../shared/meshes)

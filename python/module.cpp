@@ -156,11 +156,17 @@ py::bytes encode_py(py::handle vertices, py::handle faces, py::handle max_error,
 }
 
 py::tuple decode_py(py::handle data, bool allow_topology_change, std::size_t max_bytes,
+                    bool decimate, py::handle max_error, std::size_t triangles,
                     py::handle progress) {
   const std::string bytes = bytes_from(data);
   DecodeSettings settings;
   settings.allow_topology_change = allow_topology_change;
   settings.max_bytes = max_bytes;
+  const int asked = int(decimate) + int(!max_error.is_none()) + int(triangles > 0);
+  if (asked > 1) raise_usage("decimate, max_error and triangles exclude each other");
+  settings.decimate = decimate;
+  if (!max_error.is_none()) settings.max_error = max_error.cast<double>();
+  settings.max_triangles = triangles;
   settings.on_stage = stage_callback(progress);
   const Decoded decoded =
       value_or_raise(without_gil([&] { return decode(bytes, "data", settings); }));
@@ -279,14 +285,18 @@ PYBIND11_MODULE(ergc, module) {
              "TopologyError for a mesh that is\n"
              "not a closed orientable manifold, UsageError for settings out of range.");
   module.def("decode", &decode_py, "data"_a, py::kw_only(), "allow_topology_change"_a = false,
-             "max_bytes"_a = 0, "progress"_a = py::none(),
-             "decode(data, *, allow_topology_change=False, max_bytes=0, progress=None)\n"
-             "    -> (V, F, report)\n\n"
+             "max_bytes"_a = 0, "decimate"_a = false, "max_error"_a = py::none(), "triangles"_a = 0,
+             "progress"_a = py::none(),
+             "decode(data, *, allow_topology_change=False, max_bytes=0, decimate=False,\n"
+             "       max_error=None, triangles=0, progress=None) -> (V, F, report)\n\n"
              "Rebuilds a closed surface from .erg bytes. report holds the keys of\n"
              "`ergc decode --json`: vertices faces closed manifold euler genus components\n"
              "original_genus original_components topology_ok chunks chunks_used bytes_used...\n"
              "max_bytes > 0 decodes the longest prefix of whole chunks of a progressive\n"
              "sketch within the first max_bytes bytes (UsageError below the first chunk).\n"
+             "Decimation, as `ergc decode` has it (off unless asked): decimate=True within\n"
+             "half the sketch's error, max_error=E within E of the decoded surface\n"
+             "(relative to the diagonal), triangles=N at most N triangles; one of them.\n"
              "Raises UnreadableInput for corrupt bytes and TopologyError when the surface\n"
              "does not keep the original's genus per component (unless\n"
              "allow_topology_change: then topology_ok says it). progress: as in reeb_graph.");

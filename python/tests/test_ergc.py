@@ -300,6 +300,28 @@ def test_inspect_a_sketch():
     assert ergc.inspect(ergc.encode(V, F, draco=True))["draco"] is True
 
 
+def test_decode_decimates_as_the_command_line_tool_does(tmp_path):
+    sketch = (GOLDEN / "fertility_v5.erg").read_bytes()
+    _, F, full = ergc.decode(sketch)
+    assert len(F) == full["faces"] == full["triangles_before_decimation"]
+    _, F2, half = ergc.decode(sketch, decimate=True)
+    assert half["triangles_before_decimation"] == full["faces"]
+    assert len(F2) == half["faces"] < full["faces"] // 2
+    assert half["genus"] == full["original_genus"] == 4
+    assert 0 < half["decimation_error"] <= 0.01  # half of the sketch's 2 %
+    # `ergc decode` to a GLB decimates by default, to the same surface.
+    assert run_json("decode", GOLDEN / "fertility_v5.erg", "-o", tmp_path / "f.glb")["faces"] \
+        == half["faces"]
+    _, F3, budget = ergc.decode(sketch, triangles=300)
+    assert len(F3) <= 300 and budget["genus"] == 4
+    _, F4, _ = ergc.decode(sketch, max_error=0)
+    assert len(F4) == full["faces"]
+    with pytest.raises(ergc.UsageError):
+        ergc.decode(sketch, decimate=True, triangles=300)
+    with pytest.raises(ergc.UsageError):
+        ergc.decode(sketch, max_error=-1)
+
+
 def test_decode_within_a_byte_budget_reads_whole_chunks():
     # A progressive golden file (format version 4) of a torus, two chunks.
     sketch = (GOLDEN / "torus_v4.erg").read_bytes()
