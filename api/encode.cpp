@@ -97,8 +97,8 @@ Expected<std::string> merge_small_chunks(Sketch* sketch, bool draco) {
 //! joins the next one (the whole sketch always decodes: the loop chose it).
 //! `sketch` must have no error record yet; `max_error` is the target the
 //! file will record, which the decode's ring spacing follows.
-Expected<std::vector<PrefixError>> measure_prefixes(const Mesh& original, bool draco,
-                                                    double max_error, Sketch* sketch) {
+Expected<std::vector<PrefixError>> measure_prefixes(const mesh_compare::ReferenceDistance& original,
+                                                    bool draco, double max_error, Sketch* sketch) {
   std::vector<PrefixError> errors;
   const double diagonal = sketch->original.bounding_box.diagonal();
   for (std::size_t k = 0; k + 1 < container::chunk_count(*sketch);) {
@@ -115,7 +115,7 @@ Expected<std::vector<PrefixError>> measure_prefixes(const Mesh& original, bool d
       }
       continue;
     }
-    auto distance = mesh_compare::mesh_distance(original, *mesh, kReportSamples);
+    auto distance = original.measure(*mesh);
     if (!distance) return distance.status();
     errors.push_back({distance->hausdorff / diagonal, distance->mean / diagonal});
     ++k;
@@ -132,6 +132,11 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
   const double target = settings.max_error * diagonal;
   auto meter = mesh_compare::ReferenceMeter::build(original, kLoopAreaSamples, kLoopVertexSamples);
   if (!meter) return meter.status();
+  // The full checks give what mesh_distance(original, ...) gives, without
+  // rebuilding the original's tree and samples for each (a 100k-triangle
+  // original: a third of each check).
+  auto full_meter = mesh_compare::ReferenceDistance::build(original, kReportSamples);
+  if (!full_meter) return full_meter.status();
   auto direction = api::unit_direction(settings.graph.direction);
   if (!direction) return direction.status();
   GraphSettings graph_settings = settings.graph;
@@ -176,7 +181,7 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
     trial.hausdorff = m->hausdorff();
     trial.mean = m->mean;
     if (trial.hausdorff <= far_from) {
-      auto full = mesh_compare::mesh_distance(original, *mesh, kReportSamples);
+      auto full = full_meter->measure(*mesh);
       if (!full) return full.status();
       trial.hausdorff = full->hausdorff;
       trial.mean = full->mean;
@@ -217,7 +222,7 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
   if (settings.graph.on_stage) settings.graph.on_stage("measuring each prefix of the chunks");
   auto merged = merge_small_chunks(&sketch, settings.draco);
   if (!merged) return merged.status();
-  auto prefix_errors = measure_prefixes(original, settings.draco, settings.max_error, &sketch);
+  auto prefix_errors = measure_prefixes(*full_meter, settings.draco, settings.max_error, &sketch);
   if (!prefix_errors) return prefix_errors.status();
   sketch.error.max_error = settings.max_error;
   sketch.error.hausdorff_rel = bounded->trial.hausdorff / diagonal;

@@ -259,43 +259,71 @@ std::size_t vertex_stride(std::size_t vertices, std::size_t max_samples) {
                           : std::max<std::size_t>(1, (vertices + max_samples - 1) / max_samples);
 }
 
-Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
-                                           std::size_t samples_per_mesh,
-                                           const std::function<void(double)>& on_progress) {
-  const std::vector<Triangle3> ta = triangles_of(a), tb = triangles_of(b);
-  if (ta.empty() || tb.empty()) {
-    return usage_error("compare: both meshes need a triangle of non-zero area");
-  }
-  // The trees are independent: build them side by side (the larger mesh's
-  // tree is most of the time spent before the queries).
-  Tree tree_a, tree_b;
-  if (worker_count() > 1) {
-    std::thread other([&] { build_tree(tree_b, tb); });
-    build_tree(tree_a, ta);
-    other.join();
-  } else {
-    build_tree(tree_a, ta);
-    build_tree(tree_b, tb);
-  }
-  std::vector<Vector> na, nb;
-  const std::vector<Point> sa = samples_of(a, ta, samples_per_mesh, 1, &na);
-  const std::vector<Point> sb = samples_of(b, tb, samples_per_mesh, 1, &nb);
+// One side of a distance: a surface's triangles (in a frame), their tree,
+// and its samples with the normals of the area samples. Not movable once
+// built: the tree points into the triangles.
+struct Side {
+  std::vector<Triangle3> triangles;
+  Tree tree;
+  std::vector<Point> samples;
+  std::vector<Vector> normals;
+};
+
+void sample_side(Side& side, const Mesh& framed, std::size_t samples_per_mesh) {
+  side.samples = samples_of(framed, side.triangles, samples_per_mesh, 1, &side.normals);
+}
+
+// What mesh_distance reports for two prepared sides, in their frame.
+DistanceReport report_of(const Side& a, const Side& b,
+                         const std::function<void(double)>& on_progress) {
   const std::vector<Answers> sides =
-      distances({{&sa, &tree_b, &na}, {&sb, &tree_a, &nb}}, worker_count(), on_progress);
+      distances({{&a.samples, &b.tree, &a.normals}, {&b.samples, &a.tree, &b.normals}},
+                worker_count(), on_progress);
   const std::array<double, 2> ab = largest_and_sum(sides[0].distance);
   const std::array<double, 2> ba = largest_and_sum(sides[1].distance);
   DistanceReport r;
   r.a_to_b = ab[0];
   r.b_to_a = ba[0];
   r.hausdorff = std::max(ab[0], ba[0]);
-  r.samples = sa.size() + sb.size();
+  r.samples = a.samples.size() + b.samples.size();
   r.mean = (ab[1] + ba[1]) / static_cast<double>(r.samples);
-  if (!na.empty() && !nb.empty()) {
+  if (!a.normals.empty() && !b.normals.empty()) {
     r.normal_deviation_deg =
-        0.5 * (largest_and_sum(sides[0].angle_deg)[1] / static_cast<double>(na.size()) +
-               largest_and_sum(sides[1].angle_deg)[1] / static_cast<double>(nb.size()));
+        0.5 * (largest_and_sum(sides[0].angle_deg)[1] / static_cast<double>(a.normals.size()) +
+               largest_and_sum(sides[1].angle_deg)[1] / static_cast<double>(b.normals.size()));
   }
   return r;
+}
+
+DistanceReport length_back(DistanceReport r, const Frame& frame) {
+  for (double* length : {&r.hausdorff, &r.a_to_b, &r.b_to_a, &r.mean}) {
+    *length = frame.length_back(*length);
+  }
+  return r;
+}
+
+Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
+                                           std::size_t samples_per_mesh,
+                                           const std::function<void(double)>& on_progress) {
+  Side sa, sb;
+  sa.triangles = triangles_of(a);
+  sb.triangles = triangles_of(b);
+  if (sa.triangles.empty() || sb.triangles.empty()) {
+    return usage_error("compare: both meshes need a triangle of non-zero area");
+  }
+  // The trees are independent: build them side by side (the larger mesh's
+  // tree is most of the time spent before the queries).
+  if (worker_count() > 1) {
+    std::thread other([&] { build_tree(sb.tree, sb.triangles); });
+    build_tree(sa.tree, sa.triangles);
+    other.join();
+  } else {
+    build_tree(sa.tree, sa.triangles);
+    build_tree(sb.tree, sb.triangles);
+  }
+  sample_side(sa, a, samples_per_mesh);
+  sample_side(sb, b, samples_per_mesh);
+  return report_of(sa, sb, on_progress);
 }
 
 }  // namespace
@@ -391,10 +419,53 @@ Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t
   Expected<DistanceReport> r =
       distance_in_frame(frame.apply(a), frame.apply(b), samples_per_mesh, on_progress);
   if (!r) return r;
-  for (double* length : {&r->hausdorff, &r->a_to_b, &r->b_to_a, &r->mean}) {
-    *length = frame.length_back(*length);
+  return length_back(*r, frame);
+}
+
+struct ReferenceDistance::State {
+  const Mesh& reference;
+  BoundingBox box;
+  Frame frame;
+  std::size_t samples_per_mesh;
+  Side side;
+  State(const Mesh& mesh, std::size_t samples)
+      : reference(mesh), box(mesh.bounding_box()), frame(box), samples_per_mesh(samples) {}
+};
+
+ReferenceDistance::ReferenceDistance(std::unique_ptr<State> state) : state_(std::move(state)) {}
+ReferenceDistance::ReferenceDistance(ReferenceDistance&&) noexcept = default;
+ReferenceDistance& ReferenceDistance::operator=(ReferenceDistance&&) noexcept = default;
+ReferenceDistance::~ReferenceDistance() = default;
+
+Expected<ReferenceDistance> ReferenceDistance::build(const Mesh& reference,
+                                                     std::size_t samples_per_mesh) {
+  auto state = std::make_unique<State>(reference, samples_per_mesh);
+  const Mesh framed = state->frame.apply(reference);
+  state->side.triangles = triangles_of(framed);
+  if (state->side.triangles.empty()) {
+    return usage_error("compare: both meshes need a triangle of non-zero area");
   }
-  return r;
+  build_tree(state->side.tree, state->side.triangles);
+  sample_side(state->side, framed, samples_per_mesh);
+  return ReferenceDistance(std::move(state));
+}
+
+Expected<DistanceReport> ReferenceDistance::measure(const Mesh& mesh) const {
+  const State& s = *state_;
+  // mesh_distance's frame is that of both boxes: the reference's alone
+  // exactly when `mesh` lies in it. Else the reference's side differs.
+  if (!s.box.contains(mesh.bounding_box())) {
+    return mesh_distance(s.reference, mesh, s.samples_per_mesh);
+  }
+  const Mesh framed = s.frame.apply(mesh);
+  Side other;
+  other.triangles = triangles_of(framed);
+  if (other.triangles.empty()) {
+    return usage_error("compare: both meshes need a triangle of non-zero area");
+  }
+  build_tree(other.tree, other.triangles);
+  sample_side(other, framed, s.samples_per_mesh);
+  return length_back(report_of(s.side, other, {}), s.frame);
 }
 
 namespace {

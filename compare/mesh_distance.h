@@ -43,6 +43,29 @@ Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b,
                                        std::size_t samples_per_mesh = 100000,
                                        const std::function<void(double)>& on_progress = {});
 
+//! mesh_distance(reference, b, samples_per_mesh) for many b, bit for bit,
+//! with the reference's tree and samples built once (the error-bounded
+//! encoder checks each candidate within its target, and each prefix of the
+//! sketch, against the original). A b reaching outside the reference's
+//! bounding box changes mesh_distance's frame, so it gets mesh_distance
+//! itself. `reference` must outlive the meter.
+class ReferenceDistance {
+ public:
+  //! kUsage when `reference` has no non-degenerate triangle.
+  static Expected<ReferenceDistance> build(const Mesh& reference, std::size_t samples_per_mesh);
+  ReferenceDistance(ReferenceDistance&&) noexcept;
+  ReferenceDistance& operator=(ReferenceDistance&&) noexcept;
+  ~ReferenceDistance();
+
+  //! What mesh_distance(reference, mesh, samples_per_mesh) returns.
+  Expected<DistanceReport> measure(const Mesh& mesh) const;
+
+ private:
+  struct State;
+  explicit ReferenceDistance(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
 //! The symmetric Hausdorff distance between the surfaces of `a` and `b`
 //! within `error_bound` (absolute) of the true value, by CGAL's
 //! bounded_error_symmetric_Hausdorff_distance: a subdivision of the

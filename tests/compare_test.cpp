@@ -172,6 +172,31 @@ TEST(Compare, ParallelQueriesAreReproducibleAndReportMonotoneProgress) {
   }
 }
 
+// The encoder's full check reuses the original's tree and samples: it must
+// report what mesh_distance (and so `ergc compare`) does, to the last bit,
+// for a mesh inside the reference's box and, through mesh_distance itself,
+// for one reaching outside it.
+TEST(Compare, AReferenceDistanceIsMeshDistanceBitForBit) {
+  const Mesh reference = test::make_torus(1.0, 0.35, 48, 24);
+  auto meter = mesh_compare::ReferenceDistance::build(reference, 20000);
+  ASSERT_TRUE(meter.has_value()) << meter.status().message();
+  for (const Mesh& mesh : {test::make_sphere(0.3, 12, 24), test::make_torus(1.0, 0.3, 24, 12),
+                           test::make_sphere(1.6, 12, 24)}) {
+    const auto reused = meter->measure(mesh);
+    const auto fresh = mesh_compare::mesh_distance(reference, mesh, 20000);
+    ASSERT_TRUE(reused.has_value() && fresh.has_value());
+    EXPECT_EQ(reused->hausdorff, fresh->hausdorff);
+    EXPECT_EQ(reused->a_to_b, fresh->a_to_b);
+    EXPECT_EQ(reused->b_to_a, fresh->b_to_a);
+    EXPECT_EQ(reused->mean, fresh->mean);
+    EXPECT_EQ(reused->samples, fresh->samples);
+    EXPECT_EQ(reused->normal_deviation_deg, fresh->normal_deviation_deg);
+  }
+  EXPECT_EQ(meter->measure(Mesh{}).status().code(), StatusCode::kUsage);
+  EXPECT_EQ(mesh_compare::ReferenceDistance::build(Mesh{}, 100).status().code(),
+            StatusCode::kUsage);
+}
+
 TEST(Compare, SelfIntersectionIsFound) {
   EXPECT_EQ(mesh_compare::self_intersects(test::make_torus()), std::optional<bool>(false));
   Mesh two = test::make_sphere();
