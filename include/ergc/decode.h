@@ -18,8 +18,8 @@ namespace ergc {
 //! The share of the error a sketch was encoded for that a default
 //! decimation (DecodeSettings::decimate; the command line's glTF outputs)
 //! may add over the decoded surface. Half: on the 12 meshes of docs/glb.md
-//! the GLB then lies within 2.3 % of the original for a 2 % sketch (1.9 % at
-//! a quarter) with a third fewer bytes.
+//! the GLB then lies 1.47-2.23 % from the original for a 2 % sketch
+//! (1.58-2.05 % at a quarter) with 30-42 % fewer bytes.
 inline constexpr double kDefaultDecimationShare = 0.5;
 //! The decimation error (relative) of a sketch that records no encoding
 //! error (fixed slicing, format 1 and 2): kDefaultDecimationShare of
