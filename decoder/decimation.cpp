@@ -336,7 +336,8 @@ double inverse_aspect_ratio(const Point& a, const Point& b, const Point& c) {
 // every guard for every halfedge around each vertex a collapse changes;
 // here a candidate is checked only when it is the cheapest left, and checked
 // again only after its neighbourhood changes. With the distance guard that
-// is a tenth of the tests.
+// is a fifth of the work (fertility's decoded surface: 5.8G instructions
+// with the Decimater, 1.1G here).
 class Collapses {
  public:
   Collapses(HalfEdgeMesh& mesh, const Mesh& surface, const Guards& guards)
