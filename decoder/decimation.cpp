@@ -143,22 +143,7 @@ class SurfaceGuard {
   SurfaceGuard(HalfEdgeMesh& mesh, const Mesh& surface, double tolerance)
       : mesh_(mesh), original_(surface), tolerance_(tolerance) {
     mesh.add_property(samples_);
-    for (const auto f : mesh.faces()) {
-      std::vector<Point> corners;
-      for (const auto v : mesh.fv_range(f)) corners.push_back(mesh.point(v));
-      const double longest =
-          std::max({(corners[1] - corners[0]).norm(), (corners[2] - corners[1]).norm(),
-                    (corners[0] - corners[2]).norm()});
-      const int n = subdivisions(longest);
-      std::vector<Point>& points = mesh.property(samples_, f);
-      for (int i = 0; i <= n; ++i) {
-        for (int j = 0; i + j <= n; ++j) {
-          const double u = double(i) / n, v = double(j) / n;
-          points.push_back(corners[0] + (corners[1] - corners[0]) * u +
-                           (corners[2] - corners[0]) * v);
-        }
-      }
-    }
+    for (const auto f : mesh.faces()) grid_of(f, true, mesh.property(samples_, f));
   }
   ~SurfaceGuard() { mesh_.remove_property(samples_); }
   SurfaceGuard(const SurfaceGuard&) = delete;
@@ -236,8 +221,22 @@ class SurfaceGuard {
   }
 
  private:
-  int subdivisions(double longest) const {
-    return std::clamp(static_cast<int>(std::ceil(longest / tolerance_)), 1, kMaxSampleSubdivisions);
+  // Appends to `out` the points of face f on a barycentric grid of at most
+  // kMaxSampleSubdivisions steps an edge, each step no longer than the
+  // tolerance where that allows; its corners too when `corners`.
+  void grid_of(HalfEdgeMesh::FaceHandle f, bool corners, std::vector<Point>& out) const {
+    auto v = mesh_.cfv_iter(f);
+    const Point a = mesh_.point(*v), b = mesh_.point(*++v), c = mesh_.point(*++v);
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int n =
+        std::clamp(static_cast<int>(std::ceil(longest / tolerance_)), 1, kMaxSampleSubdivisions);
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        if (!corners && ((i == 0 && j == 0) || i == n || j == n)) continue;
+        const double u = double(i) / n, w = double(j) / n;
+        out.push_back(a + (b - a) * u + (c - a) * w);
+      }
+    }
   }
 
   double squared_distance_to(const Point& p, HalfEdgeMesh::FaceHandle f) const {
@@ -254,20 +253,15 @@ class SurfaceGuard {
   // hold only the other direction, so without this a face could bridge a
   // concave fold far from every sample it does not need to hold.
   bool near_original(HalfEdgeMesh::FaceHandle f) {
-    auto v = mesh_.cfv_iter(f);
-    const Point a = mesh_.point(*v), b = mesh_.point(*++v), c = mesh_.point(*++v);
-    const int n = subdivisions(std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()}));
     inner_.clear();
+    grid_of(f, false, inner_);
+    if (inner_.empty()) return true;
     BoundingBox box;
-    for (const Point& p : {a, b, c}) box.extend({p[0], p[1], p[2]});
-    for (int i = 0; i <= n; ++i) {
-      for (int j = 0; i + j <= n; ++j) {
-        if ((i == 0 && j == 0) || i == n || j == n) continue;  // the corners
-        const double u = double(i) / n, w = double(j) / n;
-        inner_.push_back(a + (b - a) * u + (c - a) * w);
-      }
+    for (const auto v : mesh_.fv_range(f)) {
+      const Point& p = mesh_.point(v);
+      box.extend({p[0], p[1], p[2]});
     }
-    return inner_.empty() || original_.holds(inner_, box, tolerance_);
+    return original_.holds(inner_, box, tolerance_);
   }
 
   HalfEdgeMesh& mesh_;
