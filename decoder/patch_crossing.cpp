@@ -306,8 +306,10 @@ std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
                                             const std::vector<bool>& subject) {
   std::vector<bool> crossing(triangles.size(), false);
-  for (const auto& [i, k] : crossing_pairs(positions, triangles, subject))
+  sweep(positions, triangles, subject, [&](std::size_t i, std::size_t k) {
     crossing[i] = crossing[k] = true;
+    return false;
+  });
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < triangles.size(); ++i)
     if (crossing[i]) out.push_back(i);
