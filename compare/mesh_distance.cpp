@@ -269,8 +269,17 @@ struct Side {
   std::vector<Vector> normals;
 };
 
-void sample_side(Side& side, const Mesh& framed, std::size_t samples_per_mesh) {
-  side.samples = samples_of(framed, side.triangles, samples_per_mesh, 1, &side.normals);
+// Fills `side` from `framed`: its triangles, their tree, and its samples
+// (every `vertex_stride`-th vertex, `area_samples` by area, with their
+// normals when asked). False when it has no triangle of non-zero area.
+bool prepare(Side& side, const Mesh& framed, std::size_t area_samples,
+             std::size_t vertex_stride = 1, bool normals = true) {
+  side.triangles = triangles_of(framed);
+  if (side.triangles.empty()) return false;
+  build_tree(side.tree, side.triangles);
+  side.samples = samples_of(framed, side.triangles, area_samples, vertex_stride,
+                            normals ? &side.normals : nullptr);
+  return true;
 }
 
 // What mesh_distance reports for two prepared sides, in their frame.
@@ -305,24 +314,19 @@ DistanceReport length_back(DistanceReport r, const Frame& frame) {
 Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
                                            std::size_t samples_per_mesh,
                                            const std::function<void(double)>& on_progress) {
-  Side sa, sb;
-  sa.triangles = triangles_of(a);
-  sb.triangles = triangles_of(b);
-  if (sa.triangles.empty() || sb.triangles.empty()) {
-    return usage_error("compare: both meshes need a triangle of non-zero area");
-  }
-  // The trees are independent: build them side by side (the larger mesh's
+  // The sides are independent: prepare them side by side (the larger mesh's
   // tree is most of the time spent before the queries).
+  Side sa, sb;
+  bool has_a = false, has_b = false;
   if (worker_count() > 1) {
-    std::thread other([&] { build_tree(sb.tree, sb.triangles); });
-    build_tree(sa.tree, sa.triangles);
+    std::thread other([&] { has_b = prepare(sb, b, samples_per_mesh); });
+    has_a = prepare(sa, a, samples_per_mesh);
     other.join();
   } else {
-    build_tree(sa.tree, sa.triangles);
-    build_tree(sb.tree, sb.triangles);
+    has_a = prepare(sa, a, samples_per_mesh);
+    has_b = prepare(sb, b, samples_per_mesh);
   }
-  sample_side(sa, a, samples_per_mesh);
-  sample_side(sb, b, samples_per_mesh);
+  if (!has_a || !has_b) return usage_error("compare: both meshes need a triangle of non-zero area");
   return report_of(sa, sb, on_progress);
 }
 
@@ -330,9 +334,7 @@ Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
 
 struct ReferenceMeter::State {
   Frame frame;
-  std::vector<Triangle3> triangles;  // the tree points into these
-  Tree tree;
-  std::vector<Point> samples;
+  Side side;  // without normals
   std::size_t area_samples = 0;
   std::size_t max_vertex_samples = 0;
   explicit State(const BoundingBox& box) : frame(box) {}
@@ -347,13 +349,10 @@ Expected<ReferenceMeter> ReferenceMeter::build(const Mesh& reference, std::size_
                                                std::size_t max_vertex_samples) {
   auto state = std::make_unique<State>(reference.bounding_box());
   const Mesh framed = state->frame.apply(reference);
-  state->triangles = triangles_of(framed);
-  if (state->triangles.empty()) {
+  if (!prepare(state->side, framed, area_samples,
+               vertex_stride(framed.positions.size(), max_vertex_samples), false)) {
     return usage_error("compare: the reference needs a triangle of non-zero area");
   }
-  build_tree(state->tree, state->triangles);
-  state->samples = samples_of(framed, state->triangles, area_samples,
-                              vertex_stride(framed.positions.size(), max_vertex_samples));
   state->area_samples = area_samples;
   state->max_vertex_samples = max_vertex_samples;
   return ReferenceMeter(std::move(state));
@@ -363,14 +362,14 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
                                               std::size_t max_far) const {
   const State& s = *state_;
   const Mesh framed = s.frame.apply(mesh);
-  const std::vector<Triangle3> tris = triangles_of(framed);
-  if (tris.empty()) return usage_error("compare: the mesh needs a triangle of non-zero area");
-  Tree tree;
-  build_tree(tree, tris);
-  const std::vector<Point> own = samples_of(
-      framed, tris, s.area_samples, vertex_stride(framed.positions.size(), s.max_vertex_samples));
+  Side other;
+  if (!prepare(other, framed, s.area_samples,
+               vertex_stride(framed.positions.size(), s.max_vertex_samples), false)) {
+    return usage_error("compare: the mesh needs a triangle of non-zero area");
+  }
+  const std::vector<Point>& own = other.samples;
   const std::vector<Answers> sides =
-      distances({{&s.samples, &tree}, {&own, &s.tree}}, worker_count(), {});
+      distances({{&s.side.samples, &other.tree}, {&own, &s.side.tree}}, worker_count(), {});
   const std::vector<double>& to_mesh = sides[0].distance;
   const std::vector<double>& to_reference = sides[1].distance;
 
@@ -388,9 +387,9 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
       }
     }
   };
-  collect(s.samples, to_mesh, true, &m.reference_to_mesh);
+  collect(s.side.samples, to_mesh, true, &m.reference_to_mesh);
   collect(own, to_reference, false, &m.mesh_to_reference);
-  const std::size_t count = s.samples.size() + own.size();
+  const std::size_t count = s.side.samples.size() + own.size();
   m.mean = s.frame.length_back(count > 0 ? sum / static_cast<double>(count) : 0);
   m.reference_to_mesh = s.frame.length_back(m.reference_to_mesh);
   m.mesh_to_reference = s.frame.length_back(m.mesh_to_reference);
@@ -440,13 +439,9 @@ ReferenceDistance::~ReferenceDistance() = default;
 Expected<ReferenceDistance> ReferenceDistance::build(const Mesh& reference,
                                                      std::size_t samples_per_mesh) {
   auto state = std::make_unique<State>(reference, samples_per_mesh);
-  const Mesh framed = state->frame.apply(reference);
-  state->side.triangles = triangles_of(framed);
-  if (state->side.triangles.empty()) {
+  if (!prepare(state->side, state->frame.apply(reference), samples_per_mesh)) {
     return usage_error("compare: both meshes need a triangle of non-zero area");
   }
-  build_tree(state->side.tree, state->side.triangles);
-  sample_side(state->side, framed, samples_per_mesh);
   return ReferenceDistance(std::move(state));
 }
 
@@ -457,14 +452,10 @@ Expected<DistanceReport> ReferenceDistance::measure(const Mesh& mesh) const {
   if (!s.box.contains(mesh.bounding_box())) {
     return mesh_distance(s.reference, mesh, s.samples_per_mesh);
   }
-  const Mesh framed = s.frame.apply(mesh);
   Side other;
-  other.triangles = triangles_of(framed);
-  if (other.triangles.empty()) {
+  if (!prepare(other, s.frame.apply(mesh), s.samples_per_mesh)) {
     return usage_error("compare: both meshes need a triangle of non-zero area");
   }
-  build_tree(other.tree, other.triangles);
-  sample_side(other, framed, s.samples_per_mesh);
   return length_back(report_of(s.side, other, {}), s.frame);
 }
 
