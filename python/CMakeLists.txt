@@ -37,8 +37,10 @@ pybind11_add_module(ergc_python NO_EXTRAS
   results.cpp
 )
 # The module imports as `ergc`; the target name `ergc` is the command line tool.
+# One unity file: pybind11's headers are parsed once rather than five times.
 set_target_properties(ergc_python PROPERTIES OUTPUT_NAME ergc LIBRARY_OUTPUT_DIRECTORY
-                                                              ${CMAKE_CURRENT_BINARY_DIR})
+                                                              ${CMAKE_CURRENT_BINARY_DIR}
+                                             UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_link_libraries(ergc_python PRIVATE ergc::api)
 
 if(ERGC_BUILD_TESTS)

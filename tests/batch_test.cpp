@@ -27,6 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandResult;
+using test::read_bytes;
 using test::run_ergc;
 
 std::vector<nlohmann::json> json_lines(const std::string& text) {
@@ -36,11 +37,6 @@ std::vector<nlohmann::json> json_lines(const std::string& text) {
     if (!line.empty()) objects.push_back(nlohmann::json::parse(line));
   }
   return objects;
-}
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // Every regular file under `dir`, relative, sorted.
@@ -186,7 +182,9 @@ TEST_F(Batch, OutputsDoNotDependOnTheNumberOfJobs) {
   ASSERT_EQ(files.size(), 3u);
   EXPECT_EQ(files_under(path("two")), files);
   for (const std::string& file : files) {
-    EXPECT_EQ(read_bytes(root_ / "one" / file), read_bytes(root_ / "two" / file)) << file;
+    EXPECT_EQ(read_bytes((root_ / "one" / file).string()),
+              read_bytes((root_ / "two" / file).string()))
+        << file;
   }
 }
 
@@ -230,7 +228,7 @@ TEST_F(Batch, SigtermLeavesOnlyCompleteOutputs) {
   EXPECT_LT(files.size(), 80u);
   for (const std::string& file : files) {
     EXPECT_EQ(file.find(".tmp"), std::string::npos) << file;
-    const std::string bytes = read_bytes(fs::path(output) / file);
+    const std::string bytes = read_bytes((fs::path(output) / file).string());
     EXPECT_TRUE(container::decode_sketch(bytes, file).has_value()) << file;
   }
 }

@@ -34,6 +34,8 @@
 namespace ergc {
 namespace {
 
+using test::read_bytes;
+
 using container::FailAt;
 using container::Section;
 
@@ -62,12 +64,6 @@ Sketch chunked_sketch() {
   s.error = {0.02, 0.015, 0.004};
   s.prefix_errors = {{0.2, 0.05}, {0.08, 0.02}, {0.03, 0.008}};
   return s;
-}
-
-std::string read_bytes(const std::string& path) {
-  auto bytes = formats::read_file_bytes(path);
-  EXPECT_TRUE(bytes.has_value()) << path;
-  return bytes ? *bytes : std::string();
 }
 
 std::string golden(const std::string& file) {

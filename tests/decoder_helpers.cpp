@@ -7,6 +7,12 @@
 
 namespace ergc::test {
 
+SketchNode node_at(const Vec3& representative) {
+  SketchNode node;
+  node.representative = representative;
+  return node;
+}
+
 std::vector<bool> everywhere(const Mesh& mesh) {
   return std::vector<bool>(mesh.triangles.size(), true);
 }

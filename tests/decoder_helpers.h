@@ -7,12 +7,16 @@
 #include <vector>
 
 #include "core/plane_frame.h"
+#include "core/sketch.h"
 #include "decoder/patch_context.h"
 #include "decoder/rings.h"
 #include "decoder/surface_under_construction.h"
 #include "ergc/mesh.h"
 
 namespace ergc::test {
+
+//! A node with only its representative point set, at `representative`.
+SketchNode node_at(const Vec3& representative);
 
 //! One true entry per triangle of `mesh`.
 std::vector<bool> everywhere(const Mesh& mesh);

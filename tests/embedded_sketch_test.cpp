@@ -26,6 +26,7 @@
 namespace ergc {
 namespace {
 
+using test::read_bytes;
 using test::run_ergc;
 using test::temp_path;
 
@@ -44,12 +45,6 @@ bool lists(const nlohmann::json& gltf, const char* key, const char* name) {
   for (const auto& v : gltf.value(key, nlohmann::json::array()))
     if (v == name) return true;
   return false;
-}
-
-std::string read_bytes(const std::string& path) {
-  auto bytes = read_file(path);
-  EXPECT_TRUE(bytes.has_value()) << bytes.status().message();
-  return bytes ? *bytes : std::string();
 }
 
 std::string decoded_torus() { return read_bytes(kTorus); }

@@ -10,13 +10,9 @@
 namespace ergc {
 namespace {
 
-using decoder::NodeLoop;
+using test::node_at;
 
-SketchNode node_at(const Vec3& representative) {
-  SketchNode node;
-  node.representative = representative;
-  return node;
-}
+using decoder::NodeLoop;
 
 TEST(FallbackPatches, AFanCapClosesItsLoopAtTheRepresentativePoint) {
   for (const bool node_above : {true, false}) {

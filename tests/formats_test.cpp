@@ -36,6 +36,9 @@
 namespace ergc::formats {
 namespace {
 
+using test::expect_bad_input;
+using test::read_bytes;
+
 namespace fs = std::filesystem;
 
 // ---------------------------------------------------------------------------
@@ -70,11 +73,6 @@ void write_raw(const std::string& path, std::string_view bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   ASSERT_TRUE(out.good()) << path;
-}
-
-std::string read_raw(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 template <typename T>
@@ -130,19 +128,6 @@ Mesh octahedron() {
 
 // A mesh whose coordinates are not exactly representable as floats.
 Mesh test_torus() { return test::make_torus(1.0, 0.3125 + 1e-9, 24, 12); }
-
-void expect_bad_input(const Expected<Mesh>& result, const std::string& name,
-                      const std::string& where = "") {
-  ASSERT_FALSE(result.has_value()) << name << " was accepted";
-  const Status& status = result.status();
-  EXPECT_EQ(status.code(), StatusCode::kBadInput) << status.message();
-  EXPECT_NE(status.message().find(name), std::string::npos) << status.message();
-  EXPECT_EQ(status.message().find('\n'), std::string::npos) << status.message();
-  if (!where.empty()) {
-    EXPECT_NE(status.message().find(where), std::string::npos)
-        << "expected '" << where << "' in: " << status.message();
-  }
-}
 
 Expected<Mesh> parse(std::string_view bytes, const std::string& name,
                      MeshReadInfo* info = nullptr) {
@@ -280,7 +265,7 @@ TEST(AtomicFile, ReplacesExistingFileAndKeepsItsPermissions) {
   write_raw(path, "old content");
   fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   ASSERT_TRUE(write_mesh(octahedron(), path).is_ok());
-  EXPECT_EQ(read_raw(path).substr(0, 3), "OFF");
+  EXPECT_EQ(read_bytes(path).substr(0, 3), "OFF");
   EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
 }
@@ -337,7 +322,7 @@ TEST(AtomicFile, WritesExactBytes) {
   std::string bytes(100000, '\0');
   for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 7);
   ASSERT_TRUE(write_file_atomically(dir.file("blob.bin"), bytes).is_ok());
-  EXPECT_EQ(read_raw(dir.file("blob.bin")), bytes);
+  EXPECT_EQ(read_bytes(dir.file("blob.bin")), bytes);
 }
 
 TEST(AtomicFile, RefusesToOverwriteTheInput) {

@@ -273,6 +273,25 @@ void append(Mesh& mesh, const Mesh& other) {
     mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
+std::string read_bytes(const std::string& path) {
+  auto bytes = read_file(path);
+  EXPECT_TRUE(bytes.has_value()) << bytes.status().message();
+  return bytes ? *bytes : std::string();
+}
+
+void expect_bad_input(const Expected<Mesh>& result, const std::string& name,
+                      const std::string& where) {
+  ASSERT_FALSE(result.has_value()) << name << " was accepted";
+  const std::string& message = result.status().message();
+  EXPECT_EQ(result.status().code(), StatusCode::kBadInput) << message;
+  EXPECT_NE(message.find(name + ": "), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  if (!where.empty()) {
+    EXPECT_NE(message.find(where), std::string::npos)
+        << "expected '" << where << "' in: " << message;
+  }
+}
+
 std::string shared_mesh(const std::string& relative) {
   const std::filesystem::path path = std::filesystem::path(ERGC_SHARED_MESHES) / relative;
   return std::filesystem::exists(path) ? path.string() : std::string();

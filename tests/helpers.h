@@ -55,6 +55,15 @@ void rotate_z_to(Mesh& mesh, Vec3 axis);
 //! Appends `other` to `mesh` as further components.
 void append(Mesh& mesh, const Mesh& other);
 
+//! The bytes of the file at `path`; a test failure, and empty, when it cannot
+//! be read.
+std::string read_bytes(const std::string& path);
+
+//! Expects `result` to be refused as bad input with one line that names
+//! the file ("...`name`: the problem") and, when given, contains `where`.
+void expect_bad_input(const Expected<Mesh>& result, const std::string& name,
+                      const std::string& where = "");
+
 //! The path of a file in ../shared/meshes, or empty when the corpus is absent.
 std::string shared_mesh(const std::string& relative);
 

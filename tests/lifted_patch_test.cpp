@@ -12,13 +12,9 @@
 namespace ergc {
 namespace {
 
-using decoder::NodeLoop;
+using test::node_at;
 
-SketchNode node_at(const Vec3& representative) {
-  SketchNode node;
-  node.representative = representative;
-  return node;
-}
+using decoder::NodeLoop;
 
 // A maximum over a circle at z = 0 whose top is at z = 1: the interior
 // points rise from the loop to the top, which the farthest of them reaches.

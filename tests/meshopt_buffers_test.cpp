@@ -26,25 +26,13 @@
 namespace ergc::formats {
 namespace {
 
+using test::expect_bad_input;
+using test::read_bytes;
+
 constexpr std::size_t kPlenty = std::size_t{1} << 30;
 
 std::string data_path(const std::string& name) {
   return std::string(ERGC_TEST_DATA) + "/meshopt/" + name;
-}
-
-std::string read_raw(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void expect_bad_input(const Expected<Mesh>& result, const std::string& name,
-                      const std::string& where) {
-  ASSERT_FALSE(result.has_value()) << name << " was accepted";
-  const std::string& message = result.status().message();
-  EXPECT_EQ(result.status().code(), StatusCode::kBadInput) << message;
-  EXPECT_EQ(message.rfind(name + ": ", 0), 0u) << message;
-  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  EXPECT_NE(message.find(where), std::string::npos) << "expected '" << where << "' in: " << message;
 }
 
 // A GLB's JSON chunk and BIN chunk, to edit and put back together.
@@ -280,7 +268,7 @@ TEST(GltfpackOutput, SimplifiedFileReadsWithinTheSourceBox) {
 // Compressed views that lie, break or are cut short.
 
 TEST(GltfMeshopt, CorruptOrLyingViewsAreOneLineErrors) {
-  const Glb packed = Glb::parse(read_raw(data_path("eight_cc.glb")));
+  const Glb packed = Glb::parse(read_bytes(data_path("eight_cc.glb")));
   ASSERT_TRUE(read_mesh_from_memory(packed.bytes(), "same.glb").has_value());
   const auto with = [&packed](auto&& edit) {
     Glb copy = packed;
@@ -353,7 +341,7 @@ TEST(GltfMeshopt, CorruptOrLyingViewsAreOneLineErrors) {
 }
 
 TEST(GltfMeshopt, EveryByteOfTheCompressedBufferFlippedReadsOrFailsCleanly) {
-  const Glb packed = Glb::parse(read_raw(data_path("eight_cc.glb")));
+  const Glb packed = Glb::parse(read_bytes(data_path("eight_cc.glb")));
   int refused = 0;
   for (std::size_t i = 0; i < packed.bin.size(); ++i) {
     Glb copy = packed;
@@ -372,14 +360,14 @@ TEST(GltfMeshopt, EveryByteOfTheCompressedBufferFlippedReadsOrFailsCleanly) {
 
 TEST(GltfMeshopt, RequiredExtensionsErgcCannotReadAreNamed) {
   for (const char* extension : {"EXT_mesh_gpu_instancing", "VENDOR_unknown_geometry"}) {
-    Glb packed = Glb::parse(read_raw(data_path("eight_cc.glb")));
+    Glb packed = Glb::parse(read_bytes(data_path("eight_cc.glb")));
     packed.json["extensionsUsed"].push_back(extension);
     packed.json["extensionsRequired"].push_back(extension);
     expect_bad_input(read_mesh_from_memory(packed.bytes(), "required.glb"), "required.glb",
                      std::string("requires extension ") + extension + ", which ergc cannot read");
   }
   // Extensions of materials and textures change no triangle.
-  Glb packed = Glb::parse(read_raw(data_path("eight_cc.glb")));
+  Glb packed = Glb::parse(read_bytes(data_path("eight_cc.glb")));
   packed.json["extensionsRequired"].push_back("KHR_texture_basisu");
   packed.json["extensionsRequired"].push_back("KHR_materials_emissive_strength");
   EXPECT_TRUE(read_mesh_from_memory(packed.bytes(), "textures.glb").has_value());

@@ -12,14 +12,10 @@
 namespace ergc {
 namespace {
 
+using test::node_at;
+
 using decoder::NodeLoop;
 using decoder::SplitMode;
-
-SketchNode node_at(const Vec3& representative) {
-  SketchNode node;
-  node.representative = representative;
-  return node;
-}
 
 // A pair of pants: one circle below the saddle, two above it.
 TEST(SplitPatch, ASaddlesLoopIsSplitIntoHalvesTiledToItsTwoPartners) {
