@@ -36,12 +36,19 @@ configure_file(include/ergc/version.h.in ${PROJECT_BINARY_DIR}/include/ergc/vers
 target_include_directories(ergc_options INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
                            ${PROJECT_BINARY_DIR}/include)
 if(ERGC_FUZZ)
-  # Coverage for libFuzzer in every ergc library; the targets in fuzz/ add
-  # the fuzzer's main.
-  target_compile_options(ergc_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(ergc_options INTERFACE -fsanitize=address,undefined)
 endif()
+# Coverage for libFuzzer in `target`, one of the libraries the targets in
+# fuzz/ reach (the readers); the targets add the fuzzer's main. Only those
+# are instrumented, so one sanitized build (ERGC_SANITIZE with ERGC_FUZZ,
+# scripts/test-sanitized.sh) holds the tests and the fuzz targets without
+# slowing the decoder's tests by the coverage callbacks.
+function(ergc_fuzz_coverage target)
+  if(ERGC_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                           -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  endif()
+endfunction()
 if(ERGC_SANITIZE)
   target_compile_options(ergc_options INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -16,3 +16,4 @@ add_library(ergc_core
 )
 add_library(ergc::core ALIAS ergc_core)
 target_link_libraries(ergc_core PUBLIC ergc_options)
+ergc_fuzz_coverage(ergc_core)

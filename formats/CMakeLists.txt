@@ -26,3 +26,5 @@ target_link_libraries(ergc_formats PUBLIC ergc::core PRIVATE ZLIB::ZLIB nlohmann
 add_library(ergc_draco_glb STATIC draco_glb.cpp glb_container.cpp sketch_glb.cpp)
 target_link_libraries(ergc_draco_glb PUBLIC ergc::core PRIVATE draco::draco nlohmann_json::nlohmann_json)
 target_link_libraries(ergc_formats PRIVATE ergc_draco_glb)
+ergc_fuzz_coverage(ergc_formats)
+ergc_fuzz_coverage(ergc_draco_glb)

@@ -1,7 +1,7 @@
 # libFuzzer targets (configure with CXX=clang++ and -DERGC_FUZZ=ON). In such a
-# build every ergc library is compiled with coverage instrumentation
-# (ergc_options, top-level CMakeLists.txt), so the targets link the libraries
-# as any program does.
+# build the libraries they reach are compiled with coverage instrumentation
+# (ergc_fuzz_coverage, top-level CMakeLists.txt), so the targets link the
+# libraries as any program does.
 set(ergc_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
 

@@ -10,6 +10,9 @@
 # buffers are EXT_meshopt_compression streams, and a sphere's GLBs with its
 # sketch embedded and alone, ERGC_sketch) and generated polygons.
 #   fuzz/run.sh [SECONDS]   (default 60 per target; BUILD_DIR overrides the build dir)
+# A BUILD_DIR already configured with ERGC_FUZZ=ON is used as it is: CI runs
+# the targets from the sanitized test build (scripts/test-sanitized.sh), which
+# then compiles the readers once for both.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -18,8 +21,10 @@ formats=(obj off ply stl glb gltf)
 targets=(erg_reader_fuzz erg_payload_fuzz)
 for f in "${formats[@]}"; do targets+=("mesh_${f}_fuzz"); done
 targets+=(polygon_triangulation_fuzz)
-CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERGC_FUZZ=ON \
-  -DERGC_BUILD_TESTS=OFF -DERGC_BUILD_BENCH=OFF >/dev/null
+if ! grep -qx 'ERGC_FUZZ:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; then
+  CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERGC_FUZZ=ON \
+    -DERGC_BUILD_TESTS=OFF -DERGC_BUILD_BENCH=OFF >/dev/null
+fi
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 # One target per core at a time, each logging to its own file; the run fails
 # when any target found something.

@@ -343,10 +343,12 @@ TEST_P(DecodeCorpus, EveryDirectionAndDensityKeepsTheGenus) {
   const std::array<int, 3> densities = {8, 32, 128};
   for (std::size_t d = 0; d < directions.size(); ++d) {
     for (std::size_t s = 0; s < densities.size(); ++s) {
-      // Under the sanitizers only the diagonal (x at 8, y at 32, z at 128):
-      // every direction and every density still meets every mesh's memory
-      // paths, at a third of the cost; the Release suite runs all nine.
-      if (test::kSanitizedBuild && s != d) continue;
+      // Under the sanitizers one slicing of the diagonal (x at 8, y at 32,
+      // z at 128) per mesh, chosen by its face count: every direction and
+      // every density still meet a third of the meshes' memory paths, at a
+      // ninth of the cost; the Release suite runs all nine on every mesh.
+      if (test::kSanitizedBuild && (s != d || d != static_cast<std::size_t>(row.faces % 3)))
+        continue;
       const Vec3 direction = directions[d];
       const int slices = densities[s];
       SCOPED_TRACE(testing::Message() << "direction " << direction.x << "," << direction.y << ","

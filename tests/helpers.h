@@ -12,8 +12,8 @@
 namespace ergc::test {
 
 //! True in the ASan + UBSan build (ERGC_SANITIZE=ON), where code runs about
-//! eight times slower: the corpus decode sweep then covers each of its axes
-//! rather than its full grid, which the Release suite keeps.
+//! eight times slower: the corpus decode sweep then decodes one slicing per
+//! mesh rather than its full grid, which the Release suite keeps.
 #ifdef ERGC_SANITIZED_BUILD
 inline constexpr bool kSanitizedBuild = true;
 #else
