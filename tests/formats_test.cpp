@@ -1307,7 +1307,7 @@ TEST(Untrusted, EmptyMissingAndUnknownFiles) {
     expect_bad_input(read_mesh(path), path, "empty file");
   }
   expect_bad_input(read_mesh(dir.file("absent.obj")), "absent.obj", "cannot open");
-  expect_bad_input(read_mesh(dir.path().string() + "/"), dir.path().string());
+  expect_bad_input(read_mesh(dir.path().string() + "/"), dir.path().string() + "/");
   fs::create_directory(dir.file("folder.obj"));
   expect_bad_input(read_mesh(dir.file("folder.obj")), "folder.obj", "directory");
   write_raw(dir.file("mesh.xyz"), "v 0 0 0\n");
