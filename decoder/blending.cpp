@@ -128,7 +128,8 @@ CandidateCrossings blend_candidate(const SurfaceUnderConstruction& surface,
       if (contour_edges.count(edge_key(global_of[a], global_of[b]))) held.insert(edge_key(a, b));
     }
   }
-  const UntangleStats untangled = untangle_crossings(local, movable, held, own, untangle_budget);
+  const UntangleStats untangled =
+      untangle_crossings(local, movable, held, own, untangle_budget, {}, true);
   return {untangled.crossing_before, untangled.crossing_after};
 }
 

@@ -45,7 +45,9 @@ struct CandidateCrossings {
 //! only ones that move) and the committed triangles `around` alone, as
 //! blend_surface would the whole surface, and counts the crossings: after
 //! smooth_blend, and after untangle_crossings with `untangle_budget` edits
-//! (the same count when the budget is 0) holding the `contour_edges`. Its
+//! (the same count when the budget is 0) holding the `contour_edges`, all
+//! or nothing: the untangling stops at the first tangle it cannot undo, so
+//! the second count is 0 exactly when every crossing could go. Its
 //! free vertices have no neighbours outside it, so only the surface around
 //! moves differently in the end. `surface` is not changed.
 CandidateCrossings blend_candidate(const SurfaceUnderConstruction& surface,

@@ -30,13 +30,14 @@ class Untangler {
  public:
   Untangler(Mesh& mesh, std::vector<std::uint8_t>& movable,
             const std::unordered_set<std::uint64_t>& held, const std::vector<bool>& may_cross,
-            std::size_t budget, std::span<const Vec3> unavoidable)
+            std::size_t budget, std::span<const Vec3> unavoidable, bool all_or_nothing)
       : mesh_(mesh),
         movable_(movable),
         held_(held),
         may_cross_(may_cross),
         budget_(budget),
-        unavoidable_(unavoidable) {}
+        unavoidable_(unavoidable),
+        all_or_nothing_(all_or_nothing) {}
 
   UntangleStats run() {
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) boxes_.push_back(box(t));
@@ -53,7 +54,10 @@ class Untangler {
     for (const BoundingBox& tangle : tangles(pairs)) {
       if (budget_ == 0) break;
       const auto holds = [&](const Vec3& p) { return tangle.contains(p); };
-      if (std::none_of(unavoidable_.begin(), unavoidable_.end(), holds)) untangle(tangle);
+      if (std::none_of(unavoidable_.begin(), unavoidable_.end(), holds) && !untangle(tangle) &&
+          all_or_nothing_) {
+        break;
+      }
     }
     stats_.crossing_after = all_crossing().size();
     return stats_;
@@ -131,8 +135,9 @@ class Untangler {
   // there) would bend the shape for nothing. Every kept edit lowers the
   // crossing near it, but a split counts its halves as one triangle, so a
   // round can leave more triangles crossing, to be untangled by the next;
-  // one that leaves more than the fewest so far ends the rounds.
-  void untangle(const BoundingBox& tangle) {
+  // one that leaves more than the fewest so far ends the rounds. True when
+  // the tangle is undone.
+  bool untangle(const BoundingBox& tangle) {
     const Crossing before = crossing_in(tangle);
     const Snapshot built = snapshot();
     Crossing now = before;
@@ -148,7 +153,11 @@ class Untangler {
       if (now.inside.size() > fewest) break;
       fewest = now.inside.size();
     }
-    if (!now.inside.empty() || now.near + before.inside.size() > before.near) restore(built);
+    if (!now.inside.empty() || now.near + before.inside.size() > before.near) {
+      restore(built);
+      return false;
+    }
+    return true;
   }
 
   // What a tangle's rounds change, to go back to the surface as built.
@@ -403,6 +412,7 @@ class Untangler {
   std::vector<bool> may_cross_;  //!< one per triangle of mesh_: whether it may cross another
   std::size_t budget_;
   std::span<const Vec3> unavoidable_;
+  bool all_or_nothing_;
   UntangleStats stats_;
   std::vector<BoundingBox> boxes_;         //!< one per triangle of mesh_
   BoxIndex index_;                         //!< over boxes_, told of every box that changes
@@ -415,8 +425,8 @@ class Untangler {
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
                                  const std::unordered_set<std::uint64_t>& held,
                                  const std::vector<bool>& may_cross, std::size_t budget,
-                                 std::span<const Vec3> unavoidable) {
-  return Untangler(mesh, movable, held, may_cross, budget, unavoidable).run();
+                                 std::span<const Vec3> unavoidable, bool all_or_nothing) {
+  return Untangler(mesh, movable, held, may_cross, budget, unavoidable, all_or_nothing).run();
 }
 
 }  // namespace ergc::decoder

@@ -48,10 +48,16 @@ struct UntangleStats {
 //! itself there, say). At most `budget` edits are tried. A tangle that holds one of the
 //! `unavoidable` points (where contours cross, so every surface through
 //! them crosses itself) is left as it came without trying any: it could
-//! only spend the budget that tangles after it need.
+//! only spend the budget that tangles after it need. `all_or_nothing`: the
+//! caller only asks whether every crossing can go (a candidate patch), so
+//! the first tangle left as it came ends the run. (Giving a tangle up after
+//! rounds that take none of its crossings out saves more, 18 % of bull's
+//! decode, but gave up tangles that later rounds undo: bull at 32 slices
+//! then kept a crossing.)
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
                                  const std::unordered_set<std::uint64_t>& held,
                                  const std::vector<bool>& may_cross, std::size_t budget,
-                                 std::span<const Vec3> unavoidable = {});
+                                 std::span<const Vec3> unavoidable = {},
+                                 bool all_or_nothing = false);
 
 }  // namespace ergc::decoder

@@ -1,6 +1,8 @@
 // The last step of blending (decoder/untangle.h) on shapes built to cross.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <algorithm>
 #include <cstdint>
 #include <unordered_set>
@@ -155,6 +157,52 @@ TEST(Untangle, EachTangleIsUndoneWhollyOrLeftAsBuilt) {
 // each other, which edits could pull apart, are left so when the caller
 // says contours cross there; the vertex pulled through the big sphere is
 // still moved back.
+// A candidate patch only needs to know whether every crossing can go: all
+// or nothing stops at the first tangle left as it came (fewest triangles
+// first), here two spheres that barely overlap, before the pulled vertex
+// that the full run moves back.
+TEST(Untangle, AllOrNothingStopsAtTheFirstTangleItCannotUndo) {
+  Mesh mesh = test::make_sphere(1.0, 12, 24);
+  // Two neighbours pulled through the sphere: one tangle of more triangles.
+  const std::array<VertexIndex, 2> pulled_vertices = {100, 101};
+  for (const VertexIndex v : pulled_vertices) mesh.positions[v] = mesh.positions[v] * -1.5;
+  const std::size_t pulled =
+      decoder::crossing_triangles(mesh.positions, mesh.triangles, everywhere(mesh)).size();
+  const std::size_t first_apart_triangle = mesh.triangles.size();
+  for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{6.9, 0.1, 0.1}})
+    test::append(mesh, test::make_sphere(1.0, 6, 12, center));
+  std::vector<bool> apart_only(mesh.triangles.size(), false);
+  std::fill(apart_only.begin() + static_cast<std::ptrdiff_t>(first_apart_triangle),
+            apart_only.end(), true);
+  const std::size_t unavoidable =
+      decoder::crossing_triangles(mesh.positions, mesh.triangles, apart_only).size();
+  ASSERT_GT(unavoidable, 0u);
+  ASSERT_LT(unavoidable, pulled);  // the overlap is the first tangle tried
+  // Its edges held and its vertices fixed, nothing can undo it.
+  std::unordered_set<std::uint64_t> held;
+  for (std::size_t t = first_apart_triangle; t < mesh.triangles.size(); ++t) {
+    for (int i = 0; i < 3; ++i)
+      held.insert(decoder::edge_key(mesh.triangles[t][i], mesh.triangles[t][(i + 1) % 3]));
+  }
+  for (const bool all_or_nothing : {false, true}) {
+    SCOPED_TRACE(all_or_nothing ? "all or nothing" : "every tangle");
+    Mesh edited = mesh;
+    std::vector<std::uint8_t> movable(edited.positions.size(), 0);
+    for (const VertexIndex v : pulled_vertices) movable[v] = 1;
+    const decoder::UntangleStats stats = decoder::untangle_crossings(
+        edited, movable, held, everywhere(edited), 4000, {}, all_or_nothing);
+    EXPECT_EQ(stats.crossing_before, unavoidable + pulled);
+    if (all_or_nothing) {
+      EXPECT_EQ(stats.moves + stats.flips + stats.splits, 0u);
+      EXPECT_EQ(stats.crossing_after, stats.crossing_before);
+      EXPECT_EQ(edited.positions, mesh.positions);
+    } else {
+      EXPECT_GE(stats.moves, 1u);
+      EXPECT_EQ(stats.crossing_after, unavoidable);
+    }
+  }
+}
+
 TEST(Untangle, ATangleHoldingAnUnavoidablePointIsLeftUntried) {
   Mesh mesh = test::make_sphere(1.0, 12, 24);
   const VertexIndex v = 100;
