@@ -1,9 +1,8 @@
 // The last step of blending (decoder/untangle.h) on shapes built to cross.
 #include <gtest/gtest.h>
 
-#include <array>
-
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <unordered_set>
 #include <vector>
@@ -29,6 +28,14 @@ void expect_same_topology_and_no_crossing(const Mesh& before, const Mesh& after)
   EXPECT_EQ(b.euler, a.euler);
   EXPECT_EQ(b.genus, a.genus);
   EXPECT_EQ(crossing_count(after), 0u);
+}
+
+// How many triangles of `mesh` cross, counting only the pairs with one of
+// the triangles from `first` on: the shapes appended to it from there.
+std::size_t crossing_from(const Mesh& mesh, std::size_t first) {
+  std::vector<bool> appended(mesh.triangles.size(), false);
+  std::fill(appended.begin() + static_cast<std::ptrdiff_t>(first), appended.end(), true);
+  return decoder::crossing_triangles(mesh.positions, mesh.triangles, appended).size();
 }
 
 // A 4 x 4 x 1 box whose top quad over [1,2]^2 has its diagonal from (1,1) to
@@ -132,11 +139,7 @@ TEST(Untangle, EachTangleIsUndoneWhollyOrLeftAsBuilt) {
   for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{5.5, 0.3, 0.2}})
     test::append(mesh, test::make_sphere(1.0, 12, 24, center));
   const Mesh before = mesh;
-  std::vector<bool> apart_only(mesh.triangles.size(), false);
-  std::fill(apart_only.begin() + static_cast<std::ptrdiff_t>(first_apart_triangle),
-            apart_only.end(), true);
-  const std::size_t unavoidable =
-      decoder::crossing_triangles(mesh.positions, mesh.triangles, apart_only).size();
+  const std::size_t unavoidable = crossing_from(mesh, first_apart_triangle);
   ASSERT_GT(unavoidable, 0u);
   std::vector<std::uint8_t> movable(mesh.positions.size(), 0);
   movable[v] = 1;
@@ -152,15 +155,11 @@ TEST(Untangle, EachTangleIsUndoneWhollyOrLeftAsBuilt) {
   EXPECT_EQ(mesh.triangles, before.triangles);
 }
 
-// Where contours cross no surface is clean, so a tangle holding such a
-// point is left as built without an edit tried. Two small spheres through
-// each other, which edits could pull apart, are left so when the caller
-// says contours cross there; the vertex pulled through the big sphere is
-// still moved back.
 // A candidate patch only needs to know whether every crossing can go: all
 // or nothing stops at the first tangle left as it came (fewest triangles
-// first), here two spheres that barely overlap, before the pulled vertex
-// that the full run moves back.
+// first), here two spheres through each other with their edges held and
+// their vertices fixed, before the two pulled vertices the full run moves
+// back.
 TEST(Untangle, AllOrNothingStopsAtTheFirstTangleItCannotUndo) {
   Mesh mesh = test::make_sphere(1.0, 12, 24);
   // Two neighbours pulled through the sphere: one tangle of more triangles.
@@ -171,14 +170,9 @@ TEST(Untangle, AllOrNothingStopsAtTheFirstTangleItCannotUndo) {
   const std::size_t first_apart_triangle = mesh.triangles.size();
   for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{6.9, 0.1, 0.1}})
     test::append(mesh, test::make_sphere(1.0, 6, 12, center));
-  std::vector<bool> apart_only(mesh.triangles.size(), false);
-  std::fill(apart_only.begin() + static_cast<std::ptrdiff_t>(first_apart_triangle),
-            apart_only.end(), true);
-  const std::size_t unavoidable =
-      decoder::crossing_triangles(mesh.positions, mesh.triangles, apart_only).size();
+  const std::size_t unavoidable = crossing_from(mesh, first_apart_triangle);
   ASSERT_GT(unavoidable, 0u);
   ASSERT_LT(unavoidable, pulled);  // the overlap is the first tangle tried
-  // Its edges held and its vertices fixed, nothing can undo it.
   std::unordered_set<std::uint64_t> held;
   for (std::size_t t = first_apart_triangle; t < mesh.triangles.size(); ++t) {
     for (int i = 0; i < 3; ++i)
@@ -203,6 +197,11 @@ TEST(Untangle, AllOrNothingStopsAtTheFirstTangleItCannotUndo) {
   }
 }
 
+// Where contours cross no surface is clean, so a tangle holding such a
+// point is left as built without an edit tried. Two small spheres through
+// each other, which edits could pull apart, are left so when the caller
+// says contours cross there; the vertex pulled through the big sphere is
+// still moved back.
 TEST(Untangle, ATangleHoldingAnUnavoidablePointIsLeftUntried) {
   Mesh mesh = test::make_sphere(1.0, 12, 24);
   const VertexIndex v = 100;
@@ -211,11 +210,7 @@ TEST(Untangle, ATangleHoldingAnUnavoidablePointIsLeftUntried) {
   const std::size_t big = mesh.positions.size(), big_triangles = mesh.triangles.size();
   for (const Vec3 center : {Vec3{5, 0, 0}, Vec3{5.3, 0, 0}})
     test::append(mesh, test::make_sphere(0.2, 6, 8, center));
-  std::vector<bool> small_only(mesh.triangles.size(), false);
-  std::fill(small_only.begin() + static_cast<std::ptrdiff_t>(big_triangles), small_only.end(),
-            true);
-  const std::size_t small_crossing =
-      decoder::crossing_triangles(mesh.positions, mesh.triangles, small_only).size();
+  const std::size_t small_crossing = crossing_from(mesh, big_triangles);
   ASSERT_GT(small_crossing, 0u);
   const std::vector<Vec3> where_contours_cross{{5.15, 0, 0}};
   for (const bool told : {false, true}) {
