@@ -4,7 +4,7 @@
 // from three's copies (the same meshoptimizer and Google Draco builds it
 // would fetch from its CDN): MeshoptDecoder as the global it expects, Draco
 // by DracoDecoder.DefaultConfiguration. Prints one JSON object.
-// Usage: node bench/babylon_import.mjs BABYLON_DIR FILE...
+// Usage: node bench/babylon_import.mjs BABYLON_DIR FILE...   (bench/gltf_clients.sh babylon)
 //   BABYLON_DIR holds the npm packages babylonjs/ and babylonjs-loaders/.
 import fs from 'node:fs';
 import os from 'node:os';

@@ -4,6 +4,7 @@
 # turns glTF's +Y up into Blender's +Z up), or the importer's last error
 # line. Prints one JSON object on a line starting "BLENDER ".
 #   blender -b --factory-startup --python bench/blender_import.py -- FILE...
+# (bench/gltf_clients.sh blender runs it and tabulates the report.)
 import json
 import sys
 

@@ -16,11 +16,9 @@ list=("$@")
 if [[ ${#list[@]} -eq 0 ]]; then
   list=(good/fertility.off good/bunny.off good/eight.off good/cow.off good/elk.off)
 fi
+source bench/corpus_lists.sh
 # name and decode flags, in the table's column order
-variants=("meshopt:" "meshopt_flat:--no-normals" "quantized:--compress none"
-          "quantized_flat:--compress none --no-normals"
-          "float:--compress none --position-bits 0"
-          "draco:--compress draco" "draco_flat:--compress draco --no-normals")
+variants=("${glb_variants[@]}")
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 for rel in "${list[@]}"; do
