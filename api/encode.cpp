@@ -178,8 +178,7 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
     trial.decoded = true;
     auto m = meter->measure(*mesh, kFarFraction * far_from);
     if (!m) return m.status();
-    trial.hausdorff = m->hausdorff();
-    trial.mean = m->mean;
+    trial.hausdorff = m->hausdorff();  // exact when above kFarFraction of the target
     if (trial.hausdorff <= far_from) {
       auto full = full_meter->measure(*mesh);
       if (!full) return full.status();

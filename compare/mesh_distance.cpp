@@ -32,7 +32,9 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using Triangle3 = K::Triangle_3;
 using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<Triangle3>::const_iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+using Traits = CGAL::AABB_traits<K, Primitive>;
+using Tree = CGAL::AABB_tree<Traits>;
+using Nearest = Tree::Point_and_primitive_id;
 
 using Vector = K::Vector_3;
 
@@ -96,13 +98,108 @@ std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris,
   return out;
 }
 
-// One batch of distance queries: `points` against `tree`. When `normals` is
-// set, the last normals->size() points are area samples with those unit
-// normals, and the angle to the nearest triangle's normal is found for each.
+// The squared distance from `p` to `box`, 0 inside it.
+inline double squared_distance_to_box(const Point& p, const CGAL::Bbox_3& box) {
+  const auto gap = [](double v, double lo, double hi) {
+    return v < lo ? lo - v : (v > hi ? v - hi : 0.0);
+  };
+  const double x = gap(p.x(), box.xmin(), box.xmax());
+  const double y = gap(p.y(), box.ymin(), box.ymax());
+  const double z = gap(p.z(), box.zmin(), box.zmax());
+  return x * x + y * y + z * z;
+}
+
+// The point of triangle `t` nearest to `p`, by the Voronoi regions of its
+// corners and edges (Ericson, "Real-Time Collision Detection", 5.1.5).
+Point closest_on_triangle(const Triangle3& t, const Point& p) {
+  const Point &a = t[0], &b = t[1], &c = t[2];
+  const Vector ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab * ap, d2 = ac * ap;
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vector bp = p - b;
+  const double d3 = ab * bp, d4 = ac * bp;
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const Vector cp = p - c;
+  const double d5 = ab * cp, d6 = ac * cp;
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  }
+  const double scale = 1 / (va + vb + vc);
+  return a + ab * (vb * scale) + ac * (vc * scale);
+}
+
+// The nearest point of a tree's triangles to a query, as traversal traits
+// for CGAL's AABB_tree::traversal_with_priority. CGAL's own search
+// (closest_point_and_primitive) visits a node's children left first and
+// tests each box against the sphere with a filtered predicate; this one
+// visits the nearer box first, so the sphere shrinks sooner, and tests
+// boxes by their squared distance in doubles. Boxes are pruned a relative
+// 1e-12 late, well beyond that test's rounding, so no triangle nearer than
+// the answer is skipped: the distances are those of CGAL's search (the
+// point found at an exact tie may be the other one). Half the time of a
+// distance query on a 100k-triangle mesh.
+class NearestFirst {
+ public:
+  using Priority = double;
+  using Node = CGAL::AABB_node<Traits>;
+
+  NearestFirst(const Point& query, const Nearest& start)
+      : best_(start), best_squared_(CGAL::squared_distance(query, start.first)) {}
+
+  bool go_further() const { return true; }
+  void intersection(const Point& query, const Primitive& primitive) {
+    const Point p = closest_on_triangle(primitive.datum(), query);
+    const double squared = CGAL::squared_distance(query, p);
+    if (squared < best_squared_) {
+      best_ = {p, primitive.id()};
+      best_squared_ = squared;
+    }
+  }
+  bool do_intersect(const Point& query, const Node& node) const {
+    return do_intersect_with_priority(query, node).first;
+  }
+  std::pair<bool, Priority> do_intersect_with_priority(const Point& query, const Node& node) const {
+    const double squared = squared_distance_to_box(query, node.bbox());
+    return {squared <= best_squared_ * (1 + 1e-12), -squared};
+  }
+  const Nearest& nearest() const { return best_; }
+  double squared_distance() const { return best_squared_; }
+
+ private:
+  Nearest best_;
+  double best_squared_;
+};
+
+// One side of a distance: a surface's triangles (in a frame), their tree,
+// its samples with the normals of the area samples, and the samples'
+// order along a Hilbert curve (the order they are queried in). Not movable
+// once built: the tree points into the triangles.
+struct Side {
+  std::vector<Triangle3> triangles;
+  Tree tree;
+  std::vector<Point> samples;
+  std::vector<Vector> normals;
+  std::vector<std::size_t> order;
+};
+
+// One batch of distance queries: the samples of `from` against the tree
+// `to`. With `normals`, the angle between each area sample's normal and
+// the nearest triangle's is found too.
 struct QuerySet {
-  const std::vector<Point>* points;
-  const Tree* tree;
-  const std::vector<Vector>* normals = nullptr;
+  const Side* from;
+  const Tree* to;
+  bool normals = false;
+  //! When positive, a point within this distance of the answer to the
+  //! point before it is given that distance, an upper bound of its own,
+  //! instead of being searched for: for a caller that needs exact values
+  //! only above it.
+  double exact_above = 0;
 };
 
 // What distances() finds for one query set, per point in index order.
@@ -122,31 +219,28 @@ std::vector<std::size_t> hilbert_order(const std::vector<Point>& points) {
   return order;
 }
 
-// The distance of every point of each set to its tree, answered by
-// `threads` workers taking fixed chunks of the points' Hilbert order in
-// turn. Each search starts from the answer to the point before it in its
-// chunk, a nearby point of the surface, so its sphere starts small and
-// CGAL's kd-tree hint is not needed: about three times faster than
-// independent queries on a 100k-triangle mesh, with the same distances
-// (the nearest point does not depend on where the search starts). Chunks
-// start afresh, so the result is the same for any number of threads. The
-// calling thread reports progress meanwhile.
+// The distance of every sample of each set to its tree, answered by
+// `threads` workers taking fixed chunks of the samples' Hilbert order in
+// turn. Each search starts from the answer to the sample before it in its
+// chunk, a nearby point of the surface, so its sphere starts small: about
+// three times faster than independent queries on a 100k-triangle mesh,
+// with the same distances (the nearest point does not depend on where the
+// search starts). Chunks start afresh, so the result is the same for any
+// number of threads. The calling thread reports progress meanwhile.
 std::vector<Answers> distances(const std::vector<QuerySet>& sets, unsigned threads,
                                const std::function<void(double)>& on_progress) {
   constexpr std::size_t kChunk = 1024;
   struct Chunk {
     std::size_t set, begin, end;
   };
-  std::vector<std::vector<std::size_t>> orders;
   std::vector<Answers> out;
   std::vector<Chunk> chunks;
   std::size_t total = 0;
   for (std::size_t s = 0; s < sets.size(); ++s) {
-    orders.push_back(hilbert_order(*sets[s].points));
-    const std::size_t n = sets[s].points->size();
+    const std::size_t n = sets[s].from->samples.size();
     Answers& answers = out.emplace_back();
     answers.distance.assign(n, 0.0);
-    if (sets[s].normals != nullptr) answers.angle_deg.assign(sets[s].normals->size(), 0.0);
+    if (sets[s].normals) answers.angle_deg.assign(sets[s].from->normals.size(), 0.0);
     for (std::size_t i = 0; i < n; i += kChunk) chunks.push_back({s, i, std::min(n, i + kChunk)});
     total += n;
   }
@@ -157,18 +251,29 @@ std::vector<Answers> distances(const std::vector<QuerySet>& sets, unsigned threa
   const auto work = [&] {
     for (std::size_t c = next++; c < chunks.size(); c = next++) {
       const Chunk& chunk = chunks[c];
-      const std::vector<Point>& points = *sets[chunk.set].points;
-      const std::vector<std::size_t>& order = orders[chunk.set];
-      const Tree& tree = *sets[chunk.set].tree;
-      const std::vector<Vector>* normals = sets[chunk.set].normals;
+      const QuerySet& set = sets[chunk.set];
+      const std::vector<Point>& points = set.from->samples;
+      const std::vector<std::size_t>& order = set.from->order;
+      const Tree& tree = *set.to;
+      const std::vector<Vector>* normals = set.normals ? &set.from->normals : nullptr;
       const std::size_t first_area_sample = normals ? points.size() - normals->size() : 0;
       Answers& answers = out[chunk.set];
-      auto nearest = tree.closest_point_and_primitive(points[order[chunk.begin]]);
+      const double skip_within_squared = set.exact_above * set.exact_above;
+      // Any point of the surface starts the first search: the nearer box
+      // first, it soon finds a close one (CGAL's kd-tree of hints is not built).
+      Nearest nearest = tree.any_reference_point_and_id();
       for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
         const std::size_t k = order[i];
         const Point& p = points[k];
-        nearest = tree.closest_point_and_primitive(p, nearest);
-        answers.distance[k] = std::sqrt(CGAL::squared_distance(p, nearest.first));
+        const double bound = CGAL::squared_distance(p, nearest.first);
+        if (bound <= skip_within_squared) {
+          answers.distance[k] = std::sqrt(bound);
+          continue;
+        }
+        NearestFirst search(p, nearest);
+        tree.traversal_with_priority(p, search);
+        nearest = search.nearest();
+        answers.distance[k] = std::sqrt(search.squared_distance());
         if (normals && k >= first_area_sample) {
           answers.angle_deg[k - first_area_sample] =
               angle_deg((*normals)[k - first_area_sample], unit_normal(*nearest.second));
@@ -249,7 +354,6 @@ struct Frame {
 void build_tree(Tree& tree, const std::vector<Triangle3>& tris) {
   tree.insert(tris.begin(), tris.end());
   tree.build();
-  tree.accelerate_distance_queries();
 }
 
 //! Every k-th vertex so that about `max_samples` of `vertices` are sampled
@@ -258,16 +362,6 @@ std::size_t vertex_stride(std::size_t vertices, std::size_t max_samples) {
   return max_samples == 0 ? 1
                           : std::max<std::size_t>(1, (vertices + max_samples - 1) / max_samples);
 }
-
-// One side of a distance: a surface's triangles (in a frame), their tree,
-// and its samples with the normals of the area samples. Not movable once
-// built: the tree points into the triangles.
-struct Side {
-  std::vector<Triangle3> triangles;
-  Tree tree;
-  std::vector<Point> samples;
-  std::vector<Vector> normals;
-};
 
 // Fills `side` from `framed`: its triangles, their tree, and its samples
 // (every `vertex_stride`-th vertex, `area_samples` by area, with their
@@ -279,6 +373,7 @@ bool prepare(Side& side, const Mesh& framed, std::size_t area_samples,
   build_tree(side.tree, side.triangles);
   side.samples = samples_of(framed, side.triangles, area_samples, vertex_stride,
                             normals ? &side.normals : nullptr);
+  side.order = hilbert_order(side.samples);
   return true;
 }
 
@@ -286,7 +381,7 @@ bool prepare(Side& side, const Mesh& framed, std::size_t area_samples,
 DistanceReport report_of(const Side& a, const Side& b,
                          const std::function<void(double)>& on_progress) {
   const std::vector<Answers> sides =
-      distances({{&a.samples, &b.tree, &a.normals}, {&b.samples, &a.tree, &b.normals}},
+      distances({{&a, &b.tree, !a.normals.empty()}, {&b, &a.tree, !b.normals.empty()}},
                 worker_count(), on_progress);
   const std::array<double, 2> ab = largest_and_sum(sides[0].distance);
   const std::array<double, 2> ba = largest_and_sum(sides[1].distance);
@@ -368,19 +463,21 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
     return usage_error("compare: the mesh needs a triangle of non-zero area");
   }
   const std::vector<Point>& own = other.samples;
-  const std::vector<Answers> sides =
-      distances({{&s.side.samples, &other.tree}, {&own, &s.side.tree}}, worker_count(), {});
+  // Only distances above the threshold are wanted exactly: most samples
+  // lie closer than that to the answer to the sample before them, and are
+  // not searched for (horse: a measurement 250 -> 50 ms).
+  const double scaled_threshold = std::ldexp(threshold, -s.frame.exponent);
+  const std::vector<Answers> sides = distances({{&s.side, &other.tree, false, scaled_threshold},
+                                                {&other, &s.side.tree, false, scaled_threshold}},
+                                               worker_count(), {});
   const std::vector<double>& to_mesh = sides[0].distance;
   const std::vector<double>& to_reference = sides[1].distance;
 
   Measurement m;
-  const double scaled_threshold = std::ldexp(threshold, -s.frame.exponent);
-  double sum = 0;
   const auto collect = [&](const std::vector<Point>& points, const std::vector<double>& d,
                            bool on_reference, double* largest) {
     for (std::size_t i = 0; i < d.size(); ++i) {
       *largest = std::max(*largest, d[i]);
-      sum += d[i];
       if (d[i] > scaled_threshold) {
         const Point& p = points[i];
         m.far.push_back({Vec3{p.x(), p.y(), p.z()}, d[i], on_reference});
@@ -389,8 +486,6 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
   };
   collect(s.side.samples, to_mesh, true, &m.reference_to_mesh);
   collect(own, to_reference, false, &m.mesh_to_reference);
-  const std::size_t count = s.side.samples.size() + own.size();
-  m.mean = s.frame.length_back(count > 0 ? sum / static_cast<double>(count) : 0);
   m.reference_to_mesh = s.frame.length_back(m.reference_to_mesh);
   m.mesh_to_reference = s.frame.length_back(m.mesh_to_reference);
   const auto farther = [](const FarSample& a, const FarSample& b) {

@@ -81,11 +81,12 @@ struct FarSample {
   bool on_reference = false;  //!< a sample of the reference (else of the measured mesh)
 };
 
-//! What ReferenceMeter::measure found.
+//! What ReferenceMeter::measure found. The largest distances are exact
+//! when above the threshold; at or below it they are only bounds at most
+//! the threshold.
 struct Measurement {
   double reference_to_mesh = 0;  //!< largest distance from a reference sample to the mesh
   double mesh_to_reference = 0;
-  double mean = 0;  //!< over the samples of both sides
   double hausdorff() const { return std::max(reference_to_mesh, mesh_to_reference); }
   //! Every sample farther than the threshold, farthest first, at most the cap.
   std::vector<FarSample> far;

@@ -34,7 +34,7 @@ struct SketchTrial {
   //! the distances are then meaningless.
   bool decoded = false;
   double hausdorff = 0;  //!< symmetric, absolute (the caller's meter)
-  double mean = 0;
+  double mean = 0;       //!< of a trial measured by ergc::compare's meter, else 0
   //! Samples of either surface farther than the target, farthest first.
   std::vector<FarPoint> far;
 };

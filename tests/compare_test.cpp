@@ -8,6 +8,8 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "compare/mesh_distance.h"
@@ -195,6 +197,110 @@ TEST(Compare, AReferenceDistanceIsMeshDistanceBitForBit) {
   EXPECT_EQ(meter->measure(Mesh{}).status().code(), StatusCode::kUsage);
   EXPECT_EQ(mesh_compare::ReferenceDistance::build(Mesh{}, 100).status().code(),
             StatusCode::kUsage);
+}
+
+// The distance from `p` to triangle a-b-c, found independently of the
+// meter: to its plane where the foot lies inside, else to the nearest edge.
+double brute_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto dot = [](const Vec3& u, const Vec3& v) { return u.x * v.x + u.y * v.y + u.z * v.z; };
+  const auto cross = [](const Vec3& u, const Vec3& v) {
+    return Vec3{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+  };
+  const auto segment = [&](const Vec3& s, const Vec3& e) {
+    const Vec3 d = e - s;
+    const double t = std::clamp(dot(p - s, d) / dot(d, d), 0.0, 1.0);
+    const Vec3 off = p - (s + d * t);
+    return std::sqrt(dot(off, off));
+  };
+  const Vec3 n = cross(b - a, c - a);
+  const double height = dot(p - a, n) / std::sqrt(dot(n, n));
+  const Vec3 foot = p - n * (dot(p - a, n) / dot(n, n));
+  const bool inside = dot(cross(b - a, foot - a), n) >= 0 && dot(cross(c - b, foot - b), n) >= 0 &&
+                      dot(cross(a - c, foot - c), n) >= 0;
+  if (inside) return std::abs(height);
+  return std::min({segment(a, b), segment(b, c), segment(c, a)});
+}
+
+double brute_distance(const Vec3& p, const Mesh& mesh) {
+  double best = HUGE_VAL;
+  for (const Triangle& t : mesh.triangles) {
+    best = std::min(
+        best, brute_distance(p, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]));
+  }
+  return best;
+}
+
+// A torus whose tube is pushed in and out along its length: distances to a
+// plain torus that vary from sample to sample.
+Mesh wavy_torus() {
+  Mesh m = test::make_torus(1.0, 0.35, 48, 24);
+  for (Vec3& p : m.positions) {
+    const double angle = std::atan2(p.y, p.x);
+    const Vec3 centre{std::cos(angle), std::sin(angle), 0};
+    p = centre + (p - centre) * (1 + 0.15 * std::sin(5 * angle));
+  }
+  return m;
+}
+
+// The loop's meter searches only for samples that may lie farther than
+// its threshold: every far sample it reports is at its true distance (a
+// search over every triangle), and with a threshold it reports exactly
+// the far samples it reports without one, above that threshold.
+TEST(Compare, TheLoopMetersFarSamplesAreExactAndOnlySkippedBelowTheThreshold) {
+  const Mesh reference = test::make_torus(1.0, 0.35, 48, 24), mesh = wavy_torus();
+  auto meter = mesh_compare::ReferenceMeter::build(reference, 3000, 3000);
+  ASSERT_TRUE(meter.has_value()) << meter.status().message();
+  const auto all = meter->measure(mesh, 0, 100000);
+  ASSERT_TRUE(all.has_value()) << all.status().message();
+  ASSERT_GT(all->far.size(), 5000u);
+  for (std::size_t i = 0; i < all->far.size(); i += 37) {
+    const mesh_compare::FarSample& f = all->far[i];
+    EXPECT_NEAR(f.distance, brute_distance(f.point, f.on_reference ? mesh : reference), 1e-12) << i;
+  }
+  const double threshold = 0.03;  // the largest distance is about 0.05
+  ASSERT_GT(all->hausdorff(), threshold);
+  const auto above = meter->measure(mesh, threshold, 100000);
+  ASSERT_TRUE(above.has_value());
+  // The same samples at the same distances (equal distances, frequent on a
+  // torus, may come in either order).
+  using Key = std::tuple<double, double, double, double, bool>;
+  const auto keys = [&](const std::vector<mesh_compare::FarSample>& far) {
+    std::vector<Key> out;
+    for (const mesh_compare::FarSample& f : far) {
+      if (f.distance > threshold) {
+        out.emplace_back(f.distance, f.point.x, f.point.y, f.point.z, f.on_reference);
+      }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_EQ(keys(above->far).size(), above->far.size());
+  EXPECT_EQ(keys(above->far), keys(all->far));
+  EXPECT_EQ(above->reference_to_mesh, all->reference_to_mesh);
+  EXPECT_EQ(above->mesh_to_reference, all->mesh_to_reference);
+  // Above the largest distance nothing is far, and the bound stays below it.
+  const auto none = meter->measure(mesh, 1.0, 100000);
+  ASSERT_TRUE(none.has_value());
+  EXPECT_TRUE(none->far.empty());
+  EXPECT_LE(none->hausdorff(), 1.0);
+}
+
+// compare's search of the nearest point (nearer boxes first, pruned by
+// squared distances in doubles) finds the nearest triangle: every vertex
+// of a torus and of a wavy one shifted is at the distance a search of
+// every triangle of the other gives.
+TEST(Compare, NearestPointsAreThoseOfASearchOverEveryTriangle) {
+  const Mesh a = wavy_torus();
+  Mesh b = test::make_torus(1.0, 0.35, 40, 20);
+  for (Vec3& p : b.positions) p = p + Vec3{0.01, -0.02, 0.015};
+  auto meter = mesh_compare::ReferenceMeter::build(a, 0, 0);
+  ASSERT_TRUE(meter.has_value());
+  const auto m = meter->measure(b, 0, 1000000);
+  ASSERT_TRUE(m.has_value());
+  ASSERT_EQ(m->far.size(), a.positions.size() + b.positions.size());  // none at distance 0
+  for (const mesh_compare::FarSample& f : m->far) {
+    ASSERT_NEAR(f.distance, brute_distance(f.point, f.on_reference ? b : a), 1e-12);
+  }
 }
 
 TEST(Compare, SelfIntersectionIsFound) {
