@@ -13,14 +13,17 @@
 namespace ergc {
 namespace {
 
-// The graph of `mesh` at `levels`, or why there is none.
+// The graph of `mesh` at `levels`, or why there is none. `outward`
+// receives the mesh with its normals pointing out when that turned any
+// triangle (a closed mesh wound inward, as horse.ply is).
 std::optional<ReebGraph> graph_at(const Mesh& mesh, const GraphSettings& settings,
-                                  std::string& error) {
+                                  std::string& error, std::optional<Mesh>& outward) {
   auto run = api::run_graph(mesh, settings, false);
   if (!run) {
     error = run.status().message();
     return std::nullopt;
   }
+  if (run->prepared.orientation.flipped_faces > 0) outward = std::move(run->prepared.mesh);
   return std::move(run->graph);
 }
 
@@ -48,12 +51,17 @@ Expected<Comparison> compare(const Mesh& a, const Mesh& b, const CompareSettings
   GraphSettings graph;
   graph.direction = *direction;
   graph.levels = erg::uniform_levels(hmin, hmax, settings.slices);
-  c.graph_a = graph_at(a, graph, c.graph_a_error);
-  c.graph_b = graph_at(b, graph, c.graph_b_error);
+  std::optional<Mesh> outward_a, outward_b;
+  c.graph_a = graph_at(a, graph, c.graph_a_error, outward_a);
+  c.graph_b = graph_at(b, graph, c.graph_b_error, outward_b);
 
   stage("distances");
+  // Normals are compared pointing out: a mesh wound inward is otherwise
+  // about 160 degrees from its own decoded sketch. Turning triangles moves
+  // no point, so the distances are the same but for rounding.
   auto distance =
-      mesh_compare::mesh_distance(a, b, settings.samples_per_mesh, settings.on_progress);
+      mesh_compare::mesh_distance(outward_a ? *outward_a : a, outward_b ? *outward_b : b,
+                                  settings.samples_per_mesh, settings.on_progress);
   if (!distance) return distance.status();
   c.hausdorff = distance->hausdorff;
   c.a_to_b = distance->a_to_b;

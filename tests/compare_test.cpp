@@ -20,6 +20,7 @@
 #include "encoder/sketch_builder.h"
 #include "encoder/sketch_encoder.h"
 #include "erg/reeb_graph.h"
+#include "ergc/compare.h"
 #include "ergc/mesh_io.h"
 #include "tests/helpers.h"
 
@@ -82,6 +83,31 @@ TEST(Compare, NormalDeviationIsZeroAgainstItselfAndHalfATurnReversed) {
   const auto flipped = mesh_compare::mesh_distance(s, reversed, 5000);
   ASSERT_TRUE(flipped.has_value());
   EXPECT_NEAR(flipped->normal_deviation_deg, 180.0, 1e-5);
+}
+
+// ergc::compare takes a closed mesh's normals pointing out: a sphere wound
+// inward is at no angle from itself wound outward, and two spheres wound
+// inward are not either. An open mesh keeps the winding it has.
+TEST(Compare, TheVerbComparesOutwardNormalsHoweverAMeshIsWound) {
+  const Mesh outward = test::make_sphere();
+  Mesh inward = outward;
+  for (Triangle& t : inward.triangles) std::swap(t[1], t[2]);
+  CompareSettings settings;
+  settings.samples_per_mesh = 5000;
+  using Pair = std::pair<const Mesh*, const Mesh*>;
+  for (const auto& [a, b] :
+       {Pair{&inward, &outward}, Pair{&outward, &inward}, Pair{&inward, &inward}}) {
+    const auto c = compare(*a, *b, settings);
+    ASSERT_TRUE(c.has_value()) << c.status().message();
+    EXPECT_NEAR(c->normal_deviation_deg, 0.0, 1e-5);
+    EXPECT_NEAR(c->hausdorff, 0.0, 1e-12);
+  }
+  Mesh open_outward = outward, open_inward = inward;
+  open_outward.triangles.pop_back();
+  open_inward.triangles.pop_back();
+  const auto open = compare(open_outward, open_inward, settings);
+  ASSERT_TRUE(open.has_value()) << open.status().message();
+  EXPECT_NEAR(open->normal_deviation_deg, 180.0, 1e-5);
 }
 
 // A unit square and the same square turned by 30 degrees about its middle

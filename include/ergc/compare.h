@@ -39,7 +39,8 @@ struct Comparison {
   std::size_t samples = 0;
   //! Area-weighted mean angle (degrees) between each surface's normal and
   //! the other's at the nearest point, the mean of both directions: 0 for a
-  //! surface against itself, how far shading differs otherwise.
+  //! surface against itself, how far shading differs otherwise. A closed
+  //! orientable mesh's normals are taken pointing out, however it is wound.
   double normal_deviation_deg = 0;
   double diagonal = 0;  //!< of A's bounding box: the scale of the _rel values
   double hausdorff_rel() const { return diagonal > 0 ? hausdorff / diagonal : 0; }
