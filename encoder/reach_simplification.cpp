@@ -8,12 +8,22 @@ namespace {
 
 using Point2 = std::array<double, 2>;
 
-double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
+//! Whether `p` lies within `tolerance` of the segment a-b: whether
+//! std::hypot of its offset is at most `tolerance`. The squared offset
+//! decides unless it is within a relative 1e-12 of the squared tolerance,
+//! far beyond either's rounding, or the squares are too small to be normal
+//! numbers; only then is hypot called (5 % of an encode's time otherwise).
+bool within_segment(const Point2& p, const Point2& a, const Point2& b, double tolerance) {
   const double dx = b[0] - a[0], dy = b[1] - a[1];
   const double length2 = dx * dx + dy * dy;
   double t = length2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2 : 0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+  const double ox = p[0] - a[0] - t * dx, oy = p[1] - a[1] - t * dy;
+  const double squared = ox * ox + oy * oy, limit = tolerance * tolerance;
+  if (limit < 1e-290) return std::hypot(ox, oy) <= tolerance;
+  if (squared < limit * (1 - 1e-12)) return true;
+  if (squared > limit * (1 + 1e-12)) return false;
+  return std::hypot(ox, oy) <= tolerance;
 }
 
 //! The kept vertex indices walking once around from `start`.
@@ -31,7 +41,7 @@ std::vector<std::size_t> walk_from(const std::vector<Point2>& polygon, std::size
     for (std::size_t j = i + 2; j <= std::min(n, i + kMaxReach); ++j) {
       bool fits = true;
       for (std::size_t k = i + 1; k < j && fits; ++k) {
-        fits = distance_to_segment(at(k), at(i), at(j)) <= tolerance;
+        fits = within_segment(at(k), at(i), at(j), tolerance);
       }
       if (!fits) break;
       reach = j;
