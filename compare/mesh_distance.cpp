@@ -141,9 +141,11 @@ Point closest_on_triangle(const Triangle3& t, const Point& p) {
 // visits the nearer box first, so the sphere shrinks sooner, and tests
 // boxes by their squared distance in doubles. Boxes are pruned a relative
 // 1e-12 late, well beyond that test's rounding, so no triangle nearer than
-// the answer is skipped: the distances are those of CGAL's search (the
-// point found at an exact tie may be the other one). Half the time of a
-// distance query on a 100k-triangle mesh.
+// the answer is skipped: the distances are those of CGAL's search but for
+// the last bits of the closest point (and at an exact tie the point found
+// may be the other one). With Ericson's closest point rather than CGAL's
+// projection, `ergc compare` of horse.ply against its sketch takes 0.95 s
+// instead of 1.2 s on one core.
 class NearestFirst {
  public:
   using Priority = double;

@@ -29,7 +29,10 @@ constexpr double kRounding = 1e-12;
 bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
   if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
   const Vec3 e1 = positions[t[1]] - positions[t[0]], e2 = positions[t[2]] - positions[t[0]];
-  if (norm(cross(e1, e2)) > kRounding * norm(e1) * norm(e2)) return false;
+  const Vec3 n = cross(e1, e2);
+  const double bound_squared = kRounding * kRounding * dot(e1, e1) * dot(e2, e2);
+  if (bound_squared >= std::numeric_limits<double>::min() && dot(n, n) > bound_squared)
+    return false;
   return CGAL::collinear(point(positions, t[0]), point(positions, t[1]), point(positions, t[2]));
 }
 
