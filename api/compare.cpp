@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "api/graph_pipeline.h"
@@ -13,17 +14,24 @@
 namespace ergc {
 namespace {
 
-// The graph of `mesh` at `levels`, or why there is none. `outward`
-// receives the mesh with its normals pointing out when that turned any
-// triangle (a closed mesh wound inward, as horse.ply is).
+// The graph of `mesh` at `levels`, or why there is none. `reversed`
+// receives, per triangle, whether orienting the mesh for its graph turned
+// it to point out (a closed mesh wound inward, as horse.ply is); empty when
+// none was turned.
 std::optional<ReebGraph> graph_at(const Mesh& mesh, const GraphSettings& settings,
-                                  std::string& error, std::optional<Mesh>& outward) {
+                                  std::string& error, std::vector<std::uint8_t>& reversed) {
   auto run = api::run_graph(mesh, settings, false);
   if (!run) {
     error = run.status().message();
     return std::nullopt;
   }
-  if (run->prepared.orientation.flipped_faces > 0) outward = std::move(run->prepared.mesh);
+  if (run->prepared.orientation.flipped_faces > 0 &&
+      run->prepared.mesh.triangles.size() == mesh.triangles.size()) {
+    const std::vector<Triangle>& outward = run->prepared.mesh.triangles;
+    reversed.resize(mesh.triangles.size());
+    for (std::size_t t = 0; t < reversed.size(); ++t)
+      reversed[t] = outward[t] != mesh.triangles[t] ? 1 : 0;
+  }
   return std::move(run->graph);
 }
 
@@ -51,17 +59,16 @@ Expected<Comparison> compare(const Mesh& a, const Mesh& b, const CompareSettings
   GraphSettings graph;
   graph.direction = *direction;
   graph.levels = erg::uniform_levels(hmin, hmax, settings.slices);
-  std::optional<Mesh> outward_a, outward_b;
-  c.graph_a = graph_at(a, graph, c.graph_a_error, outward_a);
-  c.graph_b = graph_at(b, graph, c.graph_b_error, outward_b);
+  mesh_compare::ReversedNormals reversed;
+  c.graph_a = graph_at(a, graph, c.graph_a_error, reversed.a);
+  c.graph_b = graph_at(b, graph, c.graph_b_error, reversed.b);
 
   stage("distances");
   // Normals are compared pointing out: a mesh wound inward is otherwise
-  // about 160 degrees from its own decoded sketch. Turning triangles moves
-  // no point, so the distances are the same but for rounding.
+  // about 160 degrees from its own decoded sketch. The distances are
+  // measured on the meshes as given (the encoder stores what this gives).
   auto distance =
-      mesh_compare::mesh_distance(outward_a ? *outward_a : a, outward_b ? *outward_b : b,
-                                  settings.samples_per_mesh, settings.on_progress);
+      mesh_compare::mesh_distance(a, b, settings.samples_per_mesh, settings.on_progress, reversed);
   if (!distance) return distance.status();
   c.hausdorff = distance->hausdorff;
   c.a_to_b = distance->a_to_b;

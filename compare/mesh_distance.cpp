@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <numeric>
@@ -51,24 +52,32 @@ double angle_deg(const Vector& u, const Vector& v) {
   return std::acos(std::clamp(u * v, -1.0, 1.0)) * (180.0 / 3.14159265358979323846);
 }
 
-std::vector<Triangle3> triangles_of(const Mesh& m) {
+// The non-degenerate triangles of `m`; `reversed` (per triangle of `m`, or
+// empty) is narrowed to them in `kept_reversed`.
+std::vector<Triangle3> triangles_of(const Mesh& m, const std::vector<std::uint8_t>& reversed = {},
+                                    std::vector<std::uint8_t>* kept_reversed = nullptr) {
   std::vector<Triangle3> out;
   out.reserve(m.triangles.size());
-  for (const Triangle& t : m.triangles) {
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+    const Triangle& t = m.triangles[i];
     Triangle3 tri(to_point(m.positions[t[0]]), to_point(m.positions[t[1]]),
                   to_point(m.positions[t[2]]));
-    if (!tri.is_degenerate()) out.push_back(tri);
+    if (tri.is_degenerate()) continue;
+    out.push_back(tri);
+    if (kept_reversed && !reversed.empty()) kept_reversed->push_back(reversed[i]);
   }
   return out;
 }
 
 // Every referenced vertex (every `vertex_stride`-th of them), then `count`
 // points uniform by area. `area_normals`, when given, receives the unit
-// normal of the triangle of each area sample (the vertices come first and
-// have none: they are not counted in the normal deviation).
+// normal of the triangle of each area sample, turned where `reversed` (per
+// triangle of `tris`, or empty) says (the vertices come first and have
+// none: they are not counted in the normal deviation).
 std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris, std::size_t count,
                               std::size_t vertex_stride = 1,
-                              std::vector<Vector>* area_normals = nullptr) {
+                              std::vector<Vector>* area_normals = nullptr,
+                              const std::vector<std::uint8_t>& reversed = {}) {
   std::vector<Point> out;
   std::vector<char> used(m.positions.size(), 0);
   for (const Triangle& t : m.triangles) {
@@ -93,7 +102,9 @@ std::vector<Point> samples_of(const Mesh& m, const std::vector<Triangle3>& tris,
     if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
     const Triangle3& t = tris[i];
     out.push_back(t[0] + (t[1] - t[0]) * r1 + (t[2] - t[0]) * r2);
-    if (area_normals != nullptr) area_normals->push_back(unit_normal(t));
+    if (area_normals != nullptr) {
+      area_normals->push_back(!reversed.empty() && reversed[i] ? -unit_normal(t) : unit_normal(t));
+    }
   }
   return out;
 }
@@ -130,8 +141,21 @@ Point closest_on_triangle(const Triangle3& t, const Point& p) {
   if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
     return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
   }
-  const double scale = 1 / (va + vb + vc);
-  return a + ab * (vb * scale) + ac * (vc * scale);
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) {
+    // A needle whose area rounds to nothing: the nearest point of its sides.
+    const auto on_segment = [&p](const Point& s, const Point& e) {
+      const Vector d = e - s;
+      const double length2 = d * d;
+      const double t = length2 > 0 ? std::clamp(((p - s) * d) / length2, 0.0, 1.0) : 0.0;
+      return s + d * t;
+    };
+    const std::array<Point, 3> sides{on_segment(a, b), on_segment(b, c), on_segment(c, a)};
+    return *std::min_element(sides.begin(), sides.end(), [&p](const Point& x, const Point& y) {
+      return CGAL::squared_distance(p, x) < CGAL::squared_distance(p, y);
+    });
+  }
+  return a + ab * (vb / sum) + ac * (vc / sum);
 }
 
 // The nearest point of a tree's triangles to a query, as traversal traits
@@ -184,6 +208,7 @@ class NearestFirst {
 // once built: the tree points into the triangles.
 struct Side {
   std::vector<Triangle3> triangles;
+  std::vector<std::uint8_t> reversed;  // per triangle: its normal points the other way (or empty)
   Tree tree;
   std::vector<Point> samples;
   std::vector<Vector> normals;
@@ -191,11 +216,11 @@ struct Side {
 };
 
 // One batch of distance queries: the samples of `from` against the tree
-// `to`. With `normals`, the angle between each area sample's normal and
+// of `to`. With `normals`, the angle between each area sample's normal and
 // the nearest triangle's is found too.
 struct QuerySet {
   const Side* from;
-  const Tree* to;
+  const Side* to;
   bool normals = false;
   //! When positive, a point within this distance of the answer to the
   //! point before it is given that distance, an upper bound of its own,
@@ -256,7 +281,7 @@ std::vector<Answers> distances(const std::vector<QuerySet>& sets, unsigned threa
       const QuerySet& set = sets[chunk.set];
       const std::vector<Point>& points = set.from->samples;
       const std::vector<std::size_t>& order = set.from->order;
-      const Tree& tree = *set.to;
+      const Tree& tree = set.to->tree;
       const std::vector<Vector>* normals = set.normals ? &set.from->normals : nullptr;
       const std::size_t first_area_sample = normals ? points.size() - normals->size() : 0;
       Answers& answers = out[chunk.set];
@@ -277,8 +302,12 @@ std::vector<Answers> distances(const std::vector<QuerySet>& sets, unsigned threa
         nearest = search.nearest();
         answers.distance[k] = std::sqrt(search.squared_distance());
         if (normals && k >= first_area_sample) {
+          const std::size_t t =
+              static_cast<std::size_t>(nearest.second - set.to->triangles.begin());
+          const Vector n = unit_normal(*nearest.second);
           answers.angle_deg[k - first_area_sample] =
-              angle_deg((*normals)[k - first_area_sample], unit_normal(*nearest.second));
+              angle_deg((*normals)[k - first_area_sample],
+                        set.to->reversed.empty() || !set.to->reversed[t] ? n : -n);
         }
       }
       answered += chunk.end - chunk.begin;
@@ -367,14 +396,16 @@ std::size_t vertex_stride(std::size_t vertices, std::size_t max_samples) {
 
 // Fills `side` from `framed`: its triangles, their tree, and its samples
 // (every `vertex_stride`-th vertex, `area_samples` by area, with their
-// normals when asked). False when it has no triangle of non-zero area.
+// normals when asked, turned where `reversed` says: per triangle of
+// `framed`, or empty). False when it has no triangle of non-zero area.
 bool prepare(Side& side, const Mesh& framed, std::size_t area_samples,
-             std::size_t vertex_stride = 1, bool normals = true) {
-  side.triangles = triangles_of(framed);
+             std::size_t vertex_stride = 1, bool normals = true,
+             const std::vector<std::uint8_t>& reversed = {}) {
+  side.triangles = triangles_of(framed, reversed, &side.reversed);
   if (side.triangles.empty()) return false;
   build_tree(side.tree, side.triangles);
   side.samples = samples_of(framed, side.triangles, area_samples, vertex_stride,
-                            normals ? &side.normals : nullptr);
+                            normals ? &side.normals : nullptr, side.reversed);
   side.order = hilbert_order(side.samples);
   return true;
 }
@@ -382,9 +413,8 @@ bool prepare(Side& side, const Mesh& framed, std::size_t area_samples,
 // What mesh_distance reports for two prepared sides, in their frame.
 DistanceReport report_of(const Side& a, const Side& b,
                          const std::function<void(double)>& on_progress) {
-  const std::vector<Answers> sides =
-      distances({{&a, &b.tree, !a.normals.empty()}, {&b, &a.tree, !b.normals.empty()}},
-                worker_count(), on_progress);
+  const std::vector<Answers> sides = distances(
+      {{&a, &b, !a.normals.empty()}, {&b, &a, !b.normals.empty()}}, worker_count(), on_progress);
   const std::array<double, 2> ab = largest_and_sum(sides[0].distance);
   const std::array<double, 2> ba = largest_and_sum(sides[1].distance);
   DistanceReport r;
@@ -410,18 +440,19 @@ DistanceReport length_back(DistanceReport r, const Frame& frame) {
 
 Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
                                            std::size_t samples_per_mesh,
-                                           const std::function<void(double)>& on_progress) {
+                                           const std::function<void(double)>& on_progress,
+                                           const ReversedNormals& reversed) {
   // The sides are independent: prepare them side by side (the larger mesh's
   // tree is most of the time spent before the queries).
   Side sa, sb;
   bool has_a = false, has_b = false;
   if (worker_count() > 1) {
-    std::thread other([&] { has_b = prepare(sb, b, samples_per_mesh); });
-    has_a = prepare(sa, a, samples_per_mesh);
+    std::thread other([&] { has_b = prepare(sb, b, samples_per_mesh, 1, true, reversed.b); });
+    has_a = prepare(sa, a, samples_per_mesh, 1, true, reversed.a);
     other.join();
   } else {
-    has_a = prepare(sa, a, samples_per_mesh);
-    has_b = prepare(sb, b, samples_per_mesh);
+    has_a = prepare(sa, a, samples_per_mesh, 1, true, reversed.a);
+    has_b = prepare(sb, b, samples_per_mesh, 1, true, reversed.b);
   }
   if (!has_a || !has_b) return usage_error("compare: both meshes need a triangle of non-zero area");
   return report_of(sa, sb, on_progress);
@@ -469,9 +500,9 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
   // lie closer than that to the answer to the sample before them, and are
   // not searched for (horse: a measurement 250 -> 50 ms).
   const double scaled_threshold = std::ldexp(threshold, -s.frame.exponent);
-  const std::vector<Answers> sides = distances({{&s.side, &other.tree, false, scaled_threshold},
-                                                {&other, &s.side.tree, false, scaled_threshold}},
-                                               worker_count(), {});
+  const std::vector<Answers> sides = distances(
+      {{&s.side, &other, false, scaled_threshold}, {&other, &s.side, false, scaled_threshold}},
+      worker_count(), {});
   const std::vector<double>& to_mesh = sides[0].distance;
   const std::vector<double>& to_reference = sides[1].distance;
 
@@ -508,12 +539,13 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
 }
 
 Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh,
-                                       const std::function<void(double)>& on_progress) {
+                                       const std::function<void(double)>& on_progress,
+                                       const ReversedNormals& reversed) {
   BoundingBox both = a.bounding_box();
   both.cover(b.bounding_box());
   const Frame frame(both);
   Expected<DistanceReport> r =
-      distance_in_frame(frame.apply(a), frame.apply(b), samples_per_mesh, on_progress);
+      distance_in_frame(frame.apply(a), frame.apply(b), samples_per_mesh, on_progress, reversed);
   if (!r) return r;
   return length_back(*r, frame);
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -39,9 +40,17 @@ struct DistanceReport {
 //! does not depend on the number of threads (sums are taken per fixed chunk,
 //! in order). `on_progress`, when set, is called on the calling thread with
 //! the fraction of queries answered, about ten times a second.
+//! Triangles whose normals the normal deviation takes reversed, per
+//! triangle of each mesh (1: reversed; empty: none). The distances do not
+//! depend on them.
+struct ReversedNormals {
+  std::vector<std::uint8_t> a, b;
+};
+
 Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b,
                                        std::size_t samples_per_mesh = 100000,
-                                       const std::function<void(double)>& on_progress = {});
+                                       const std::function<void(double)>& on_progress = {},
+                                       const ReversedNormals& reversed = {});
 
 //! mesh_distance(reference, b, samples_per_mesh) for many b, bit for bit,
 //! with the reference's tree and samples built once (the error-bounded

@@ -87,7 +87,8 @@ TEST(Compare, NormalDeviationIsZeroAgainstItselfAndHalfATurnReversed) {
 
 // ergc::compare takes a closed mesh's normals pointing out: a sphere wound
 // inward is at no angle from itself wound outward, and two spheres wound
-// inward are not either. An open mesh keeps the winding it has.
+// inward are not either; its distances stay those of the meshes as given.
+// An open mesh keeps the winding it has.
 TEST(Compare, TheVerbComparesOutwardNormalsHoweverAMeshIsWound) {
   const Mesh outward = test::make_sphere();
   Mesh inward = outward;
@@ -102,6 +103,16 @@ TEST(Compare, TheVerbComparesOutwardNormalsHoweverAMeshIsWound) {
     EXPECT_NEAR(c->normal_deviation_deg, 0.0, 1e-5);
     EXPECT_NEAR(c->hausdorff, 0.0, 1e-12);
   }
+  // The distances are those of the meshes as given, bit for bit: what the
+  // encoder stores for an original wound inward is what compare gives.
+  const Mesh smaller = test::make_sphere(0.9, 12, 24);
+  const auto c = compare(inward, smaller, settings);
+  const auto d = mesh_compare::mesh_distance(inward, smaller, 5000);
+  ASSERT_TRUE(c.has_value() && d.has_value());
+  EXPECT_EQ(c->hausdorff, d->hausdorff);
+  EXPECT_EQ(c->mean, d->mean);
+  EXPECT_LT(c->normal_deviation_deg, 20.0);
+  EXPECT_GT(d->normal_deviation_deg, 160.0);
   Mesh open_outward = outward, open_inward = inward;
   open_outward.triangles.pop_back();
   open_inward.triangles.pop_back();
