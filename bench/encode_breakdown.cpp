@@ -1,11 +1,13 @@
 // Where the default (error-bounded) encode spends its time: for each mesh,
 // the whole encode through the public API, then the loop's parts timed one
 // by one on the sketch it chose: one decode, one measurement by the loop's
-// meter, the graph at the chosen slicing, the container round trip, and the
-// full check (ergc::compare's sampling) a candidate within the target gets.
-// The encode makes `trials` decodes and measurements, one graph per slice
-// count it climbs through, and a full check per slicing that reaches the
-// target, so the table says what bounds it. Prints one Markdown row per mesh.
+// meter, the graph at the chosen slicing, the container round trip, and one
+// exact measurement (ergc::compare's, the original's side built once, as the
+// encoder does). The encode makes `trials` decodes and measurements, one
+// graph per slice count it climbs through, and an exact measurement per
+// slicing that reaches the target and per prefix of the file's chunks (at
+// least `chunks` of them in all), so the table says what bounds it. Prints
+// one Markdown row per mesh.
 //
 //   ergc_encode_breakdown MESH...      (run under `taskset -c 0` for one core)
 //
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "compare/mesh_distance.h"
+#include "container/chunks.h"
 #include "container/container.h"
 #include "decoder/reconstruction.h"
 #include "erg/prepared_mesh.h"
@@ -48,8 +51,9 @@ double best_ms(Work work) {
 int main(int argc, char** argv) {
   std::printf(
       "| mesh | triangles | encode s | trials | slices | sketch B | decode ms | meter ms | "
-      "graph ms | container ms | full check ms | trials x (decode + meter) s |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "graph ms | container ms | exact ms | chunks | trials x (decode + meter) s | "
+      "chunks x exact s |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int i = 1; i < argc; ++i) {
     const std::string file = argv[i];
     auto mesh = ergc::read_mesh(file);
@@ -82,14 +86,18 @@ int main(int argc, char** argv) {
       auto bytes = ergc::container::encode_sketch(*sketch, false);
       (void)ergc::container::decode_sketch(*bytes, file);
     });
-    const double t1 = now_seconds();
-    (void)ergc::mesh_compare::mesh_distance(*mesh, decoded, 100000);
-    const double full_ms = 1000 * (now_seconds() - t1);
+    auto exact = ergc::mesh_compare::ReferenceDistance::build(*mesh, 100000);
+    if (!exact) return 1;
+    const double exact_ms = best_ms([&] { (void)exact->measure(decoded); });
+    const std::size_t chunks = ergc::container::chunk_count(*sketch);
     const std::string name = file.substr(file.find_last_of('/') + 1);
-    std::printf("| %s | %zu | %.2f | %zu | %d | %zu | %.0f | %.0f | %.0f | %.1f | %.0f | %.2f |\n",
-                name.c_str(), mesh->triangles.size(), encode_s, report.trials, report.slices,
-                encoded->bytes.size(), decode_ms, meter_ms, graph_ms, container_ms, full_ms,
-                static_cast<double>(report.trials) * (decode_ms + meter_ms) / 1000);
+    std::printf(
+        "| %s | %zu | %.2f | %zu | %d | %zu | %.0f | %.0f | %.0f | %.1f | %.0f | %zu | %.2f | %.2f "
+        "|\n",
+        name.c_str(), mesh->triangles.size(), encode_s, report.trials, report.slices,
+        encoded->bytes.size(), decode_ms, meter_ms, graph_ms, container_ms, exact_ms, chunks,
+        static_cast<double>(report.trials) * (decode_ms + meter_ms) / 1000,
+        static_cast<double>(chunks) * exact_ms / 1000);
     std::fflush(stdout);
   }
   return 0;
