@@ -51,7 +51,7 @@ struct UntangleStats {
 //! only spend the budget that tangles after it need. `all_or_nothing`: the
 //! caller only asks whether every crossing can go (a candidate patch), so
 //! the first tangle left as it came ends the run. (Giving a tangle up after
-//! rounds that take none of its crossings out saves more, 18 % of bull's
+//! rounds that take none of its crossings out saves more, 18–21 % of bull's
 //! decode, but gave up tangles that later rounds undo: bull at 32 slices
 //! then kept a crossing.)
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
