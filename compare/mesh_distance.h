@@ -28,6 +28,13 @@ struct DistanceReport {
   double normal_deviation_deg = 0;
 };
 
+//! Triangles whose normals the normal deviation takes reversed, per
+//! triangle of each mesh (1: reversed; empty: none). The distances do not
+//! depend on them.
+struct ReversedNormals {
+  std::vector<std::uint8_t> a, b;
+};
+
 //! Symmetric Hausdorff and mean distance between the surfaces of `a` and `b`,
 //! sampled: every vertex of each mesh plus `samples_per_mesh` points spread
 //! uniformly by area over its triangles (a fixed seed, so the result is
@@ -40,13 +47,6 @@ struct DistanceReport {
 //! does not depend on the number of threads (sums are taken per fixed chunk,
 //! in order). `on_progress`, when set, is called on the calling thread with
 //! the fraction of queries answered, about ten times a second.
-//! Triangles whose normals the normal deviation takes reversed, per
-//! triangle of each mesh (1: reversed; empty: none). The distances do not
-//! depend on them.
-struct ReversedNormals {
-  std::vector<std::uint8_t> a, b;
-};
-
 Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b,
                                        std::size_t samples_per_mesh = 100000,
                                        const std::function<void(double)>& on_progress = {},

@@ -239,10 +239,6 @@ TEST(Compare, AReferenceDistanceIsMeshDistanceBitForBit) {
 // The distance from `p` to triangle a-b-c, found independently of the
 // meter: to its plane where the foot lies inside, else to the nearest edge.
 double brute_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const auto dot = [](const Vec3& u, const Vec3& v) { return u.x * v.x + u.y * v.y + u.z * v.z; };
-  const auto cross = [](const Vec3& u, const Vec3& v) {
-    return Vec3{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-  };
   const auto segment = [&](const Vec3& s, const Vec3& e) {
     const Vec3 d = e - s;
     const double t = std::clamp(dot(p - s, d) / dot(d, d), 0.0, 1.0);
