@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -162,15 +163,19 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
   const std::string prefix = (parts.directory == "/" ? std::string("/") : parts.directory + "/") +
                              "." + parts.file_name + ".ergc-tmp-" + host_name() + "-" +
                              std::to_string(::getpid()) + "-";
+  // Registered before it is created: a signal landing just after the create
+  // must find the name to remove (the name carries this process's id, so
+  // unlinking it when the create did not happen touches no one else's file).
+  std::optional<TemporaryRegistration> registration;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
     temp_path = prefix + random_suffix();
+    registration.emplace(temp_path);
     fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) {
       return usage_error(path + ": cannot create a file there (" + errno_text(errno) + ")");
     }
   }
   if (fd < 0) return internal_error(path + ": cannot find a free temporary file name");
-  const TemporaryRegistration registration(temp_path);
 
   // The output cannot be written (a full disk or quota, a file-size limit, a
   // read-only or failing device): a property of where it goes, not a bug, so
