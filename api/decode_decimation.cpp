@@ -39,9 +39,7 @@ Expected<DecimatedSurface> decimate_decoded(Mesh blended, const Sketch& sketch,
     settings.on_stage("decimating");
   }
   const decoder::DistanceMeter meter = [&blended](const Mesh& candidate) -> Expected<double> {
-    auto distance = mesh_compare::mesh_distance(blended, candidate, kDecimationCheckSamples);
-    if (!distance) return distance.status();
-    return distance->hausdorff;
+    return mesh_compare::hausdorff_distance(blended, candidate, kDecimationCheckSamples);
   };
   decoder::DecimationReport report;
   auto mesh = decoder::decimate_surface(blended, *budget, meter, &report);

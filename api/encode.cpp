@@ -130,13 +130,14 @@ Expected<Encoded> encode_within_error(const Mesh& original, api::GraphRun run,
   const TopologyReport& topology = run.prepared.topology;
   const double diagonal = topology.bounding_box.diagonal();
   const double target = settings.max_error * diagonal;
-  auto meter = mesh_compare::ReferenceMeter::build(original, kLoopAreaSamples, kLoopVertexSamples);
-  if (!meter) return meter.status();
   // The full checks give what mesh_distance(original, ...) gives, without
   // rebuilding the original's tree and samples for each (a 100k-triangle
-  // original: a third of each check).
+  // original: a third of each check); the loop's meter shares that tree.
   auto full_meter = mesh_compare::ReferenceDistance::build(original, kReportSamples);
   if (!full_meter) return full_meter.status();
+  auto meter =
+      mesh_compare::ReferenceMeter::build(*full_meter, kLoopAreaSamples, kLoopVertexSamples);
+  if (!meter) return meter.status();
   auto direction = api::unit_direction(settings.graph.direction);
   if (!direction) return direction.status();
   GraphSettings graph_settings = settings.graph;

@@ -202,14 +202,19 @@ class NearestFirst {
   double best_squared_;
 };
 
-// One side of a distance: a surface's triangles (in a frame), their tree,
-// its samples with the normals of the area samples, and the samples'
-// order along a Hilbert curve (the order they are queried in). Not movable
-// once built: the tree points into the triangles.
-struct Side {
+// A surface's triangles (in a frame) and their tree. Not movable once
+// built: the tree points into the triangles.
+struct Surface {
   std::vector<Triangle3> triangles;
   std::vector<std::uint8_t> reversed;  // per triangle: its normal points the other way (or empty)
   Tree tree;
+};
+
+// One side of a distance: a surface, which sides sampled differently may
+// share, its samples with the normals of the area samples, and the
+// samples' order along a Hilbert curve (the order they are queried in).
+struct Side {
+  std::shared_ptr<const Surface> surface;
   std::vector<Point> samples;
   std::vector<Vector> normals;
   std::vector<std::size_t> order;
@@ -227,6 +232,10 @@ struct QuerySet {
   //! instead of being searched for: for a caller that needs exact values
   //! only above it.
   double exact_above = 0;
+  //! Only the largest distance is wanted: a point within the largest
+  //! distance found so far in its chunk of the answer to the point before it
+  //! cannot raise it, and is given that bound instead of being searched for.
+  bool largest_only = false;
 };
 
 // What distances() finds for one query set, per point in index order.
@@ -281,11 +290,11 @@ std::vector<Answers> distances(const std::vector<QuerySet>& sets, unsigned threa
       const QuerySet& set = sets[chunk.set];
       const std::vector<Point>& points = set.from->samples;
       const std::vector<std::size_t>& order = set.from->order;
-      const Tree& tree = set.to->tree;
+      const Tree& tree = set.to->surface->tree;
       const std::vector<Vector>* normals = set.normals ? &set.from->normals : nullptr;
       const std::size_t first_area_sample = normals ? points.size() - normals->size() : 0;
       Answers& answers = out[chunk.set];
-      const double skip_within_squared = set.exact_above * set.exact_above;
+      double skip_within_squared = set.exact_above * set.exact_above;
       // Any point of the surface starts the first search: the nearer box
       // first, it soon finds a close one (CGAL's kd-tree of hints is not built).
       Nearest nearest = tree.any_reference_point_and_id();
@@ -301,13 +310,16 @@ std::vector<Answers> distances(const std::vector<QuerySet>& sets, unsigned threa
         tree.traversal_with_priority(p, search);
         nearest = search.nearest();
         answers.distance[k] = std::sqrt(search.squared_distance());
+        if (set.largest_only) {
+          skip_within_squared = std::max(skip_within_squared, search.squared_distance());
+        }
         if (normals && k >= first_area_sample) {
           const std::size_t t =
-              static_cast<std::size_t>(nearest.second - set.to->triangles.begin());
+              static_cast<std::size_t>(nearest.second - set.to->surface->triangles.begin());
           const Vector n = unit_normal(*nearest.second);
-          answers.angle_deg[k - first_area_sample] =
-              angle_deg((*normals)[k - first_area_sample],
-                        set.to->reversed.empty() || !set.to->reversed[t] ? n : -n);
+          answers.angle_deg[k - first_area_sample] = angle_deg(
+              (*normals)[k - first_area_sample],
+              set.to->surface->reversed.empty() || !set.to->surface->reversed[t] ? n : -n);
         }
       }
       answered += chunk.end - chunk.begin;
@@ -394,19 +406,30 @@ std::size_t vertex_stride(std::size_t vertices, std::size_t max_samples) {
                           : std::max<std::size_t>(1, (vertices + max_samples - 1) / max_samples);
 }
 
+// Fills `side` with the samples of `framed`, whose triangles and tree
+// `surface` holds: every `vertex_stride`-th vertex, `area_samples` by
+// area, with their normals when asked.
+void sample(Side& side, std::shared_ptr<const Surface> surface, const Mesh& framed,
+            std::size_t area_samples, std::size_t vertex_stride, bool normals) {
+  side.surface = std::move(surface);
+  const Surface& s = *side.surface;
+  side.samples = samples_of(framed, s.triangles, area_samples, vertex_stride,
+                            normals ? &side.normals : nullptr, s.reversed);
+  side.order = hilbert_order(side.samples);
+}
+
 // Fills `side` from `framed`: its triangles, their tree, and its samples
-// (every `vertex_stride`-th vertex, `area_samples` by area, with their
-// normals when asked, turned where `reversed` says: per triangle of
-// `framed`, or empty). False when it has no triangle of non-zero area.
+// (as sample() takes them, normals turned where `reversed` says: per
+// triangle of `framed`, or empty). False when it has no triangle of
+// non-zero area.
 bool prepare(Side& side, const Mesh& framed, std::size_t area_samples,
              std::size_t vertex_stride = 1, bool normals = true,
              const std::vector<std::uint8_t>& reversed = {}) {
-  side.triangles = triangles_of(framed, reversed, &side.reversed);
-  if (side.triangles.empty()) return false;
-  build_tree(side.tree, side.triangles);
-  side.samples = samples_of(framed, side.triangles, area_samples, vertex_stride,
-                            normals ? &side.normals : nullptr, side.reversed);
-  side.order = hilbert_order(side.samples);
+  auto surface = std::make_shared<Surface>();
+  surface->triangles = triangles_of(framed, reversed, &surface->reversed);
+  if (surface->triangles.empty()) return false;
+  build_tree(surface->tree, surface->triangles);
+  sample(side, std::move(surface), framed, area_samples, vertex_stride, normals);
   return true;
 }
 
@@ -438,23 +461,32 @@ DistanceReport length_back(DistanceReport r, const Frame& frame) {
   return r;
 }
 
+// prepare() of both meshes, with every vertex: false when either has no
+// triangle of non-zero area. The sides are independent, so they are
+// prepared side by side (the larger mesh's tree is most of the time spent
+// before the queries).
+bool prepare_both(Side& sa, const Mesh& a, Side& sb, const Mesh& b, std::size_t area_samples,
+                  bool normals, const ReversedNormals& reversed = {}) {
+  bool has_a = false, has_b = false;
+  if (worker_count() > 1) {
+    std::thread other([&] { has_b = prepare(sb, b, area_samples, 1, normals, reversed.b); });
+    has_a = prepare(sa, a, area_samples, 1, normals, reversed.a);
+    other.join();
+  } else {
+    has_a = prepare(sa, a, area_samples, 1, normals, reversed.a);
+    has_b = prepare(sb, b, area_samples, 1, normals, reversed.b);
+  }
+  return has_a && has_b;
+}
+
 Expected<DistanceReport> distance_in_frame(const Mesh& a, const Mesh& b,
                                            std::size_t samples_per_mesh,
                                            const std::function<void(double)>& on_progress,
                                            const ReversedNormals& reversed) {
-  // The sides are independent: prepare them side by side (the larger mesh's
-  // tree is most of the time spent before the queries).
   Side sa, sb;
-  bool has_a = false, has_b = false;
-  if (worker_count() > 1) {
-    std::thread other([&] { has_b = prepare(sb, b, samples_per_mesh, 1, true, reversed.b); });
-    has_a = prepare(sa, a, samples_per_mesh, 1, true, reversed.a);
-    other.join();
-  } else {
-    has_a = prepare(sa, a, samples_per_mesh, 1, true, reversed.a);
-    has_b = prepare(sb, b, samples_per_mesh, 1, true, reversed.b);
+  if (!prepare_both(sa, a, sb, b, samples_per_mesh, true, reversed)) {
+    return usage_error("compare: both meshes need a triangle of non-zero area");
   }
-  if (!has_a || !has_b) return usage_error("compare: both meshes need a triangle of non-zero area");
   return report_of(sa, sb, on_progress);
 }
 
@@ -538,6 +570,38 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
   return m;
 }
 
+Expected<double> hausdorff_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh) {
+  BoundingBox both = a.bounding_box();
+  both.cover(b.bounding_box());
+  const Frame frame(both);
+  Side sa, sb;
+  if (!prepare_both(sa, frame.apply(a), sb, frame.apply(b), samples_per_mesh, false)) {
+    return usage_error("compare: both meshes need a triangle of non-zero area");
+  }
+  // A lower bound first, from every kSeedStride-th sample along each
+  // Hilbert order: no sample within it of the answer to the sample before
+  // it can be the farthest, and many are (fertility's decimation check:
+  // 240M instructions of queries instead of 600M).
+  constexpr std::size_t kSeedStride = 64;
+  double seed_squared = 0;
+  for (const auto& [from, to] : {std::pair{&sa, &sb}, std::pair{&sb, &sa}}) {
+    const Tree& tree = to->surface->tree;
+    Nearest nearest = tree.any_reference_point_and_id();
+    for (std::size_t i = 0; i < from->order.size(); i += kSeedStride) {
+      const Point& p = from->samples[from->order[i]];
+      NearestFirst search(p, nearest);
+      tree.traversal_with_priority(p, search);
+      nearest = search.nearest();
+      seed_squared = std::max(seed_squared, search.squared_distance());
+    }
+  }
+  const double seed = std::sqrt(seed_squared);
+  const std::vector<Answers> sides =
+      distances({{&sa, &sb, false, seed, true}, {&sb, &sa, false, seed, true}}, worker_count(), {});
+  return frame.length_back(
+      std::max(largest_and_sum(sides[0].distance)[0], largest_and_sum(sides[1].distance)[0]));
+}
+
 Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh,
                                        const std::function<void(double)>& on_progress,
                                        const ReversedNormals& reversed) {
@@ -572,6 +636,19 @@ Expected<ReferenceDistance> ReferenceDistance::build(const Mesh& reference,
     return usage_error("compare: both meshes need a triangle of non-zero area");
   }
   return ReferenceDistance(std::move(state));
+}
+
+Expected<ReferenceMeter> ReferenceMeter::build(const ReferenceDistance& exact,
+                                               std::size_t area_samples,
+                                               std::size_t max_vertex_samples) {
+  const ReferenceDistance::State& e = *exact.state_;
+  auto state = std::make_unique<State>(e.box);
+  const Mesh framed = state->frame.apply(e.reference);
+  sample(state->side, e.side.surface, framed, area_samples,
+         vertex_stride(framed.positions.size(), max_vertex_samples), false);
+  state->area_samples = area_samples;
+  state->max_vertex_samples = max_vertex_samples;
+  return ReferenceMeter(std::move(state));
 }
 
 Expected<DistanceReport> ReferenceDistance::measure(const Mesh& mesh) const {

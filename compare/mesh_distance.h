@@ -52,6 +52,14 @@ Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b,
                                        const std::function<void(double)>& on_progress = {},
                                        const ReversedNormals& reversed = {});
 
+//! mesh_distance(a, b, samples_per_mesh).hausdorff, from the same samples,
+//! for a caller that needs nothing else (the decoder's decimation check):
+//! a sample that cannot be farther than one already measured is not
+//! searched for. The value is the same but, where a sample is equally near
+//! two triangles, for its last bits.
+Expected<double> hausdorff_distance(const Mesh& a, const Mesh& b,
+                                    std::size_t samples_per_mesh = 100000);
+
 //! mesh_distance(reference, b, samples_per_mesh) for many b, bit for bit,
 //! with the reference's tree and samples built once (the error-bounded
 //! encoder checks each candidate within its target, and each prefix of the
@@ -70,6 +78,7 @@ class ReferenceDistance {
   Expected<DistanceReport> measure(const Mesh& mesh) const;
 
  private:
+  friend class ReferenceMeter;  // shares the reference's tree
   struct State;
   explicit ReferenceDistance(std::unique_ptr<State> state);
   std::unique_ptr<State> state_;
@@ -111,6 +120,10 @@ class ReferenceMeter {
  public:
   //! kUsage when `reference` has no non-degenerate triangle.
   static Expected<ReferenceMeter> build(const Mesh& reference, std::size_t area_samples,
+                                        std::size_t max_vertex_samples);
+  //! The same meter, of the reference of `exact`, sharing its tree (on a
+  //! 1.2M-triangle reference, building one took 5 % of an encode).
+  static Expected<ReferenceMeter> build(const ReferenceDistance& exact, std::size_t area_samples,
                                         std::size_t max_vertex_samples);
   ReferenceMeter(ReferenceMeter&&) noexcept;
   ReferenceMeter& operator=(ReferenceMeter&&) noexcept;

@@ -318,6 +318,52 @@ TEST(Compare, TheLoopMetersFarSamplesAreExactAndOnlySkippedBelowTheThreshold) {
   EXPECT_LE(none->hausdorff(), 1.0);
 }
 
+// The decimation check's meter searches only samples that could be the
+// farthest: it must still find the one far sample of a single bump (a
+// sample skipped that should not be is missed), in either direction, and
+// give mesh_distance's value.
+TEST(Compare, TheHausdorffOnlyMeterFindsASingleBump) {
+  const Mesh sphere = test::make_sphere(1.0, 24, 48);
+  const Mesh bumped = [&] {
+    Mesh out = sphere;
+    out.positions[300] = out.positions[300] * 1.2;
+    return out;
+  }();
+  for (const auto& [a, b] : {std::pair{&sphere, &bumped}, std::pair{&bumped, &sphere}}) {
+    const auto full = mesh_compare::mesh_distance(*a, *b, 20000);
+    const auto largest = mesh_compare::hausdorff_distance(*a, *b, 20000);
+    ASSERT_TRUE(full.has_value() && largest.has_value());
+    EXPECT_GT(full->hausdorff, 0.15);  // the bump's apex, a vertex sample
+    EXPECT_NEAR(*largest, full->hausdorff, 1e-12 * full->hausdorff);
+  }
+  const auto twisted = mesh_compare::mesh_distance(wavy_torus(), test::make_torus(), 20000);
+  const auto twisted_largest =
+      mesh_compare::hausdorff_distance(wavy_torus(), test::make_torus(), 20000);
+  ASSERT_TRUE(twisted.has_value() && twisted_largest.has_value());
+  EXPECT_NEAR(*twisted_largest, twisted->hausdorff, 1e-12 * twisted->hausdorff);
+}
+
+// The encoder's loop meter shares the full meter's tree of the original:
+// it measures what a meter built on its own does.
+TEST(Compare, ALoopMeterSharingTheFullMetersTreeMeasuresTheSame) {
+  const Mesh reference = test::make_torus(1.0, 0.35, 48, 24), mesh = wavy_torus();
+  auto own = mesh_compare::ReferenceMeter::build(reference, 3000, 500);
+  auto exact = mesh_compare::ReferenceDistance::build(reference, 5000);
+  ASSERT_TRUE(own.has_value() && exact.has_value());
+  auto shared = mesh_compare::ReferenceMeter::build(*exact, 3000, 500);
+  ASSERT_TRUE(shared.has_value());
+  const auto a = own->measure(mesh, 0.02), b = shared->measure(mesh, 0.02);
+  ASSERT_TRUE(a.has_value() && b.has_value());
+  ASSERT_GT(a->far.size(), 100u);
+  EXPECT_EQ(a->reference_to_mesh, b->reference_to_mesh);
+  EXPECT_EQ(a->mesh_to_reference, b->mesh_to_reference);
+  ASSERT_EQ(a->far.size(), b->far.size());
+  for (std::size_t i = 0; i < a->far.size(); ++i) {
+    EXPECT_EQ(a->far[i].distance, b->far[i].distance) << i;
+    EXPECT_EQ(a->far[i].point.x, b->far[i].point.x) << i;
+  }
+}
+
 // compare's search of the nearest point (nearer boxes first, pruned by
 // squared distances in doubles) finds the nearest triangle: every vertex
 // of a torus and of a wavy one shifted is at the distance a search of
