@@ -14,8 +14,11 @@ namespace {
 
 // Far points looked at per round: the farthest, which decide where sections go.
 constexpr std::size_t kFarPointsPerRound = 512;
-// Rounds of section additions at one slice count.
-constexpr int kMaxRounds = 12;
+// Rounds of section additions at one slice count. Each adds at most one
+// section per stretch of an arc, so a fine slicing of one long arc needs
+// many (fandisk at 1 %: 64 slices were at 1.96 % after 12 rounds, 1.19 %
+// after 14; 192 slices within the target after 16).
+constexpr int kMaxRounds = 24;
 // A slicing's rounds stop when two rounds of sections brought the distance
 // down by less than this factor.
 constexpr double kPlateau = 0.95;

@@ -4,11 +4,15 @@
 // header is what it measured.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "compare/mesh_distance.h"
+#include "encoder/error_bounded.h"
+#include "erg/prepared_mesh.h"
+#include "erg/reeb_graph.h"
 #include "ergc/compare.h"
 #include "ergc/decode.h"
 #include "ergc/encode.h"
@@ -189,6 +193,57 @@ TEST(ErrorBounded, FixedSlicingStoresNoErrorRecord) {
   ASSERT_TRUE(info.has_value());
   EXPECT_EQ(info->max_error, 0);
   EXPECT_EQ(info->hausdorff_rel, 0);
+}
+
+// The loop under a scripted meter that decodes nothing coarser than 16
+// slices and there shows one far place a round, the lowest contour of the
+// arc without a section, the distance falling by a tenth of the target
+// with each section: only a section at each of its 14 inner contours
+// brings it within the target, after 15 rounds. The loop once gave up a
+// slicing after 12 (fandisk at 1 % stayed at 1.83 %).
+TEST(ErrorBounded, ASlicingGetsAsManyRoundsAsItsSectionsKeepHelping) {
+  Mesh tall = test::make_sphere(1.0, 24, 48);
+  for (Vec3& p : tall.positions) p.z *= 4;
+  auto prepared = erg::prepare_mesh(tall);
+  ASSERT_TRUE(prepared.has_value());
+  const double target = 0.01 * prepared->topology.bounding_box.diagonal();
+  ReebGraph graph;  // the last one the loop asked for
+  int graph_slices = 0;
+  const encoder::GraphAtSlices graph_at = [&](int slices, const std::vector<double>& levels) {
+    GraphSettings settings;
+    settings.slices = slices;
+    settings.levels = levels;
+    auto built = erg::build_erg(*prepared, settings);
+    if (built) graph = *built, graph_slices = slices;
+    return built;
+  };
+  const encoder::SketchMeter measure = [&](const Sketch& sketch, bool decode, double far_from) {
+    encoder::SketchTrial trial;
+    trial.bytes = 100 + 10 * sketch.contours.size();
+    if (!decode || graph_slices < 16) return Expected<encoder::SketchTrial>(trial);
+    trial.decoded = true;
+    std::size_t missing = 0;
+    for (const Arc& arc : graph.arcs) {
+      for (std::size_t k = 1; k + 1 < arc.contours.size(); ++k) {
+        const Contour& c = graph.contours[arc.contours[k]];
+        const bool kept = std::any_of(sketch.contours.begin(), sketch.contours.end(),
+                                      [&](const SketchContour& s) {
+                                        return std::abs(sketch.levels[s.level] - c.height) < 1e-9;
+                                      });
+        if (!kept && missing++ == 0) trial.far.push_back({c.points.front(), 2 * far_from});
+      }
+    }
+    trial.hausdorff = missing == 0 ? 0.5 * far_from : far_from * (1 + 0.1 * double(missing));
+    return Expected<encoder::SketchTrial>(trial);
+  };
+  auto bounded =
+      encoder::encode_within(target, 0.5, prepared->topology, within(0.01), graph_at, measure);
+  ASSERT_TRUE(bounded.has_value()) << bounded.status().message();
+  EXPECT_TRUE(bounded->met);
+  EXPECT_EQ(bounded->slices, 16);
+  ASSERT_EQ(bounded->graph.arcs.size(), 1u);
+  EXPECT_EQ(bounded->graph.arcs[0].contours.size(), 16u);
+  EXPECT_EQ(bounded->sections, 14u);
 }
 
 TEST(ErrorBounded, SettingsOutOfRangeAreRefused) {
