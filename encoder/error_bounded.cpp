@@ -324,7 +324,10 @@ Expected<BoundedSketch> encode_within(double target, double simplify_fraction,
       }
       if (last_added.empty()) break;
     }
-    if (stop_climbing) break;
+    if (stop_climbing) {
+      if (++since_closer >= kPatienceWithin) break;
+      continue;
+    }
     const int patience = best && best->met ? kPatienceWithin : kPatienceOutside;
     if (!here) {
       if (++since_closer >= patience && best) break;

@@ -246,6 +246,44 @@ TEST(ErrorBounded, ASlicingGetsAsManyRoundsAsItsSectionsKeepHelping) {
   EXPECT_EQ(bounded->sections, 14u);
 }
 
+// What the bare critical sections of a slicing cost is far from monotone
+// in the slice count on CAD shapes (ADIS16480 turned 30 and 20 degrees:
+// 412 B at 8 slices, 2,550 B at 32, 746 B at 64), so a slicing dearer
+// than the best sketch so far is passed over, not the end of the climb.
+// Under a meter that finds every sketch within the target, the cheapest
+// slicing after a dearer one is chosen (the loop once stopped at 8 and
+// kept 6).
+TEST(ErrorBounded, ASlicingDearerThanTheBestDoesNotEndTheClimb) {
+  auto prepared = erg::prepare_mesh(test::make_sphere(1.0, 24, 48));
+  ASSERT_TRUE(prepared.has_value());
+  const double target = 0.02 * prepared->topology.bounding_box.diagonal();
+  int graph_slices = 0;  // of the last graph the loop asked for
+  const encoder::GraphAtSlices graph_at = [&](int slices, const std::vector<double>& levels) {
+    GraphSettings settings;
+    settings.slices = slices;
+    settings.levels = levels;
+    graph_slices = slices;
+    return erg::build_erg(*prepared, settings);
+  };
+  const encoder::SketchMeter measure = [&](const Sketch&, bool decode, double far_from) {
+    encoder::SketchTrial trial;
+    trial.bytes = graph_slices == 6    ? 500
+                  : graph_slices == 8  ? 900
+                  : graph_slices == 12 ? 300
+                                       : 1000;
+    trial.decoded = decode;
+    trial.hausdorff = 0.5 * far_from;
+    return Expected<encoder::SketchTrial>(trial);
+  };
+  auto bounded =
+      encoder::encode_within(target, 0.5, prepared->topology, within(0.02), graph_at, measure);
+  ASSERT_TRUE(bounded.has_value()) << bounded.status().message();
+  EXPECT_TRUE(bounded->met);
+  EXPECT_EQ(bounded->slices, 12);
+  EXPECT_EQ(bounded->trial.bytes, 300u);
+  EXPECT_EQ(graph_slices, 24);  // two dearer slicings after the best end the climb
+}
+
 TEST(ErrorBounded, SettingsOutOfRangeAreRefused) {
   const Mesh sphere = test::make_sphere(1.0, 8, 16);
   for (double bad : {-0.01, 1.0, 1e-6, std::nan("")}) {
