@@ -1,7 +1,9 @@
 // The plane geometry of a split's cut (decoder/loop_cuts.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <set>
 #include <utility>
 #include <vector>
@@ -10,6 +12,43 @@
 
 namespace ergc {
 namespace {
+
+// PointsByU answers what a scan of every point answers, bit for bit: on
+// points spread at random, on the straight sides of a rectangle far from
+// the origin (a CAD contour, many points sharing a coordinate), on
+// repeated points and on a single one, for queries on, near and far from
+// them.
+TEST(LoopCuts, NearestPointsAreThoseOfAScanOfEveryPoint) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::vector<decoder::Point2>> sets(4);
+  for (int i = 0; i < 500; ++i) sets[0].push_back({3 * unit(random), 0.2 * unit(random)});
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i / 100.0;
+    for (const decoder::Point2& p : {decoder::Point2{t, 0}, decoder::Point2{t, 0.5},
+                                     decoder::Point2{0, 0.5 * t}, decoder::Point2{1, 0.5 * t}})
+      sets[1].push_back({1e4 + p[0], -2e3 + p[1]});
+  }
+  for (int i = 0; i < 50; ++i) sets[2].push_back({0.25, -0.5});
+  sets[2].push_back({0.75, 0.5});
+  sets[3].push_back({0.1, 0.2});
+  for (const std::vector<decoder::Point2>& points : sets) {
+    const decoder::PointsByU index(points);
+    std::vector<decoder::Point2> queries = points;
+    for (int i = 0; i < 300; ++i) {
+      const decoder::Point2& p = points[random() % points.size()];
+      queries.push_back({p[0] + 0.01 * unit(random), p[1] + 0.01 * unit(random)});
+      queries.push_back({p[0] + 50 * unit(random), p[1] + 50 * unit(random)});
+    }
+    for (const decoder::Point2& x : queries) {
+      double scan = HUGE_VAL;
+      for (const decoder::Point2& p : points)
+        scan = std::min(scan, decoder::squared_distance(x, p));
+      ASSERT_EQ(index.nearest_squared(x), scan) << x[0] << ", " << x[1];
+    }
+  }
+  EXPECT_EQ(decoder::PointsByU({}).nearest_squared({0, 0}), HUGE_VAL);
+}
 
 TEST(LoopCuts, APeanutIsCutAtItsWaist) {
   const std::vector<decoder::Point2> peanut{{-2, 0}, {-1, 1}, {0, 0.3},  {1, 1},
