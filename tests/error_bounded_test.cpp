@@ -195,6 +195,23 @@ TEST(ErrorBounded, FixedSlicingStoresNoErrorRecord) {
   EXPECT_EQ(info->hausdorff_rel, 0);
 }
 
+// The graphs of `prepared` as the loop asks for them, the last one and its
+// slice count kept for a scripted meter to look at.
+struct LastGraph {
+  ReebGraph graph;
+  int slices = 0;
+};
+encoder::GraphAtSlices recording_graph_at(const erg::PreparedMesh& prepared, LastGraph& last) {
+  return [&prepared, &last](int slices, const std::vector<double>& levels) {
+    GraphSettings settings;
+    settings.slices = slices;
+    settings.levels = levels;
+    auto built = erg::build_erg(prepared, settings);
+    if (built) last.graph = *built, last.slices = slices;
+    return built;
+  };
+}
+
 // The loop under a scripted meter that decodes nothing coarser than 16
 // slices and there shows one far place a round, the lowest contour of the
 // arc without a section, the distance falling by a tenth of the target
@@ -207,25 +224,17 @@ TEST(ErrorBounded, ASlicingGetsAsManyRoundsAsItsSectionsKeepHelping) {
   auto prepared = erg::prepare_mesh(tall);
   ASSERT_TRUE(prepared.has_value());
   const double target = 0.01 * prepared->topology.bounding_box.diagonal();
-  ReebGraph graph;  // the last one the loop asked for
-  int graph_slices = 0;
-  const encoder::GraphAtSlices graph_at = [&](int slices, const std::vector<double>& levels) {
-    GraphSettings settings;
-    settings.slices = slices;
-    settings.levels = levels;
-    auto built = erg::build_erg(*prepared, settings);
-    if (built) graph = *built, graph_slices = slices;
-    return built;
-  };
+  LastGraph last;
+  const encoder::GraphAtSlices graph_at = recording_graph_at(*prepared, last);
   const encoder::SketchMeter measure = [&](const Sketch& sketch, bool decode, double far_from) {
     encoder::SketchTrial trial;
     trial.bytes = 100 + 10 * sketch.contours.size();
-    if (!decode || graph_slices < 16) return Expected<encoder::SketchTrial>(trial);
+    if (!decode || last.slices < 16) return Expected<encoder::SketchTrial>(trial);
     trial.decoded = true;
     std::size_t missing = 0;
-    for (const Arc& arc : graph.arcs) {
+    for (const Arc& arc : last.graph.arcs) {
       for (std::size_t k = 1; k + 1 < arc.contours.size(); ++k) {
-        const Contour& c = graph.contours[arc.contours[k]];
+        const Contour& c = last.graph.contours[arc.contours[k]];
         const bool kept = std::any_of(sketch.contours.begin(), sketch.contours.end(),
                                       [&](const SketchContour& s) {
                                         return std::abs(sketch.levels[s.level] - c.height) < 1e-9;
@@ -257,20 +266,11 @@ TEST(ErrorBounded, ASlicingDearerThanTheBestDoesNotEndTheClimb) {
   auto prepared = erg::prepare_mesh(test::make_sphere(1.0, 24, 48));
   ASSERT_TRUE(prepared.has_value());
   const double target = 0.02 * prepared->topology.bounding_box.diagonal();
-  int graph_slices = 0;  // of the last graph the loop asked for
-  const encoder::GraphAtSlices graph_at = [&](int slices, const std::vector<double>& levels) {
-    GraphSettings settings;
-    settings.slices = slices;
-    settings.levels = levels;
-    graph_slices = slices;
-    return erg::build_erg(*prepared, settings);
-  };
+  LastGraph last;
+  const encoder::GraphAtSlices graph_at = recording_graph_at(*prepared, last);
   const encoder::SketchMeter measure = [&](const Sketch&, bool decode, double far_from) {
     encoder::SketchTrial trial;
-    trial.bytes = graph_slices == 6    ? 500
-                  : graph_slices == 8  ? 900
-                  : graph_slices == 12 ? 300
-                                       : 1000;
+    trial.bytes = last.slices == 6 ? 500 : last.slices == 8 ? 900 : last.slices == 12 ? 300 : 1000;
     trial.decoded = decode;
     trial.hausdorff = 0.5 * far_from;
     return Expected<encoder::SketchTrial>(trial);
@@ -281,7 +281,7 @@ TEST(ErrorBounded, ASlicingDearerThanTheBestDoesNotEndTheClimb) {
   EXPECT_TRUE(bounded->met);
   EXPECT_EQ(bounded->slices, 12);
   EXPECT_EQ(bounded->trial.bytes, 300u);
-  EXPECT_EQ(graph_slices, 24);  // two dearer slicings after the best end the climb
+  EXPECT_EQ(last.slices, 24);  // two dearer slicings after the best end the climb
 }
 
 TEST(ErrorBounded, SettingsOutOfRangeAreRefused) {
