@@ -359,13 +359,16 @@ std::array<double, 2> largest_and_sum(const std::vector<double>& d) {
 
 unsigned worker_count() { return std::clamp(std::thread::hardware_concurrency(), 1u, 16u); }
 
-// Where the distances are computed: centred on a box and scaled by a power of
-// two that brings its largest side near 1. The scale is exact and the shift
-// loses only what the coordinates cannot tell apart, and in this frame every
-// constructed point and squared distance stays a normal double, however small
-// or far from the origin the shapes are (at tiny scales CGAL's sampling and
-// distance filters otherwise made infinities and NaNs, which GMP's exact
-// fallback answers with SIGFPE).
+// Where the distances are computed: centred near a box and scaled by a
+// power of two that brings its largest side near 1. The scale is exact and
+// the shift loses only what the coordinates cannot tell apart, and in this
+// frame every constructed point and squared distance stays a normal double,
+// however small or far from the origin the shapes are (at tiny scales CGAL's
+// sampling and distance filters otherwise made infinities and NaNs, which
+// GMP's exact fallback answers with SIGFPE). The centre is the box's,
+// rounded to a multiple of the scale: a box grown a little (a decoded
+// surface bulging out of the original's) keeps the same frame, so
+// ReferenceDistance can reuse the original's samples and tree for it.
 struct Frame {
   Vec3 center;
   int exponent = 0;  // coordinates are multiplied by 2^-exponent
@@ -374,11 +377,18 @@ struct Frame {
   //! rounded shift could turn from touching to crossing.
   explicit Frame(const BoundingBox& box, bool shift = true) {
     if (box.empty()) return;
-    if (shift) center = box.min * 0.5 + box.max * 0.5;
     const Vec3 side = box.max - box.min;
     const double largest = std::max({side.x, side.y, side.z});
     if (largest > 0) exponent = std::ilogb(largest);
+    if (shift) {
+      const Vec3 middle = box.min * 0.5 + box.max * 0.5;
+      const auto rounded = [&](double c) {
+        return std::ldexp(std::nearbyint(std::ldexp(c, -exponent)), exponent);
+      };
+      center = {rounded(middle.x), rounded(middle.y), rounded(middle.z)};
+    }
   }
+  bool operator==(const Frame& o) const { return center == o.center && exponent == o.exponent; }
   Mesh apply(const Mesh& mesh) const {
     Mesh out = mesh;
     for (Vec3& p : out.positions) {
@@ -653,11 +663,11 @@ Expected<ReferenceMeter> ReferenceMeter::build(const ReferenceDistance& exact,
 
 Expected<DistanceReport> ReferenceDistance::measure(const Mesh& mesh) const {
   const State& s = *state_;
-  // mesh_distance's frame is that of both boxes: the reference's alone
-  // exactly when `mesh` lies in it. Else the reference's side differs.
-  if (!s.box.contains(mesh.bounding_box())) {
-    return mesh_distance(s.reference, mesh, s.samples_per_mesh);
-  }
+  // mesh_distance's frame is that of both boxes; when it is not the
+  // reference's own, the reference's side differs.
+  BoundingBox both = s.box;
+  both.cover(mesh.bounding_box());
+  if (!(Frame(both) == s.frame)) return mesh_distance(s.reference, mesh, s.samples_per_mesh);
   Side other;
   if (!prepare(other, s.frame.apply(mesh), s.samples_per_mesh)) {
     return usage_error("compare: both meshes need a triangle of non-zero area");

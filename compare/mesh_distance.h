@@ -63,9 +63,10 @@ Expected<double> hausdorff_distance(const Mesh& a, const Mesh& b,
 //! mesh_distance(reference, b, samples_per_mesh) for many b, bit for bit,
 //! with the reference's tree and samples built once (the error-bounded
 //! encoder checks each candidate within its target, and each prefix of the
-//! sketch, against the original). A b reaching outside the reference's
-//! bounding box changes mesh_distance's frame, so it gets mesh_distance
-//! itself. `reference` must outlive the meter.
+//! sketch, against the original). mesh_distance's frame follows the box of
+//! both meshes, by a multiple of its scale: a b reaching far enough outside
+//! the reference's bounding box to change it gets mesh_distance itself.
+//! `reference` must outlive the meter.
 class ReferenceDistance {
  public:
   //! kUsage when `reference` has no non-degenerate triangle.

@@ -213,14 +213,18 @@ TEST(Compare, ParallelQueriesAreReproducibleAndReportMonotoneProgress) {
 
 // The encoder's full check reuses the original's tree and samples: it must
 // report what mesh_distance (and so `ergc compare`) does, to the last bit,
-// for a mesh inside the reference's box and, through mesh_distance itself,
-// for one reaching outside it.
+// for a mesh inside the reference's box, one bulging out of it (a decoded
+// surface: the same frame, so the reference's samples are reused) and,
+// through mesh_distance itself, for one far outside it.
 TEST(Compare, AReferenceDistanceIsMeshDistanceBitForBit) {
   const Mesh reference = test::make_torus(1.0, 0.35, 48, 24);
   auto meter = mesh_compare::ReferenceDistance::build(reference, 20000);
   ASSERT_TRUE(meter.has_value()) << meter.status().message();
-  for (const Mesh& mesh : {test::make_sphere(0.3, 12, 24), test::make_torus(1.0, 0.3, 24, 12),
-                           test::make_sphere(1.6, 12, 24)}) {
+  Mesh far_away = test::make_sphere(0.5, 12, 24);
+  for (Vec3& p : far_away.positions) p = p + Vec3{5, 0, 0};
+  for (const Mesh& mesh :
+       {test::make_sphere(0.3, 12, 24), test::make_torus(1.0, 0.3, 24, 12),
+        test::make_torus(1.02, 0.37, 24, 12), test::make_sphere(1.6, 12, 24), far_away}) {
     const auto reused = meter->measure(mesh);
     const auto fresh = mesh_compare::mesh_distance(reference, mesh, 20000);
     ASSERT_TRUE(reused.has_value() && fresh.has_value());
