@@ -382,8 +382,11 @@ struct Frame {
     if (largest > 0) exponent = std::ilogb(largest);
     if (shift) {
       const Vec3 middle = box.min * 0.5 + box.max * 0.5;
+      // (A coordinate too large for its box's scale, beyond what mesh
+      // readers accept, keeps the exact middle.)
       const auto rounded = [&](double c) {
-        return std::ldexp(std::nearbyint(std::ldexp(c, -exponent)), exponent);
+        const double r = std::ldexp(std::nearbyint(std::ldexp(c, -exponent)), exponent);
+        return std::isfinite(r) ? r : c;
       };
       center = {rounded(middle.x), rounded(middle.y), rounded(middle.z)};
     }

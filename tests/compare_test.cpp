@@ -188,6 +188,22 @@ TEST(Compare, DistancesAtEveryScaleAndOffsetTheReadersAccept) {
   }
 }
 
+// Beyond what the readers accept (1e-290 spheres at x = 1e30, which
+// Python's arrays let through): the frame cannot round its centre to a
+// multiple of so small a scale and keeps the exact middle, so the distance
+// is that of the spheres flattened by x's rounding, not an infinity's NaN.
+TEST(Compare, ATinyMeshFarOutIsMeasuredWithoutInfinities) {
+  Mesh a = test::make_sphere(1.0, 12, 24), b = test::make_sphere(1.5, 12, 24);
+  for (Mesh* m : {&a, &b}) {
+    for (Vec3& p : m->positions) p = p * 1e-290 + Vec3{1e30, 0, 0};
+  }
+  const auto d = mesh_compare::mesh_distance(a, b, 1000);
+  ASSERT_TRUE(d.has_value()) << d.status().message();
+  EXPECT_TRUE(std::isfinite(d->hausdorff) && std::isfinite(d->mean));
+  EXPECT_GT(d->hausdorff, 0.2e-290);  // the flat discs' rims, 0.5e-290 apart
+  EXPECT_LT(d->hausdorff, 1e-290);
+}
+
 TEST(Compare, EmptyMeshIsAUsageError) {
   EXPECT_EQ(mesh_compare::mesh_distance(Mesh{}, test::make_sphere()).status().code(),
             StatusCode::kUsage);
