@@ -69,7 +69,13 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool 
   draco::Encoder encoder;
   encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, position_bits);
   encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, kDracoNormalBits);
-  encoder.SetSpeedOptions(5, 5);
+  // With normals the slowest settings compress best (Draco then predicts
+  // the normals from the positions): fertility's GLB 2,180 -> 1,884 B, the
+  // five meshes of docs/glb.md's variant table 12-15 % smaller. Without
+  // normals they were 1-4 % larger than at speed 5. A decoded sketch is a
+  // few hundred triangles, coded in well under a millisecond either way.
+  const int speed = normals ? 0 : 5;
+  encoder.SetSpeedOptions(speed, speed);
   draco::EncoderBuffer buffer;
   const draco::Status status = encoder.EncodeMeshToBuffer(dm, &buffer);
   if (!status.ok()) return internal_error(std::string("draco glb: ") + status.error_msg());
