@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The rate-distortion bench (bench/rate_distortion.sh) on meshes the encoder
-# was not tuned on: twelve corpus meshes the tuning never looked at (six of
-# good/ of 1,000-52,000 triangles, genus 0-3, CAD and scanned, and valid/bones.off
-# with its 26 components), each turned 40 degrees about x and then -35 about y,
+# was not tuned on: twelve corpus meshes the tuning never looked at (eleven
+# of good/ of 1,120-52,000 triangles, genus 0-3, CAD and scanned, and
+# valid/bones.off with its 26 components), each turned 40 degrees about x and then -35 about y,
 # which gives every one a slicing geometry no corpus run has seen. Writes the
 # turned meshes (OFF, via `ergc repair`) with a MANIFEST.tsv of their rows to
 # OUT_DIR/meshes, then runs bench/rate_distortion.sh on them into OUT_DIR
-# (rate_distortion.tsv, summary.tsv, summary.md; ~7 min on one core).
+# (rate_distortion.tsv, summary.tsv, summary.md; 8 min on one core).
 #   bench/outside_corpus.sh BUILD_DIR [OUT_DIR]     (OUT_DIR: BUILD_DIR/outside_corpus)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"

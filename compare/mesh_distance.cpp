@@ -391,6 +391,11 @@ struct Frame {
       center = {rounded(middle.x), rounded(middle.y), rounded(middle.z)};
     }
   }
+  //! The frame of two meshes with boxes `a` and `b`: that of the box of both.
+  static Frame of_both(BoundingBox a, const BoundingBox& b) {
+    a.cover(b);
+    return Frame(a);
+  }
   bool operator==(const Frame& o) const { return center == o.center && exponent == o.exponent; }
   Mesh apply(const Mesh& mesh) const {
     Mesh out = mesh;
@@ -584,9 +589,7 @@ Expected<Measurement> ReferenceMeter::measure(const Mesh& mesh, double threshold
 }
 
 Expected<double> hausdorff_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh) {
-  BoundingBox both = a.bounding_box();
-  both.cover(b.bounding_box());
-  const Frame frame(both);
+  const Frame frame = Frame::of_both(a.bounding_box(), b.bounding_box());
   Side sa, sb;
   if (!prepare_both(sa, frame.apply(a), sb, frame.apply(b), samples_per_mesh, false)) {
     return usage_error("compare: both meshes need a triangle of non-zero area");
@@ -618,9 +621,7 @@ Expected<double> hausdorff_distance(const Mesh& a, const Mesh& b, std::size_t sa
 Expected<DistanceReport> mesh_distance(const Mesh& a, const Mesh& b, std::size_t samples_per_mesh,
                                        const std::function<void(double)>& on_progress,
                                        const ReversedNormals& reversed) {
-  BoundingBox both = a.bounding_box();
-  both.cover(b.bounding_box());
-  const Frame frame(both);
+  const Frame frame = Frame::of_both(a.bounding_box(), b.bounding_box());
   Expected<DistanceReport> r =
       distance_in_frame(frame.apply(a), frame.apply(b), samples_per_mesh, on_progress, reversed);
   if (!r) return r;
@@ -668,9 +669,9 @@ Expected<DistanceReport> ReferenceDistance::measure(const Mesh& mesh) const {
   const State& s = *state_;
   // mesh_distance's frame is that of both boxes; when it is not the
   // reference's own, the reference's side differs.
-  BoundingBox both = s.box;
-  both.cover(mesh.bounding_box());
-  if (!(Frame(both) == s.frame)) return mesh_distance(s.reference, mesh, s.samples_per_mesh);
+  if (!(Frame::of_both(s.box, mesh.bounding_box()) == s.frame)) {
+    return mesh_distance(s.reference, mesh, s.samples_per_mesh);
+  }
   Side other;
   if (!prepare(other, s.frame.apply(mesh), s.samples_per_mesh)) {
     return usage_error("compare: both meshes need a triangle of non-zero area");
@@ -700,9 +701,7 @@ std::optional<CGAL::Surface_mesh<Point>> surface_mesh_of(const Mesh& mesh, const
 
 Expected<double> bounded_hausdorff(const Mesh& a, const Mesh& b, double error_bound) {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  BoundingBox both = a.bounding_box();
-  both.cover(b.bounding_box());
-  const Frame frame(both);
+  const Frame frame = Frame::of_both(a.bounding_box(), b.bounding_box());
   const auto sa = surface_mesh_of(a, frame), sb = surface_mesh_of(b, frame);
   if (!sa || !sb || sa->is_empty() || sb->is_empty()) {
     return usage_error("compare: the bounded Hausdorff distance needs two polygon meshes");
