@@ -163,8 +163,10 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
       append_raw(position_stream.bytes, xyz);
     }
     position_accessor["componentType"] = kFloat;
-    position_accessor["min"] = {lo[0], lo[1], lo[2]};
-    position_accessor["max"] = {hi[0], hi[1], hi[2]};
+    position_accessor["min"] = {shortest_float_for_json(lo[0]), shortest_float_for_json(lo[1]),
+                                shortest_float_for_json(lo[2])};
+    position_accessor["max"] = {shortest_float_for_json(hi[0]), shortest_float_for_json(hi[1]),
+                                shortest_float_for_json(hi[2])};
   }
 
   std::vector<Stream> streams;
@@ -231,20 +233,22 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
     if (options.meshopt) {
       const std::string encoded = meshopt_encoded(s);
       view["buffer"] = 1;
-      view["byteOffset"] = decoded_offset;
+      // An offset of 0 is left out (the default, in glTF and the
+      // extension): 30 bytes of a file of about 3,300.
+      if (decoded_offset > 0) view["byteOffset"] = decoded_offset;
       decoded_offset += s.bytes.size();
       while (decoded_offset % 4 != 0) ++decoded_offset;
       nlohmann::json extension = {{"buffer", 0},
-                                  {"byteOffset", bin.size()},
                                   {"byteLength", encoded.size()},
                                   {"byteStride", s.stride > 0 ? s.stride : s.index_size},
                                   {"count", s.count},
                                   {"mode", s.stride > 0 ? "ATTRIBUTES" : "TRIANGLES"}};
+      if (!bin.empty()) extension["byteOffset"] = bin.size();
       if (s.filter != nullptr) extension["filter"] = s.filter;
       view["extensions"] = {{"EXT_meshopt_compression", extension}};
       bin += encoded;
     } else {
-      view["byteOffset"] = bin.size();
+      if (!bin.empty()) view["byteOffset"] = bin.size();
       bin += s.bytes;
     }
     pad_to_4(bin, '\0');
@@ -263,8 +267,7 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
   gltf["scene"] = 0;
   gltf["scenes"] = {{{"nodes", {0}}}};
   gltf["nodes"] = nlohmann::json::array({node});
-  gltf["meshes"] = {
-      {{"primitives", {{{"attributes", attributes}, {"indices", index_view}, {"mode", 4}}}}}};
+  gltf["meshes"] = {{{"primitives", {{{"attributes", attributes}, {"indices", index_view}}}}}};
   gltf["accessors"] = accessors;
   gltf["bufferViews"] = views;
   gltf["buffers"] = {{{"byteLength", bin.size()}}};

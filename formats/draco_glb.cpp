@@ -15,6 +15,14 @@
 #include "formats/glb_container.h"
 
 namespace ergc::formats {
+namespace {
+
+nlohmann::json shortest_floats(const float (&xyz)[3]) {
+  return {shortest_float_for_json(xyz[0]), shortest_float_for_json(xyz[1]),
+          shortest_float_for_json(xyz[2])};
+}
+
+}  // namespace
 
 Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool normals,
                                       const GlbSketch* sketch) {
@@ -86,7 +94,7 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool 
   gltf["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   gltf["scene"] = 0;
   gltf["scenes"] = {{{"nodes", {0}}}};
-  gltf["nodes"] = {{{"mesh", 0}, {"name", "mesh"}}};
+  gltf["nodes"] = {{{"mesh", 0}}};
   nlohmann::json attributes = {{"POSITION", 0}};
   nlohmann::json draco_attributes = {{"POSITION", dm.attribute(attribute)->unique_id()}};
   if (normals) {
@@ -96,21 +104,20 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool 
   nlohmann::json primitive = {
       {"attributes", attributes},
       {"indices", 1},
-      {"mode", 4},
       {"extensions",
        {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", draco_attributes}}}}}};
   // json::array, not braces: clang reads `{primitive}` as a copy of it.
-  gltf["meshes"] = {{{"name", "mesh"}, {"primitives", nlohmann::json::array({primitive})}}};
+  gltf["meshes"] = {{{"primitives", nlohmann::json::array({primitive})}}};
   gltf["accessors"] = {
       {{"componentType", 5126},
        {"count", n},
        {"type", "VEC3"},
-       {"min", {lo[0], lo[1], lo[2]}},
-       {"max", {hi[0], hi[1], hi[2]}}},
+       {"min", shortest_floats(lo)},
+       {"max", shortest_floats(hi)}},
       {{"componentType", 5125}, {"count", 3 * mesh.triangles.size()}, {"type", "SCALAR"}}};
   if (normals)
     gltf["accessors"].push_back({{"componentType", 5126}, {"count", n}, {"type", "VEC3"}});
-  gltf["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", buffer.size()}}};
+  gltf["bufferViews"] = {{{"buffer", 0}, {"byteLength", buffer.size()}}};
   gltf["buffers"] = {{{"byteLength", buffer.size()}}};
   std::string bin(buffer.data(), buffer.size());
   if (sketch != nullptr) embed_sketch(gltf, bin, *sketch);

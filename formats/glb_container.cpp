@@ -1,6 +1,9 @@
 #include "formats/glb_container.h"
 
+#include <charconv>
 #include <cstdint>
+#include <cstdlib>
+#include <system_error>
 
 namespace ergc::formats {
 namespace {
@@ -26,6 +29,14 @@ std::string glb_container(std::string json, std::string bin) {
   append_u32(glb, 0x004E4942);  // BIN
   glb += bin;
   return glb;
+}
+
+double shortest_float_for_json(float value) {
+  char text[32];
+  const std::to_chars_result written = std::to_chars(text, text + sizeof text - 1, value);
+  if (written.ec != std::errc()) return value;
+  *written.ptr = '\0';
+  return std::strtod(text, nullptr);
 }
 
 }  // namespace ergc::formats

@@ -11,4 +11,10 @@ namespace ergc::formats {
 //! to 4 bytes as the container requires.
 std::string glb_container(std::string json, std::string bin);
 
+//! `value` as the double with the fewest decimal digits that reads back as
+//! the same float, so the JSON (whose writer prints a double's shortest
+//! round trip) holds "122.89754" rather than "122.89753723144531": a
+//! client reading the float gets exactly `value`.
+double shortest_float_for_json(float value);
+
 }  // namespace ergc::formats

@@ -105,7 +105,7 @@ TEST(CompactGlb, NormalsAreUnitBytesPointingOutward) {
   EXPECT_TRUE(normal_accessor["normalized"]);
   const nlohmann::json& node = gltf["nodes"][0];
   const std::size_t count = normal_accessor["count"];
-  const std::size_t position_offset = gltf["bufferViews"][0]["byteOffset"];
+  const std::size_t position_offset = gltf["bufferViews"][0].value("byteOffset", 0);
   const std::size_t normal_offset = gltf["bufferViews"][1]["byteOffset"];
   double worst_angle = 0, worst_length = 0;
   for (std::size_t i = 0; i < count; ++i) {
