@@ -7,7 +7,7 @@ glb_meshes=(good/3holes.off good/bull.off good/bunny.off good/cow.off good/eleph
 # Every GLB variant `ergc decode` writes without an embedded sketch, as
 # name:decode flags, in the order the tables show them (bench/glb_variants.sh,
 # bench/gltf_clients.sh).
-glb_variants=("meshopt:" "meshopt_flat:--no-normals" "quantized:--compress none"
-              "quantized_flat:--compress none --no-normals"
-              "float:--compress none --position-bits 0"
-              "draco:--compress draco" "draco_flat:--compress draco --no-normals")
+glb_variants=("draco:" "draco_flat:--no-normals"
+              "meshopt:--compress meshopt" "meshopt_flat:--compress meshopt --no-normals"
+              "quantized:--compress none" "quantized_flat:--compress none --no-normals"
+              "float:--compress none --position-bits 0")

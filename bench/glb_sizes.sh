@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The GLB table of docs/glb.md: for each named closed corpus mesh (default:
 # twelve with >= 5,000 triangles), the default sketch (`ergc encode M -o M.erg`)
-# decoded to the default GLB (meshopt, normals, decimated within half the
-# sketch's error) and to `--compress draco`, with the triangles before and
+# decoded to the default GLB (Draco, normals, decimated within half the
+# sketch's error) and to `--compress meshopt`, with the triangles before and
 # after decimation, the decode's seconds, and
 # `ergc compare original M.glb`: Hausdorff distance and normal deviation to
 # the original, and whether the topology is equal; beside it gltfpack's
@@ -29,7 +29,7 @@ for rel in "${list[@]}"; do
   name=$(basename "${rel%%.*}")
   "$ergc" encode "$mesh" -o "$work/$name.erg" >/dev/null 2>&1 || { echo "skip $rel" >&2; continue; }
   "$ergc" decode "$work/$name.erg" -o "$work/$name.glb" --json >"$work/$name.decode.json"
-  "$ergc" decode "$work/$name.erg" -o "$work/$name.draco.glb" --compress draco >/dev/null
+  "$ergc" decode "$work/$name.erg" -o "$work/$name.meshopt.glb" --compress meshopt >/dev/null
   "$ergc" compare "$mesh" "$work/$name.glb" --json >"$work/$name.compare.json"
   "$ergc" info "$work/$name.erg" --json >"$work/$name.info.json"
   python3 - "$rel" "$work/$name" <<'PY'
@@ -40,7 +40,7 @@ c = json.load(open(base + ".compare.json"))
 i = json.load(open(base + ".info.json"))
 print(json.dumps({"mesh": rel, "triangles": i["original"]["faces"], "genus": i["genus"],
                   "erg": os.path.getsize(base + ".erg"), "glb": os.path.getsize(base + ".glb"),
-                  "draco": os.path.getsize(base + ".draco.glb"),
+                  "meshopt": os.path.getsize(base + ".meshopt.glb"),
                   "before": d["triangles_before_decimation"], "after": d["faces"],
                   "seconds": d["seconds"],
                   "sketch_hausdorff": i["hausdorff_rel"], "hausdorff": c["hausdorff_rel"],
@@ -60,9 +60,9 @@ def gltfpack_within(mesh, distance):
     kept = min((p for p in within if p["genus_kept"] == "yes"), key=lambda p: int(p["bytes"]), default=None)
     return smallest, kept
 
-print("| mesh | triangles | genus | .erg B | GLB B (meshopt) | GLB / .erg | GLB B (draco) | triangles decoded → decimated | decode s | Hausdorff, sketch | Hausdorff, GLB | normal deviation | genus kept | gltfpack within the GLB's distance: smallest B · smallest keeping the genus B |")
+print("| mesh | triangles | genus | .erg B | GLB B (Draco, default) | GLB / .erg | GLB B (meshopt) | triangles decoded → decimated | decode s | Hausdorff, sketch | Hausdorff, GLB | normal deviation | genus kept | gltfpack within the GLB's distance: smallest B · smallest keeping the genus B |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
-ratios, draco_ratios = [], []
+ratios, meshopt_ratios = [], []
 for r in rows:
     smallest, kept = gltfpack_within(r["mesh"], r["hausdorff"])
     peer = "none"
@@ -70,20 +70,20 @@ for r in rows:
         peer = f"{smallest['bytes']}{'' if smallest['genus_kept'] == 'yes' else ' (genus lost)'} · {kept['bytes'] if kept else 'none'}"
     if kept:
         ratios.append(r["glb"] / int(kept["bytes"]))
-        draco_ratios.append(r["draco"] / int(kept["bytes"]))
+        meshopt_ratios.append(r["meshopt"] / int(kept["bytes"]))
     print(f"| {r['mesh']} | {r['triangles']} | {r['genus']} | {r['erg']} | {r['glb']} | {r['glb']/r['erg']:.2f} | "
-          f"{r['draco']} | {r['before']} → {r['after']} | {r['seconds']:.2f} | {100*r['sketch_hausdorff']:.2f} % | "
+          f"{r['meshopt']} | {r['before']} → {r['after']} | {r['seconds']:.2f} | {100*r['sketch_hausdorff']:.2f} % | "
           f"{100*r['hausdorff']:.2f} % | {r['normals']:.1f}° | {'yes' if r['genus_kept'] else 'NO'} | {peer} |")
 med = lambda k: statistics.median(r[k] for r in rows)
 print()
 print(f"medians over {len(rows)} meshes: .erg {med('erg'):.0f} B, GLB {med('glb'):.0f} B "
       f"(decode {med('seconds'):.2f} s) "
-      f"(GLB/.erg {statistics.median(r['glb']/r['erg'] for r in rows):.2f}), draco GLB {med('draco'):.0f} B, "
+      f"(GLB/.erg {statistics.median(r['glb']/r['erg'] for r in rows):.2f}), meshopt GLB {med('meshopt'):.0f} B, "
       f"Hausdorff {100*med('hausdorff'):.2f} %, normal deviation {med('normals'):.1f}°; "
       f"genus kept on {sum(r['genus_kept'] for r in rows)} of {len(rows)}")
 if ratios:
     print(f"GLB / gltfpack's smallest genus-keeping file within the same distance: median "
-          f"{statistics.median(ratios):.2f} (draco GLB {statistics.median(draco_ratios):.2f}) "
+          f"{statistics.median(ratios):.2f} (meshopt GLB {statistics.median(meshopt_ratios):.2f}) "
           f"over {len(ratios)} meshes; GLB no larger on {sum(x <= 1 for x in ratios)} "
-          f"(draco {sum(x <= 1 for x in draco_ratios)})")
+          f"(meshopt {sum(x <= 1 for x in meshopt_ratios)})")
 PY

@@ -40,7 +40,8 @@ case "$client" in
   *) echo "unknown client '$client' (blender or babylon)" >&2; exit 2 ;;
 esac
 source bench/corpus_lists.sh
-variants=("${glb_variants[@]}" "meshopt_sketch:--embed-sketch"
+variants=("${glb_variants[@]}" "draco_sketch:--embed-sketch"
+          "meshopt_sketch:--compress meshopt --embed-sketch"
           "quantized_sketch:--compress none --embed-sketch")
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT

@@ -27,7 +27,7 @@ struct DecodeCliOptions {
   std::optional<double> max_error;
   bool decimate = false;
   std::size_t triangles = 0;
-  std::string compress;  // empty: meshopt for a .glb
+  std::string compress;  // empty: Draco for a .glb
   bool no_normals = false;
   int position_bits = 0;  //!< applies when bits_option is given; else the decode's own
   CLI::Option* compress_option = nullptr;
@@ -160,9 +160,12 @@ int run_decode(const DecodeCliOptions& options) {
   }
   WriteSettings write;
   if (ext == "glb") {
-    write.compression = options.draco || options.compress == "draco" ? GlbCompression::kDraco
-                        : options.compress == "none"                 ? GlbCompression::kNone
-                                                                     : GlbCompression::kMeshopt;
+    // Draco by default: 45 % fewer bytes than meshopt on decoded sketches,
+    // and the compression most importers read (docs/glb.md, "Which
+    // compression by default").
+    write.compression = options.compress == "meshopt" ? GlbCompression::kMeshopt
+                        : options.compress == "none"  ? GlbCompression::kNone
+                                                      : GlbCompression::kDraco;
     write.normals = !options.no_normals;
     write.position_bits =
         options.bits_option->count() > 0 ? options.position_bits : decoded->position_bits;
@@ -216,8 +219,8 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   CLI::Option* draco = verb->add_flag("--draco", options->draco, "the same as --compress draco");
   options->compress_option =
       verb->add_option("--compress", options->compress,
-                       "GLB buffers: meshopt (EXT_meshopt_compression, the default), draco "
-                       "(KHR_draco_mesh_compression) or none")
+                       "GLB buffers: draco (KHR_draco_mesh_compression, the default), meshopt "
+                       "(EXT_meshopt_compression) or none")
           ->check(CLI::IsMember({"meshopt", "draco", "none"}));
   draco->excludes(options->compress_option);
   options->no_normals_option =

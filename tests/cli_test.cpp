@@ -563,9 +563,23 @@ TEST(DecodeCli, DecimationAndCompressionOptions) {
   EXPECT_LE(json["faces"].get<int>(), 300);
   EXPECT_GT(json["triangles_before_decimation"].get<int>(), 300);
   EXPECT_EQ(json["genus"], 1);
-  auto back = ergc::read_mesh(glb);  // meshopt, quantized, with normals: read back
+  auto back = ergc::read_mesh(glb);  // Draco, with normals: read back
   ASSERT_TRUE(back.has_value()) << back.status().message();
   EXPECT_EQ(back->triangle_count(), json["faces"].get<std::size_t>());
+  // The default GLB is the Draco one, byte for byte; meshopt on request.
+  const std::string default_bytes = test::read_bytes(glb);
+  EXPECT_NE(default_bytes.find("\"extensionsRequired\":[\"KHR_draco_mesh_compression\"]"),
+            std::string::npos);
+  const std::string named = temp_path("budget_named.glb");
+  ASSERT_EQ(
+      run_ergc("decode " + erg + " -o " + named + " --triangles 300 --compress draco").exit_code,
+      0);
+  EXPECT_EQ(test::read_bytes(named), default_bytes);
+  ASSERT_EQ(
+      run_ergc("decode " + erg + " -o " + named + " --triangles 300 --compress meshopt").exit_code,
+      0);
+  EXPECT_NE(test::read_bytes(named).find("EXT_meshopt_compression"), std::string::npos);
+  std::filesystem::remove(named);
   // A glTF output is decimated by default, as --decimate does: within
   // half the sketch's error (0.01 of the diagonal here: this sketch records
   // none). --max-error 0 keeps every triangle, and so do the mesh

@@ -28,17 +28,18 @@ for sample in "$source_dir/samples/fertility.off" "$source_dir/../shared/meshes/
   faces=$("$ergc" decode "$work/$name.erg" -o "$work/$name.glb" --json |
     node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>console.log(JSON.parse(s).faces))')
   declare -A variants=(
-    [meshopt_flat]="--no-normals"
+    [meshopt]="--compress meshopt"
+    [meshopt_flat]="--compress meshopt --no-normals"
     [quantized]="--compress none"
     [quantized_flat]="--compress none --no-normals"
     [float]="--compress none --position-bits 0"
     [plain]="--compress none --position-bits 0 --no-normals"
-    [meshopt_float]="--position-bits 0"
+    [meshopt_float]="--compress meshopt --position-bits 0"
     [draco]="--draco"
     [draco_flat]="--compress draco --no-normals"
     [draco16]="--compress draco --position-bits 16"
-    [embed_meshopt]="--embed-sketch"
-    [embed_meshopt_flat]="--embed-sketch --no-normals"
+    [embed_meshopt]="--embed-sketch --compress meshopt"
+    [embed_meshopt_flat]="--embed-sketch --compress meshopt --no-normals"
     [embed_none]="--embed-sketch --compress none"
     [embed_none_flat]="--embed-sketch --compress none --no-normals"
     [embed_plain]="--embed-sketch --compress none --position-bits 0 --no-normals"

@@ -21,8 +21,8 @@ const [ergc, sourceDir] = process.argv.slice(2);
 const kMinVariance = 50;
 
 const variants = {
-  meshopt: { args: [], normals: true, bits: null },
-  meshopt_flat: { args: ['--no-normals'], normals: false, bits: null },
+  meshopt: { args: ['--compress', 'meshopt'], normals: true, bits: null },
+  meshopt_flat: { args: ['--compress', 'meshopt', '--no-normals'], normals: false, bits: null },
   quantized: { args: ['--compress', 'none'], normals: true, bits: null },
   quantized_flat: { args: ['--compress', 'none', '--no-normals'], normals: false,
                     bits: null },

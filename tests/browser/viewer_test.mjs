@@ -107,8 +107,8 @@ test('the empty canvas measures as blank', async () => {
 if (mode === 'glb') {
   const sketch = join(dataDir, 'torus_v3.erg');
   for (const [file, flags] of [
-    ['torus_meshopt.glb', []],
-    ['torus_draco.glb', ['--compress', 'draco']],
+    ['torus_meshopt.glb', ['--compress', 'meshopt']],
+    ['torus_draco.glb', []],
     ['sphere_plain.glb', ['--compress', 'none']],
   ]) {
     test(`${file}: the triangles and genus of ergc decode --json`, async () => {
