@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Polyline_simplification_2/simplify.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <exception>
 #include <map>
@@ -122,6 +123,49 @@ bool level_stays_consistent(const std::vector<const SketchContour*>& before,
     return false;
   }
   return true;
+}
+
+bool pair_stays_apart(const SketchContour& a_before, const SketchContour& b_before,
+                      const std::vector<std::array<double, 2>>& a,
+                      const std::vector<std::array<double, 2>>& b) {
+  const std::vector<Point> pa = to_points(a), pb = to_points(b);
+  const std::set<std::pair<double, double>> points_a([&] {
+    std::set<std::pair<double, double>> out;
+    for (const auto& q : a) out.insert({q[0], q[1]});
+    return out;
+  }());
+  for (const auto& q : b) {
+    if (points_a.count({q[0], q[1]}) > 0) return false;
+  }
+  const auto side = [](const std::vector<Point>& polygon, const Point& p) {
+    return CGAL::bounded_side_2(polygon.begin(), polygon.end(), p, Kernel());
+  };
+  const std::vector<Point> was_a = to_points(a_before), was_b = to_points(b_before);
+  const auto a_in_b = side(pb, pa.front()), b_in_a = side(pa, pb.front());
+  if (a_in_b == CGAL::ON_BOUNDARY || a_in_b != side(was_b, was_a.front())) return false;
+  if (b_in_a == CGAL::ON_BOUNDARY || b_in_a != side(was_a, was_b.front())) return false;
+  // Every side of `a` against every side of `b` whose box meets its own.
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+  const auto sides = [](const std::vector<Point>& polygon) {
+    std::vector<Box> out;
+    out.reserve(polygon.size());
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const CGAL::Bbox_2 box = polygon[i].bbox() + polygon[(i + 1) % polygon.size()].bbox();
+      out.emplace_back(box, i);
+    }
+    return out;
+  };
+  std::vector<Box> sides_a = sides(pa), sides_b = sides(pb);
+  bool meet = false;
+  CGAL::box_intersection_d(sides_a.begin(), sides_a.end(), sides_b.begin(), sides_b.end(),
+                           [&](const Box& x, const Box& y) {
+                             if (meet) return;
+                             const std::size_t i = x.info(), j = y.info();
+                             meet = CGAL::do_intersect(
+                                 Kernel::Segment_2(pa[i], pa[(i + 1) % pa.size()]),
+                                 Kernel::Segment_2(pb[j], pb[(j + 1) % pb.size()]));
+                           });
+  return !meet;
 }
 
 SimplificationReport simplify_contours(Sketch& sketch, double tolerance) {

@@ -36,4 +36,13 @@ SimplificationReport simplify_contours(Sketch& sketch, double tolerance);
 bool level_stays_consistent(const std::vector<const SketchContour*>& before,
                             const std::vector<std::vector<std::array<double, 2>>>& after);
 
+//! level_stays_consistent for two contours of a level, each already known to
+//! keep its own simplicity and orientation in `a` and `b`: they share no
+//! point, no side of one meets a side of the other, and neither comes to
+//! lie inside or outside the other. Segment tests on the pairs of sides
+//! whose boxes meet instead of a constrained triangulation of both.
+bool pair_stays_apart(const SketchContour& a_before, const SketchContour& b_before,
+                      const std::vector<std::array<double, 2>>& a,
+                      const std::vector<std::array<double, 2>>& b);
+
 }  // namespace ergc::encoder

@@ -53,6 +53,21 @@ std::size_t snap_contour(SketchContour& contour, const Grid& grid) {
   return removed;
 }
 
+//! Whether the boxes of two loops overlap or touch.
+bool boxes_meet(const std::vector<std::array<double, 2>>& a,
+                const std::vector<std::array<double, 2>>& b) {
+  const auto box = [](const std::vector<std::array<double, 2>>& p) {
+    std::array<double, 4> out{HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (const auto& q : p) {
+      out[0] = std::min(out[0], q[0]), out[1] = std::min(out[1], q[1]);
+      out[2] = std::max(out[2], q[0]), out[3] = std::max(out[3], q[1]);
+    }
+    return out;
+  };
+  const auto x = box(a), y = box(b);
+  return x[0] <= y[2] && y[0] <= x[2] && x[1] <= y[3] && y[1] <= x[3];
+}
+
 }  // namespace
 
 std::size_t snap_to_grid(Sketch& sketch, int bits) {
@@ -150,21 +165,77 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
     by_level[sketch.contours[i].level].push_back(i);
   }
   std::size_t fine_levels = 0;
+  using Loop = std::vector<std::array<double, 2>>;
   for (const auto& [level, indices] : by_level) {
+    const std::size_t n = indices.size();
     std::vector<const SketchContour*> before;
     for (std::size_t i : indices) before.push_back(&sketch.contours[i]);
-    // The coarsest sub-grid, at most `shift`, that keeps the level's topology:
-    // a level with a thin gap still saves bits on a grid finer than `shift`.
-    bool snapped = false;
-    for (int s = shift; s >= 1 && !snapped; --s) {
-      std::vector<std::vector<std::array<double, 2>>> after;
-      for (std::size_t i : indices) after.push_back(snap_loop(*grid, sketch.contours[i].points, s));
-      if (level_stays_consistent(before, after)) {
-        for (std::size_t k = 0; k < indices.size(); ++k) {
-          sketch.contours[indices[k]].points = std::move(after[k]);
-        }
-        snapped = true;
+    // Each contour's points on sub-grid s (0: the fine grid), and whether
+    // the contour alone stays a simple loop of its orientation there, found
+    // when first asked for.
+    std::vector<std::vector<std::optional<Loop>>> on(n,
+                                                     std::vector<std::optional<Loop>>(shift + 1));
+    std::vector<std::vector<signed char>> valid(n, std::vector<signed char>(shift + 1, -1));
+    const auto points_at = [&](std::size_t k, int s) -> const Loop& {
+      std::optional<Loop>& points = on[k][s];
+      if (!points) {
+        points = snap_loop(*grid, before[k]->points, s);
+        if (s == 0 && points->size() < 3) points = before[k]->points;  // as snap_contour leaves it
       }
+      return *points;
+    };
+    const auto valid_at = [&](std::size_t k, int s) {
+      if (valid[k][s] < 0) {
+        valid[k][s] = s == 0 || level_stays_consistent({before[k]}, {points_at(k, s)});
+      }
+      return valid[k][s] == 1;
+    };
+    const auto level_at = [&](const std::vector<int>& at) {
+      std::vector<Loop> after;
+      for (std::size_t k = 0; k < n; ++k) after.push_back(points_at(k, at[k]));
+      return after;
+    };
+    // The coarsest sub-grids, at most t, that keep the level's topology, for
+    // t from `shift` down. When the whole level cannot go onto t, each
+    // contour goes onto the coarsest one at most t it stays a loop on, and
+    // two contours that cross, touch or swap containment there go one
+    // sub-grid finer each until no pair does: one contour too small for a
+    // sub-grid, or two a thin gap apart, no longer keep every other contour
+    // of their level on a finer grid (bones.off at 2 %: 2,511 -> 2,169 B).
+    bool snapped = false;
+    for (int t = shift; t >= 1 && !snapped; --t) {
+      std::vector<int> at(n, t);
+      std::vector<Loop> after = level_at(at);
+      if (!level_stays_consistent(before, after)) {
+        const auto lower = [&](std::size_t k) {
+          if (at[k] == 0) return false;
+          --at[k];
+          while (at[k] > 0 && !valid_at(k, at[k])) --at[k];
+          return true;
+        };
+        for (std::size_t k = 0; k < n; ++k) {
+          if (!valid_at(k, at[k])) lower(k);
+        }
+        // Contours whose boxes are apart before and after snapping cannot
+        // meet.
+        for (bool changed = true; changed;) {
+          changed = false;
+          for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t j = i + 1; j < n; ++j) {
+              if (at[i] == 0 && at[j] == 0) continue;
+              const Loop &a = points_at(i, at[i]), &b = points_at(j, at[j]);
+              if (!boxes_meet(before[i]->points, before[j]->points) && !boxes_meet(a, b)) continue;
+              if (pair_stays_apart(*before[i], *before[j], a, b)) continue;
+              changed = lower(i) | lower(j) | changed;
+            }
+          }
+        }
+        if (std::all_of(at.begin(), at.end(), [](int s) { return s == 0; })) break;
+        after = level_at(at);
+        if (!level_stays_consistent(before, after)) continue;
+      }
+      for (std::size_t k = 0; k < n; ++k) sketch.contours[indices[k]].points = std::move(after[k]);
+      snapped = true;
     }
     if (!snapped) {
       ++fine_levels;

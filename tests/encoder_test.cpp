@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "container/container.h"
+#include "core/quantization_grid.h"
 #include "encoder/contour_simplification.h"
 #include "encoder/quantization.h"
 #include "encoder/reach_simplification.h"
@@ -269,6 +270,46 @@ TEST(Quantization, CoarseSubGridKeepsEachLevelsTopologyOnAFinerSubGridIfNeeded) 
     auto fine_bytes = container::encode_sketch(fine_sketch);
     ASSERT_TRUE(fine_bytes.has_value());
     EXPECT_LT(bytes->size(), fine_bytes->size());
+  }
+}
+
+// The largest s <= bits - 1 such that every point of `contour` lies on the
+// sub-grid of 2^s steps (what the container stores it on).
+int sub_grid_of(const Sketch& sketch, const SketchContour& contour, int bits) {
+  const QuantizationGrid grid(sketch.original.bounding_box, sketch.direction, bits);
+  int shift = bits - 1;
+  for (const auto& p : contour.points) {
+    for (const auto& [value, origin] : {std::pair{p[0], grid.u_min}, std::pair{p[1], grid.v_min}}) {
+      const auto q = static_cast<std::uint32_t>(grid.quantize(value, origin));
+      shift = std::min(shift, std::countr_zero(q | (1u << (bits - 1))));
+    }
+  }
+  return shift;
+}
+
+TEST(Quantization, EachContourGoesOntoTheCoarsestSubGridItsLevelAllows) {
+  // The nested circles (0.1 apart) cannot share a grid of step 0.17 (shift
+  // 6), the lone circle can, and so can it beside a contour too small for
+  // any sub-grid: neither keeps it on a finer grid than it needs.
+  Sketch s = nested_circles(200);
+  SketchContour speck;
+  for (int i = 0; i < 6; ++i) {
+    const double t = 2 * std::numbers::pi * i / 6;
+    speck.points.push_back({4.5 + 0.004 * std::cos(t), 2.0 + 0.004 * std::sin(t)});
+  }
+  s.contours.push_back(speck);
+  const Sketch original = s;
+  EXPECT_EQ(encoder::snap_to_coarse_grid(s, 12, 6), 0u);
+  EXPECT_LT(sub_grid_of(s, s.contours[0], 12), 6);
+  EXPECT_LT(sub_grid_of(s, s.contours[1], 12), 6);
+  EXPECT_EQ(sub_grid_of(s, s.contours[2], 12), 6);
+  EXPECT_LE(sub_grid_of(s, s.contours[3], 12), 1);  // 0.008 across, the fine step 0.0026
+  EXPECT_GE(s.contours[3].points.size(), 3u);
+  std::vector<const SketchContour*> level;
+  for (const auto& c : s.contours) level.push_back(&c);
+  EXPECT_TRUE(level_is_simple(level));
+  for (std::size_t k = 0; k < s.contours.size(); ++k) {
+    EXPECT_EQ(signed_area(s.contours[k]) > 0, signed_area(original.contours[k]) > 0) << k;
   }
 }
 
