@@ -88,6 +88,8 @@ std::vector<SplitPatches::RankedCut> SplitPatches::rank_cuts(
   const std::size_t n = vertices.size();
   const double edge = std::max(loop_length(uv) / static_cast<double>(n), 1e-300);
   const double height = dot(rep, frame.d);
+  std::vector<std::size_t> loop_order(n);  // each loop point's index, to cut like uv
+  for (std::size_t v = 0; v < n; ++v) loop_order[v] = v;
   // The candidate cuts ranked by how close their halves and groups lie to
   // each other (both ways, so neither group is left a sliver of the loop).
   std::vector<RankedCut> ranked;
@@ -96,6 +98,16 @@ std::vector<SplitPatches::RankedCut> SplitPatches::rank_cuts(
     for (std::size_t i = 0; i < k; ++i)
       (mask >> i & 1 ? group_high : group_low).push_back(partners[i]);
     const std::vector<Point2> low_uv = group_points(group_low), high_uv = group_points(group_high);
+    // Every cut's halves are runs of the loop plus its bridge: the loop
+    // points' distances to each group are found once per grouping, and each
+    // half's index serves both groups. The sums add the same terms in the
+    // same order as nearest_sum would.
+    const PointsByU low_index(low_uv), high_index(high_uv);
+    std::vector<double> to_low(uv.size()), to_high(uv.size());
+    for (std::size_t v = 0; v < uv.size(); ++v) {
+      to_low[v] = std::sqrt(low_index.nearest_squared(uv[v]));
+      to_high[v] = std::sqrt(high_index.nearest_squared(uv[v]));
+    }
     // The bridge should cross where the surface pinches: at the saddle
     // point when the sketch gives it, else halfway between the groups'
     // nearest points.
@@ -108,11 +120,28 @@ std::vector<SplitPatches::RankedCut> SplitPatches::rank_cuts(
           bridge_path(positions[vertices[i]], positions[vertices[j]], pinch, height, edge);
       std::vector<Point2> path_uv;
       for (const Vec3& x : path) path_uv.push_back({frame.to_u(x), frame.to_v(x)});
+      const std::vector<std::size_t> bridge_marks(path_uv.size(), n);  // not a loop point
       const auto [u1, u2] = halves(uv, path_uv, i, j);
-      const double kept = nearest_sum(u1, low_uv) + nearest_sum(low_uv, u1) +
-                          nearest_sum(u2, high_uv) + nearest_sum(high_uv, u2);
-      const double exchanged = nearest_sum(u1, high_uv) + nearest_sum(high_uv, u1) +
-                               nearest_sum(u2, low_uv) + nearest_sum(low_uv, u2);
+      const auto [v1, v2] = halves(loop_order, bridge_marks, i, j);
+      // The sum over a half of its points' distances to a group.
+      const auto half_sum = [&](const std::vector<std::size_t>& half,
+                                const std::vector<Point2>& points, const std::vector<double>& to,
+                                const PointsByU& index) {
+        double sum = 0;
+        for (std::size_t t = 0; t < half.size(); ++t)
+          sum += half[t] < n ? to[half[t]] : std::sqrt(index.nearest_squared(points[t]));
+        return sum;
+      };
+      const auto group_sum = [](const std::vector<Point2>& group, const PointsByU& index) {
+        double sum = 0;
+        for (const Point2& x : group) sum += std::sqrt(index.nearest_squared(x));
+        return sum;
+      };
+      const PointsByU index1(u1), index2(u2);
+      const double kept = half_sum(v1, u1, to_low, low_index) + group_sum(low_uv, index1) +
+                          half_sum(v2, u2, to_high, high_index) + group_sum(high_uv, index2);
+      const double exchanged = half_sum(v1, u1, to_high, high_index) + group_sum(high_uv, index1) +
+                               half_sum(v2, u2, to_low, low_index) + group_sum(low_uv, index2);
       if (kept <= exchanged) {
         ranked.push_back({kept, i, j, std::move(path), group_low, group_high});
       } else {
