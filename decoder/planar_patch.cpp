@@ -79,24 +79,88 @@ double segment_distance(const Point2& p, const Point2& a, const Point2& b) {
   return std::sqrt(ex * ex + ey * ey);
 }
 
-// The distance from p to each of the loops.
-std::vector<double> loop_distances(const Point2& p, const std::vector<std::vector<Point2>>& loops) {
-  std::vector<double> distance(loops.size(), HUGE_VAL);
-  for (std::size_t l = 0; l < loops.size(); ++l) {
-    const auto& ring = loops[l];
-    for (std::size_t i = 0; i < ring.size(); ++i)
-      distance[l] =
-          std::min(distance[l], segment_distance(p, ring[i], ring[(i + 1) % ring.size()]));
+// The loops' segments in runs of consecutive ones, each run with its box,
+// so that a distance query skips the runs whose box is farther than the
+// nearest segment found.
+class LoopSegments {
+ public:
+  explicit LoopSegments(const std::vector<std::vector<Point2>>& loops) : loops_(loops) {
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      const auto& ring = loops[l];
+      for (std::size_t first = 0; first < ring.size(); first += kRun) {
+        Run run{l,
+                first,
+                std::min(first + kRun, ring.size()),
+                {HUGE_VAL, HUGE_VAL},
+                {-HUGE_VAL, -HUGE_VAL}};
+        for (std::size_t i = run.first; i <= run.last && i <= ring.size(); ++i) {
+          const Point2& q = ring[i % ring.size()];
+          for (int c = 0; c < 2; ++c) {
+            run.lo[c] = std::min(run.lo[c], q[c]);
+            run.hi[c] = std::max(run.hi[c], q[c]);
+            scale_ = std::max(scale_, std::abs(q[c]));
+          }
+        }
+        runs_.push_back(run);
+      }
+    }
+    box_.resize(runs_.size());
   }
-  return distance;
-}
+
+  // The distance from p to each of the loops: the least segment_distance
+  // over its segments, as a scan of every segment finds it. A run is
+  // skipped only when its box is farther than the nearest segment so far by
+  // far more than rounding can move a computed distance.
+  std::vector<double> distances(const Point2& p) const {
+    std::vector<double> distance(loops_.size(), HUGE_VAL);
+    const double scale = std::max({scale_, std::abs(p[0]), std::abs(p[1])});
+    std::vector<double>& box = box_;  // squared distances to the runs' boxes
+    for (std::size_t r = 0; r < runs_.size(); ++r) {
+      const Run& run = runs_[r];
+      const double dx = std::max({run.lo[0] - p[0], 0.0, p[0] - run.hi[0]});
+      const double dy = std::max({run.lo[1] - p[1], 0.0, p[1] - run.hi[1]});
+      box[r] = dx * dx + dy * dy;
+    }
+    const auto scan = [&](const Run& run) {
+      const auto& ring = loops_[run.loop];
+      double& d = distance[run.loop];
+      for (std::size_t i = run.first; i < run.last; ++i)
+        d = std::min(d, segment_distance(p, ring[i], ring[(i + 1) % ring.size()]));
+    };
+    std::size_t r = 0;
+    while (r < runs_.size()) {
+      // The nearest run of this loop first, so the others are judged by it.
+      const std::size_t loop = runs_[r].loop;
+      std::size_t end = r, nearest = r;
+      for (; end < runs_.size() && runs_[end].loop == loop; ++end)
+        if (box[end] < box[nearest]) nearest = end;
+      scan(runs_[nearest]);
+      for (std::size_t k = r; k < end; ++k) {
+        const double bound = distance[loop] + 1e-9 * (scale + distance[loop]);
+        if (k != nearest && !(box[k] > bound * bound)) scan(runs_[k]);
+      }
+      r = end;
+    }
+    return distance;
+  }
+
+ private:
+  static constexpr std::size_t kRun = 8;
+  struct Run {
+    std::size_t loop, first, last;  // segments first..last-1 of the loop
+    Point2 lo, hi;
+  };
+  const std::vector<std::vector<Point2>>& loops_;
+  std::vector<Run> runs_;
+  double scale_ = 0;
+  mutable std::vector<double> box_;  // distances' scratch, one per run
+};
 
 // Splits at its middle every edge of the region between two loop points that
 // `taken` names, until none is left (each split can make the Delaunay
 // flips join two other loop points). False when a middle falls on a point.
-bool split_taken_chords(Cdt& cdt, std::uint32_t total,
-                        const std::vector<std::vector<Point2>>& loops, const ChordTaken& taken,
-                        PlanarDomain& domain) {
+bool split_taken_chords(Cdt& cdt, std::uint32_t total, const LoopSegments& loops,
+                        const ChordTaken& taken, PlanarDomain& domain) {
   constexpr int kRounds = 8;
   for (int round = 0; round < kRounds; ++round) {
     std::vector<Point2> middles;
@@ -120,7 +184,7 @@ bool split_taken_chords(Cdt& cdt, std::uint32_t total,
       if (v->info().index != kUnset) return false;
       v->info().index = total + static_cast<std::uint32_t>(domain.steiner.size());
       domain.steiner.push_back(p);
-      const std::vector<double> distance = loop_distances(p, loops);
+      const std::vector<double> distance = loops.distances(p);
       domain.loop_distance.insert(domain.loop_distance.end(), distance.begin(), distance.end());
     }
     mark_nesting(cdt);
@@ -163,6 +227,7 @@ std::optional<PlanarDomain> triangulate(const std::vector<std::vector<Point2>>& 
   mark_nesting(cdt);
 
   PlanarDomain domain;
+  const LoopSegments segments(loops);
   const double area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
   if (spacing > 0 && max_steiner > 0) {
     spacing = std::max(spacing, std::sqrt(area / static_cast<double>(max_steiner)));
@@ -175,7 +240,7 @@ std::optional<PlanarDomain> triangulate(const std::vector<std::vector<Point2>>& 
       }
     }
     for (const Point2& p : candidates) {
-      const std::vector<double> distance = loop_distances(p, loops);
+      const std::vector<double> distance = segments.distances(p);
       if (*std::min_element(distance.begin(), distance.end()) < 0.5 * spacing) continue;
       domain.steiner.push_back(p);
       domain.loop_distance.insert(domain.loop_distance.end(), distance.begin(), distance.end());
@@ -188,7 +253,7 @@ std::optional<PlanarDomain> triangulate(const std::vector<std::vector<Point2>>& 
     if (cdt.number_of_vertices() != total + domain.steiner.size()) return std::nullopt;
     mark_nesting(cdt);
   }
-  if (taken && !split_taken_chords(cdt, total, loops, taken, domain)) return std::nullopt;
+  if (taken && !split_taken_chords(cdt, total, segments, taken, domain)) return std::nullopt;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().nesting % 2 != 1) continue;
     std::array<std::uint32_t, 3> t{};
