@@ -11,6 +11,13 @@
 #include "decoder/untangle.h"
 
 namespace ergc::decoder {
+namespace {
+
+// Up to how many pairs of ring points a band's geometry is kept for its
+// retilings (three doubles each).
+constexpr std::size_t kMaxGeometryPairs = std::size_t{1} << 20;
+
+}  // namespace
 
 BandChoice::BandChoice(const SurfaceUnderConstruction& surface, const Vec3& up,
                        std::span<const Vec3> contour_crossings, DecodeStats& stats)
@@ -53,6 +60,9 @@ std::optional<BandChoice::Retiled> BandChoice::untangled_band(const std::vector<
     return clean;
   };
   const std::size_t m = a.size();
+  // The rings' lengths and areas, found at the first tiling that reads
+  // them, unless there are too many pairs to keep.
+  std::optional<BandGeometry> geometry;
   for (const BandCriterion criterion :
        {BandCriterion::kArea, BandCriterion::kParameter, BandCriterion::kLength}) {
     // The alignment starts at a's first vertex, or a quarter, a half or
@@ -64,8 +74,10 @@ std::optional<BandChoice::Retiled> BandChoice::untangled_band(const std::vector<
       std::vector<VertexIndex> rotated = a;
       std::rotate(rotated.begin(), rotated.begin() + static_cast<std::ptrdiff_t>(quarter * m / 4),
                   rotated.end());
+      if (!geometry && criterion != BandCriterion::kParameter && m * b.size() <= kMaxGeometryPairs)
+        geometry.emplace(positions, a, b);
       std::vector<Triangle> band;
-      tile_band(positions, rotated, b, band, criterion);
+      tile_band(positions, rotated, b, band, criterion, geometry ? &*geometry : nullptr);
       if (consider(band, false)) return chosen;
     }
   }

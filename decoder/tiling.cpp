@@ -5,13 +5,60 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace ergc::decoder {
 
+namespace {
+
+double triangle_area(const Vec3& x, const Vec3& y, const Vec3& z) {
+  return 0.5 * norm(cross(y - x, z - x));
+}
+
+}  // namespace
+
+BandGeometry::BandGeometry(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
+                           std::span<const VertexIndex> b)
+    : a_(a.begin(), a.end()), b_(b.begin(), b.end()) {
+  const std::size_t m = a.size(), n = b.size();
+  length_.resize(m * n);
+  area_a_.resize(m * n);
+  area_b_.resize(m * n);
+  for (std::size_t x = 0; x < m; ++x) {
+    const Vec3 &p = positions[a[x]], &before = positions[a[(x + m - 1) % m]];
+    for (std::size_t y = 0; y < n; ++y) {
+      const Vec3& q = positions[b[y]];
+      length_[x * n + y] = norm(p - q);
+      area_a_[x * n + y] = triangle_area(p, before, q);
+      area_b_[x * n + y] = triangle_area(p, positions[b[(y + n - 1) % n]], q);
+    }
+  }
+}
+
+bool BandGeometry::fits(std::span<const VertexIndex> a, std::span<const VertexIndex> b) const {
+  if (a.size() != a_.size() || !std::equal(b.begin(), b.end(), b_.begin(), b_.end()) || a.empty())
+    return false;
+  const auto at = std::find(a_.begin(), a_.end(), a[0]);
+  if (at == a_.end()) return false;
+  const auto r = static_cast<std::size_t>(at - a_.begin());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] != a_[(i + r) % a.size()]) return false;
+  return true;
+}
+
 void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
                std::span<const VertexIndex> b, std::vector<Triangle>& out,
                BandCriterion criterion) {
+  tile_band(positions, a, b, out, criterion, nullptr);
+}
+
+void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
+               std::span<const VertexIndex> b, std::vector<Triangle>& out, BandCriterion criterion,
+               const BandGeometry* geometry) {
+  assert(!geometry || geometry->fits(a, b));
   const std::size_t m = a.size(), n = b.size();
   assert(m >= 3 && n >= 3);
   std::size_t shift = 0;
@@ -36,50 +83,100 @@ void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> 
   for (std::size_t i = 0; i < m; ++i) at_a[i + 1] = perimeter_a += norm(pa[i + 1] - pa[i]);
   for (std::size_t j = 0; j < n; ++j) at_b[j + 1] = perimeter_b += norm(pb[j + 1] - pb[j]);
   const double tie_weight = 0.05 * (perimeter_a + perimeter_b) / static_cast<double>(m + n);
-  const auto area = [](const Vec3& x, const Vec3& y, const Vec3& z) {
-    return 0.5 * norm(cross(y - x, z - x));
-  };
-  // The cost of a triangle that adds the spanning edge a_i - b_j (of length
-  // `length`), its other corner `third`.
-  const auto triangle_cost = [&](std::size_t i, std::size_t j, const Vec3& third, double length) {
-    switch (criterion) {
-      case BandCriterion::kLength:
-        return length;
-      case BandCriterion::kParameter:
-        return std::abs(at_a[i] / std::max(perimeter_a, 1e-300) -
-                        at_b[j] / std::max(perimeter_b, 1e-300));
-      case BandCriterion::kArea:
-        break;
-    }
-    return area(pa[i], third, pb[j]) + tie_weight * length;
-  };
-
+  // Each point's arc-length parameter, for kParameter.
+  std::vector<double> param_a(m + 1), param_b(n + 1);
+  for (std::size_t i = 0; i <= m; ++i) param_a[i] = at_a[i] / std::max(perimeter_a, 1e-300);
+  for (std::size_t j = 0; j <= n; ++j) param_b[j] = at_b[j] / std::max(perimeter_b, 1e-300);
+  // Where a_i and b_j sit in `geometry`'s rings.
+  std::vector<std::size_t> slot_a, slot_b;
+  if (geometry) {
+    const auto r = static_cast<std::size_t>(
+        std::find(geometry->a_.begin(), geometry->a_.end(), a[0]) - geometry->a_.begin());
+    for (std::size_t i = 0; i <= m; ++i) slot_a.push_back(((i + r) % m) * n);
+    for (std::size_t j = 0; j <= n; ++j) slot_b.push_back((j + shift) % n);
+  }
   // cost[i][j]: cheapest path from (0, 0) to (i, j); step[i][j] = 1 when the
   // last move advanced on a, 2 on b. Both moves into (i, j) add the spanning
-  // edge a_i - b_j, whose length is found once; on equal cost the move on a wins.
+  // edge a_i - b_j, whose length is found once; on equal cost the move on a
+  // wins. Every cell but (0, 0) is written below, so neither is initialised.
   const std::size_t w = n + 1;
-  std::vector<double> cost((m + 1) * w, std::numeric_limits<double>::infinity());
-  std::vector<std::uint8_t> step((m + 1) * w, 0);
-  cost[0] = 0;
-  for (std::size_t i = 0; i <= m; ++i) {
-    for (std::size_t j = i == 0 ? 1 : 0; j <= n; ++j) {
-      const double length = criterion == BandCriterion::kParameter ? 0 : norm(pa[i] - pb[j]);
-      double best = std::numeric_limits<double>::infinity();
-      std::uint8_t from = 0;
-      // Every spanning edge must join a distinct pair of vertices: the path
-      // leaves (0, 0) along a, enters the last column only above row 0 and the
-      // last row only in the last column (so no vertex pair recurs modulo m, n).
-      if (i > 0 && !(i == m && j == 0)) {  // triangle (a_i-1, a_i, b_j)
-        const double c = cost[(i - 1) * w + j] + triangle_cost(i, j, pa[i - 1], length);
+  const std::unique_ptr<double[]> cost(new double[(m + 1) * w]);
+  const std::unique_ptr<std::uint8_t[]> step(new std::uint8_t[(m + 1) * w]);
+  // costs(i, j, on_b): the costs of the triangles (a_i-1, a_i, b_j) and,
+  // with on_b, (a_i, b_j, b_j-1), which add the spanning edge a_i - b_j.
+  const auto run = [&](auto costs) {
+    cost[0] = 0;
+    step[0] = 0;
+    // Every spanning edge must join a distinct pair of vertices: the path
+    // leaves (0, 0) along a, enters the last column only above row 0 and the
+    // last row only in the last column (so no vertex pair recurs modulo m, n).
+    for (std::size_t j = 1; j <= n; ++j)
+      cost[j] = std::numeric_limits<double>::infinity(), step[j] = 0;
+    for (std::size_t i = 1; i <= m; ++i) {
+      double* row = &cost[i * w];
+      const double* above = &cost[(i - 1) * w];
+      std::uint8_t* steps = &step[i * w];
+      row[0] = std::numeric_limits<double>::infinity();
+      steps[0] = 0;
+      if (i != m) {
+        const double c = above[0] + costs(i, 0, std::false_type{}).first;
+        if (c < row[0]) row[0] = c, steps[0] = 1;
+      }
+      for (std::size_t j = 1; j <= n; ++j) {
+        const auto [on_a, on_b] = costs(i, j, std::true_type{});
+        double best = std::numeric_limits<double>::infinity();
+        std::uint8_t from = 0;
+        const double c = above[j] + on_a;
         if (c < best) best = c, from = 1;
+        if (!(j == n && i != m)) {
+          const double d = row[j - 1] + on_b;
+          if (d < best) best = d, from = 2;
+        }
+        row[j] = best;
+        steps[j] = from;
       }
-      if (j > 0 && i > 0 && !(j == n && i != m)) {  // triangle (a_i, b_j, b_j-1)
-        const double c = cost[i * w + j - 1] + triangle_cost(i, j, pb[j - 1], length);
-        if (c < best) best = c, from = 2;
-      }
-      cost[i * w + j] = best;
-      step[i * w + j] = from;
     }
+  };
+  switch (criterion) {
+    case BandCriterion::kParameter:
+      run([&](std::size_t i, std::size_t j, auto) {
+        const double c = std::abs(param_a[i] - param_b[j]);
+        return std::pair{c, c};
+      });
+      break;
+    case BandCriterion::kLength:
+      if (geometry) {
+        run([&](std::size_t i, std::size_t j, auto) {
+          const double c = geometry->length_[slot_a[i] + slot_b[j]];
+          return std::pair{c, c};
+        });
+      } else {
+        run([&](std::size_t i, std::size_t j, auto) {
+          const double c = norm(pa[i] - pb[j]);
+          return std::pair{c, c};
+        });
+      }
+      break;
+    case BandCriterion::kArea:
+      // Area, plus a little of the spanning edge's length.
+      if (geometry) {
+        run([&](std::size_t i, std::size_t j, auto) {
+          const std::size_t k = slot_a[i] + slot_b[j];
+          const double tie = tie_weight * geometry->length_[k];
+          return std::pair{geometry->area_a_[k] + tie, geometry->area_b_[k] + tie};
+        });
+      } else {
+        run([&](std::size_t i, std::size_t j, auto on_b) {
+          const double tie = tie_weight * norm(pa[i] - pb[j]);
+          const double to_a = triangle_area(pa[i], pa[i - 1], pb[j]) + tie;
+          if constexpr (decltype(on_b)::value) {
+            return std::pair{to_a, triangle_area(pa[i], pb[j - 1], pb[j]) + tie};
+          } else {
+            return std::pair{to_a, 0.0};
+          }
+        });
+      }
+      break;
   }
   const std::size_t first = out.size();
   std::size_t i = m, j = n;

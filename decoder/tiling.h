@@ -38,6 +38,36 @@ void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> 
                std::span<const VertexIndex> b, std::vector<Triangle>& out,
                BandCriterion criterion = BandCriterion::kArea);
 
+//! What tile_band's program computes of two rings' geometry: per pair of a
+//! point of `a` and a point of `b`, the spanning edge's length and the areas
+//! of the two triangles that add it. Found once, it serves every tiling of
+//! the same rings from another alignment or by another criterion (a band
+//! that crosses is retiled up to a dozen ways), with the same values.
+class BandGeometry {
+ public:
+  //! Rings as tile_band takes them; `positions` must outlive this object.
+  BandGeometry(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
+               std::span<const VertexIndex> b);
+  //! Whether tile_band may read this for rings `a` (a rotation of the `a`
+  //! given) and `b` (the same `b`).
+  bool fits(std::span<const VertexIndex> a, std::span<const VertexIndex> b) const;
+
+ private:
+  friend void tile_band(const std::vector<Vec3>&, std::span<const VertexIndex>,
+                        std::span<const VertexIndex>, std::vector<Triangle>&, BandCriterion,
+                        const BandGeometry*);
+  std::vector<VertexIndex> a_, b_;
+  //! Per pair (x of a, y of b), at x * b.size() + y: |a_x b_y|, the area of
+  //! (a_x, a_x-1, b_y) and of (a_x, b_y-1, b_y), indices modulo the sizes.
+  std::vector<double> length_, area_a_, area_b_;
+};
+
+//! tile_band reading the lengths and areas from `geometry` (which must fit
+//! a and b) rather than computing them: the same band.
+void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
+               std::span<const VertexIndex> b, std::vector<Triangle>& out, BandCriterion criterion,
+               const BandGeometry* geometry);
+
 //! A ring with its thin fingers closed: `ring` is what is left of the
 //! ring, `ladder` the triangles across the fingers (on the ring's own points,
 //! using its edges as given).
