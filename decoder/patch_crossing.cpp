@@ -26,14 +26,31 @@ K::Point_3 point(const std::vector<Vec3>& positions, VertexIndex v) {
 // units of 1e-16), so a decision they make is one exact arithmetic makes.
 constexpr double kRounding = 1e-12;
 
-bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
-  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+// What the tests below read of a triangle's plane, found once per triangle
+// per sweep: its normal (e1 x e2, e1 and e2 its edges from its first corner)
+// and kRounding^2 |e1|^2 |e2|^2, the scale of that normal's rounding.
+struct Plane {
+  Vec3 normal;
+  double scale_squared = 0;
+};
+
+Plane plane_of(const std::vector<Vec3>& positions, const Triangle& t) {
   const Vec3 e1 = positions[t[1]] - positions[t[0]], e2 = positions[t[2]] - positions[t[0]];
-  const Vec3 n = cross(e1, e2);
-  const double bound_squared = kRounding * kRounding * dot(e1, e1) * dot(e2, e2);
-  if (bound_squared >= std::numeric_limits<double>::min() && dot(n, n) > bound_squared)
+  return {cross(e1, e2), kRounding * kRounding * dot(e1, e1) * dot(e2, e2)};
+}
+
+// `plane` is plane_of(t) when t has three distinct corners.
+bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t, const Plane& plane) {
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+  const double bound_squared = plane.scale_squared;
+  if (bound_squared >= std::numeric_limits<double>::min() &&
+      dot(plane.normal, plane.normal) > bound_squared)
     return false;
   return CGAL::collinear(point(positions, t[0]), point(positions, t[1]), point(positions, t[2]));
+}
+
+bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
+  return is_degenerate(positions, t, plane_of(positions, t));
 }
 
 // Whether doubles prove that the corners of `b` outside `a` all lie strictly
@@ -42,10 +59,11 @@ bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
 // against kRounding^2 |e1|^2 |e2|^2 |d|^2) rather than square roots taken
 // per corner: as sound, by the same margin, and its share of bull.off's
 // decode 18 -> 10 %. A bound too small to be a normal double decides nothing.
-bool strictly_beside(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
-  const Vec3 a0 = positions[a[0]], e1 = positions[a[1]] - a0, e2 = positions[a[2]] - a0;
-  const Vec3 normal = cross(e1, e2);
-  const double scale_squared = kRounding * kRounding * dot(e1, e1) * dot(e2, e2);
+bool strictly_beside(const std::vector<Vec3>& positions, const Triangle& a, const Plane& plane,
+                     const Triangle& b) {
+  const Vec3 a0 = positions[a[0]];
+  const Vec3& normal = plane.normal;
+  const double scale_squared = plane.scale_squared;
   int side = 0;
   for (const VertexIndex v : b) {
     if (v == a[0] || v == a[1] || v == a[2]) continue;
@@ -96,8 +114,9 @@ bool angles_apart(const std::vector<Vec3>& positions, const Triangle& a, int ia,
 // their projections, and so the triangles, are disjoint. This settles the
 // coplanar pairs of flat faces, for which exact arithmetic is slow.
 // Squares are compared, as in strictly_beside.
-bool edge_separates(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
-  const Vec3 normal = cross(positions[a[1]] - positions[a[0]], positions[a[2]] - positions[a[0]]);
+bool edge_separates(const std::vector<Vec3>& positions, const Triangle& a, const Plane& plane,
+                    const Triangle& b) {
+  const Vec3& normal = plane.normal;
   const double size_squared = kRounding * kRounding * dot(normal, normal);
   const auto outside = [&](const Triangle& t, const Triangle& other) {
     for (int i = 0; i < 3; ++i) {
@@ -133,13 +152,16 @@ bool edge_separates(const std::vector<Vec3>& positions, const Triangle& a, const
 // when they are coplanar and fold onto each other; with a shared vertex, when
 // the edge opposite it in either one meets the other; else when they
 // intersect at all. Doubles decide first where they can (see kRounding).
-bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
+// `plane_a`, `plane_b`: plane_of(a), plane_of(b).
+bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, const Plane& plane_a,
+                     const Triangle& b, const Plane& plane_b) {
   int shared = 0, ia = 0, ib = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (a[i] == b[j]) ++shared, ia = i, ib = j;
   if (shared == 3) return false;  // the same triangle twice: not a crossing
-  if (strictly_beside(positions, a, b) || strictly_beside(positions, b, a)) return false;
+  if (strictly_beside(positions, a, plane_a, b) || strictly_beside(positions, b, plane_b, a))
+    return false;
   if (shared == 2) {
     std::array<VertexIndex, 2> edge{};
     VertexIndex apex_a = 0, apex_b = 0;
@@ -173,12 +195,14 @@ bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, cons
                                   point(positions, b[(ib + 2) % 3]));
     return CGAL::do_intersect(ta, opposite_b) || CGAL::do_intersect(tb, opposite_a);
   }
-  if (edge_separates(positions, a, b)) return false;
+  if (edge_separates(positions, a, plane_a, b)) return false;
   return CGAL::do_intersect(ta, tb);
 }
 
 // Up to how many subjects sweep compares boxes pair by pair.
 constexpr std::size_t kFewSubjects = 16;
+// Below how many boxes CGAL's box intersection scans rather than splits.
+constexpr std::ptrdiff_t kCutoff = 1000;
 
 // Calls found(i, k) for each crossing pair of triangles[i], triangles[k]
 // with at least one of them a subject, until it returns true (then true).
@@ -199,16 +223,20 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
   // triangles whose box meets a subject's are asked, so few of them when
   // the subjects are few.
   std::vector<std::int8_t> degenerate(triangles.size(), -1);
+  std::vector<Plane> planes(triangles.size());
   const auto is_flat = [&](std::size_t i) {
-    if (degenerate[i] < 0) degenerate[i] = is_degenerate(positions, triangles[i]) ? 1 : 0;
+    if (degenerate[i] < 0) {
+      planes[i] = plane_of(positions, triangles[i]);
+      degenerate[i] = is_degenerate(positions, triangles[i], planes[i]) ? 1 : 0;
+    }
     return degenerate[i] == 1;
   };
   for (const Box& b : subjects)
     if (is_flat(b.info()) && found(b.info(), b.info())) return true;
   const auto check = [&](const Box& a, const Box& b) {
     const std::size_t i = a.info(), k = b.info();
-    if (!is_flat(i) && !is_flat(k) && triangles_cross(positions, triangles[i], triangles[k]) &&
-        found(i, k))
+    if (!is_flat(i) && !is_flat(k) &&
+        triangles_cross(positions, triangles[i], planes[i], triangles[k], planes[k]) && found(i, k))
       throw Stop{};
   };
   try {
@@ -230,11 +258,11 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
       return false;
     }
     // Closed boxes: triangles that only touch a neighbour's box still meet it.
-    CGAL::box_self_intersection_d(subjects.begin(), subjects.end(), check, std::ptrdiff_t(10),
+    CGAL::box_self_intersection_d(subjects.begin(), subjects.end(), check, kCutoff,
                                   CGAL::Box_intersection_d::CLOSED);
     if (!others.empty() && !subjects.empty())
       CGAL::box_intersection_d(subjects.begin(), subjects.end(), others.begin(), others.end(),
-                               check, std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED,
+                               check, kCutoff, CGAL::Box_intersection_d::CLOSED,
                                CGAL::Box_intersection_d::BIPARTITE);
   } catch (const Stop&) {
     return true;
