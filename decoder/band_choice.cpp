@@ -34,7 +34,9 @@ bool BandChoice::tile_untangled(const std::vector<VertexIndex>& a,
   bool clean = !patch_crosses(positions, band, around);
   if (!clean) {
     const bool self_crossing = patch_crosses(positions, band, {});
-    if (auto other = untangled_band(a, b, around, self_crossing)) {
+    // The other tilings are all tested against the same triangles.
+    SurfaceAround prepared(positions, around);
+    if (auto other = untangled_band(a, b, around, prepared, self_crossing)) {
       band = std::move(other->band);
       ++stats_.retiled_bands;
       stats_.closed_fingers += other->closed_fingers ? 1 : 0;
@@ -48,13 +50,14 @@ bool BandChoice::tile_untangled(const std::vector<VertexIndex>& a,
 std::optional<BandChoice::Retiled> BandChoice::untangled_band(const std::vector<VertexIndex>& a,
                                                               const std::vector<VertexIndex>& b,
                                                               const std::vector<Triangle>& around,
+                                                              SurfaceAround& prepared,
                                                               bool self_clean_will_do) {
   const std::vector<Vec3>& positions = surface_.positions();
   std::optional<Retiled> chosen;
   // Keeps `band` if it is clean (then the answer: true) or the first that
   // does not cross itself, when that will do.
   const auto consider = [&](std::vector<Triangle>& band, bool closed_fingers) {
-    const bool clean = !patch_crosses(positions, band, around);
+    const bool clean = !prepared.crossed_by(band);
     if (clean || (self_clean_will_do && !chosen && !patch_crosses(positions, band, {})))
       chosen = Retiled{std::move(band), clean, closed_fingers};
     return clean;

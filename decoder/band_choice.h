@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "decoder/patch_crossing.h"
 #include "decoder/surface_under_construction.h"
 #include "ergc/decode.h"
 #include "ergc/mesh.h"
@@ -69,12 +70,13 @@ class BandChoice {
     bool clean = false;
     bool closed_fingers = false;  //!< the default tiling after zip_fingers
   };
-  // The first other tiling that crosses neither itself nor `around` (clean),
+  // The first other tiling that crosses neither itself nor `around`
+  // (`prepared` over the same triangles) (clean),
   // else with `self_clean_will_do` the first that does not cross itself.
   std::optional<Retiled> untangled_band(const std::vector<VertexIndex>& a,
                                         const std::vector<VertexIndex>& b,
                                         const std::vector<Triangle>& around,
-                                        bool self_clean_will_do);
+                                        SurfaceAround& prepared, bool self_clean_will_do);
   double median_height(const std::vector<VertexIndex>& ring) const;
 
   const SurfaceUnderConstruction& surface_;

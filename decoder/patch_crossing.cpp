@@ -11,6 +11,7 @@
 
 #include "core/connectivity.h"
 #include "core/topology.h"
+#include "decoder/box_index.h"
 
 namespace ergc::decoder {
 namespace {
@@ -207,13 +208,16 @@ constexpr std::ptrdiff_t kCutoff = 1000;
 // Calls found(i, k) for each crossing pair of triangles[i], triangles[k]
 // with at least one of them a subject, until it returns true (then true).
 // CGAL's box intersection finds the pairs whose boxes meet.
+// `boxes`: the triangles' bounding boxes when the caller has them (else
+// empty).
 template <class Found>
 bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangles,
-           const std::vector<bool>& subject, Found found) {
+           const std::vector<bool>& subject, Found found, std::span<const BoundingBox> boxes = {}) {
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
   std::vector<Box> subjects, others;
   for (std::size_t i = 0; i < triangles.size(); ++i) {
-    const BoundingBox b = bounding_box(positions, triangles.subspan(i, 1));
+    const BoundingBox b =
+        boxes.empty() ? bounding_box(positions, triangles.subspan(i, 1)) : boxes[i];
     double lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
     (subject[i] ? subjects : others).emplace_back(lo, hi, i);
   }
@@ -318,6 +322,46 @@ std::vector<std::array<double, 2>> loop_crossings(
   return middles;
 }
 
+struct SurfaceAround::Index {
+  std::vector<BoundingBox> boxes;
+  BoxIndex grid;
+  std::vector<std::int8_t> degenerate;  // -1 until found
+  std::vector<Plane> planes;
+};
+
+SurfaceAround::SurfaceAround(const std::vector<Vec3>& positions, std::span<const Triangle> around)
+    : positions_(positions), around_(around), index_(std::make_unique<Index>()) {
+  for (std::size_t i = 0; i < around.size(); ++i)
+    index_->boxes.push_back(bounding_box(positions, around.subspan(i, 1)));
+  index_->grid.build(index_->boxes);
+  index_->degenerate.assign(around.size(), -1);
+  index_->planes.resize(around.size());
+}
+
+SurfaceAround::~SurfaceAround() = default;
+
+bool SurfaceAround::crossed_by(std::span<const Triangle> patch) {
+  // The patch's own pairs and degenerate triangles, as patch_crosses finds them.
+  if (patch_crosses(positions_, patch, {})) return true;
+  // Then each patch triangle against the triangles around whose boxes meet
+  // its box (closed boxes, as the sweep's): the pairs the sweep tests.
+  Index& index = *index_;
+  for (const Triangle& t : patch) {
+    const BoundingBox box = bounding_box(positions_, std::span<const Triangle>(&t, 1));
+    const Plane plane = plane_of(positions_, t);  // not degenerate: patch_crosses said so
+    for (const std::size_t k : index.grid.meeting(box, index.boxes)) {
+      if (index.degenerate[k] < 0) {
+        index.planes[k] = plane_of(positions_, around_[k]);
+        index.degenerate[k] = is_degenerate(positions_, around_[k], index.planes[k]) ? 1 : 0;
+      }
+      if (index.degenerate[k] == 0 &&
+          triangles_cross(positions_, t, plane, around_[k], index.planes[k]))
+        return true;
+    }
+  }
+  return false;
+}
+
 bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle> patch,
                    std::span<const Triangle> around) {
   std::vector<Triangle> all(patch.begin(), patch.end());
@@ -343,18 +387,23 @@ std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const std::vecto
 
 bool find_crossing_pair(const std::vector<Vec3>& positions, std::span<const Triangle> triangles,
                         const std::vector<bool>& subject,
-                        const std::function<bool(std::size_t, std::size_t)>& found) {
-  return sweep(positions, triangles, subject, found);
+                        const std::function<bool(std::size_t, std::size_t)>& found,
+                        std::span<const BoundingBox> boxes) {
+  return sweep(positions, triangles, subject, found, boxes);
 }
 
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
-                                            const std::vector<bool>& subject) {
+                                            const std::vector<bool>& subject,
+                                            std::span<const BoundingBox> boxes) {
   std::vector<bool> crossing(triangles.size(), false);
-  sweep(positions, triangles, subject, [&](std::size_t i, std::size_t k) {
-    crossing[i] = crossing[k] = true;
-    return false;
-  });
+  sweep(
+      positions, triangles, subject,
+      [&](std::size_t i, std::size_t k) {
+        crossing[i] = crossing[k] = true;
+        return false;
+      },
+      boxes);
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < triangles.size(); ++i)
     if (crossing[i]) out.push_back(i);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
@@ -24,12 +25,39 @@ namespace ergc::decoder {
 bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle> patch,
                    std::span<const Triangle> around);
 
+//! Triangles that one candidate patch after another is tested against (the
+//! surface built around a band or a node): their boxes in a grid
+//! (decoder/box_index.h), their planes and degeneracy found once, so a test
+//! costs the patch's own sweep and a look-up per patch triangle rather than
+//! a sweep of the patch with all of them. The positions of their corners
+//! must not change while it is used.
+class SurfaceAround {
+ public:
+  //! `positions` (which may grow) and `around` must outlive this object.
+  SurfaceAround(const std::vector<Vec3>& positions, std::span<const Triangle> around);
+  ~SurfaceAround();
+  SurfaceAround(const SurfaceAround&) = delete;
+  SurfaceAround& operator=(const SurfaceAround&) = delete;
+
+  //! patch_crosses(positions, patch, around): the same answer.
+  bool crossed_by(std::span<const Triangle> patch);
+
+ private:
+  struct Index;
+  const std::vector<Vec3>& positions_;
+  std::span<const Triangle> around_;
+  std::unique_ptr<Index> index_;
+};
+
 //! The indices of the triangles that cross another one or are degenerate
 //! (by the same rules), testing only pairs with at least one triangle whose
 //! `subject` entry is true (one entry per triangle), in increasing order.
+//! `boxes`: empty, or the triangles' bounding_box each, which the caller
+//! already has.
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
-                                            const std::vector<bool>& subject);
+                                            const std::vector<bool>& subject,
+                                            std::span<const BoundingBox> boxes = {});
 
 //! The crossing pairs behind crossing_triangles, each (i, k) with i <= k
 //! (i == k for a degenerate triangle), in increasing order.
@@ -42,7 +70,8 @@ std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const std::vecto
 //! needs to know whether some count is reached stop there.
 bool find_crossing_pair(const std::vector<Vec3>& positions, std::span<const Triangle> triangles,
                         const std::vector<bool>& subject,
-                        const std::function<bool(std::size_t, std::size_t)>& found);
+                        const std::function<bool(std::size_t, std::size_t)>& found,
+                        std::span<const BoundingBox> boxes = {});
 
 //! Where the surface crosses itself, for measuring rather than deciding: a
 //! point of each crossing pair's intersection (the mean of the points where

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "decoder/blending.h"
 #include "decoder/fallback_patches.h"
@@ -101,12 +102,23 @@ bool PatchSearch::commit_first_patch(const SketchNode& node, const std::vector<N
   // the right topology; the others are there to avoid crossings).
   const std::size_t choices = around ? kCutChoices : 1;
   std::vector<Triangle> tris;
+  // Candidates after the first are tested against `around` prepared once.
+  std::optional<SurfaceAround> prepared;
+  bool tested = false;
+  const auto crosses_around = [&] {
+    if (!tested) {
+      tested = true;
+      return patch_crosses(context_.surface.positions(), tris, *around);
+    }
+    if (!prepared) prepared.emplace(context_.surface.positions(), *around);
+    return prepared->crossed_by(tris);
+  };
   for (const PatchKind kind :
        {PatchKind::kLifted, PatchKind::kSplit, PatchKind::kMergeLower, PatchKind::kMergeUpper}) {
     for (std::size_t choice = 0; choice < choices; ++choice) {
       const bool built = build_patch(kind, choice, node, loops, mode, tris);
       if (built && acceptable_patch(context_.surface, context_.rings, tris, loops, first_new) &&
-          !(around && patch_crosses(context_.surface.positions(), tris, *around))) {
+          !(around && crosses_around())) {
         commit_patch(kind, tris);
         return true;
       }

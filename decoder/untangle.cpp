@@ -117,12 +117,14 @@ class Untangler {
     const std::vector<std::size_t> index = index_.meeting(near, boxes_);
     std::vector<Triangle> tris;
     std::vector<bool> subject;
+    std::vector<BoundingBox> boxes;
     for (const std::size_t t : index) {
       tris.push_back(mesh_.triangles[t]);
       subject.push_back(may_cross_[t]);
+      boxes.push_back(boxes_[t]);
     }
     Crossing out;
-    for (const std::size_t k : crossing_triangles(mesh_.positions, tris, subject)) {
+    for (const std::size_t k : crossing_triangles(mesh_.positions, tris, subject, boxes)) {
       ++out.near;
       if (boxes_[index[k]].overlaps(tangle)) out.inside.push_back(index[k]);
     }
@@ -222,20 +224,25 @@ class Untangler {
                  double enough = std::numeric_limits<double>::infinity()) {
     std::vector<Triangle> tris;
     std::vector<bool> subject;
+    std::vector<BoundingBox> boxes;  // fresh: every edit refreshes those it changes
     for (const std::size_t s : local_) {
       tris.push_back(mesh_.triangles[s]);
       subject.push_back(std::find(affected.begin(), affected.end(), s) != affected.end());
+      boxes.push_back(boxes_[s]);
     }
     std::vector<bool> counted(tris.size(), false);
     double m = 0;
-    find_crossing_pair(mesh_.positions, tris, subject, [&](std::size_t i, std::size_t k) {
-      for (const std::size_t x : {i, k}) {
-        if (counted[x]) continue;
-        counted[x] = true;
-        m += subject[x] ? weight : 1.0;
-      }
-      return m >= enough;
-    });
+    find_crossing_pair(
+        mesh_.positions, tris, subject,
+        [&](std::size_t i, std::size_t k) {
+          for (const std::size_t x : {i, k}) {
+            if (counted[x]) continue;
+            counted[x] = true;
+            m += subject[x] ? weight : 1.0;
+          }
+          return m >= enough;
+        },
+        boxes);
     return m;
   }
 
