@@ -1,6 +1,7 @@
 #include "decoder/blending.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <unordered_map>
 #include <utility>
 
@@ -24,13 +25,28 @@ void undo_crossing_moves(BuiltSurface& surface, const std::vector<Vec3>& unsmoot
                          DecodeStats& stats) {
   Mesh& mesh = surface.mesh;
   const std::size_t n = mesh.triangles.size();
-  std::vector<bool> may_move(n, false), crossed_before(n, false);
+  std::vector<bool> may_move(n, false);
   for (std::size_t t = 0; t < n; ++t) {
     for (const VertexIndex v : mesh.triangles[t])
       if (surface.movable[v] || surface.hub[v]) may_move[t] = true;
   }
-  for (const std::size_t t : crossing_triangles(unsmoothed, mesh.triangles, may_move))
-    crossed_before[t] = true;
+  // Whether a triangle crossed, before smoothing, another one with one of
+  // them able to move (-1: not asked yet). Only the few that cross after
+  // smoothing are asked, with the pairs that hold them: what a sweep of
+  // every triangle that may move would say of them.
+  std::vector<std::int8_t> crossed_before(n, -1);
+  const auto ask_before = [&](const std::vector<std::size_t>& crossing) {
+    std::vector<bool> asked(n, false);
+    bool any = false;
+    for (const std::size_t t : crossing)
+      if (crossed_before[t] < 0) asked[t] = any = true, crossed_before[t] = 0;
+    if (!any) return;
+    for (const auto& [i, k] : crossing_pairs(unsmoothed, mesh.triangles, asked)) {
+      if (!(may_move[i] || may_move[k])) continue;
+      if (asked[i]) crossed_before[i] = 1;
+      if (asked[k]) crossed_before[k] = 1;
+    }
+  };
   for (int round = 0; round < kUndoRounds; ++round) {
     std::vector<bool> moved(n, false);
     for (std::size_t t = 0; t < n; ++t) {
@@ -38,8 +54,11 @@ void undo_crossing_moves(BuiltSurface& surface, const std::vector<Vec3>& unsmoot
         if (mesh.positions[v] != unsmoothed[v]) moved[t] = true;
     }
     std::size_t undone = 0;
-    for (const std::size_t t : crossing_triangles(mesh.positions, mesh.triangles, moved)) {
-      if (crossed_before[t]) continue;
+    const std::vector<std::size_t> crossing =
+        crossing_triangles(mesh.positions, mesh.triangles, moved);
+    ask_before(crossing);
+    for (const std::size_t t : crossing) {
+      if (crossed_before[t] == 1) continue;
       for (const VertexIndex v : mesh.triangles[t]) {
         if (mesh.positions[v] != unsmoothed[v]) mesh.positions[v] = unsmoothed[v], ++undone;
       }
@@ -62,8 +81,10 @@ void untangle_left(BuiltSurface& surface, const std::vector<Vec3>& unsmoothed,
     for (const VertexIndex v : mesh.triangles[t])
       if (mesh.positions[v] != unsmoothed[v]) may_cross[t] = true;
   }
-  const UntangleStats untangled = untangle_crossings(mesh, surface.movable, contour_edges,
-                                                     may_cross, kUntangleBudget, contour_crossings);
+  // Only the edits are counted: what crosses after is not asked.
+  const UntangleStats untangled =
+      untangle_crossings(mesh, surface.movable, contour_edges, may_cross, kUntangleBudget,
+                         contour_crossings, false, false);
   stats.untangle_edits += untangled.flips + untangled.splits + untangled.moves;
 }
 

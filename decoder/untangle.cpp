@@ -30,14 +30,16 @@ class Untangler {
  public:
   Untangler(Mesh& mesh, std::vector<std::uint8_t>& movable,
             const std::unordered_set<std::uint64_t>& held, const std::vector<bool>& may_cross,
-            std::size_t budget, std::span<const Vec3> unavoidable, bool all_or_nothing)
+            std::size_t budget, std::span<const Vec3> unavoidable, bool all_or_nothing,
+            bool count_after)
       : mesh_(mesh),
         movable_(movable),
         held_(held),
         may_cross_(may_cross),
         budget_(budget),
         unavoidable_(unavoidable),
-        all_or_nothing_(all_or_nothing) {}
+        all_or_nothing_(all_or_nothing),
+        count_after_(count_after) {}
 
   UntangleStats run() {
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) boxes_.push_back(box(t));
@@ -59,7 +61,7 @@ class Untangler {
         break;
       }
     }
-    stats_.crossing_after = all_crossing().size();
+    if (count_after_) stats_.crossing_after = all_crossing().size();
     return stats_;
   }
 
@@ -420,6 +422,7 @@ class Untangler {
   std::size_t budget_;
   std::span<const Vec3> unavoidable_;
   bool all_or_nothing_;
+  bool count_after_;
   UntangleStats stats_;
   std::vector<BoundingBox> boxes_;         //!< one per triangle of mesh_
   BoxIndex index_;                         //!< over boxes_, told of every box that changes
@@ -432,8 +435,10 @@ class Untangler {
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
                                  const std::unordered_set<std::uint64_t>& held,
                                  const std::vector<bool>& may_cross, std::size_t budget,
-                                 std::span<const Vec3> unavoidable, bool all_or_nothing) {
-  return Untangler(mesh, movable, held, may_cross, budget, unavoidable, all_or_nothing).run();
+                                 std::span<const Vec3> unavoidable, bool all_or_nothing,
+                                 bool count_after) {
+  return Untangler(mesh, movable, held, may_cross, budget, unavoidable, all_or_nothing, count_after)
+      .run();
 }
 
 }  // namespace ergc::decoder

@@ -54,10 +54,12 @@ struct UntangleStats {
 //! rounds that take none of its crossings out saves more, 18–21 % of bull's
 //! decode, but gave up tangles that later rounds undo: bull at 32 slices
 //! then kept a crossing.)
+//! `count_after`: find crossing_after (a sweep of the whole mesh); without
+//! it, it is left at crossing_before.
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
                                  const std::unordered_set<std::uint64_t>& held,
                                  const std::vector<bool>& may_cross, std::size_t budget,
                                  std::span<const Vec3> unavoidable = {},
-                                 bool all_or_nothing = false);
+                                 bool all_or_nothing = false, bool count_after = true);
 
 }  // namespace ergc::decoder
