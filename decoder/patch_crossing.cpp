@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "core/connectivity.h"
 #include "core/topology.h"
@@ -213,21 +214,12 @@ constexpr std::ptrdiff_t kCutoff = 1000;
 template <class Found>
 bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangles,
            const std::vector<bool>& subject, Found found, std::span<const BoundingBox> boxes = {}) {
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-  std::vector<Box> subjects, others;
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    const BoundingBox b =
-        boxes.empty() ? bounding_box(positions, triangles.subspan(i, 1)) : boxes[i];
-    double lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
-    (subject[i] ? subjects : others).emplace_back(lo, hi, i);
-  }
-  struct Stop {};
   // CGAL reports a degenerate face as crossing itself; so does this. Pairs
   // with a degenerate triangle are not tested further (CGAL cannot). Only
   // triangles whose box meets a subject's are asked, so few of them when
   // the subjects are few.
   std::vector<std::int8_t> degenerate(triangles.size(), -1);
-  std::vector<Plane> planes(triangles.size());
+  std::vector<Plane> planes(triangles.size());  // each set with its degenerate entry
   const auto is_flat = [&](std::size_t i) {
     if (degenerate[i] < 0) {
       planes[i] = plane_of(positions, triangles[i]);
@@ -235,38 +227,61 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
     }
     return degenerate[i] == 1;
   };
-  for (const Box& b : subjects)
-    if (is_flat(b.info()) && found(b.info(), b.info())) return true;
+  // Whether the pair crosses and found() says to stop there.
+  const auto stops_at = [&](std::size_t i, std::size_t k) {
+    return !is_flat(i) && !is_flat(k) &&
+           triangles_cross(positions, triangles[i], planes[i], triangles[k], planes[k]) &&
+           found(i, k);
+  };
+  std::vector<std::size_t> subjects;
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    if (subject[i]) subjects.push_back(i);
+  for (const std::size_t i : subjects)
+    if (is_flat(i) && found(i, i)) return true;
+  // Untangling measures a few edited triangles against their neighbourhood
+  // thousands of times: there, testing each subject's box against every
+  // box costs less than the sweep's sorting (and stopping needs no throw).
+  if (subjects.size() <= kFewSubjects) {
+    std::vector<BoundingBox> own;
+    if (boxes.empty()) {
+      for (std::size_t i = 0; i < triangles.size(); ++i)
+        own.push_back(bounding_box(positions, triangles.subspan(i, 1)));
+      boxes = own;
+    }
+    const auto meet = [&](std::size_t a, std::size_t b) {
+      const BoundingBox &x = boxes[a], &y = boxes[b];
+      for (int d = 0; d < 3; ++d)
+        if (x.min[d] > y.max[d] || y.min[d] > x.max[d]) return false;
+      return true;
+    };
+    for (std::size_t s = 0; s < subjects.size(); ++s) {
+      const std::size_t i = subjects[s];
+      for (std::size_t t = s + 1; t < subjects.size(); ++t)
+        if (meet(i, subjects[t]) && stops_at(i, subjects[t])) return true;
+      for (std::size_t k = 0; k < triangles.size(); ++k)
+        if (!subject[k] && meet(i, k) && stops_at(i, k)) return true;
+    }
+    return false;
+  }
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  std::vector<Box> subject_boxes, others;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const BoundingBox b =
+        boxes.empty() ? bounding_box(positions, triangles.subspan(i, 1)) : boxes[i];
+    double lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
+    (subject[i] ? subject_boxes : others).emplace_back(lo, hi, i);
+  }
+  struct Stop {};
   const auto check = [&](const Box& a, const Box& b) {
-    const std::size_t i = a.info(), k = b.info();
-    if (!is_flat(i) && !is_flat(k) &&
-        triangles_cross(positions, triangles[i], planes[i], triangles[k], planes[k]) && found(i, k))
-      throw Stop{};
+    if (stops_at(a.info(), b.info())) throw Stop{};
   };
   try {
-    // Untangling measures a few edited triangles against their neighbourhood
-    // thousands of times: there, testing each subject's box against every
-    // box costs less than the sweep's sorting.
-    if (subjects.size() <= kFewSubjects) {
-      const auto meet = [](const Box& a, const Box& b) {
-        for (int d = 0; d < 3; ++d)
-          if (a.min_coord(d) > b.max_coord(d) || b.min_coord(d) > a.max_coord(d)) return false;
-        return true;
-      };
-      for (std::size_t i = 0; i < subjects.size(); ++i) {
-        for (std::size_t k = i + 1; k < subjects.size(); ++k)
-          if (meet(subjects[i], subjects[k])) check(subjects[i], subjects[k]);
-        for (const Box& other : others)
-          if (meet(subjects[i], other)) check(subjects[i], other);
-      }
-      return false;
-    }
     // Closed boxes: triangles that only touch a neighbour's box still meet it.
-    CGAL::box_self_intersection_d(subjects.begin(), subjects.end(), check, kCutoff,
+    CGAL::box_self_intersection_d(subject_boxes.begin(), subject_boxes.end(), check, kCutoff,
                                   CGAL::Box_intersection_d::CLOSED);
-    if (!others.empty() && !subjects.empty())
-      CGAL::box_intersection_d(subjects.begin(), subjects.end(), others.begin(), others.end(),
-                               check, kCutoff, CGAL::Box_intersection_d::CLOSED,
+    if (!others.empty() && !subject_boxes.empty())
+      CGAL::box_intersection_d(subject_boxes.begin(), subject_boxes.end(), others.begin(),
+                               others.end(), check, kCutoff, CGAL::Box_intersection_d::CLOSED,
                                CGAL::Box_intersection_d::BIPARTITE);
   } catch (const Stop&) {
     return true;
