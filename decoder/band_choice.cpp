@@ -11,6 +11,13 @@
 #include "decoder/untangle.h"
 
 namespace ergc::decoder {
+namespace {
+
+// Up to how many pairs of ring points a band's geometry is kept for its
+// retilings (three doubles each).
+constexpr std::size_t kMaxGeometryPairs = std::size_t{1} << 20;
+
+}  // namespace
 
 BandChoice::BandChoice(const SurfaceUnderConstruction& surface, const Vec3& up,
                        std::span<const Vec3> contour_crossings, DecodeStats& stats)
@@ -27,7 +34,9 @@ bool BandChoice::tile_untangled(const std::vector<VertexIndex>& a,
   bool clean = !patch_crosses(positions, band, around);
   if (!clean) {
     const bool self_crossing = patch_crosses(positions, band, {});
-    if (auto other = untangled_band(a, b, around, self_crossing)) {
+    // The other tilings are all tested against the same triangles.
+    SurfaceAround prepared(positions, around);
+    if (auto other = untangled_band(a, b, around, prepared, self_crossing)) {
       band = std::move(other->band);
       ++stats_.retiled_bands;
       stats_.closed_fingers += other->closed_fingers ? 1 : 0;
@@ -41,18 +50,22 @@ bool BandChoice::tile_untangled(const std::vector<VertexIndex>& a,
 std::optional<BandChoice::Retiled> BandChoice::untangled_band(const std::vector<VertexIndex>& a,
                                                               const std::vector<VertexIndex>& b,
                                                               const std::vector<Triangle>& around,
+                                                              SurfaceAround& prepared,
                                                               bool self_clean_will_do) {
   const std::vector<Vec3>& positions = surface_.positions();
   std::optional<Retiled> chosen;
   // Keeps `band` if it is clean (then the answer: true) or the first that
   // does not cross itself, when that will do.
   const auto consider = [&](std::vector<Triangle>& band, bool closed_fingers) {
-    const bool clean = !patch_crosses(positions, band, around);
+    const bool clean = !prepared.crossed_by(band);
     if (clean || (self_clean_will_do && !chosen && !patch_crosses(positions, band, {})))
       chosen = Retiled{std::move(band), clean, closed_fingers};
     return clean;
   };
   const std::size_t m = a.size();
+  // The rings' lengths and areas, found at the first tiling that reads
+  // them, unless there are too many pairs to keep.
+  std::optional<BandGeometry> geometry;
   for (const BandCriterion criterion :
        {BandCriterion::kArea, BandCriterion::kParameter, BandCriterion::kLength}) {
     // The alignment starts at a's first vertex, or a quarter, a half or
@@ -64,8 +77,10 @@ std::optional<BandChoice::Retiled> BandChoice::untangled_band(const std::vector<
       std::vector<VertexIndex> rotated = a;
       std::rotate(rotated.begin(), rotated.begin() + static_cast<std::ptrdiff_t>(quarter * m / 4),
                   rotated.end());
+      if (!geometry && criterion != BandCriterion::kParameter && m * b.size() <= kMaxGeometryPairs)
+        geometry.emplace(positions, a, b);
       std::vector<Triangle> band;
-      tile_band(positions, rotated, b, band, criterion);
+      tile_band(positions, rotated, b, band, criterion, geometry ? &*geometry : nullptr);
       if (consider(band, false)) return chosen;
     }
   }

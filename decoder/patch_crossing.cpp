@@ -8,9 +8,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "core/connectivity.h"
 #include "core/topology.h"
+#include "decoder/box_index.h"
 
 namespace ergc::decoder {
 namespace {
@@ -26,14 +28,31 @@ K::Point_3 point(const std::vector<Vec3>& positions, VertexIndex v) {
 // units of 1e-16), so a decision they make is one exact arithmetic makes.
 constexpr double kRounding = 1e-12;
 
-bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
-  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+// What the tests below read of a triangle's plane, found once per triangle
+// per sweep: its normal (e1 x e2, e1 and e2 its edges from its first corner)
+// and kRounding^2 |e1|^2 |e2|^2, the scale of that normal's rounding.
+struct Plane {
+  Vec3 normal;
+  double scale_squared = 0;
+};
+
+Plane plane_of(const std::vector<Vec3>& positions, const Triangle& t) {
   const Vec3 e1 = positions[t[1]] - positions[t[0]], e2 = positions[t[2]] - positions[t[0]];
-  const Vec3 n = cross(e1, e2);
-  const double bound_squared = kRounding * kRounding * dot(e1, e1) * dot(e2, e2);
-  if (bound_squared >= std::numeric_limits<double>::min() && dot(n, n) > bound_squared)
+  return {cross(e1, e2), kRounding * kRounding * dot(e1, e1) * dot(e2, e2)};
+}
+
+// `plane` is plane_of(t) when t has three distinct corners.
+bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t, const Plane& plane) {
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+  const double bound_squared = plane.scale_squared;
+  if (bound_squared >= std::numeric_limits<double>::min() &&
+      dot(plane.normal, plane.normal) > bound_squared)
     return false;
   return CGAL::collinear(point(positions, t[0]), point(positions, t[1]), point(positions, t[2]));
+}
+
+bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
+  return is_degenerate(positions, t, plane_of(positions, t));
 }
 
 // Whether doubles prove that the corners of `b` outside `a` all lie strictly
@@ -42,10 +61,11 @@ bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
 // against kRounding^2 |e1|^2 |e2|^2 |d|^2) rather than square roots taken
 // per corner: as sound, by the same margin, and its share of bull.off's
 // decode 18 -> 10 %. A bound too small to be a normal double decides nothing.
-bool strictly_beside(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
-  const Vec3 a0 = positions[a[0]], e1 = positions[a[1]] - a0, e2 = positions[a[2]] - a0;
-  const Vec3 normal = cross(e1, e2);
-  const double scale_squared = kRounding * kRounding * dot(e1, e1) * dot(e2, e2);
+bool strictly_beside(const std::vector<Vec3>& positions, const Triangle& a, const Plane& plane,
+                     const Triangle& b) {
+  const Vec3 a0 = positions[a[0]];
+  const Vec3& normal = plane.normal;
+  const double scale_squared = plane.scale_squared;
   int side = 0;
   for (const VertexIndex v : b) {
     if (v == a[0] || v == a[1] || v == a[2]) continue;
@@ -96,8 +116,9 @@ bool angles_apart(const std::vector<Vec3>& positions, const Triangle& a, int ia,
 // their projections, and so the triangles, are disjoint. This settles the
 // coplanar pairs of flat faces, for which exact arithmetic is slow.
 // Squares are compared, as in strictly_beside.
-bool edge_separates(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
-  const Vec3 normal = cross(positions[a[1]] - positions[a[0]], positions[a[2]] - positions[a[0]]);
+bool edge_separates(const std::vector<Vec3>& positions, const Triangle& a, const Plane& plane,
+                    const Triangle& b) {
+  const Vec3& normal = plane.normal;
   const double size_squared = kRounding * kRounding * dot(normal, normal);
   const auto outside = [&](const Triangle& t, const Triangle& other) {
     for (int i = 0; i < 3; ++i) {
@@ -133,13 +154,16 @@ bool edge_separates(const std::vector<Vec3>& positions, const Triangle& a, const
 // when they are coplanar and fold onto each other; with a shared vertex, when
 // the edge opposite it in either one meets the other; else when they
 // intersect at all. Doubles decide first where they can (see kRounding).
-bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, const Triangle& b) {
+// `plane_a`, `plane_b`: plane_of(a), plane_of(b).
+bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, const Plane& plane_a,
+                     const Triangle& b, const Plane& plane_b) {
   int shared = 0, ia = 0, ib = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (a[i] == b[j]) ++shared, ia = i, ib = j;
   if (shared == 3) return false;  // the same triangle twice: not a crossing
-  if (strictly_beside(positions, a, b) || strictly_beside(positions, b, a)) return false;
+  if (strictly_beside(positions, a, plane_a, b) || strictly_beside(positions, b, plane_b, a))
+    return false;
   if (shared == 2) {
     std::array<VertexIndex, 2> edge{};
     VertexIndex apex_a = 0, apex_b = 0;
@@ -173,68 +197,91 @@ bool triangles_cross(const std::vector<Vec3>& positions, const Triangle& a, cons
                                   point(positions, b[(ib + 2) % 3]));
     return CGAL::do_intersect(ta, opposite_b) || CGAL::do_intersect(tb, opposite_a);
   }
-  if (edge_separates(positions, a, b)) return false;
+  if (edge_separates(positions, a, plane_a, b)) return false;
   return CGAL::do_intersect(ta, tb);
 }
 
 // Up to how many subjects sweep compares boxes pair by pair.
 constexpr std::size_t kFewSubjects = 16;
+// Below how many boxes CGAL's box intersection scans rather than splits.
+constexpr std::ptrdiff_t kCutoff = 1000;
 
 // Calls found(i, k) for each crossing pair of triangles[i], triangles[k]
 // with at least one of them a subject, until it returns true (then true).
 // CGAL's box intersection finds the pairs whose boxes meet.
+// `boxes`: the triangles' bounding boxes when the caller has them (else
+// empty).
 template <class Found>
 bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangles,
-           const std::vector<bool>& subject, Found found) {
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-  std::vector<Box> subjects, others;
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    const BoundingBox b = bounding_box(positions, triangles.subspan(i, 1));
-    double lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
-    (subject[i] ? subjects : others).emplace_back(lo, hi, i);
-  }
-  struct Stop {};
+           const std::vector<bool>& subject, Found found, std::span<const BoundingBox> boxes = {}) {
   // CGAL reports a degenerate face as crossing itself; so does this. Pairs
   // with a degenerate triangle are not tested further (CGAL cannot). Only
   // triangles whose box meets a subject's are asked, so few of them when
   // the subjects are few.
   std::vector<std::int8_t> degenerate(triangles.size(), -1);
+  std::vector<Plane> planes(triangles.size());  // each set with its degenerate entry
   const auto is_flat = [&](std::size_t i) {
-    if (degenerate[i] < 0) degenerate[i] = is_degenerate(positions, triangles[i]) ? 1 : 0;
+    if (degenerate[i] < 0) {
+      planes[i] = plane_of(positions, triangles[i]);
+      degenerate[i] = is_degenerate(positions, triangles[i], planes[i]) ? 1 : 0;
+    }
     return degenerate[i] == 1;
   };
-  for (const Box& b : subjects)
-    if (is_flat(b.info()) && found(b.info(), b.info())) return true;
+  // Whether the pair crosses and found() says to stop there.
+  const auto stops_at = [&](std::size_t i, std::size_t k) {
+    return !is_flat(i) && !is_flat(k) &&
+           triangles_cross(positions, triangles[i], planes[i], triangles[k], planes[k]) &&
+           found(i, k);
+  };
+  std::vector<std::size_t> subjects;
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    if (subject[i]) subjects.push_back(i);
+  for (const std::size_t i : subjects)
+    if (is_flat(i) && found(i, i)) return true;
+  // Untangling measures a few edited triangles against their neighbourhood
+  // thousands of times: there, testing each subject's box against every
+  // box costs less than the sweep's sorting (and stopping needs no throw).
+  if (subjects.size() <= kFewSubjects) {
+    std::vector<BoundingBox> own;
+    if (boxes.empty()) {
+      for (std::size_t i = 0; i < triangles.size(); ++i)
+        own.push_back(bounding_box(positions, triangles.subspan(i, 1)));
+      boxes = own;
+    }
+    const auto meet = [&](std::size_t a, std::size_t b) {
+      const BoundingBox &x = boxes[a], &y = boxes[b];
+      for (int d = 0; d < 3; ++d)
+        if (x.min[d] > y.max[d] || y.min[d] > x.max[d]) return false;
+      return true;
+    };
+    for (std::size_t s = 0; s < subjects.size(); ++s) {
+      const std::size_t i = subjects[s];
+      for (std::size_t t = s + 1; t < subjects.size(); ++t)
+        if (meet(i, subjects[t]) && stops_at(i, subjects[t])) return true;
+      for (std::size_t k = 0; k < triangles.size(); ++k)
+        if (!subject[k] && meet(i, k) && stops_at(i, k)) return true;
+    }
+    return false;
+  }
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  std::vector<Box> subject_boxes, others;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const BoundingBox b =
+        boxes.empty() ? bounding_box(positions, triangles.subspan(i, 1)) : boxes[i];
+    double lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
+    (subject[i] ? subject_boxes : others).emplace_back(lo, hi, i);
+  }
+  struct Stop {};
   const auto check = [&](const Box& a, const Box& b) {
-    const std::size_t i = a.info(), k = b.info();
-    if (!is_flat(i) && !is_flat(k) && triangles_cross(positions, triangles[i], triangles[k]) &&
-        found(i, k))
-      throw Stop{};
+    if (stops_at(a.info(), b.info())) throw Stop{};
   };
   try {
-    // Untangling measures a few edited triangles against their neighbourhood
-    // thousands of times: there, testing each subject's box against every
-    // box costs less than the sweep's sorting.
-    if (subjects.size() <= kFewSubjects) {
-      const auto meet = [](const Box& a, const Box& b) {
-        for (int d = 0; d < 3; ++d)
-          if (a.min_coord(d) > b.max_coord(d) || b.min_coord(d) > a.max_coord(d)) return false;
-        return true;
-      };
-      for (std::size_t i = 0; i < subjects.size(); ++i) {
-        for (std::size_t k = i + 1; k < subjects.size(); ++k)
-          if (meet(subjects[i], subjects[k])) check(subjects[i], subjects[k]);
-        for (const Box& other : others)
-          if (meet(subjects[i], other)) check(subjects[i], other);
-      }
-      return false;
-    }
     // Closed boxes: triangles that only touch a neighbour's box still meet it.
-    CGAL::box_self_intersection_d(subjects.begin(), subjects.end(), check, std::ptrdiff_t(10),
+    CGAL::box_self_intersection_d(subject_boxes.begin(), subject_boxes.end(), check, kCutoff,
                                   CGAL::Box_intersection_d::CLOSED);
-    if (!others.empty() && !subjects.empty())
-      CGAL::box_intersection_d(subjects.begin(), subjects.end(), others.begin(), others.end(),
-                               check, std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED,
+    if (!others.empty() && !subject_boxes.empty())
+      CGAL::box_intersection_d(subject_boxes.begin(), subject_boxes.end(), others.begin(),
+                               others.end(), check, kCutoff, CGAL::Box_intersection_d::CLOSED,
                                CGAL::Box_intersection_d::BIPARTITE);
   } catch (const Stop&) {
     return true;
@@ -290,6 +337,46 @@ std::vector<std::array<double, 2>> loop_crossings(
   return middles;
 }
 
+struct SurfaceAround::Index {
+  std::vector<BoundingBox> boxes;
+  BoxIndex grid;
+  std::vector<std::int8_t> degenerate;  // -1 until found
+  std::vector<Plane> planes;
+};
+
+SurfaceAround::SurfaceAround(const std::vector<Vec3>& positions, std::span<const Triangle> around)
+    : positions_(positions), around_(around), index_(std::make_unique<Index>()) {
+  for (std::size_t i = 0; i < around.size(); ++i)
+    index_->boxes.push_back(bounding_box(positions, around.subspan(i, 1)));
+  index_->grid.build(index_->boxes);
+  index_->degenerate.assign(around.size(), -1);
+  index_->planes.resize(around.size());
+}
+
+SurfaceAround::~SurfaceAround() = default;
+
+bool SurfaceAround::crossed_by(std::span<const Triangle> patch) {
+  // The patch's own pairs and degenerate triangles, as patch_crosses finds them.
+  if (patch_crosses(positions_, patch, {})) return true;
+  // Then each patch triangle against the triangles around whose boxes meet
+  // its box (closed boxes, as the sweep's): the pairs the sweep tests.
+  Index& index = *index_;
+  for (const Triangle& t : patch) {
+    const BoundingBox box = bounding_box(positions_, std::span<const Triangle>(&t, 1));
+    const Plane plane = plane_of(positions_, t);  // not degenerate: patch_crosses said so
+    for (const std::size_t k : index.grid.meeting(box, index.boxes)) {
+      if (index.degenerate[k] < 0) {
+        index.planes[k] = plane_of(positions_, around_[k]);
+        index.degenerate[k] = is_degenerate(positions_, around_[k], index.planes[k]) ? 1 : 0;
+      }
+      if (index.degenerate[k] == 0 &&
+          triangles_cross(positions_, t, plane, around_[k], index.planes[k]))
+        return true;
+    }
+  }
+  return false;
+}
+
 bool patch_crosses(const std::vector<Vec3>& positions, std::span<const Triangle> patch,
                    std::span<const Triangle> around) {
   std::vector<Triangle> all(patch.begin(), patch.end());
@@ -315,18 +402,23 @@ std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const std::vecto
 
 bool find_crossing_pair(const std::vector<Vec3>& positions, std::span<const Triangle> triangles,
                         const std::vector<bool>& subject,
-                        const std::function<bool(std::size_t, std::size_t)>& found) {
-  return sweep(positions, triangles, subject, found);
+                        const std::function<bool(std::size_t, std::size_t)>& found,
+                        std::span<const BoundingBox> boxes) {
+  return sweep(positions, triangles, subject, found, boxes);
 }
 
 std::vector<std::size_t> crossing_triangles(const std::vector<Vec3>& positions,
                                             std::span<const Triangle> triangles,
-                                            const std::vector<bool>& subject) {
+                                            const std::vector<bool>& subject,
+                                            std::span<const BoundingBox> boxes) {
   std::vector<bool> crossing(triangles.size(), false);
-  sweep(positions, triangles, subject, [&](std::size_t i, std::size_t k) {
-    crossing[i] = crossing[k] = true;
-    return false;
-  });
+  sweep(
+      positions, triangles, subject,
+      [&](std::size_t i, std::size_t k) {
+        crossing[i] = crossing[k] = true;
+        return false;
+      },
+      boxes);
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < triangles.size(); ++i)
     if (crossing[i]) out.push_back(i);

@@ -30,14 +30,16 @@ class Untangler {
  public:
   Untangler(Mesh& mesh, std::vector<std::uint8_t>& movable,
             const std::unordered_set<std::uint64_t>& held, const std::vector<bool>& may_cross,
-            std::size_t budget, std::span<const Vec3> unavoidable, bool all_or_nothing)
+            std::size_t budget, std::span<const Vec3> unavoidable, bool all_or_nothing,
+            bool count_after)
       : mesh_(mesh),
         movable_(movable),
         held_(held),
         may_cross_(may_cross),
         budget_(budget),
         unavoidable_(unavoidable),
-        all_or_nothing_(all_or_nothing) {}
+        all_or_nothing_(all_or_nothing),
+        count_after_(count_after) {}
 
   UntangleStats run() {
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) boxes_.push_back(box(t));
@@ -59,7 +61,7 @@ class Untangler {
         break;
       }
     }
-    stats_.crossing_after = all_crossing().size();
+    if (count_after_) stats_.crossing_after = all_crossing().size();
     return stats_;
   }
 
@@ -117,12 +119,14 @@ class Untangler {
     const std::vector<std::size_t> index = index_.meeting(near, boxes_);
     std::vector<Triangle> tris;
     std::vector<bool> subject;
+    std::vector<BoundingBox> boxes;
     for (const std::size_t t : index) {
       tris.push_back(mesh_.triangles[t]);
       subject.push_back(may_cross_[t]);
+      boxes.push_back(boxes_[t]);
     }
     Crossing out;
-    for (const std::size_t k : crossing_triangles(mesh_.positions, tris, subject)) {
+    for (const std::size_t k : crossing_triangles(mesh_.positions, tris, subject, boxes)) {
       ++out.near;
       if (boxes_[index[k]].overlaps(tangle)) out.inside.push_back(index[k]);
     }
@@ -222,20 +226,25 @@ class Untangler {
                  double enough = std::numeric_limits<double>::infinity()) {
     std::vector<Triangle> tris;
     std::vector<bool> subject;
+    std::vector<BoundingBox> boxes;  // fresh: every edit refreshes those it changes
     for (const std::size_t s : local_) {
       tris.push_back(mesh_.triangles[s]);
       subject.push_back(std::find(affected.begin(), affected.end(), s) != affected.end());
+      boxes.push_back(boxes_[s]);
     }
     std::vector<bool> counted(tris.size(), false);
     double m = 0;
-    find_crossing_pair(mesh_.positions, tris, subject, [&](std::size_t i, std::size_t k) {
-      for (const std::size_t x : {i, k}) {
-        if (counted[x]) continue;
-        counted[x] = true;
-        m += subject[x] ? weight : 1.0;
-      }
-      return m >= enough;
-    });
+    find_crossing_pair(
+        mesh_.positions, tris, subject,
+        [&](std::size_t i, std::size_t k) {
+          for (const std::size_t x : {i, k}) {
+            if (counted[x]) continue;
+            counted[x] = true;
+            m += subject[x] ? weight : 1.0;
+          }
+          return m >= enough;
+        },
+        boxes);
     return m;
   }
 
@@ -413,6 +422,7 @@ class Untangler {
   std::size_t budget_;
   std::span<const Vec3> unavoidable_;
   bool all_or_nothing_;
+  bool count_after_;
   UntangleStats stats_;
   std::vector<BoundingBox> boxes_;         //!< one per triangle of mesh_
   BoxIndex index_;                         //!< over boxes_, told of every box that changes
@@ -425,8 +435,10 @@ class Untangler {
 UntangleStats untangle_crossings(Mesh& mesh, std::vector<std::uint8_t>& movable,
                                  const std::unordered_set<std::uint64_t>& held,
                                  const std::vector<bool>& may_cross, std::size_t budget,
-                                 std::span<const Vec3> unavoidable, bool all_or_nothing) {
-  return Untangler(mesh, movable, held, may_cross, budget, unavoidable, all_or_nothing).run();
+                                 std::span<const Vec3> unavoidable, bool all_or_nothing,
+                                 bool count_after) {
+  return Untangler(mesh, movable, held, may_cross, budget, unavoidable, all_or_nothing, count_after)
+      .run();
 }
 
 }  // namespace ergc::decoder
