@@ -129,11 +129,8 @@ bool pair_stays_apart(const SketchContour& a_before, const SketchContour& b_befo
                       const std::vector<std::array<double, 2>>& a,
                       const std::vector<std::array<double, 2>>& b) {
   const std::vector<Point> pa = to_points(a), pb = to_points(b);
-  const std::set<std::pair<double, double>> points_a([&] {
-    std::set<std::pair<double, double>> out;
-    for (const auto& q : a) out.insert({q[0], q[1]});
-    return out;
-  }());
+  std::set<std::pair<double, double>> points_a;
+  for (const auto& q : a) points_a.insert({q[0], q[1]});
   for (const auto& q : b) {
     if (points_a.count({q[0], q[1]}) > 0) return false;
   }

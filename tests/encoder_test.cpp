@@ -313,6 +313,32 @@ TEST(Quantization, EachContourGoesOntoTheCoarsestSubGridItsLevelAllows) {
   }
 }
 
+TEST(Quantization, APairOfContoursStaysApartExactlyWhenItsLevelWould) {
+  const Sketch s = nested_circles(64);  // outer r 2, inner r 1.9 (reversed), lone r 1 at x 4.5
+  const SketchContour &outer = s.contours[0], &inner = s.contours[1], &lone = s.contours[2];
+  const auto moved = [](const SketchContour& c, double dx, double scale) {
+    std::vector<std::array<double, 2>> out;
+    for (const auto& p : c.points) out.push_back({p[0] * scale + dx, p[1] * scale});
+    return out;
+  };
+  const auto agree = [&](const SketchContour& a, const SketchContour& b,
+                         const std::vector<std::array<double, 2>>& a_after,
+                         const std::vector<std::array<double, 2>>& b_after) {
+    const bool pair = encoder::pair_stays_apart(a, b, a_after, b_after);
+    EXPECT_EQ(pair, encoder::level_stays_consistent({&a, &b}, {a_after, b_after}));
+    return pair;
+  };
+  EXPECT_TRUE(agree(outer, lone, outer.points, lone.points));
+  EXPECT_TRUE(agree(outer, inner, outer.points, inner.points));
+  EXPECT_FALSE(agree(outer, lone, outer.points, moved(lone, -2.0, 1.0)));   // crossing
+  EXPECT_FALSE(agree(outer, inner, outer.points, moved(inner, 0, 1.1)));    // crossing
+  EXPECT_FALSE(agree(outer, inner, outer.points, moved(inner, 0, 1.2)));    // no longer inside
+  EXPECT_FALSE(agree(outer, lone, outer.points, moved(lone, -2.25, 0.5)));  // now inside
+  std::vector<std::array<double, 2>> touching = lone.points;
+  touching[0] = outer.points[0];  // a shared vertex
+  EXPECT_FALSE(agree(outer, lone, outer.points, touching));
+}
+
 TEST(Quantization, BoxIsRoundedOutwardToShortFloats) {
   Sketch s;
   s.original.bounding_box.extend({-0.1, 1.0 / 3, -1e-9});
