@@ -163,10 +163,8 @@ Expected<std::string> write_compact_glb(const Mesh& input, const CompactGlbOptio
       append_raw(position_stream.bytes, xyz);
     }
     position_accessor["componentType"] = kFloat;
-    position_accessor["min"] = {shortest_float_for_json(lo[0]), shortest_float_for_json(lo[1]),
-                                shortest_float_for_json(lo[2])};
-    position_accessor["max"] = {shortest_float_for_json(hi[0]), shortest_float_for_json(hi[1]),
-                                shortest_float_for_json(hi[2])};
+    position_accessor["min"] = shortest_floats_for_json(lo);
+    position_accessor["max"] = shortest_floats_for_json(hi);
   }
 
   std::vector<Stream> streams;

@@ -15,14 +15,6 @@
 #include "formats/glb_container.h"
 
 namespace ergc::formats {
-namespace {
-
-nlohmann::json shortest_floats(const float (&xyz)[3]) {
-  return {shortest_float_for_json(xyz[0]), shortest_float_for_json(xyz[1]),
-          shortest_float_for_json(xyz[2])};
-}
-
-}  // namespace
 
 Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool normals,
                                       const GlbSketch* sketch) {
@@ -112,8 +104,8 @@ Expected<std::string> write_draco_glb(const Mesh& mesh, int position_bits, bool 
       {{"componentType", 5126},
        {"count", n},
        {"type", "VEC3"},
-       {"min", shortest_floats(lo)},
-       {"max", shortest_floats(hi)}},
+       {"min", shortest_floats_for_json(lo)},
+       {"max", shortest_floats_for_json(hi)}},
       {{"componentType", 5125}, {"count", 3 * mesh.triangles.size()}, {"type", "SCALAR"}}};
   if (normals)
     gltf["accessors"].push_back({{"componentType", 5126}, {"count", n}, {"type", "VEC3"}});

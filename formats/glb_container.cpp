@@ -39,4 +39,9 @@ double shortest_float_for_json(float value) {
   return std::strtod(text, nullptr);
 }
 
+std::array<double, 3> shortest_floats_for_json(const float (&xyz)[3]) {
+  return {shortest_float_for_json(xyz[0]), shortest_float_for_json(xyz[1]),
+          shortest_float_for_json(xyz[2])};
+}
+
 }  // namespace ergc::formats

@@ -3,6 +3,7 @@
 // (compact_glb.cpp, draco_glb.cpp).
 #pragma once
 
+#include <array>
 #include <string>
 
 namespace ergc::formats {
@@ -16,5 +17,7 @@ std::string glb_container(std::string json, std::string bin);
 //! round trip) holds "122.89754" rather than "122.89753723144531": a
 //! client reading the float gets exactly `value`.
 double shortest_float_for_json(float value);
+//! shortest_float_for_json of each of the three.
+std::array<double, 3> shortest_floats_for_json(const float (&xyz)[3]);
 
 }  // namespace ergc::formats
