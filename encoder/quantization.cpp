@@ -15,13 +15,12 @@ namespace ergc::encoder {
 namespace {
 
 using Grid = QuantizationGrid;
+using Loop = std::vector<std::array<double, 2>>;
 
 //! A contour's points on the codec's sub-grid of 2^s steps, repeats dropped
 //! (cyclically).
-std::vector<std::array<double, 2>> snap_loop(const Grid& grid,
-                                             const std::vector<std::array<double, 2>>& points,
-                                             int s) {
-  std::vector<std::array<double, 2>> out;
+Loop snap_loop(const Grid& grid, const Loop& points, int s) {
+  Loop out;
   out.reserve(points.size());
   for (const auto& p : points) {
     const std::array<double, 2> q{grid.snap(p[0], grid.u_min, s), grid.snap(p[1], grid.v_min, s)};
@@ -42,29 +41,36 @@ std::optional<Grid> grid_of(const Sketch& sketch, int bits) {
   return grid;
 }
 
-//! Moves `contour` onto the fine grid unless it would keep fewer than 3
-//! points (a contour smaller than the grid: left for the codec to snap).
-//! Returns the number of points removed.
+//! `points` on the fine grid, or as they are where that would keep fewer
+//! than 3 (a contour smaller than the grid: left for the codec to snap).
+Loop on_fine_grid(const Grid& grid, const Loop& points) {
+  Loop out = snap_loop(grid, points, 0);
+  return out.size() < 3 ? points : out;
+}
+
+//! Moves `contour` onto the fine grid (on_fine_grid). Returns the number of
+//! points removed.
 std::size_t snap_contour(SketchContour& contour, const Grid& grid) {
-  std::vector<std::array<double, 2>> out = snap_loop(grid, contour.points, 0);
-  if (out.size() < 3) return 0;
+  Loop out = on_fine_grid(grid, contour.points);
   const std::size_t removed = contour.points.size() - out.size();
   contour.points = std::move(out);
   return removed;
 }
 
-//! Whether the boxes of two loops overlap or touch.
-bool boxes_meet(const std::vector<std::array<double, 2>>& a,
-                const std::vector<std::array<double, 2>>& b) {
-  const auto box = [](const std::vector<std::array<double, 2>>& p) {
-    std::array<double, 4> out{HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-    for (const auto& q : p) {
-      out[0] = std::min(out[0], q[0]), out[1] = std::min(out[1], q[1]);
-      out[2] = std::max(out[2], q[0]), out[3] = std::max(out[3], q[1]);
-    }
-    return out;
-  };
-  const auto x = box(a), y = box(b);
+//! A loop's bounding box: min x, min y, max x, max y.
+using Box2 = std::array<double, 4>;
+
+Box2 box_of(const Loop& loop) {
+  Box2 out{HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const auto& q : loop) {
+    out[0] = std::min(out[0], q[0]), out[1] = std::min(out[1], q[1]);
+    out[2] = std::max(out[2], q[0]), out[3] = std::max(out[3], q[1]);
+  }
+  return out;
+}
+
+//! Whether two boxes overlap or touch.
+bool boxes_meet(const Box2& x, const Box2& y) {
   return x[0] <= y[2] && y[0] <= x[2] && x[1] <= y[3] && y[1] <= x[3];
 }
 
@@ -165,22 +171,27 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
     by_level[sketch.contours[i].level].push_back(i);
   }
   std::size_t fine_levels = 0;
-  using Loop = std::vector<std::array<double, 2>>;
   for (const auto& [level, indices] : by_level) {
     const std::size_t n = indices.size();
     std::vector<const SketchContour*> before;
-    for (std::size_t i : indices) before.push_back(&sketch.contours[i]);
-    // Each contour's points on sub-grid s (0: the fine grid), and whether
-    // the contour alone stays a simple loop of its orientation there, found
-    // when first asked for.
+    std::vector<Box2> before_box;
+    for (std::size_t i : indices) {
+      before.push_back(&sketch.contours[i]);
+      before_box.push_back(box_of(sketch.contours[i].points));
+    }
+    // Each contour's points on sub-grid s (0: the fine grid) with their box,
+    // and whether the contour alone stays a simple loop of its orientation
+    // there, found when first asked for.
     std::vector<std::vector<std::optional<Loop>>> on(n,
                                                      std::vector<std::optional<Loop>>(shift + 1));
+    std::vector<std::vector<Box2>> on_box(n, std::vector<Box2>(shift + 1));
     std::vector<std::vector<signed char>> valid(n, std::vector<signed char>(shift + 1, -1));
     const auto points_at = [&](std::size_t k, int s) -> const Loop& {
       std::optional<Loop>& points = on[k][s];
       if (!points) {
-        points = snap_loop(*grid, before[k]->points, s);
-        if (s == 0 && points->size() < 3) points = before[k]->points;  // as snap_contour leaves it
+        points = s == 0 ? on_fine_grid(*grid, before[k]->points)
+                        : snap_loop(*grid, before[k]->points, s);
+        on_box[k][s] = box_of(*points);
       }
       return *points;
     };
@@ -224,7 +235,10 @@ std::size_t snap_to_coarse_grid(Sketch& sketch, int bits, int shift) {
             for (std::size_t j = i + 1; j < n; ++j) {
               if (at[i] == 0 && at[j] == 0) continue;
               const Loop &a = points_at(i, at[i]), &b = points_at(j, at[j]);
-              if (!boxes_meet(before[i]->points, before[j]->points) && !boxes_meet(a, b)) continue;
+              if (!boxes_meet(before_box[i], before_box[j]) &&
+                  !boxes_meet(on_box[i][at[i]], on_box[j][at[j]])) {
+                continue;
+              }
               if (pair_stays_apart(*before[i], *before[j], a, b)) continue;
               changed = lower(i) | lower(j) | changed;
             }
