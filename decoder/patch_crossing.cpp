@@ -55,6 +55,32 @@ bool is_degenerate(const std::vector<Vec3>& positions, const Triangle& t) {
   return is_degenerate(positions, t, plane_of(positions, t));
 }
 
+// The planes of `triangles` and whether each is degenerate, each found when
+// first asked for.
+class PlanesOf {
+ public:
+  PlanesOf(const std::vector<Vec3>& positions, std::span<const Triangle> triangles)
+      : positions_(positions),
+        triangles_(triangles),
+        degenerate_(triangles.size(), -1),
+        planes_(triangles.size()) {}
+  bool degenerate(std::size_t i) {
+    if (degenerate_[i] < 0) {
+      planes_[i] = plane_of(positions_, triangles_[i]);
+      degenerate_[i] = is_degenerate(positions_, triangles_[i], planes_[i]) ? 1 : 0;
+    }
+    return degenerate_[i] == 1;
+  }
+  //! After degenerate(i).
+  const Plane& operator[](std::size_t i) const { return planes_[i]; }
+
+ private:
+  const std::vector<Vec3>& positions_;
+  std::span<const Triangle> triangles_;
+  std::vector<std::int8_t> degenerate_;  // -1 until found
+  std::vector<Plane> planes_;
+};
+
 // Whether doubles prove that the corners of `b` outside `a` all lie strictly
 // on one side of a's plane: then b meets that plane at most where it shares
 // corners with a, and the two cannot cross. Squares are compared (s^2
@@ -218,18 +244,10 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
   // with a degenerate triangle are not tested further (CGAL cannot). Only
   // triangles whose box meets a subject's are asked, so few of them when
   // the subjects are few.
-  std::vector<std::int8_t> degenerate(triangles.size(), -1);
-  std::vector<Plane> planes(triangles.size());  // each set with its degenerate entry
-  const auto is_flat = [&](std::size_t i) {
-    if (degenerate[i] < 0) {
-      planes[i] = plane_of(positions, triangles[i]);
-      degenerate[i] = is_degenerate(positions, triangles[i], planes[i]) ? 1 : 0;
-    }
-    return degenerate[i] == 1;
-  };
+  PlanesOf planes(positions, triangles);
   // Whether the pair crosses and found() says to stop there.
   const auto stops_at = [&](std::size_t i, std::size_t k) {
-    return !is_flat(i) && !is_flat(k) &&
+    return !planes.degenerate(i) && !planes.degenerate(k) &&
            triangles_cross(positions, triangles[i], planes[i], triangles[k], planes[k]) &&
            found(i, k);
   };
@@ -237,7 +255,7 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
   for (std::size_t i = 0; i < triangles.size(); ++i)
     if (subject[i]) subjects.push_back(i);
   for (const std::size_t i : subjects)
-    if (is_flat(i) && found(i, i)) return true;
+    if (planes.degenerate(i) && found(i, i)) return true;
   // Untangling measures a few edited triangles against their neighbourhood
   // thousands of times: there, testing each subject's box against every
   // box costs less than the sweep's sorting (and stopping needs no throw).
@@ -248,12 +266,7 @@ bool sweep(const std::vector<Vec3>& positions, std::span<const Triangle> triangl
         own.push_back(bounding_box(positions, triangles.subspan(i, 1)));
       boxes = own;
     }
-    const auto meet = [&](std::size_t a, std::size_t b) {
-      const BoundingBox &x = boxes[a], &y = boxes[b];
-      for (int d = 0; d < 3; ++d)
-        if (x.min[d] > y.max[d] || y.min[d] > x.max[d]) return false;
-      return true;
-    };
+    const auto meet = [&](std::size_t a, std::size_t b) { return boxes[a].overlaps(boxes[b]); };
     for (std::size_t s = 0; s < subjects.size(); ++s) {
       const std::size_t i = subjects[s];
       for (std::size_t t = s + 1; t < subjects.size(); ++t)
@@ -338,20 +351,19 @@ std::vector<std::array<double, 2>> loop_crossings(
 }
 
 struct SurfaceAround::Index {
+  Index(const std::vector<Vec3>& positions, std::span<const Triangle> around)
+      : planes(positions, around) {
+    for (std::size_t i = 0; i < around.size(); ++i)
+      boxes.push_back(bounding_box(positions, around.subspan(i, 1)));
+    grid.build(boxes);
+  }
   std::vector<BoundingBox> boxes;
   BoxIndex grid;
-  std::vector<std::int8_t> degenerate;  // -1 until found
-  std::vector<Plane> planes;
+  PlanesOf planes;
 };
 
 SurfaceAround::SurfaceAround(const std::vector<Vec3>& positions, std::span<const Triangle> around)
-    : positions_(positions), around_(around), index_(std::make_unique<Index>()) {
-  for (std::size_t i = 0; i < around.size(); ++i)
-    index_->boxes.push_back(bounding_box(positions, around.subspan(i, 1)));
-  index_->grid.build(index_->boxes);
-  index_->degenerate.assign(around.size(), -1);
-  index_->planes.resize(around.size());
-}
+    : positions_(positions), around_(around), index_(std::make_unique<Index>(positions, around)) {}
 
 SurfaceAround::~SurfaceAround() = default;
 
@@ -365,11 +377,7 @@ bool SurfaceAround::crossed_by(std::span<const Triangle> patch) {
     const BoundingBox box = bounding_box(positions_, std::span<const Triangle>(&t, 1));
     const Plane plane = plane_of(positions_, t);  // not degenerate: patch_crosses said so
     for (const std::size_t k : index.grid.meeting(box, index.boxes)) {
-      if (index.degenerate[k] < 0) {
-        index.planes[k] = plane_of(positions_, around_[k]);
-        index.degenerate[k] = is_degenerate(positions_, around_[k], index.planes[k]) ? 1 : 0;
-      }
-      if (index.degenerate[k] == 0 &&
+      if (!index.planes.degenerate(k) &&
           triangles_cross(positions_, t, plane, around_[k], index.planes[k]))
         return true;
     }
