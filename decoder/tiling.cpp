@@ -50,12 +50,6 @@ bool BandGeometry::fits(std::span<const VertexIndex> a, std::span<const VertexIn
 }
 
 void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
-               std::span<const VertexIndex> b, std::vector<Triangle>& out,
-               BandCriterion criterion) {
-  tile_band(positions, a, b, out, criterion, nullptr);
-}
-
-void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
                std::span<const VertexIndex> b, std::vector<Triangle>& out, BandCriterion criterion,
                const BandGeometry* geometry) {
   assert(!geometry || geometry->fits(a, b));

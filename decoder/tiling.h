@@ -33,10 +33,13 @@ enum class BandCriterion {
 //! spanning edges twists the band when one ring is a shrunken copy of the
 //! other close below it, e.g. near an apex), or `criterion`. O(m n) time,
 //! m + n triangles; every spanning edge joins a distinct vertex pair, so the
-//! band is a manifold annulus.
+//! band is a manifold annulus. With `geometry` (which must fit a and b) the
+//! lengths and areas are read from it rather than computed: the same band.
+class BandGeometry;
 void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
                std::span<const VertexIndex> b, std::vector<Triangle>& out,
-               BandCriterion criterion = BandCriterion::kArea);
+               BandCriterion criterion = BandCriterion::kArea,
+               const BandGeometry* geometry = nullptr);
 
 //! What tile_band's program computes of two rings' geometry: per pair of a
 //! point of `a` and a point of `b`, the spanning edge's length and the areas
@@ -61,12 +64,6 @@ class BandGeometry {
   //! (a_x, a_x-1, b_y) and of (a_x, b_y-1, b_y), indices modulo the sizes.
   std::vector<double> length_, area_a_, area_b_;
 };
-
-//! tile_band reading the lengths and areas from `geometry` (which must fit
-//! a and b) rather than computing them: the same band.
-void tile_band(const std::vector<Vec3>& positions, std::span<const VertexIndex> a,
-               std::span<const VertexIndex> b, std::vector<Triangle>& out, BandCriterion criterion,
-               const BandGeometry* geometry);
 
 //! A ring with its thin fingers closed: `ring` is what is left of the
 //! ring, `ladder` the triangles across the fingers (on the ring's own points,
