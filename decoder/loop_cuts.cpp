@@ -36,9 +36,12 @@ double PointsByU::nearest_squared(const Point2& x) const {
 }
 
 double nearest_sum(const std::vector<Point2>& from, const std::vector<Point2>& to) {
-  const PointsByU index(to);
+  return nearest_sum(from, PointsByU(to));
+}
+
+double nearest_sum(const std::vector<Point2>& from, const PointsByU& to) {
   double sum = 0;
-  for (const Point2& x : from) sum += std::sqrt(index.nearest_squared(x));
+  for (const Point2& x : from) sum += std::sqrt(to.nearest_squared(x));
   return sum;
 }
 

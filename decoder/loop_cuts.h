@@ -38,6 +38,8 @@ double nearest_distance(const Point2& x, const std::vector<Point2>& to);
 
 //! The sum over `from` of each point's distance to the nearest of `to`.
 double nearest_sum(const std::vector<Point2>& from, const std::vector<Point2>& to);
+//! The same, with `to`'s index already built.
+double nearest_sum(const std::vector<Point2>& from, const PointsByU& to);
 
 //! Halfway between the nearest points of two point sets.
 Point2 midway(const std::vector<Point2>& a, const std::vector<Point2>& b);

@@ -132,16 +132,12 @@ std::vector<SplitPatches::RankedCut> SplitPatches::rank_cuts(
           sum += half[t] < n ? to[half[t]] : std::sqrt(index.nearest_squared(points[t]));
         return sum;
       };
-      const auto group_sum = [](const std::vector<Point2>& group, const PointsByU& index) {
-        double sum = 0;
-        for (const Point2& x : group) sum += std::sqrt(index.nearest_squared(x));
-        return sum;
-      };
       const PointsByU index1(u1), index2(u2);
-      const double kept = half_sum(v1, u1, to_low, low_index) + group_sum(low_uv, index1) +
-                          half_sum(v2, u2, to_high, high_index) + group_sum(high_uv, index2);
-      const double exchanged = half_sum(v1, u1, to_high, high_index) + group_sum(high_uv, index1) +
-                               half_sum(v2, u2, to_low, low_index) + group_sum(low_uv, index2);
+      const double kept = half_sum(v1, u1, to_low, low_index) + nearest_sum(low_uv, index1) +
+                          half_sum(v2, u2, to_high, high_index) + nearest_sum(high_uv, index2);
+      const double exchanged = half_sum(v1, u1, to_high, high_index) +
+                               nearest_sum(high_uv, index1) + half_sum(v2, u2, to_low, low_index) +
+                               nearest_sum(low_uv, index2);
       if (kept <= exchanged) {
         ranked.push_back({kept, i, j, std::move(path), group_low, group_high});
       } else {
